@@ -1,0 +1,69 @@
+"""Plots of one run: time-space diagram (paper Fig. 11) and per-vehicle evolution
+(Figs. 9-10). Matplotlib with the non-interactive Agg backend."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+
+
+def time_space(traj: pd.DataFrame, path: Path, title: str = "") -> None:
+    fig, ax = plt.subplots(figsize=(9, 5.5))
+    segs, cols = [], []
+    for _, g in traj.groupby("id", sort=False):
+        t, x, v = g["t"].to_numpy(), g["pos"].to_numpy(), g["speed"].to_numpy()
+        pts = np.stack([t, x], axis=1)
+        segs.append(np.stack([pts[:-1], pts[1:]], axis=1))
+        cols.append(v[:-1])
+    lc = LineCollection(np.concatenate(segs), cmap="jet_r", linewidths=1.2)
+    lc.set_array(np.concatenate(cols))
+    lc.set_clim(max(0.0, traj["speed"].min()), traj["speed"].max())
+    ax.add_collection(lc)
+    ax.autoscale()
+    fig.colorbar(lc, ax=ax, label="speed [m/s]")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("position [m]")
+    ax.set_title(title or "time-space diagram")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def evolution(traj: pd.DataFrame, path: Path, title: str = "") -> None:
+    """Speed, gap and acceleration per vehicle over time; head dashed, CAVs thick."""
+    fig, axes = plt.subplots(3, 1, figsize=(10, 9), sharex=True)
+    cav_colors = iter(plt.cm.tab10(np.arange(10)))
+    hdv_cmap = plt.cm.Greys
+    ids = list(dict.fromkeys(traj["id"]))
+    for k, (vid, g) in enumerate(traj.groupby("id", sort=False)):
+        role = g["role"].iloc[0]
+        if role == "head":
+            kw = dict(color="gold", ls="--", lw=2.0, label="head")
+        elif role == "cav":
+            kw = dict(color=next(cav_colors, "blue"), lw=2.4, label=vid)
+        else:
+            shade = 0.35 + 0.5 * k / max(1, len(ids))
+            kw = dict(color=hdv_cmap(shade), lw=0.9, label=vid if len(ids) <= 12 else None)
+            if g["type"].iloc[0] == "truck":
+                kw["ls"] = ":"
+        axes[0].plot(g["t"], g["speed"], **kw)
+        if role != "head":
+            axes[1].plot(g["t"], g["gap"], **{k2: v for k2, v in kw.items() if k2 != "label"})
+        axes[2].plot(g["t"], g["accel"], **{k2: v for k2, v in kw.items() if k2 != "label"})
+    axes[0].set_ylabel("speed [m/s]")
+    axes[1].set_ylabel("gap [m]")
+    axes[2].set_ylabel("acceleration [m/s²]")
+    axes[2].set_xlabel("time [s]")
+    axes[0].legend(ncol=6, fontsize=7, loc="lower left")
+    axes[0].set_title(title or "vehicle evolution (trucks dotted)")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

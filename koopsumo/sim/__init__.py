@@ -1,0 +1,1 @@
+"""SUMO side: network/vType generation, head-vehicle profiles, the libsumo session."""

@@ -1,0 +1,200 @@
+"""The libsumo session: start SUMO, read one observation per step, apply commands.
+
+    with SumoSession(scenario, folder) as sim:
+        controller.reset(sim.observe())
+        for k in range(sim.n_steps):
+            obs = sim.observe()
+            sim.apply(controller.act(obs))
+            sim.step()
+
+libsumo runs one simulation per process (DESIGN.md); parallel runs use processes.
+"""
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import sumolib
+
+from koopsumo import P_HISTORY
+from koopsumo.config import Scenario
+from koopsumo.control.base import Observation
+from koopsumo.errors import SimulationError
+from koopsumo.sim.network import HEAD_ID, LANE_ID, SumoFiles, build_scenario_files, sumo_options
+from koopsumo.sim.profiles import make_profile
+
+#: speed mode for commanded vehicles: all SUMO checks off, the command is obeyed exactly
+SPEED_MODE_EXACT = 0
+
+
+class SumoSession:
+    """One SUMO simulation of a scenario on the generated single-lane road.
+
+    Args:
+        sc: the validated scenario.
+        folder: where the network, routes and .sumocfg are written.
+        fcd_path: SUMO FCD output file (``.xml``) or None.
+        history: steps of ``[v, h, dv, a, l]`` kept per vehicle (>= P = 31).
+        gui: run sumo-gui instead of sumo (needs a display).
+    """
+
+    def __init__(self, sc: Scenario, folder: Path, fcd_path: Path | None = None,
+                 history: int = P_HISTORY, gui: bool = False) -> None:
+        self.sc = sc
+        self.folder = Path(folder)
+        self.fcd_path = fcd_path
+        self.H = max(int(history), 2)
+        self.gui = gui
+        self.dt = sc.dt
+        self.n_steps = int(round(sc.duration / sc.dt))
+        self.profile = make_profile(sc)
+        self.platoon = sc.platoon()
+        self.all_ids = [HEAD_ID] + [rv.vid for rv in self.platoon]
+        self.slot = {vid: i for i, vid in enumerate(self.all_ids)}
+        self.is_cav_all = np.array([False] + [rv.role == "cav" for rv in self.platoon])
+        self.vtype_all = ["car"] + [rv.type for rv in self.platoon]
+        self.length_all = np.array([sc.vtypes.car.length] + [rv.idm.length for rv in self.platoon])
+        self.idm_all = [sc.vtypes.car.model_dump()] + [rv.idm.model_dump() for rv in self.platoon]
+        self._hist = np.zeros((len(self.all_ids), self.H, 5))
+        self._hist_init = np.zeros(len(self.all_ids), dtype=bool)
+        self._controlled: set[str] = set()
+        self.events: list[dict[str, Any]] = []
+        self.collisions = 0
+        self.collided_ids: set[str] = set()
+        self.teleports = 0
+        self.files: SumoFiles | None = None
+        self._running = False
+        self._missing_reported: set[str] = set()
+
+    # ---- lifecycle -------------------------------------------------------------------
+    def __enter__(self) -> "SumoSession":
+        import libsumo
+
+        self.traci = libsumo
+        self.files = build_scenario_files(self.sc, self.folder)
+        binary = sumolib.checkBinary("sumo-gui" if self.gui else "sumo")
+        cmd = [binary, "-c", str(self.files.sumocfg), "--no-step-log", "true",
+               "--duration-log.disable", "true", "--no-warnings", "true", *sumo_options(self.sc)]
+        if self.fcd_path is not None:
+            cmd += ["--fcd-output", str(self.fcd_path), "--fcd-output.acceleration", "true",
+                    "--precision", "6"]
+        if self.gui:
+            cmd += ["--start", "true", "--quit-on-end", "true"]
+        try:
+            libsumo.start(cmd)
+        except Exception as exc:  # libsumo raises its own TraCIException / FatalTraCIError
+            raise SimulationError(f"SUMO failed to start: {str(exc).strip().splitlines()[0] if str(exc) else type(exc).__name__}") from None
+        self._running = True
+        # insert the platoon (depart = 0) and check that every vehicle departed
+        self._set_head_speed(self.profile.speed(0.0))
+        libsumo.simulationStep()
+        present = set(libsumo.vehicle.getIDList())
+        missing = [v for v in self.all_ids if v not in present]
+        if missing:
+            raise SimulationError(f"{len(missing)} vehicle(s) did not depart (first: {missing[0]}); "
+                                  "check the road length and insertion positions")
+        libsumo.vehicle.setSpeedMode(HEAD_ID, SPEED_MODE_EXACT)
+        self._set_head_speed(self.profile.speed(self.time))
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+    def close(self) -> None:
+        if self._running:
+            try:
+                self.traci.close()
+            finally:
+                self._running = False
+
+    # ---- per step --------------------------------------------------------------------
+    @property
+    def time(self) -> float:
+        return float(self.traci.simulation.getTime())
+
+    def _set_head_speed(self, v: float) -> None:
+        self.traci.vehicle.setSpeed(HEAD_ID, float(v))
+
+    def take_control(self, vids: list[str] | None = None) -> None:
+        """Put CAVs (default: all) in the exact speed mode; commands are then obeyed."""
+        for vid in vids if vids is not None else [v for v, c in zip(self.all_ids, self.is_cav_all) if c]:
+            self.traci.vehicle.setSpeedMode(vid, SPEED_MODE_EXACT)
+            self._controlled.add(vid)
+
+    def observe(self) -> Observation:
+        """Read the chain (one getter pass), update histories, return the observation."""
+        v = self.traci.vehicle
+        present = v.getIDList()
+        known = [vid for vid in present if vid in self.slot]
+        for vid in self.all_ids:
+            if vid not in present and vid not in self._missing_reported:
+                self._missing_reported.add(vid)
+                self.events.append({"t": self.time, "event": "vehicle_lost", "id": vid})
+        pos = np.array([v.getLanePosition(vid) for vid in known])
+        order = np.argsort(-pos, kind="stable")
+        ids = [known[i] for i in order]
+        pos = pos[order]
+        speed = np.array([v.getSpeed(vid) for vid in ids])
+        accel = np.array([v.getAcceleration(vid) for vid in ids])
+        slots = np.array([self.slot[vid] for vid in ids])
+        length = self.length_all[slots]
+        gap = np.full(len(ids), np.nan)
+        gap[1:] = pos[:-1] - length[:-1] - pos[1:]
+        dv = np.zeros(len(ids))
+        dv[1:] = speed[:-1] - speed[1:]
+        feat = np.stack([speed, gap, dv, accel, length], axis=1)
+        # histories: shift left, append the newest; first sight fills the buffer
+        hist = self._hist
+        hist[slots, :-1] = hist[slots, 1:]
+        hist[slots, -1] = feat
+        new = ~self._hist_init[slots]
+        if new.any():
+            hist[slots[new]] = feat[new][:, None, :]
+            self._hist_init[slots[new]] = True
+        h = hist[slots]
+        return Observation(
+            t=self.time, dt=self.dt, ids=ids, is_cav=self.is_cav_all[slots].copy(),
+            vtype=[self.vtype_all[s] for s in slots], length=length, pos=pos, speed=speed,
+            accel=accel, gap=gap, dv=dv, history=h, speed_history=h[:, :, 0],
+            idm=[self.idm_all[s] for s in slots], lane_id=LANE_ID)
+
+    def apply(self, speeds: dict[str, float]) -> None:
+        """Command next-step speeds [m/s] (only vehicles under control)."""
+        for vid, sp in speeds.items():
+            if vid not in self._controlled:
+                self.take_control([vid])
+            self.traci.vehicle.setSpeed(vid, float(sp))
+
+    def release(self, vid: str) -> None:
+        """Hand a CAV back to SUMO's car-following model for the coming step."""
+        if vid in self._controlled:
+            self.traci.vehicle.setSpeed(vid, -1.0)
+
+    def step(self) -> None:
+        """Set the head speed for the coming step, advance SUMO by dt, count collisions."""
+        t_next = self.time + self.dt
+        if HEAD_ID in self.traci.vehicle.getIDList():
+            self._set_head_speed(self.profile.speed(t_next))
+        self.traci.simulationStep()
+        sim = self.traci.simulation
+        n_col = sim.getCollidingVehiclesNumber()
+        if n_col:
+            for c in sim.getCollisions():
+                self.collisions += 1
+                self.collided_ids.update([c.collider, c.victim])
+                self.events.append({"t": self.time, "event": "collision", "id": c.collider,
+                                    "victim": c.victim, "type": c.type})
+        tp = sim.getStartingTeleportNumber()
+        if tp:
+            self.teleports += tp
+            for vid in sim.getStartingTeleportIDList():
+                self.events.append({"t": self.time, "event": "teleport", "id": vid})
+
+    def fuel_co2(self, ids: list[str]) -> tuple[np.ndarray, np.ndarray]:
+        """Per-vehicle fuel [mg/s] and CO2 [mg/s] at the current step (SUMO's model)."""
+        v = self.traci.vehicle
+        return (np.array([v.getFuelConsumption(i) for i in ids]),
+                np.array([v.getCO2Emission(i) for i in ids]))
