@@ -54,6 +54,11 @@ def main(argv: list[str] | None = None) -> int:
     if not args.quiet:
         print(f"{sc.name}: {summary_line(m)}")
         print(f"outputs: {m['out_dir']}")
+    if m.get("controller_errors") or m.get("nonfinite_observations") or m.get("nonfinite_commands"):
+        print(f"warning: controller faults handled by the fallback: {m.get('controller_errors', 0)} errors, "
+              f"{m.get('nonfinite_observations', 0)} non-finite observations, "
+              f"{m.get('nonfinite_commands', 0)} non-finite commands (first: {m.get('controller_first_error')})",
+              file=sys.stderr)
     if m.get("partial"):
         print(f"warning: run ended early ({m.get('error')}); outputs are marked partial", file=sys.stderr)
         return 1

@@ -24,6 +24,7 @@ from koopsumo.control.base import make_controller
 from koopsumo.control.safety import SafetyFilter
 from koopsumo.metrics import timing_summary, trajectory_metrics
 from koopsumo.sim.recorder import Recorder
+from koopsumo.sim.network import HEAD_ID
 from koopsumo.sim.session import SumoSession
 
 #: gasoline density used to turn SUMO's fuel mass [mg] into litres
@@ -48,8 +49,59 @@ class _Terminated(Exception):
     pass
 
 
+class _EndedEarly(Exception):
+    pass
+
+
 def _on_sigterm(signum: int, frame: Any) -> None:
     raise _Terminated("terminated by signal")
+
+
+class ControllerGuard:
+    """Runs ``controller.act`` so that no fault of the controller stops the run.
+
+    A non-finite observation (speed, gap or history of any vehicle), an exception in
+    the controller, or a non-finite command makes every CAV's command ``nan`` for this
+    step; the safety filter then applies its fallback (hold the current speed, capped by
+    the safe speed). Each case is counted; the first message is kept for metrics.json.
+    """
+
+    def __init__(self, controller: Any) -> None:
+        self.controller = controller
+        self.counts = {"controller_errors": 0, "nonfinite_observations": 0, "nonfinite_commands": 0}
+        self.first_error: str | None = None
+
+    def act(self, obs: Any) -> tuple[dict[str, float], dict[str, Any]]:
+        cavs = [vid for vid, c in zip(obs.ids, obs.is_cav) if c]
+        fallback = {vid: float("nan") for vid in cavs}
+        finite = (np.all(np.isfinite(obs.speed)) and np.all(np.isfinite(obs.gap[1:]))
+                  and np.all(np.isfinite(obs.accel)) and np.all(np.isfinite(obs.history[1:])))
+        if not finite:
+            self.counts["nonfinite_observations"] += 1
+            self._note(f"non-finite observation at t={obs.t:.2f} s")
+            return fallback, {"fallback": 1}
+        try:
+            commands = dict(self.controller.act(obs))
+            stats = dict(self.controller.stats())
+        except Exception as exc:  # any controller fault: fall back, count, go on
+            self.counts["controller_errors"] += 1
+            self._note(f"t={obs.t:.2f} s: {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}")
+            return fallback, {"fallback": 1}
+        cav_set = set(cavs)
+        commands = {vid: float(v) for vid, v in commands.items() if vid in cav_set}
+        bad = [vid for vid, v in commands.items() if not np.isfinite(v)]
+        if bad:
+            self.counts["nonfinite_commands"] += 1
+            self._note(f"non-finite command for {bad[0]} at t={obs.t:.2f} s")
+            stats["fallback"] = 1
+        return commands, stats
+
+    def _note(self, msg: str) -> None:
+        if self.first_error is None:
+            self.first_error = msg
+
+    def summary(self) -> dict[str, Any]:
+        return {**self.counts, "controller_first_error": self.first_error}
 
 
 def run_scenario(sc: Scenario, out_dir: Path | None = None, progress: bool | None = None,
@@ -70,6 +122,7 @@ def run_scenario(sc: Scenario, out_dir: Path | None = None, progress: bool | Non
     wall0 = time.perf_counter()
     error: str | None = None
     old_handler = signal.signal(signal.SIGTERM, _on_sigterm) if _main_thread() else None
+    guard = ControllerGuard(controller)
     sim = SumoSession(sc, stage, fcd_path=stage / "fcd.xml" if sc.outputs.fcd else None, gui=gui)
     rec: Recorder | None = None
     try:
@@ -85,14 +138,14 @@ def run_scenario(sc: Scenario, out_dir: Path | None = None, progress: bool | Non
             for k in range(sim.n_steps):
                 if k:
                     obs = sim.observe()
+                if obs.ids[0] != HEAD_ID:
+                    raise _EndedEarly(f"head vehicle left the simulation at t={obs.t:.2f} s")
                 t0 = time.perf_counter()
-                commands = controller.act(obs) if drives else {}
+                commands, stats = guard.act(obs) if drives else ({}, {})
                 ctrl_ms = (time.perf_counter() - t0) * 1e3
-                stats = dict(controller.stats())
                 stats.setdefault("total_ms", ctrl_ms)
                 stats["act_ms"] = ctrl_ms
                 idx = {vid: i for i, vid in enumerate(obs.ids)}
-                commands = {vid: v for vid, v in commands.items() if vid in idx and obs.is_cav[idx[vid]]}
                 before = safety.interventions
                 applied = safety.filter_many(commands, idx, obs.speed, obs.gap, sc.dt)
                 stats["safety_interventions"] = safety.interventions - before
@@ -103,9 +156,13 @@ def run_scenario(sc: Scenario, out_dir: Path | None = None, progress: bool | Non
                 sumo_ms = (time.perf_counter() - t1) * 1e3
                 rec.log(obs, commands, applied, stats, sumo_ms, fuel, co2)
                 bar.update(1)
+                if sim.vehicles_left() == 0:
+                    raise _EndedEarly(f"no vehicle left in the simulation at t={sim.time:.2f} s")
             bar.close()
     except (_Terminated, KeyboardInterrupt) as exc:
         error = f"interrupted: {exc or type(exc).__name__}"
+    except _EndedEarly as exc:
+        error = f"simulation ended early: {exc}"
     except Exception as exc:  # SUMO or controller failure mid-run: keep what we have
         if rec is None or rec.k == 0:
             shutil.rmtree(stage, ignore_errors=True)
@@ -115,7 +172,7 @@ def run_scenario(sc: Scenario, out_dir: Path | None = None, progress: bool | Non
         if old_handler is not None:
             signal.signal(signal.SIGTERM, old_handler)
     wall = time.perf_counter() - wall0
-    metrics = _write_outputs(sc, stage, rec, sim, controller, safety, wall, error)
+    metrics = _write_outputs(sc, stage, rec, sim, controller, safety, wall, error, guard.summary())
     _move_into_place(stage, out_dir)
     metrics["out_dir"] = str(out_dir)
     return metrics
@@ -128,7 +185,8 @@ def _main_thread() -> bool:
 
 
 def _write_outputs(sc: Scenario, stage: Path, rec: Recorder, sim: SumoSession, controller: Any,
-                   safety: SafetyFilter, wall: float, error: str | None) -> dict[str, Any]:
+                   safety: SafetyFilter, wall: float, error: str | None,
+                   guard_summary: dict[str, Any]) -> dict[str, Any]:
     traj = rec.trajectories()
     timings = rec.timings()
     m = trajectory_metrics(traj, disturbance_start(sc))
@@ -136,7 +194,6 @@ def _write_outputs(sc: Scenario, stage: Path, rec: Recorder, sim: SumoSession, c
         "collisions": int(sim.collisions),
         "safety_interventions": int(safety.interventions),
         "safety_nonfinite_commands": int(safety.nonfinite),
-        "solver_failures": 0,
         "fuel_l": float(np.nansum(traj["fuel_mg_s"][traj["role"] != "head"]) * sc.dt / 1e3 / FUEL_DENSITY_G_PER_L),
         "co2_g": float(np.nansum(traj["co2_mg_s"][traj["role"] != "head"]) * sc.dt / 1e3),
         "controller_ms": timing_summary(timings),
@@ -157,6 +214,8 @@ def _write_outputs(sc: Scenario, stage: Path, rec: Recorder, sim: SumoSession, c
     if len(timings) and "slack_active" in timings:
         m["slack_active_steps"] = int((timings["slack_active"].astype(float) > 0).sum())
     m.update(controller.summary())
+    m.setdefault("solver_failures", 0)
+    m.update(guard_summary)
     traj.to_csv(stage / ".trajectories.csv.tmp", index=False, float_format="%.6g")
     os.replace(stage / ".trajectories.csv.tmp", stage / "trajectories.csv")
     if sc.outputs.parquet:

@@ -30,6 +30,26 @@ from koopsumo.sim.profiles import make_profile
 SPEED_MODE_EXACT = 0
 
 
+def preflight(sumocfg: Path, options: list[str]) -> None:
+    """Load the configuration once with the ``sumo`` binary (no steps) in a subprocess.
+
+    libsumo crashes the whole process (segmentation fault) on some broken inputs, such
+    as a truncated network file; a separate process turns that into a clear error.
+    """
+    import subprocess
+
+    cmd = [sumolib.checkBinary("sumo"), "-c", str(sumocfg), *options, "--end", "0",
+           "--no-step-log", "true", "--duration-log.disable", "true", "--no-warnings", "true"]
+    try:
+        res = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    except (OSError, subprocess.TimeoutExpired) as exc:
+        raise SimulationError(f"SUMO failed to start: {type(exc).__name__}: {exc}") from None
+    if res.returncode != 0:
+        lines = [ln for ln in (res.stderr or "").splitlines() if ln.strip()]
+        errs = [ln for ln in lines if ln.startswith("Error")] or lines or [f"exit status {res.returncode}"]
+        raise SimulationError(f"SUMO failed to start: {errs[0].strip()}")
+
+
 class SumoSession:
     """One SUMO simulation of a scenario on the generated single-lane road.
 
@@ -83,6 +103,7 @@ class SumoSession:
                     "--precision", "6"]
         if self.gui:
             cmd += ["--start", "true", "--quit-on-end", "true"]
+        preflight(self.files.sumocfg, sumo_options(self.sc))
         try:
             libsumo.start(cmd)
         except Exception as exc:  # libsumo raises its own TraCIException / FatalTraCIError
@@ -192,6 +213,10 @@ class SumoSession:
             self.teleports += tp
             for vid in sim.getStartingTeleportIDList():
                 self.events.append({"t": self.time, "event": "teleport", "id": vid})
+
+    def vehicles_left(self) -> int:
+        """Vehicles still running or waiting to depart."""
+        return int(self.traci.simulation.getMinExpectedNumber())
 
     def fuel_co2(self, ids: list[str]) -> tuple[np.ndarray, np.ndarray]:
         """Per-vehicle fuel [mg/s] and CO2 [mg/s] at the current step (SUMO's model)."""

@@ -1,0 +1,143 @@
+"""Linearised mixed-platoon model of leading cruise control (LCC), for ``lti_mpc``.
+
+Follows ``baselines.md`` (Wang et al.'s LCC model, as in soc-ucsd/DeeP-LCC's
+``traffic_linear_model``), with koopsumo's gap convention: the spacing ``s`` is the
+bumper-to-bumper gap [m], which is the ``s`` of the IDM formula SUMO simulates
+(SUMO's ``getLeader`` gap + minGap, DESIGN.md).
+
+HDV law ``a = F(s, sdot, v)`` with ``sdot = v_leader - v``; linearised at
+``(s*, 0, v*)``::
+
+    alpha1 = dF/ds,   alpha2 = dF/dsdot - dF/dv,   alpha3 = dF/dsdot
+
+Errors ``s~ = s - s*``, ``v~ = v - v*``; state ``x = [s~_1, v~_1, ..., s~_n, v~_n]``;
+CAV input ``u`` = acceleration [m/s^2]; external input ``eps = v_0 - v*`` (head)::
+
+    HDV:  ds~_i/dt = v~_{i-1} - v~_i,   dv~_i/dt = alpha1 s~_i - alpha2 v~_i + alpha3 v~_{i-1}
+    CAV:  ds~_i/dt = v~_{i-1} - v~_i,   dv~_i/dt = u_i
+
+Unlike the reference, vehicle 1 gets the CAV block when it is a CAV, and the head's
+error enters vehicle 1's rows (1 in s~_1, alpha3 in v~_1 for an HDV).
+"""
+from __future__ import annotations
+
+import math
+from typing import Mapping, Sequence
+
+import numpy as np
+
+IdmParams = Mapping[str, float]
+
+
+def idm_accel(s: float, v: float, v_leader: float, p: IdmParams) -> float:
+    """IDM acceleration [m/s^2] as SUMO 1.28 computes it (``MSCFModel_IDM``).
+
+    ``s_d = s0 + max(0, v T + v (v - v_l) / (2 sqrt(a b)))``,
+    ``a_idm = a (1 - (v / v0)^delta - (s_d / s)^2)``.
+
+    Args:
+        s: bumper-to-bumper gap [m]. v, v_leader: speeds [m/s].
+        p: IDM parameters a, b, s0, T, v0, delta (keys as in ``Observation.idm``).
+    """
+    a, b = p["a"], p["b"]
+    s_d = p["s0"] + max(0.0, v * p["T"] + v * (v - v_leader) / (2.0 * math.sqrt(a * b)))
+    return a * (1.0 - (v / p["v0"]) ** p["delta"] - (s_d / s) ** 2)
+
+
+def idm_equilibrium_gap(p: IdmParams, v: float) -> float:
+    """Equilibrium gap ``s*(v) = (s0 + T v) / sqrt(1 - (v / v0)^delta)`` [m] (inf at v >= v0)."""
+    r = 1.0 - (v / p["v0"]) ** p["delta"]
+    return (p["s0"] + p["T"] * v) / math.sqrt(r) if r > 0 else math.inf
+
+
+def idm_linearization(p: IdmParams, v_star: float) -> tuple[float, float, float, float]:
+    """``(s*, alpha1, alpha2, alpha3)`` of IDM at speed ``v_star`` [m/s], any delta.
+
+    Units: s* [m], alpha1 [1/s^2], alpha2 and alpha3 [1/s].
+    """
+    a, b, T, v0, dl = p["a"], p["b"], p["T"], p["v0"], p["delta"]
+    v = max(float(v_star), 0.0)
+    s = idm_equilibrium_gap(p, v)
+    if not math.isfinite(s):
+        raise ValueError(f"v_star {v_star} has no IDM equilibrium (v0 = {v0})")
+    sd = p["s0"] + T * v
+    alpha1 = 2.0 * a * sd ** 2 / s ** 3
+    alpha3 = math.sqrt(a / b) * v * sd / s ** 2
+    free = a * dl * v ** (dl - 1.0) / v0 ** dl if v > 0 else 0.0
+    alpha2 = alpha3 + free + 2.0 * a * T * sd / s ** 2
+    return s, alpha1, alpha2, alpha3
+
+
+def lcc_continuous(is_cav: Sequence[bool], alphas: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Continuous-time LCC matrices ``dx/dt = A x + B u + H eps``.
+
+    Args:
+        is_cav: (n,) vehicles 1..n behind the head.
+        alphas: (n, 3) per-vehicle (alpha1, alpha2, alpha3); rows of CAVs are ignored.
+    Returns:
+        A (2n, 2n), B (2n, m) with m CAVs in platoon order, H (2n, 1).
+    """
+    cav = np.asarray(is_cav, bool)
+    n, m = len(cav), int(cav.sum())
+    A = np.zeros((2 * n, 2 * n))
+    B = np.zeros((2 * n, m))
+    H = np.zeros((2 * n, 1))
+    j = 0
+    for i in range(n):
+        r = 2 * i
+        a1, a2, a3 = (0.0, 0.0, 0.0) if cav[i] else tuple(alphas[i])
+        A[r, r + 1] = -1.0
+        A[r + 1, r], A[r + 1, r + 1] = a1, -a2
+        if i == 0:
+            H[r, 0], H[r + 1, 0] = 1.0, a3
+        else:
+            A[r, r - 1] = 1.0
+            A[r + 1, r - 1] = a3
+        if cav[i]:
+            B[r + 1, j] = 1.0
+            j += 1
+    return A, B, H
+
+
+def euler(A: np.ndarray, B: np.ndarray, H: np.ndarray, dt: float
+          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Forward Euler: ``A_d = I + dt A``, ``B_d = dt B``, ``H_d = dt H``."""
+    return np.eye(A.shape[0]) + dt * A, dt * B, dt * H
+
+
+def output_matrix(is_cav: Sequence[bool]) -> np.ndarray:
+    """C (n + m, 2n): ``y = [v~_1 .. v~_n, s~ of each CAV]`` (reference measure_type 3)."""
+    cav = np.asarray(is_cav, bool)
+    n = len(cav)
+    idx = np.flatnonzero(cav)
+    C = np.zeros((n + len(idx), 2 * n))
+    C[np.arange(n), 2 * np.arange(n) + 1] = 1.0
+    C[n + np.arange(len(idx)), 2 * idx] = 1.0
+    return C
+
+
+def lifted(Ad: np.ndarray, Bd: np.ndarray, C: np.ndarray, steps: int
+           ) -> tuple[np.ndarray, np.ndarray]:
+    """Observability and Toeplitz matrices over ``steps`` samples.
+
+    ``Y = O x(0) + T W`` with ``Y = [y(0); ..; y(steps-1)]``, ``W = [w(0); ..]`` the
+    inputs with matrix Bd (w(k) acts on x(k+1)).
+
+    Returns:
+        O (steps p, nx), T (steps p, steps nw) block lower triangular (zero diagonal).
+    """
+    p, nx = C.shape
+    nw = Bd.shape[1]
+    O = np.empty((steps * p, nx))
+    marks = []  # C A^k B
+    CA = C.copy()
+    for k in range(steps):
+        O[k * p:(k + 1) * p] = CA
+        marks.append(CA @ Bd)
+        CA = CA @ Ad
+    T = np.zeros((steps * p, steps * nw))
+    for k in range(1, steps):
+        for j in range(k):
+            T[k * p:(k + 1) * p, j * nw:(j + 1) * nw] = marks[k - 1 - j]
+    return O, T

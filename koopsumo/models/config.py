@@ -1,0 +1,129 @@
+"""Training configuration (YAML, strict: unknown keys are errors).
+
+Example::
+
+    name: AdapKoopnet               # model folder name under out_dir
+    variant: AdapKoopnet            # AdapKoopnet, S-AdapKoopnet, Koopnet, N-AdapKoopnet,
+                                    # N-Koopnet, MLP, LSTM
+    data: {type: sumo, path: ../data/sumo_events.parquet, max_train_windows: 40000}
+    training: {epochs: 5, lr: 1.0e-3, lr_decay: 0.6, batch_size: 256, seed: 0}
+    out_dir: ../trained_models
+
+Relative paths resolve against the YAML file's folder.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from koopsumo.errors import ConfigError
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class DataConfig(_Strict):
+    """Where the events come from and how they are windowed."""
+
+    type: Literal["sumo", "events", "highd", "field"]
+    """sumo/events: an events parquet/csv (koopsumo.data.events); highd: a HighD data
+    folder; field: a realdata-format CSV, a folder of them, or a list."""
+    path: str | list[str]
+    stride: int = Field(1, ge=1)
+    """step between window starts inside an event [steps]."""
+    max_train_windows: int | None = Field(None, ge=1)
+    """seeded random cap on training windows (compute budget); None: all."""
+    max_eval_windows: int | None = Field(None, ge=1)
+    """cap on validation and test windows each."""
+    split_seed: int = 0
+    """seed of the 7:1:2 split by event."""
+
+
+class TrainConfig(_Strict):
+    """Optimisation settings."""
+
+    epochs: int = Field(..., ge=1)
+    lr: float = Field(1e-3, gt=0)
+    """initial learning rate (Adam)."""
+    lr_decay: float = Field(0.6, gt=0, le=1)
+    """exponential decay of the learning rate per epoch (Table 1)."""
+    batch_size: int = Field(256, ge=1)
+    seed: int = 0
+    lc_windows: int | None = Field(2, ge=0)
+    """besides f = 0 and F, encode this many random sliding windows per batch for L_C
+    (unbiased estimate, ~4x cheaper than all F + 1); None: all windows."""
+    dwa_temperature: float = Field(2.0, gt=0)
+    """Dynamic Weight Averaging temperature (Liu et al. 2019)."""
+    grad_clip: float | None = Field(1.0, gt=0)
+    threads: int = Field(2, ge=1)
+    """torch CPU threads (the machine is shared)."""
+    device: Literal["auto", "cpu", "cuda"] = "auto"
+    init_from: str | None = None
+    """a trained_models/<name> folder to start from (fine-tuning); its normalisation is kept."""
+
+
+class RunConfig(_Strict):
+    """One training run."""
+
+    name: str
+    variant: str
+    model: dict[str, Any] = Field(default_factory=dict)
+    """overrides of ModelSpec fields (e.g. d_model)."""
+    data: DataConfig
+    training: TrainConfig
+    out_dir: str = "trained_models"
+    work_dir: str | None = None
+    """checkpoints and logs; default runs/train/<name>."""
+    description: str = ""
+    """free text copied into the model card."""
+
+    @field_validator("variant")
+    @classmethod
+    def _known_variant(cls, v: str) -> str:
+        from koopsumo.models.koopnet import VARIANTS
+
+        if v not in VARIANTS:
+            raise ValueError(f"unknown variant {v!r}; allowed: {', '.join(VARIANTS)}")
+        return v
+
+
+def _resolve(base: Path, p: str) -> str:
+    q = Path(p).expanduser()
+    return str(q if q.is_absolute() else (base / q).resolve())
+
+
+def load_run_config(path: str | Path, overrides: dict[str, Any] | None = None) -> RunConfig:
+    """Read and validate a training YAML; resolve paths against its folder."""
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"training config {path} not found")
+    try:
+        raw = yaml.safe_load(path.read_text()) or {}
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"training config {path}: invalid YAML ({str(exc).splitlines()[0]})") from exc
+    if not isinstance(raw, dict):
+        raise ConfigError(f"training config {path}: top level must be a mapping")
+    for key, val in (overrides or {}).items():
+        node = raw
+        parts = key.split(".")
+        for part in parts[:-1]:
+            node = node.setdefault(part, {})
+        node[parts[-1]] = val
+    try:
+        cfg = RunConfig(**raw)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        loc = ".".join(str(x) for x in err["loc"])
+        raise ConfigError(f"training config {path}: {loc}: {err['msg']}") from exc
+    base = path.parent.resolve()
+    d = cfg.data
+    d.path = [_resolve(base, p) for p in d.path] if isinstance(d.path, list) else _resolve(base, d.path)
+    cfg.out_dir = _resolve(base, cfg.out_dir)
+    cfg.work_dir = _resolve(base, cfg.work_dir) if cfg.work_dir else str(Path(cfg.out_dir).parent / "runs" / "train" / cfg.name)
+    if cfg.training.init_from:
+        cfg.training.init_from = _resolve(base, cfg.training.init_from)
+    return cfg

@@ -1,0 +1,171 @@
+"""Training loop: seeded, resumable, validation each epoch, best checkpoint kept.
+
+Loss (Eq. 21): L = w_C L_C + w_P L_P + w_E L_E with Dynamic Weight Averaging (Liu et
+al. 2019): w_k(e) = K exp(r_k / T) / sum_j exp(r_j / T), r_k = L_k(e-1) / L_k(e-2),
+weights 1 for the first two epochs. Baselines have L_P only.
+
+Checkpoints (``work_dir/last.pt``, ``best.pt``) are torch files used only to resume
+this training; the exported model (``out_dir/<name>``) is safetensors + card.json.
+"""
+from __future__ import annotations
+
+import json
+import math
+import shlex
+import sys
+import time
+from dataclasses import asdict, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from koopsumo.data.events import summarize_events
+from koopsumo.data.sources import load_events
+from koopsumo.data.windows import Normalizer, Windows, build_windows, cap_windows, split_event_ids, split_windows
+from koopsumo.errors import ConfigError, DataError
+from koopsumo.models.config import RunConfig
+from koopsumo.models.export import load_torch_model, save_model
+from koopsumo.models.koopnet import VARIANTS, ModelSpec, build_model
+from koopsumo.models.metrics import predict_physical, table_row, to_tensors, true_future
+
+
+def prepare_data(cfg: RunConfig, norm: Normalizer | None = None) -> tuple[dict[str, Windows], Normalizer, dict]:
+    """Events -> windows -> 7:1:2 split by event -> caps -> normaliser (train only)."""
+    ev = load_events(cfg.data.type, cfg.data.path)
+    spec = VARIANTS[cfg.variant]
+    w = build_windows(ev, spec.P, spec.F, cfg.data.stride)
+    split = split_event_ids(w.event_ids, cfg.data.split_seed)
+    parts = split_windows(w, split)
+    seed = cfg.training.seed
+    parts["train"] = cap_windows(parts["train"], cfg.data.max_train_windows, seed)
+    parts["val"] = cap_windows(parts["val"], cfg.data.max_eval_windows, seed + 1)
+    parts["test"] = cap_windows(parts["test"], cfg.data.max_eval_windows, seed + 2)
+    if len(parts["train"]) == 0 or len(parts["val"]) == 0:
+        raise DataError(f"data {cfg.data.path}: too few events of >= {spec.P + spec.F} steps for a 7:1:2 split")
+    norm = norm or Normalizer.fit(parts["train"])
+    desc = {"type": cfg.data.type, "path": cfg.data.path, "split_seed": cfg.data.split_seed,
+            "stride": cfg.data.stride, "events": summarize_events(ev),
+            "windows": {k: len(v) for k, v in parts.items()},
+            "events_per_split": {k: len(v) for k, v in split.items()}}
+    return parts, norm, desc
+
+
+def _device(name: str) -> str:
+    if name == "auto":
+        return "cuda" if torch.cuda.is_available() else "cpu"
+    if name == "cuda" and not torch.cuda.is_available():
+        raise ConfigError("training.device: cuda requested but no CUDA device; allowed: auto, cpu")
+    return name
+
+
+def dwa_weights(history: list[dict[str, float]], names: list[str], temperature: float) -> dict[str, float]:
+    """DWA loss weights from the mean losses of past epochs (sum of weights = K)."""
+    if len(history) < 2:
+        return {k: 1.0 for k in names}
+    r = np.array([history[-1][k] / max(history[-2][k], 1e-12) for k in names])
+    e = np.exp(r / temperature)
+    return {k: float(len(names) * v / e.sum()) for k, v in zip(names, e)}
+
+
+def _val_mse(model: torch.nn.Module, norm: Normalizer, w: Windows, device: str) -> float:
+    """Validation criterion: mean squared prediction error of scaled v and h over the horizon."""
+    pred = predict_physical(model, norm, w, device=device) / norm.es_scale
+    true = true_future(w) / norm.es_scale
+    return float(np.mean((pred[:, :, :2] - true[:, :, :2]) ** 2))
+
+
+def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> Path:
+    """Run one training; returns the exported model folder."""
+    tc = cfg.training
+    torch.set_num_threads(tc.threads)
+    torch.manual_seed(tc.seed)
+    np.random.seed(tc.seed)
+    device = _device(tc.device)
+    init_model, init_card = (load_torch_model(tc.init_from) if tc.init_from else (None, None))
+    init_norm = Normalizer.from_dict(init_card["normalization"]) if init_card else None
+    parts, norm, data_desc = prepare_data(cfg, init_norm)
+    spec = replace(VARIANTS[cfg.variant], **cfg.model) if cfg.model else VARIANTS[cfg.variant]
+    model = build_model(spec).to(device)
+    if init_model is not None:
+        try:
+            model.load_state_dict(init_model.state_dict())
+        except RuntimeError as exc:
+            raise ConfigError(f"training.init_from {tc.init_from}: weights do not fit variant {cfg.variant}") from exc
+    opt = torch.optim.Adam(model.parameters(), lr=tc.lr)
+    sched = torch.optim.lr_scheduler.ExponentialLR(opt, gamma=tc.lr_decay)
+    work = Path(cfg.work_dir or "runs/train")
+    work.mkdir(parents=True, exist_ok=True)
+    state: dict[str, Any] = {"epoch": 0, "history": [], "best": math.inf, "log": []}
+    if resume and (work / "last.pt").is_file():
+        ck = torch.load(work / "last.pt", map_location=device, weights_only=False)
+        model.load_state_dict(ck["model"])
+        opt.load_state_dict(ck["opt"])
+        sched.load_state_dict(ck["sched"])
+        state = ck["state"]
+        torch.set_rng_state(ck["rng"])
+        print(f"resumed {cfg.name} after epoch {state['epoch']}")
+    xw, es_t, vl = to_tensors(parts["train"], norm)
+    n = xw.shape[0]
+    names = list(model.loss_terms(xw[:2].to(device), es_t[:2].to(device), vl[:2].to(device), tc.lc_windows))
+    t_start = time.perf_counter()
+    for epoch in range(state["epoch"], tc.epochs):
+        weights = dwa_weights(state["history"], names, tc.dwa_temperature)
+        model.train()
+        gen = torch.Generator().manual_seed(tc.seed * 1000 + epoch)
+        perm = torch.randperm(n, generator=gen)
+        sums = {k: 0.0 for k in names}
+        t0 = time.perf_counter()
+        bar = tqdm(range(0, n, tc.batch_size), desc=f"{cfg.name} epoch {epoch + 1}/{tc.epochs}",
+                   unit="batch", leave=False, mininterval=2.0)
+        for i in bar:
+            idx = perm[i:i + tc.batch_size]
+            terms = model.loss_terms(xw[idx].to(device), es_t[idx].to(device), vl[idx].to(device), tc.lc_windows)
+            loss = sum(weights[k] * v for k, v in terms.items())
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            if tc.grad_clip:
+                torch.nn.utils.clip_grad_norm_(model.parameters(), tc.grad_clip)
+            opt.step()
+            for k, v in terms.items():
+                sums[k] += float(v.detach()) * len(idx)
+            bar.set_postfix({k: f"{v.item():.4f}" for k, v in terms.items()})
+        sched.step()
+        means = {k: v / n for k, v in sums.items()}
+        val = _val_mse(model, norm, parts["val"], device)
+        dt_ep = time.perf_counter() - t0
+        state["history"].append(means)
+        state["epoch"] = epoch + 1
+        entry = {"epoch": epoch + 1, **means, "val_mse": val, "weights": weights,
+                 "seconds": dt_ep, "windows_per_s": n / dt_ep}
+        state["log"].append(entry)
+        print(json.dumps(entry), flush=True)
+        if val < state["best"]:
+            state["best"] = val
+            torch.save(model.state_dict(), work / "best.pt")
+        torch.save({"model": model.state_dict(), "opt": opt.state_dict(), "sched": sched.state_dict(),
+                    "state": state, "rng": torch.get_rng_state()}, work / "last.pt")
+    model.load_state_dict(torch.load(work / "best.pt", map_location=device, weights_only=True))
+    model = model.cpu().eval()
+    test = parts["test"]
+    metrics = table_row(predict_physical(model, norm, test), true_future(test)) if len(test) else {}
+    card = {
+        "name": cfg.name, "variant": cfg.variant, "description": cfg.description,
+        "normalization": norm.to_dict(), "dt": 0.12,
+        "training_data": data_desc,
+        "training": {**tc.model_dump(), "epochs_done": state["epoch"], "best_val_mse": state["best"],
+                     "train_seconds_this_session": time.perf_counter() - t_start, "log": state["log"],
+                     "note": ("budget training on a shared 2-core CPU: lr 1e-3 decayed x0.6 per epoch "
+                              "over few epochs; the paper's 1e-5 over 25 epochs was not affordable here")},
+        "test_metrics": {"split": "test", "windows": len(test), **metrics},
+        "command": command or "python -m koopsumo.train " + " ".join(shlex.quote(a) for a in sys.argv[1:]),
+    }
+    out = save_model(model, Path(cfg.out_dir) / cfg.name, card)
+    print(f"saved {out}  test: " + ", ".join(f"{k}={v:.3f}" for k, v in metrics.items()))
+    return out
+
+
+def spec_dict(spec: ModelSpec) -> dict:
+    return asdict(spec.resolved())

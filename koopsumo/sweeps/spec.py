@@ -1,0 +1,289 @@
+"""Sweep YAML schema (strict) and its expansion into one :class:`RunTask` per run.
+
+A sweep YAML::
+
+    name: penetration               # default: the file's stem
+    base: ../large.yaml             # scenario path (relative to this file) or an inline mapping
+    set:                            # dotted scenario keys fixed for every run
+      duration: 120
+      outputs.fcd: false
+    grid:                           # cartesian product over dotted scenario keys
+      vehicles.penetration: [0.1, 0.2, 0.3]
+      seed: [1, 2, 3]
+    cases:                          # optional explicit combinations, crossed with the grid
+      - {label: uncontrolled, controller.type: none, vehicles.penetration: 0.0}
+      - {label: full, controller.type: adapkooppc}
+    out: results/sweeps/penetration # default results/sweeps/<name> (relative to the cwd)
+    runs_dir: ...                   # default <out>/runs; sweeps may share one run cache
+    workers: 2                      # default: the number of CPU cores
+    engine: local                   # local | dask
+    scheduler: null                 # dask scheduler address (default: a LocalCluster)
+
+Runs are ``cases x grid`` (a missing part counts as one empty point), each point laid
+over ``set`` laid over the base scenario. A value may be a whole mapping (``head:
+{type: trace, file: ...}``). ``label`` inside a case is only a readable name. Relative
+paths inside the scenario resolve against the base scenario file's folder (inline base:
+the sweep file's folder).
+
+Each run's folder is ``<readable parts>-<hash>``: the hash (12 hex digits of SHA-1)
+covers the whole scenario mapping of that run except ``name`` and ``outputs``, so the
+same scenario always lands in the same folder, whichever sweep asks for it.
+"""
+from __future__ import annotations
+
+import copy
+import hashlib
+import itertools
+import json
+import os
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from koopsumo.config import scenario_from_dict
+from koopsumo.errors import ConfigError
+
+_KEY = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$")
+#: scenario keys that say nothing about the simulated system (left out of the run hash)
+_UNHASHED = ("name", "outputs")
+
+
+class SweepSpec(BaseModel):
+    """The sweep YAML, validated (unknown keys are errors)."""
+
+    model_config = ConfigDict(extra="forbid", populate_by_name=True)
+
+    name: str | None = Field(None, description="sweep name (default: the YAML file's stem)")
+    base: str | dict[str, Any] = Field(description="base scenario: a YAML path or an inline mapping")
+    fixed: dict[str, Any] = Field(default_factory=dict, alias="set",
+                                  description="dotted scenario keys applied to every run")
+    grid: dict[str, list[Any]] = Field(default_factory=dict, description="dotted key -> values (cartesian)")
+    cases: list[dict[str, Any]] = Field(default_factory=list, description="explicit override mappings")
+    out: str | None = Field(None, description="results folder (default results/sweeps/<name>)")
+    runs_dir: str | None = Field(None, description="run folders (default <out>/runs)")
+    workers: int | None = Field(None, ge=1, le=4096, description="parallel runs (default: CPU cores)")
+    engine: Literal["local", "dask"] = "local"
+    scheduler: str | None = Field(None, description="dask scheduler address, e.g. tcp://host:8786")
+
+
+@dataclass
+class RunTask:
+    """One run of a sweep: everything a worker process needs (plain, picklable data)."""
+
+    index: int
+    run_id: str
+    run_hash: str
+    params: dict[str, Any]
+    data: dict[str, Any]
+    base_dir: str
+    out_dir: str
+
+
+@dataclass
+class Sweep:
+    """A validated, expanded sweep."""
+
+    name: str
+    out: Path
+    runs_dir: Path
+    workers: int
+    engine: str
+    scheduler: str | None
+    param_keys: list[str]
+    tasks: list[RunTask] = field(default_factory=list)
+    spec: dict[str, Any] = field(default_factory=dict)
+
+
+def _format(exc: ValidationError) -> str:
+    err = exc.errors()[0]
+    key = ".".join(str(p) for p in err["loc"]) or "sweep"
+    if err["type"] == "extra_forbidden":
+        allowed = sorted(f.alias or k for k, f in SweepSpec.model_fields.items())
+        return f"sweep.{key}: unknown key; allowed: {', '.join(allowed)}"
+    if err["type"] == "missing":
+        return f"sweep.{key}: required key is missing"
+    return f"sweep.{key}: {err.get('input')!r} is not allowed ({err['msg']})"
+
+
+def set_dotted(data: dict[str, Any], key: str, value: Any) -> None:
+    """Set ``a.b.c`` in a nested mapping to a (deep-copied) value, creating mappings."""
+    parts = key.split(".")
+    cur = data
+    for i, p in enumerate(parts[:-1]):
+        nxt = cur.get(p)
+        if nxt is None:
+            nxt = cur[p] = {}
+        if not isinstance(nxt, dict):
+            raise ConfigError(f"sweep key {key!r}: {'.'.join(parts[:i + 1])} is {type(nxt).__name__}, "
+                              "not a mapping; allowed: keys that lead through mappings")
+        cur = nxt
+    cur[parts[-1]] = copy.deepcopy(value)
+
+
+def _check_keys(where: str, mapping: dict[str, Any]) -> None:
+    for k in mapping:
+        if not isinstance(k, str) or not _KEY.match(k):
+            raise ConfigError(f"sweep.{where}: key {k!r} is not a dotted scenario key; "
+                              "allowed: e.g. vehicles.penetration or controller.params.communication")
+
+
+def run_hash(data: dict[str, Any]) -> str:
+    """12 hex digits identifying the simulated system of a scenario mapping."""
+    content = {k: v for k, v in data.items() if k not in _UNHASHED}
+    text = json.dumps(content, sort_keys=True, default=str, separators=(",", ":"))
+    return hashlib.sha1(text.encode()).hexdigest()[:12]
+
+
+def _short(value: Any) -> str:
+    if isinstance(value, dict):
+        tag = value.get("type")
+        return str(tag) if tag is not None else hashlib.sha1(
+            json.dumps(value, sort_keys=True, default=str).encode()).hexdigest()[:6]
+    if isinstance(value, float):
+        return f"{value:g}"
+    if isinstance(value, (list, tuple)):
+        return "+".join(_short(v) for v in value)
+    return str(value)
+
+
+def readable_name(params: dict[str, Any]) -> str:
+    """``label_key=value_...`` from a run's varied parameters (file-name safe, <= 80 chars)."""
+    parts = []
+    for key, value in params.items():
+        if key == "label":
+            parts.insert(0, _short(value))
+            continue
+        segs = key.split(".")
+        short = segs[-2] if segs[-1] == "type" and len(segs) > 1 else segs[-1]
+        parts.append(f"{short}={_short(value)}")
+    text = re.sub(r"[^A-Za-z0-9._=+-]+", "-", "_".join(parts)).strip("-_") or "run"
+    return text[:80]
+
+
+def load_sweep_file(path: str | Path) -> tuple[dict[str, Any], Path]:
+    """Read a sweep YAML into a mapping; return it with the folder it lives in."""
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError(f"sweep file: {str(p)!r} does not exist; allowed: a path to a .yaml file")
+    try:
+        data = yaml.safe_load(p.read_text())
+    except (yaml.YAMLError, UnicodeDecodeError) as exc:
+        first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise ConfigError(f"sweep file: {str(p)!r} is not valid YAML ({first})") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"sweep file: {str(p)!r}: top level must be a mapping of keys")
+    data.setdefault("name", p.stem)
+    return data, p.resolve().parent
+
+
+def _base_mapping(spec: SweepSpec, sweep_dir: Path) -> tuple[dict[str, Any], Path]:
+    if isinstance(spec.base, dict):
+        return copy.deepcopy(spec.base), sweep_dir
+    path = Path(spec.base).expanduser()
+    path = path if path.is_absolute() else sweep_dir / path
+    if not path.is_file():
+        raise ConfigError(f"sweep.base: {spec.base!r} does not exist (looked at {str(path)!r}); "
+                          "allowed: a scenario YAML path relative to the sweep file, or a mapping")
+    try:
+        data = yaml.safe_load(path.read_text())
+    except (yaml.YAMLError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"sweep.base: {spec.base!r} is not valid YAML ({str(exc).splitlines()[0]})") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"sweep.base: {spec.base!r}: top level must be a mapping of keys")
+    return data, path.resolve().parent
+
+
+def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str | None = None,
+                 runs_dir: str | None = None, workers: int | None = None, engine: str | None = None, scheduler: str | None = None,
+                 check_controllers: bool = True) -> Sweep:
+    """Validate a sweep mapping and every run's scenario; return the expanded :class:`Sweep`.
+
+    Raises ConfigError (one line) before anything runs or is written.
+    """
+    try:
+        spec = SweepSpec.model_validate(raw)
+    except ValidationError as exc:
+        raise ConfigError(_format(exc)) from None
+    sweep_dir = Path(sweep_dir)
+    name = spec.name or "sweep"
+    if not re.fullmatch(r"[A-Za-z0-9._-]+", name):
+        raise ConfigError(f"sweep.name: {name!r} is not allowed; allowed: letters, digits, '.', '_', '-'")
+    _check_keys("set", spec.fixed)
+    _check_keys("grid", spec.grid)
+    for key, values in spec.grid.items():
+        if not values:
+            raise ConfigError(f"sweep.grid.{key}: empty list; allowed: at least one value")
+    for i, case in enumerate(spec.cases):
+        if not isinstance(case, dict) or not case:
+            raise ConfigError(f"sweep.cases.{i}: must be a non-empty mapping of dotted keys")
+        _check_keys(f"cases.{i}", {k: v for k, v in case.items() if k != "label"})
+        both = sorted(set(case) & set(spec.grid))
+        if both:
+            raise ConfigError(f"sweep.cases.{i}: key {both[0]!r} is also in grid; allowed: each key in one of them")
+    base, base_dir = _base_mapping(spec, sweep_dir)
+    for key, value in spec.fixed.items():
+        set_dotted(base, key, value)
+    case_keys = list(dict.fromkeys(k for c in spec.cases for k in c))
+    param_keys = case_keys + list(spec.grid)
+    out_dir = Path(out or spec.out or Path("results") / "sweeps" / name).expanduser().resolve()
+    runs_dir_p = Path(runs_dir or spec.runs_dir or out_dir / "runs").expanduser().resolve()
+    grid_points = [dict(zip(spec.grid, combo)) for combo in itertools.product(*spec.grid.values())]
+    tasks: list[RunTask] = []
+    seen: dict[str, int] = {}
+    for case, point in itertools.product(spec.cases or [{}], grid_points):
+        params = {**case, **point}
+        data = copy.deepcopy(base)
+        for key, value in params.items():
+            if key != "label":
+                set_dotted(data, key, value)
+        shown = ", ".join(f"{k}={_short(v)}" for k, v in params.items()) or "base"
+        idx = len(tasks)
+        try:
+            scenario_from_dict(copy.deepcopy(data), base_dir=base_dir)
+        except ConfigError as exc:
+            raise ConfigError(f"sweep run {idx} ({shown}): {exc}") from None
+        h = run_hash(data)
+        if h in seen:
+            raise ConfigError(f"sweep run {idx} ({shown}): same scenario as run {seen[h]}; "
+                              "allowed: every run different")
+        seen[h] = idx
+        run_id = f"{readable_name(params)}-{h}"
+        tasks.append(RunTask(index=idx, run_id=run_id, run_hash=h, params=params, data=data,
+                             base_dir=str(base_dir), out_dir=str(runs_dir_p / run_id)))
+    if check_controllers:
+        check_controller_specs(tasks)
+    return Sweep(name=name, out=out_dir, runs_dir=runs_dir_p,
+                 workers=int(workers or spec.workers or os.cpu_count() or 1),
+                 engine=engine or spec.engine, scheduler=scheduler if scheduler is not None else spec.scheduler,
+                 param_keys=param_keys, tasks=tasks, spec=spec.model_dump(mode="json", by_alias=True))
+
+
+def check_controller_specs(tasks: list[RunTask]) -> None:
+    """Build each distinct (controller type, params) once, on its first run's scenario,
+    so that a bad controller parameter fails the sweep before any run starts."""
+    from koopsumo.control.base import make_controller
+    from koopsumo.errors import KoopsumoError
+
+    done: set[str] = set()
+    for task in tasks:
+        ctrl = task.data.get("controller") or {}
+        key = json.dumps(ctrl, sort_keys=True, default=str)
+        if key in done:
+            continue
+        done.add(key)
+        sc = scenario_from_dict(copy.deepcopy(task.data), base_dir=task.base_dir)
+        try:
+            make_controller(sc.controller.type, dict(sc.controller.params), sc)
+        except KoopsumoError as exc:
+            shown = ", ".join(f"{k}={_short(v)}" for k, v in task.params.items()) or "base"
+            raise ConfigError(f"sweep run {task.index} ({shown}): {exc}") from None
+
+
+def load_sweep(path: str | Path, **kwargs: Any) -> Sweep:
+    """Read and expand a sweep YAML (see :func:`expand_sweep` for the keyword arguments)."""
+    raw, folder = load_sweep_file(path)
+    return expand_sweep(raw, folder, **kwargs)
