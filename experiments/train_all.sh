@@ -4,9 +4,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PYTHONPATH="${PYTHONPATH:-}:$(pwd)"
+PY="${PYTHON:-.venv/bin/python}"  # the project venv unless PYTHON says otherwise
 if [[ "${1:-}" != "--skip-data" ]]; then
-  python -m koopsumo.data.sumo_generator experiments/data/sumo_generator.yaml
+  "$PY" -m koopsumo.data.sumo_generator experiments/data/sumo_generator.yaml
 fi
 for name in AdapKoopnet AdapKoopnet-OpenACC S-AdapKoopnet Koopnet N-Koopnet MLP LSTM N-AdapKoopnet; do
-  python -m koopsumo.train "experiments/train_configs/${name}.yaml" --resume
+  "$PY" -m koopsumo.train "experiments/train_configs/${name}.yaml" --resume
 done

@@ -27,7 +27,7 @@ from typing import Annotated, Any, Literal, Union
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from koopsumo.errors import ConfigError
 
@@ -191,6 +191,62 @@ class Outputs(Strict):
     collision_action: Literal["warn", "remove", "teleport", "none"] = "warn"
 
 
+def _as_list(v: Any) -> Any:
+    return [v] if isinstance(v, str) else v
+
+
+class CavRule(Strict):
+    """Which vehicles of your own SUMO scenario are CAVs, decided once per vehicle when
+    it departs: every vehicle of the vType ids ``vtype``, or a seeded ``share`` of the
+    vehicles of ``of_vtype`` (all vehicles when unset; the draw depends only on
+    (seed, vehicle id), not on the order of departure)."""
+
+    vtype: list[str] | None = Field(None, description="SUMO vType id(s) whose vehicles are CAVs")
+    share: float | None = Field(None, ge=0, le=1, description="share of the vehicles of of_vtype that are CAVs [-]")
+    of_vtype: list[str] | None = Field(None, description="vType id(s) the share is drawn from (default: all)")
+    seed: int | None = Field(None, description="seed of the share draw (default: the scenario seed)")
+
+    _lists = field_validator("vtype", "of_vtype", mode="before")(_as_list)
+
+    @model_validator(mode="after")
+    def _one_rule(self) -> "CavRule":
+        if (self.vtype is None) == (self.share is None):
+            raise ValueError("give exactly one of 'vtype' (vType ids) or 'share' (with optional of_vtype, seed)")
+        if self.vtype is not None and (self.of_vtype is not None or self.seed is not None):
+            raise ValueError("'of_vtype' and 'seed' go with 'share', not with 'vtype'")
+        return self
+
+
+class SumoSpec(Strict):
+    """Your own SUMO scenario instead of the generated road (see koopsumo/sim/external.py).
+
+    Give ``config`` (a .sumocfg) or ``net`` + ``routes``; with ``config``, ``routes``
+    and ``additional`` replace the config's files when given. SUMO runs at the
+    scenario's ``dt`` (the model's step) whatever step-length the config names.
+    """
+
+    config: str | None = Field(None, description="a .sumocfg file")
+    net: str | None = Field(None, description="a .net.xml file (instead of config)")
+    routes: list[str] = Field(default_factory=list, description="route files (.rou.xml)")
+    additional: list[str] = Field(default_factory=list, description="additional files")
+    cav: CavRule
+    communication_range: float = Field(150.0, gt=0, description="how far a CAV sees behind its rear bumper [m]")
+    lookahead: float = Field(150.0, gt=0, description="largest gap to a CAV's leader (the system's head) [m]")
+    lanes: list[str] | None = Field(None, description="lane or edge ids where CAVs are controlled (default: all)")
+    class_map: dict[str, Literal["car", "truck"]] = Field(
+        default_factory=dict, description="vType id or vClass -> model class, on top of the defaults")
+    rejoin_hold: float = Field(1.0, ge=0, description="a CAV that changed lanes is left to SUMO this long [s]")
+    warmup: float = Field(0.0, ge=0, description="metrics use t >= begin + warmup [s]")
+    copy_inputs: bool = Field(True, description="copy net/routes/additionals into the output folder")
+    options: list[str] = Field(default_factory=list, description="extra SUMO options, one token each")
+
+    _lists = field_validator("routes", "additional", "lanes", mode="before")(_as_list)
+
+
+#: scenario keys of the generated road that a ``sumo`` scenario must not set
+GENERATED_ONLY = ("vehicles", "road", "head", "initial_speed")
+
+
 class Scenario(Strict):
     name: str = "scenario"
     seed: int = 42
@@ -199,11 +255,12 @@ class Scenario(Strict):
     initial_speed: float = Field(25.0, ge=0)
     road: Road = Field(default_factory=Road)
     vtypes: VTypes = Field(default_factory=VTypes)
-    vehicles: Vehicles
+    vehicles: Vehicles | None = None  # required unless 'sumo' is given
     head: HeadProfile = Field(default_factory=SinusoidHead)
     controller: ControllerSpec = Field(default_factory=ControllerSpec)
     safety: Safety = Field(default_factory=Safety)
     outputs: Outputs = Field(default_factory=Outputs)
+    sumo: SumoSpec | None = Field(None, description="your own SUMO network instead of the generated road")
     #: folder paths resolve against (the YAML's folder); not a YAML key
     base_dir: str = Field(".", exclude=True)
 
@@ -214,6 +271,8 @@ class Scenario(Strict):
 
     def platoon(self) -> list["ResolvedVehicle"]:
         """The vehicles behind the head, resolved (role, type, full IDM)."""
+        if self.vehicles is None:
+            raise ConfigError("vehicles: a scenario with a 'sumo' section has no generated platoon")
         return resolve_platoon(self)
 
     def road_length(self) -> float:
@@ -371,6 +430,9 @@ def parse_override(item: str) -> tuple[list[str], Any]:
 
 
 def apply_overrides(data: dict, overrides: list[str]) -> dict:
+    """Apply ``key=value`` overrides in order. Setting ``X.type`` to a new value resets
+    block X to ``{type: value}`` first (its old keys belonged to the old type), so
+    ``--set head.type=brake --set head.depth=20`` works on a sinusoid scenario."""
     for item in overrides:
         parts, value = parse_override(item)
         cur = data
@@ -380,6 +442,9 @@ def apply_overrides(data: dict, overrides: list[str]) -> dict:
                 nxt = {}
                 cur[p] = nxt
             cur = nxt
+        if parts[-1] == "type" and isinstance(cur.get("type"), str) and cur["type"] != value:
+            # switching a polymorphic block ({type: ...}) drops the old type's keys
+            cur.clear()
         cur[parts[-1]] = value
     return data
 
@@ -415,6 +480,12 @@ def load_scenario(path: str | Path, overrides: list[str] | None = None) -> Scena
 
 def check_scenario(sc: Scenario) -> None:
     """Cross-field checks that the schema alone cannot express."""
+    if sc.sumo is not None:
+        _check_sumo(sc)
+        return
+    if sc.vehicles is None:
+        raise ConfigError("vehicles: required key is missing; allowed: a vehicles section, or a sumo section "
+                          "for your own SUMO network")
     v = sc.vehicles
     if v.count is not None and v.deployed is not None:
         m = int(round(v.penetration * v.count))
@@ -433,9 +504,38 @@ def check_scenario(sc: Scenario) -> None:
         raise ConfigError(f"dt: {sc.dt} is longer than duration {sc.duration}; allowed: dt < duration")
 
 
+def _check_sumo(sc: Scenario) -> None:
+    """A ``sumo`` scenario: no generated-road keys, input files exist."""
+    clash = [k for k in GENERATED_ONLY if k in sc.model_fields_set]
+    if clash:
+        raise ConfigError(f"{clash[0]}: not allowed together with 'sumo' (your own network); "
+                          f"allowed: remove {clash[0]!r} or the sumo section")
+    s = sc.sumo
+    if s.config is not None and s.net is not None:
+        raise ConfigError("sumo.net: not allowed together with sumo.config; allowed: config, or net + routes")
+    for key, paths in (("config", [s.config] if s.config else []), ("net", [s.net] if s.net else []),
+                       ("routes", s.routes), ("additional", s.additional)):
+        for p in paths:
+            if not sc.resolve_path(p).is_file():
+                raise ConfigError(f"sumo.{key}: {p!r} does not exist (resolved against {sc.base_dir}); "
+                                  "allowed: a path to an existing file")
+    if sc.dt > sc.duration:
+        raise ConfigError(f"dt: {sc.dt} is longer than duration {sc.duration}; allowed: dt < duration")
+
+
 def resolved_dict(sc: Scenario) -> dict:
     """The scenario with every default filled in (for scenario.resolved.yaml)."""
     d = sc.model_dump(mode="json")
+    if sc.sumo is not None:  # own network: absolute input paths, no generated-road keys
+        for k in GENERATED_ONLY:
+            d.pop(k, None)
+        for key in ("config", "net"):
+            if d["sumo"][key]:
+                d["sumo"][key] = str(sc.resolve_path(d["sumo"][key]).resolve())
+        for key in ("routes", "additional"):
+            d["sumo"][key] = [str(sc.resolve_path(p).resolve()) for p in d["sumo"][key]]
+        return d
+    d.pop("sumo", None)
     # the arrangement written out explicitly, so the file re-runs the same platoon
     order = []
     for r in sc.platoon():

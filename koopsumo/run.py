@@ -54,6 +54,8 @@ def main(argv: list[str] | None = None) -> int:
     if not args.quiet:
         print(f"{sc.name}: {summary_line(m)}")
         print(f"outputs: {m['out_dir']}")
+    for w in m.get("warnings") or []:
+        print(f"warning: {w}", file=sys.stderr)
     if m.get("controller_errors") or m.get("nonfinite_observations") or m.get("nonfinite_commands"):
         print(f"warning: controller faults handled by the fallback: {m.get('controller_errors', 0)} errors, "
               f"{m.get('nonfinite_observations', 0)} non-finite observations, "

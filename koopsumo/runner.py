@@ -112,6 +112,10 @@ def run_scenario(sc: Scenario, out_dir: Path | None = None, progress: bool | Non
     files are wrong.
     """
     out_dir = Path(out_dir) if out_dir is not None else default_out_dir(sc)
+    if sc.sumo is not None:  # your own SUMO network: local systems per lane (runner_external)
+        from koopsumo.runner_external import run_external
+
+        return run_external(sc, out_dir, progress=progress, gui=gui)
     controller = make_controller(sc.controller.type, dict(sc.controller.params), sc)
     drives = getattr(controller, "drives_cavs", True)
     stage = out_dir.parent / f".{out_dir.name}.partial"

@@ -103,3 +103,10 @@ def test_cli_missing_file(tmp_path, capsys):
     (tmp_path / "bad.yaml").write_text("vehicles: [unclosed\n")
     assert main([str(tmp_path / "bad.yaml"), "--quiet"]) == 2
     assert "not valid YAML" in capsys.readouterr().err
+
+
+def test_switching_a_typed_block_drops_old_keys(small_yaml):
+    sc = load_scenario(small_yaml, ["head.type=brake", "head.depth=20", "head.decel=5"])
+    assert sc.head.type == "brake" and sc.head.depth == 20 and sc.head.decel == 5
+    sc = load_scenario(small_yaml, ["head.omega=0.1"])  # same type: keys merge
+    assert sc.head.amplitude == 5 and sc.head.omega == 0.1

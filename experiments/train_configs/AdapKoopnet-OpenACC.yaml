@@ -7,9 +7,9 @@ data:
   type: field
   path: [../../../shared/realdata/openacc_zalazone_human, ../../../shared/realdata/openacc_astazero_human]
   stride: 2
-  max_train_windows: 20000
+  max_train_windows: 6000
   max_eval_windows: 8000
   split_seed: 0
-training: {epochs: 3, lr: 5.0e-4, lr_decay: 0.6, batch_size: 256, seed: 0, lc_windows: 2, threads: 2,
+training: {epochs: 2, lr: 5.0e-4, lr_decay: 0.6, batch_size: 128, seed: 0, lc_windows: 1, threads: 1,
            init_from: ../../trained_models/AdapKoopnet}
 out_dir: ../../trained_models

@@ -1,5 +1,5 @@
 # LSTM on the SUMO-generated naturalistic-like data (experiments/data/sumo_generator.yaml).
-# Budget run on a shared 2-core CPU: 40000 training windows x 5 epochs, lr 1e-3 decayed x0.6/epoch
+# Budget run on a shared 2-core CPU: 20000 training windows x 3 epochs, lr 1e-3 decayed x0.6/epoch
 # (the paper's lr 1e-5 over 25 epochs is not affordable here).
 name: LSTM
 variant: LSTM
@@ -8,8 +8,8 @@ data:
   type: sumo
   path: ../../cache/sumo_events.parquet
   stride: 6
-  max_train_windows: 40000
+  max_train_windows: 20000
   max_eval_windows: 8000
   split_seed: 0
-training: {epochs: 5, lr: 1.0e-3, lr_decay: 0.6, batch_size: 256, seed: 0, lc_windows: 2, threads: 2}
+training: {epochs: 3, lr: 1.0e-3, lr_decay: 0.6, batch_size: 128, seed: 0, lc_windows: 2, threads: 1}
 out_dir: ../../trained_models

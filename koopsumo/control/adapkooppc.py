@@ -22,144 +22,75 @@ v0) per vehicle, not Table 3's 150 m/s (a placeholder no vehicle can reach).
 
 Modes: ``communication: full`` with ``partition: none`` solves one system over every
 vehicle from the first CAV to the tail; ``partition: per_cav`` splits it into one
-system per CAV (the CAV and the HDVs up to the next CAV), solved independently.
-``communication: follower_only`` (paper 6.3.2): each CAV sees only the vehicle directly
-behind it, so every CAV forms its own system with that follower (if it is an HDV); the
-partition setting is then implied.
+system per CAV (the CAV and the HDVs up to the next CAV), each with its own predictor
+and QP, the leader of each held at its current speed. ``communication: follower_only``
+(paper 6.3.2): each CAV sees only the vehicle directly behind it, so every CAV forms
+its own system with that follower (if it is an HDV); the partition setting is then
+implied. Separate systems share no variable and no constraint; with
+``batch_systems: true`` (default) they go to OSQP as one block-diagonal QP per step
+(the same optimum, one call's overhead instead of one per CAV), else one QP each.
+The systems' free responses come from one pass over the cut chain.
 
 A failed solve (any OSQP status but solved) falls back to the previous plan shifted by
 the steps since it was made (while it lasts, N_P - 1 steps), else to a jerk-limited
-move toward ``a = 0.5 (v_leader - v)``; each failure counts in
-``summary()['solver_failures']``. The safety filter runs after this controller.
+move toward ``a = 0.5 (v_leader - v)``; each failed system counts in
+``summary()['solver_failures']`` (a failed batched call counts all its systems). The
+safety filter runs after this controller.
+
+Timings in ``stats()``: ``encode_ms`` (the batched encoder call), ``assemble_ms``
+(composition check / rebuild, free response, q/l/u, warm start), ``solve_ms`` (OSQP's
+own solve time, summed over calls), ``total_ms`` (all of ``act``). A rebuild (first step,
+a changed composition) lands in ``assemble_ms`` of its step.
 """
 from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from koopsumo.control.adapkooppc_params import (FALLBACK_GAIN, LINEAR_IDM, PARAMS, REPO_ROOT, check_model,
+                                                linear_idm_model, parse_params, resolve_model_path)
 from koopsumo.control.base import Observation, register
 from koopsumo.control.qp import make_qp
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.kinematics import command_speed
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
+from koopsumo.predictor.systems import split_systems
 
-REPO_ROOT = Path(__file__).resolve().parents[2]
-DEFAULT_MODEL = "trained_models/adapkoopnet"
-
-#: parameter -> (default, kind); kinds: "pos" > 0, "nonneg" >= 0, "real", "int", choices tuple
-PARAMS: dict[str, tuple[Any, Any]] = {
-    "model": (DEFAULT_MODEL, "path"),
-    "horizon": (10, "int"),
-    "q_cav_v": (10.0, "nonneg"),
-    "q_hdv_dv": (20.0, "nonneg"),
-    "r_u": (2.0, "pos"),
-    "slack_weight": (1e4, "pos"),
-    "h_min": (20.0, "real"),
-    "h_max": (150.0, "real"),
-    "v_min": (0.0, "real"),
-    "v_max": ("auto", "auto_pos"),
-    "a_min": (-6.0, "real"),
-    "a_max": (6.0, "real"),
-    "u_min": (-6.0, "real"),
-    "u_max": (6.0, "real"),
-    "communication": ("full", ("full", "follower_only")),
-    "partition": ("none", ("none", "per_cav")),
-    "solver": ("osqp", ("osqp", "daqp")),
-    "eps_abs": (1e-4, "pos"),
-    "eps_rel": (1e-4, "pos"),
-    "max_iter": (4000, "int"),
-    "slack_tol": (1e-2, "pos"),
-}
-#: gain of the tracking fallback [1/s]
-FALLBACK_GAIN = 0.5
-
-
-def parse_params(params: dict[str, Any]) -> dict[str, Any]:
-    """Fill defaults and validate; ConfigError names key, value and what is allowed."""
-    unknown = sorted(set(params) - set(PARAMS))
-    if unknown:
-        raise ConfigError(f"controller.params.{unknown[0]}: unknown key for adapkooppc; "
-                          f"allowed: {', '.join(sorted(PARAMS))}")
-    out: dict[str, Any] = {}
-    for key, (default, kind) in PARAMS.items():
-        val = params.get(key, default)
-        where = f"controller.params.{key}: {val!r}"
-        if isinstance(kind, tuple):
-            if val not in kind:
-                raise ConfigError(f"{where} is not allowed; allowed: {', '.join(kind)}")
-        elif kind == "path":
-            if not isinstance(val, str) or not val:
-                raise ConfigError(f"{where} is not allowed; allowed: a path to a trained_models/<name> folder")
-        elif kind == "int":
-            if isinstance(val, bool) or not isinstance(val, int) or val < 1:
-                raise ConfigError(f"{where} is not allowed; allowed: an integer >= 1")
-        elif kind == "auto_pos" and val == "auto":
-            pass
-        else:
-            if isinstance(val, bool) or not isinstance(val, (int, float)) or not np.isfinite(val):
-                raise ConfigError(f"{where} is not allowed; allowed: a finite number")
-            if kind in ("pos", "auto_pos") and val <= 0:
-                raise ConfigError(f"{where} is not allowed; allowed: > 0" + (" or 'auto'" if kind == "auto_pos" else ""))
-            if kind == "nonneg" and val < 0:
-                raise ConfigError(f"{where} is not allowed; allowed: >= 0")
-            val = float(val)
-        out[key] = val
-    for lo, hi in (("h_min", "h_max"), ("v_min", "v_max"), ("a_min", "a_max"), ("u_min", "u_max")):
-        if out[hi] != "auto" and not out[lo] < out[hi]:
-            raise ConfigError(f"controller.params.{lo}: {out[lo]} >= {hi} {out[hi]}; allowed: {lo} < {hi}")
-    if not (out["a_min"] <= 0 <= out["a_max"] and out["u_min"] <= 0 <= out["u_max"]):
-        raise ConfigError("controller.params.a_min/a_max/u_min/u_max: the range must contain 0; "
-                          f"got a [{out['a_min']}, {out['a_max']}], u [{out['u_min']}, {out['u_max']}]")
-    return out
-
-
-def resolve_model_path(p: str, scenario: Any) -> Path:
-    """The model folder: against the YAML's folder, then the working dir, then the repo."""
-    cands = []
-    if scenario is not None and hasattr(scenario, "resolve_path"):
-        cands.append(Path(scenario.resolve_path(p)))
-    cands += [Path(p).expanduser(), REPO_ROOT / p]
-    for c in cands:
-        if c.is_dir():
-            return c
-    raise ConfigError(f"controller.params.model: {p!r} not found (tried {', '.join(str(c) for c in dict.fromkeys(cands))}); "
-                      "allowed: a trained_models/<name> folder holding card.json and model.safetensors")
-
-
-def check_model(model: Any) -> None:
-    """DataError unless ``model`` has A (d,d), B (d,1), C (3,d), P and encode."""
-    for attr in ("A", "B", "C", "P", "encode"):
-        if not hasattr(model, attr):
-            raise DataError(f"model: lacks {attr!r}; a Koopman model needs A, B, C, P, dt and encode()")
-    A, B, C = (np.asarray(getattr(model, k)) for k in ("A", "B", "C"))
-    d = A.shape[0] if A.ndim == 2 else -1
-    if A.shape != (d, d) or B.shape != (d, 1) or C.shape != (3, d):
-        raise DataError(f"model {getattr(model, 'name', '?')}: A {A.shape}, B {B.shape}, C {C.shape}; "
-                        "expected (d, d), (d, 1), (3, d)")
-    if not all(np.all(np.isfinite(m)) for m in (A, B, C)):
-        raise DataError(f"model {getattr(model, 'name', '?')}: A, B or C has non-finite entries")
-
+__all__ = ["AdapKoopPC", "PARAMS", "REPO_ROOT", "check_model", "parse_params", "resolve_model_path"]
 
 @dataclass
 class _System:
     """One controlled system of the current chain."""
 
     members: np.ndarray  #: positions in the observation, leader first
-    leader: int  #: position of the vehicle ahead (speed held over the horizon)
-    cav_pos: np.ndarray
-    hdv_rows: np.ndarray  #: rows of this system's HDVs in the batched encoding
-    cav_ids: list[str]
+    cav_pos: np.ndarray  #: positions of its CAVs in the observation
+    cav_sel: np.ndarray  #: its CAVs' indices among the chain's CAVs
+    rows: np.ndarray  #: its rows in the chain's flat free response
     problem: MpcProblem
-    qp: Any
+    lo: np.ndarray  #: soft state bounds (fixed per composition)
+    hi: np.ndarray
+    xs: slice = field(default_factory=lambda: slice(0))  #: its variables in its group's QP
+    ys: slice = field(default_factory=lambda: slice(0))  #: its constraint rows in its group's QP
     prev_x: np.ndarray | None = None
     prev_y: np.ndarray | None = None
     age: int = 0  #: steps since prev_x was solved
-    v_max: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+
+@dataclass
+class _Group:
+    """Systems solved in one QP call: one system, or (``batch_systems``) all of them as
+    one block-diagonal QP. The systems share no variable and no constraint, so the
+    optimum is each system's own; one call saves the per-call overhead."""
+
+    systems: list[_System]
+    qp: Any
+    q: np.ndarray
+    l: np.ndarray
+    u: np.ndarray
 
 
 @register("adapkooppc")
@@ -172,10 +103,12 @@ class AdapKoopPC:
 
     def __init__(self, params: dict[str, Any] | None, scenario: Any = None, model: Any = None) -> None:
         self.cfg = parse_params(dict(params or {}))
+        if model is None and self.cfg["model"] == LINEAR_IDM:
+            model = linear_idm_model(scenario)
         if model is None:
             from koopsumo.models.export import load_model
 
-            model = load_model(resolve_model_path(self.cfg["model"], scenario))
+            model = load_model(resolve_model_path(self.cfg["model"], scenario), backend=self.cfg["encoder_backend"])
         check_model(model)
         self.model = model
         self.A, self.B, self.C = (np.asarray(getattr(model, k), np.float64) for k in ("A", "B", "C"))
@@ -191,13 +124,23 @@ class AdapKoopPC:
         self.bounds = MpcBounds(c["h_min"], c["h_max"], c["v_min"], c["a_min"], c["a_max"], c["u_min"], c["u_max"])
         self._vmax_type = self._speed_limits(scenario)
         self._predictors: dict[tuple[str, ...], tuple[CondensedPredictor, MpcProblem]] = {}
+        self._chains: dict[tuple, CondensedPredictor] = {}
         self._key: tuple | None = None
         self._systems: list[_System] = []
-        self._hdv_pos = np.zeros(0, dtype=int)
+        self._groups: list[_Group] = []
+        self._chain: CondensedPredictor | None = None
+        self._hdv_pos = np.zeros(0, dtype=int)  #: chain HDVs (encoding order)
+        self._cav_pos = np.zeros(0, dtype=int)  #: chain CAVs
+        self._leaders = np.zeros(0, dtype=int)  #: held leader of each system
+        self._s_prev: np.ndarray | None = None  #: states of the last step (reencode_every > 1)
+        self._last_free: np.ndarray | None = None  #: chain free response of the last step
+        self._last_ids: list[str] = []
+        self._vl_prev = np.zeros(0)
         self._plans: dict[str, tuple[np.ndarray, int]] = {}
         self._last: dict[str, Any] = self._empty_stats()
         self._counts = {"steps": 0, "solver_failures": 0, "solver_failed_steps": 0, "slack_active_steps": 0,
-                        "fallback_shifted_plan": 0, "fallback_track": 0, "rebuilds": 0, "qp_setups": 0}
+                        "fallback_shifted_plan": 0, "fallback_track": 0, "rebuilds": 0, "qp_setups": 0,
+                        "iterations_total": 0}
 
     # ---- configuration helpers -----------------------------------------------------
     def _speed_limits(self, scenario: Any) -> dict[str, float]:
@@ -214,23 +157,6 @@ class AdapKoopPC:
                 "solver_status": "none", "iterations": 0, "slack_active": 0, "slack_max": 0.0,
                 "solver_failed": 0, "n_systems": 0}
 
-    def _split(self, obs: Observation) -> list[tuple[np.ndarray, int]]:
-        """(member positions, leader position) per system, per the communication mode."""
-        n = obs.n
-        cavs = [int(i) for i in obs.cav_indices if i >= 1]
-        if not cavs:
-            return []
-        if self.cfg["communication"] == "follower_only":
-            out = []
-            for c in cavs:
-                mem = [c] + ([c + 1] if c + 1 <= n and not obs.is_cav[c + 1] else [])
-                out.append((np.array(mem), c - 1))
-            return out
-        if self.cfg["partition"] == "per_cav":
-            ends = cavs[1:] + [n + 1]
-            return [(np.arange(c, e), c - 1) for c, e in zip(cavs, ends)]
-        return [(np.arange(cavs[0], n + 1), cavs[0] - 1)]
-
     def _problem(self, kinds: tuple[str, ...]) -> tuple[CondensedPredictor, MpcProblem]:
         if kinds not in self._predictors:
             pred = CondensedPredictor(kinds, self.A, self.B, self.C, self.dt, self.N)
@@ -238,30 +164,68 @@ class AdapKoopPC:
         return self._predictors[kinds]
 
     def _rebuild(self, obs: Observation) -> None:
-        """New composition: systems, predictors (cached per kinds), one QP setup each."""
+        """New composition: systems, predictors (cached per kinds), one QP setup each.
+
+        The systems' free responses come from one chain predictor: the systems' members
+        in order, cut (leader speed held) at each system's first vehicle, so one
+        batched pass serves every system; each system's own predictor (cached per
+        kinds) gives its Gamma and QP matrices.
+        """
         self._counts["rebuilds"] += 1
-        systems, hdv_pos = [], []
-        for members, leader in self._split(obs):
-            kinds = tuple("cav" if obs.is_cav[i] else "hdv" for i in members)
-            pred, prob = self._problem(kinds)
-            hdv = members[~obs.is_cav[members]]
-            rows = np.arange(len(hdv_pos), len(hdv_pos) + len(hdv))
-            hdv_pos.extend(hdv.tolist())
-            qp = make_qp(self.cfg["solver"], **self._solver_settings())
-            qp.setup(prob.P, np.zeros(prob.nx), prob.A, np.full(prob.m, -np.inf), np.full(prob.m, np.inf))
-            self._counts["qp_setups"] += 1
-            cav_pos = members[obs.is_cav[members]]
+        split = split_systems(obs.is_cav, self.cfg["communication"], self.cfg["partition"])
+        systems: list[_System] = []
+        chain = np.concatenate([m for m, _ in split]) if split else np.zeros(0, dtype=int)
+        starts = np.cumsum([0] + [len(m) for m, _ in split])[:-1]
+        kinds = tuple("cav" if obs.is_cav[i] else "hdv" for i in chain)
+        ny = 3 * len(chain)
+        for (members, _), start in zip(split, starts):
+            _, prob = self._problem(kinds[start:start + len(members)])
             vmax = np.array([self._vmax_type.get(obs.vtype[i], 150.0) for i in members])
-            sysm = _System(members=members, leader=int(leader), cav_pos=cav_pos, hdv_rows=rows,
-                           cav_ids=[obs.ids[i] for i in cav_pos], problem=prob, qp=qp, v_max=vmax)
-            systems.append(sysm)
+            local = (3 * start + np.arange(3 * len(members)))[None, :] + ny * np.arange(self.N)[:, None]
+            lo, hi = prob.state_bounds(vmax)
+            cav_here = members[obs.is_cav[members]]
+            n_before = sum(len(x.cav_pos) for x in systems)
+            systems.append(_System(members=members, cav_pos=cav_here,
+                                   cav_sel=np.arange(n_before, n_before + len(cav_here)),
+                                   rows=local.reshape(-1), problem=prob, lo=lo, hi=hi))
         self._systems = systems
-        self._hdv_pos = np.array(hdv_pos, dtype=int)
+        batches = [systems] if (self.cfg["batch_systems"] and systems) else [[s] for s in systems]
+        self._groups = [self._make_group(b) for b in batches]
+        self._chain = None
+        if split:
+            ckey = (kinds, tuple(starts.tolist()))
+            if ckey not in self._chains:
+                self._chains[ckey] = CondensedPredictor(kinds, self.A, self.B, self.C, self.dt, self.N,
+                                                        held=starts.tolist())
+            self._chain = self._chains[ckey]
+        self._hdv_pos = chain[~obs.is_cav[chain]] if split else np.zeros(0, dtype=int)
+        self._cav_pos = chain[obs.is_cav[chain]] if split else np.zeros(0, dtype=int)
+        self._leaders = np.array([m[0] - 1 for m, _ in split], dtype=int)
+        self._s_prev = None  # staggered re-encoding restarts from a full encoding
+
+    def _make_group(self, systems: list[_System]) -> _Group:
+        import scipy.sparse as sp
+
+        x0 = y0 = 0
+        for sysm in systems:
+            sysm.xs = slice(x0, x0 + sysm.problem.nx)
+            sysm.ys = slice(y0, y0 + sysm.problem.m)
+            x0, y0 = sysm.xs.stop, sysm.ys.stop
+        if len(systems) == 1:
+            P, A = systems[0].problem.P, systems[0].problem.A
+        else:
+            P = sp.block_diag([s.problem.P for s in systems], format="csc")
+            A = sp.block_diag([s.problem.A for s in systems], format="csc")
+        qp = make_qp(self.cfg["solver"], **self._solver_settings())
+        qp.setup(P, np.zeros(x0), A, np.full(y0, -np.inf), np.full(y0, np.inf))
+        self._counts["qp_setups"] += 1
+        return _Group(systems=systems, qp=qp, q=np.zeros(x0), l=np.zeros(y0), u=np.zeros(y0))
 
     def _solver_settings(self) -> dict[str, Any]:
         if self.cfg["solver"] != "osqp":
             return {}
-        return {"eps_abs": self.cfg["eps_abs"], "eps_rel": self.cfg["eps_rel"], "max_iter": self.cfg["max_iter"]}
+        return {"eps_abs": self.cfg["eps_abs"], "eps_rel": self.cfg["eps_rel"], "max_iter": self.cfg["max_iter"],
+                "warm_starting": self.cfg["warm_start"], "check_termination": self.cfg["check_termination"]}
 
     # ---- protocol --------------------------------------------------------------------
     def reset(self, obs: Observation) -> None:
@@ -285,11 +249,18 @@ class AdapKoopPC:
         t1 = time.perf_counter()
         s_all = self._encode(obs)
         t2 = time.perf_counter()
-        for sysm in self._systems:
-            self._load_step(sysm, obs, s_all)
+        if self._chain is not None:
+            c = self._cav_pos
+            cav_x = np.stack([obs.gap[c], obs.speed[c], obs.accel[c]], axis=1)
+            free = self._chain.free_response(cav_x, s_all, obs.speed[self._leaders])
+            self._last_free, self._last_ids = free, obs.ids
+            v_ref = obs.speed_history[c - 1, -self.N:].mean(axis=1)
+            for grp in self._groups:
+                self._load_step(grp, free, v_ref)
         t3 = time.perf_counter()
         commands, st = self._solve_all(obs)
         self._counts["steps"] += 1
+        self._counts["iterations_total"] += int(st["iterations"])
         if st["solver_failed"]:
             self._counts["solver_failed_steps"] += 1
         if st["slack_active"]:
@@ -300,73 +271,85 @@ class AdapKoopPC:
         return commands
 
     def _encode(self, obs: Observation) -> np.ndarray:
-        if len(self._hdv_pos) == 0:
-            return np.zeros((0, self.A.shape[0]))
-        x = obs.history[self._hdv_pos, -self.P:, :]
-        s = np.asarray(self.model.encode(x), np.float64)
-        if s.shape != (len(self._hdv_pos), self.A.shape[0]):
-            raise DataError(f"model encode: returned shape {s.shape}; expected ({len(self._hdv_pos)}, {self.A.shape[0]})")
+        """Koopman states (nh, d) of the chain's HDVs, one batched encoder call.
+
+        With ``reencode_every = k > 1`` only every k-th HDV (round robin) is encoded
+        from its history; the others advance their previous state with the model's own
+        linear evolution ``s <- A s + B v_l`` driven by the leader speed measured at the
+        previous step (an approximation the paper does not make; default k = 1).
+        """
+        n_h, d = len(self._hdv_pos), self.A.shape[0]
+        if n_h == 0:
+            return np.zeros((0, d))
+        k = self.cfg["reencode_every"]
+        if k == 1 or self._s_prev is None:
+            fresh = np.arange(n_h)
+        else:
+            fresh = np.flatnonzero((np.arange(n_h) + self._counts["steps"]) % k == 0)
+        if k > 1 and self._s_prev is not None:
+            s = self._s_prev @ self.A.T + np.outer(self._vl_prev, self.B[:, 0])
+        else:
+            s = np.empty((n_h, d))
+        if len(fresh):
+            pos = self._hdv_pos[fresh]
+            enc = np.asarray(self.model.encode(obs.history[pos, -self.P:, :]), np.float64)
+            if enc.shape != (len(fresh), d):
+                raise DataError(f"model encode: returned shape {enc.shape}; expected ({len(fresh)}, {d})")
+            s[fresh] = enc
+        if k > 1:
+            self._s_prev, self._vl_prev = s, obs.speed[self._hdv_pos - 1].copy()
         return s
 
-    def _load_step(self, sysm: _System, obs: Observation, s_all: np.ndarray) -> None:
-        prob = sysm.problem
-        c = sysm.cav_pos
-        cav_x = np.stack([obs.gap[c], obs.speed[c], obs.accel[c]], axis=1)
-        free = prob.pred.free_response(cav_x, s_all[sysm.hdv_rows], float(obs.speed[sysm.leader]))
-        v_ref = obs.speed_history[c - 1, -self.N:].mean(axis=1)
-        q, l, u = prob.vectors(free, v_ref, sysm.v_max)
-        sysm.qp.update(q=q, l=l, u=u)
-        if sysm.prev_x is not None:
-            x, y = self._shifted(sysm)
-            sysm.qp.warm_start(x=x, y=y)
-
-    def _shifted(self, sysm: _System) -> tuple[np.ndarray, np.ndarray | None]:
-        """Previous (x, y) moved ``age`` steps ahead in time, the last step repeated."""
-        prob, k = sysm.problem, min(sysm.age, self.N)
-        N = self.N
-
-        def shift(v: np.ndarray, width: int) -> np.ndarray:
-            blk = v.reshape(N, width)
-            return np.concatenate([blk[k:], np.repeat(blk[-1:], k, axis=0)]).reshape(-1)
-
-        x = np.concatenate([shift(sysm.prev_x[: prob.nu], prob.pred.G),
-                            shift(sysm.prev_x[prob.nu:], prob.n_groups)])
-        y = None
-        if sysm.prev_y is not None:
-            nc = len(prob.con_rows)
-            y = np.concatenate([shift(sysm.prev_y[:nc], prob.n_groups), shift(sysm.prev_y[nc:], prob.pred.G)])
-        return x, y
+    def _load_step(self, grp: _Group, free: np.ndarray, v_ref_all: np.ndarray) -> None:
+        """q, l, u of a group's systems from the chain's free response; warm start."""
+        warm = self.cfg["warm_start"] and all(s.prev_x is not None for s in grp.systems)
+        x_ws = np.empty(len(grp.q)) if warm else None
+        y_ws = np.empty(len(grp.l)) if warm else None
+        for sysm in grp.systems:
+            q, l, u = sysm.problem.vectors(free[sysm.rows], v_ref_all[sysm.cav_sel], sysm.lo, sysm.hi)
+            grp.q[sysm.xs], grp.l[sysm.ys], grp.u[sysm.ys] = q, l, u
+            if warm:
+                ix, iy = sysm.problem.shift_index(sysm.age)
+                x_ws[sysm.xs] = sysm.prev_x[ix]
+                y_ws[sysm.ys] = 0.0 if sysm.prev_y is None else sysm.prev_y[iy]
+        grp.qp.update(q=grp.q, l=grp.l, u=grp.u)
+        if warm:
+            grp.qp.warm_start(x=x_ws, y=y_ws if getattr(grp.qp, "last_y", None) is not None else None)
 
     def _solve_all(self, obs: Observation) -> tuple[dict[str, float], dict[str, Any]]:
         commands: dict[str, float] = {}
         st = self._empty_stats()
         status, solve_ms, iters, failed, slack_n, slack_max = "solved", 0.0, 0, 0, 0, 0.0
-        for sysm in self._systems:
-            res = sysm.qp.solve()
+        for grp in self._groups:
+            res = grp.qp.solve()
             solve_ms += res.solve_ms
             iters += res.iterations
-            U = None
-            if res.ok and res.x is not None:
-                sysm.prev_x, sysm.age = res.x, 1
-                sysm.prev_y = getattr(sysm.qp, "last_y", None)
-                U = sysm.problem.jerks(res.x)
-                s = np.abs(sysm.problem.slacks(res.x))
-                smax = float(s.max()) if s.size else 0.0
-                slack_max = max(slack_max, smax)
-                slack_n += int(smax > self.cfg["slack_tol"])
-            else:
+            ok = res.ok and res.x is not None
+            y = getattr(grp.qp, "last_y", None)
+            if not ok:
                 failed = 1
                 status = res.status if status == "solved" else status
-                self._counts["solver_failures"] += 1
-                sysm.age += 1
-            for g, i in enumerate(sysm.cav_pos):
-                vid = obs.ids[i]
-                if U is not None:
-                    self._plans[vid] = (U[:, g].copy(), 0)
-                    u0 = float(U[0, g])
+                self._counts["solver_failures"] += len(grp.systems)
+            for sysm in grp.systems:
+                U = None
+                if ok:
+                    sysm.prev_x, sysm.age = res.x[sysm.xs], 1
+                    sysm.prev_y = None if y is None else y[sysm.ys]
+                    U = sysm.problem.jerks(sysm.prev_x)
+                    sl = np.abs(sysm.problem.slacks(sysm.prev_x))
+                    smax = float(sl.max()) if sl.size else 0.0
+                    slack_max = max(slack_max, smax)
+                    slack_n += int(smax > self.cfg["slack_tol"])
                 else:
-                    u0 = self._fallback_jerk(vid, obs, int(i))
-                commands[vid] = command_speed(float(obs.speed[i]), float(obs.accel[i]), u0, self.dt)
+                    sysm.age += 1
+                for g, i in enumerate(sysm.cav_pos):
+                    vid = obs.ids[i]
+                    if U is not None:
+                        self._plans[vid] = (U[:, g].copy(), 0)
+                        u0 = float(U[0, g])
+                    else:
+                        u0 = self._fallback_jerk(vid, obs, int(i))
+                    commands[vid] = command_speed(float(obs.speed[i]), float(obs.accel[i]), u0, self.dt)
         if not self._systems:
             status = "no_cav"
         st.update({"solver_status": status, "solve_ms": solve_ms, "iterations": iters,
@@ -385,6 +368,22 @@ class AdapKoopPC:
         b = self.bounds
         a_des = float(np.clip(FALLBACK_GAIN * (obs.speed[i - 1] - obs.speed[i]), b.a_min, b.a_max))
         return float(np.clip((a_des - obs.accel[i]) / self.dt, b.u_min, b.u_max))
+
+    def predicted_states(self) -> dict[str, np.ndarray]:
+        """Diagnostics, off the hot path: the last step's planned prediction per vehicle id,
+        (N, 3) rows [h, v, a] (CAV) or [h, v, dv] (HDV) at t+1..t+N, for systems whose
+        last solve succeeded."""
+        out: dict[str, np.ndarray] = {}
+        if self._last_free is None:
+            return out
+        for sysm in self._systems:
+            if sysm.prev_x is None or sysm.age != 1:
+                continue
+            pred = sysm.problem.pred
+            es = (self._last_free[sysm.rows] + pred.gamma @ sysm.prev_x[: sysm.problem.nu]).reshape(self.N, pred.n, 3)
+            for j, i in enumerate(sysm.members):
+                out[self._last_ids[i]] = es[:, j]
+        return out
 
     def stats(self) -> dict[str, Any]:
         return dict(self._last)

@@ -53,6 +53,7 @@ class BasicMpc:
         self.prob = MpcProblem(self.pred, MpcWeights(q_cav_v=p["q_cav_v"], r_u=p["r_u"], slack=p["slack"]),
                                MpcBounds(h_min=p["h_min"], h_max=p["h_max"], a_min=p["a_min"],
                                          a_max=p["a_max"], u_min=p["u_min"], u_max=p["u_max"]))
+        self._lo, self._hi = self.prob.state_bounds(np.array([p["v_max"]]))
         self._qps: dict[str, Any] = {}
         self._plans: dict[str, np.ndarray] = {}
         self._last = timings(0.0, 0.0, 0.0, 0.0)
@@ -87,7 +88,7 @@ class BasicMpc:
             v_ref = float(np.mean(obs.speed_history[i - 1, -N:]))
             x0 = np.array([[obs.gap[i], obs.speed[i], obs.accel[i]]])
             free = self.pred.free_response(x0, np.zeros((0, 1)), v_l)
-            q, l, u = pr.vectors(free, np.array([v_ref]), np.array([self.p["v_max"]]))
+            q, l, u = pr.vectors(free, np.array([v_ref]), self._lo, self._hi)
             qp = self._qp(vid)
             qp.update(q=q, l=l, u=u)
             prev = self._plans.get(vid)

@@ -70,6 +70,7 @@ class LtiMpc:
         self.failures = 0
         self.steps = 0
         self.last_prediction: np.ndarray | None = None
+        self.last_state: np.ndarray | None = None
 
     # ---- composition-dependent structure -------------------------------------------
     def _build(self, is_cav: np.ndarray) -> None:
@@ -145,6 +146,7 @@ class LtiMpc:
         x = np.linalg.lstsq(O, rhs, rcond=None)[0]
         for j in range(Tini):
             x = Ad @ x + W @ w[:, j]
+        self.last_state = x  # estimate of x(k) = [s~_1, v~_1, ...] [m, m/s]
         t2 = time.perf_counter()
         # 4. condensed QP (future eps = 0)
         O_N, T_N = lifted(Ad, Bd, self.C, N)

@@ -59,8 +59,9 @@ class TrainConfig(_Strict):
     dwa_temperature: float = Field(2.0, gt=0)
     """Dynamic Weight Averaging temperature (Liu et al. 2019)."""
     grad_clip: float | None = Field(1.0, gt=0)
-    threads: int = Field(2, ge=1)
-    """torch CPU threads (the machine is shared)."""
+    threads: int = Field(1, ge=1)
+    """torch CPU threads. 1 by default: on a shared, oversubscribed CPU two OpenMP threads
+    spin-wait for each other at every op (measured: Koopnet 0.44 vs 33 batches/s)."""
     device: Literal["auto", "cpu", "cuda"] = "auto"
     init_from: str | None = None
     """a trained_models/<name> folder to start from (fine-tuning); its normalisation is kept."""

@@ -27,6 +27,7 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import warnings
 from dataclasses import asdict
 from pathlib import Path
 from typing import Any
@@ -254,7 +255,9 @@ def _jit_encoder(module: Any, P: int) -> Any:
             s, p = self.m.encode(x)
             return s, (p if p is not None else s[:, :0])
 
-    with torch.inference_mode(False), torch.no_grad():
+    with torch.inference_mode(False), torch.no_grad(), warnings.catch_warnings():
+        # torch 2.13 marks jit as deprecated; it still traces and runs, and measured fastest
+        warnings.simplefilter("ignore", DeprecationWarning)
         ex = torch.zeros(3, P, 5)
         traced = torch.jit.trace(_Enc(module).eval(), ex, check_trace=False)
         frozen = torch.jit.optimize_for_inference(torch.jit.freeze(traced))

@@ -14,7 +14,7 @@ import math
 import shlex
 import sys
 import time
-from dataclasses import asdict, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -28,7 +28,7 @@ from koopsumo.data.windows import Normalizer, Windows, build_windows, cap_window
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.models.config import RunConfig
 from koopsumo.models.export import load_torch_model, save_model
-from koopsumo.models.koopnet import VARIANTS, ModelSpec, build_model
+from koopsumo.models.koopnet import VARIANTS, build_model
 from koopsumo.models.metrics import predict_physical, table_row, to_tensors, true_future
 
 
@@ -157,15 +157,14 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
         "training_data": data_desc,
         "training": {**tc.model_dump(), "epochs_done": state["epoch"], "best_val_mse": state["best"],
                      "train_seconds_this_session": time.perf_counter() - t_start, "log": state["log"],
-                     "note": ("budget training on a shared 2-core CPU: lr 1e-3 decayed x0.6 per epoch "
-                              "over few epochs; the paper's 1e-5 over 25 epochs was not affordable here")},
+                     "note": (f"budget training on a shared 2-core CPU: {len(parts['train'])} windows x "
+                              f"{state['epoch']} epochs, batch {tc.batch_size}, lr {tc.lr:g} decayed "
+                              f"x{tc.lr_decay:g} per epoch, L_C on {tc.lc_windows if tc.lc_windows is not None else 'all'}"
+                              " random + the two end windows; the paper's lr 1e-5 over 25 epochs "
+                              "(batch 256) was not affordable here")},
         "test_metrics": {"split": "test", "windows": len(test), **metrics},
         "command": command or "python -m koopsumo.train " + " ".join(shlex.quote(a) for a in sys.argv[1:]),
     }
     out = save_model(model, Path(cfg.out_dir) / cfg.name, card)
     print(f"saved {out}  test: " + ", ".join(f"{k}={v:.3f}" for k, v in metrics.items()))
     return out
-
-
-def spec_dict(spec: ModelSpec) -> dict:
-    return asdict(spec.resolved())

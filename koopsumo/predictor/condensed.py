@@ -23,6 +23,11 @@ composition, and the free response ``Phi S(t) + psi v_0`` costs O(N_P n d^2) per
 step without ever storing Phi (about 1500 x 5000 at 50 vehicles). ``phi()`` and
 ``stacked()`` build the explicit matrices for tests and small systems.
 
+Cut chains: ``held`` lists the vehicles whose leader speed is held (default: vehicle 0
+only). A chain cut at every subsystem's first vehicle is the block-diagonal union of
+the subsystems (Gamma is block diagonal), so one pass gives every subsystem's free
+response at once; ``v_0`` is then one held speed per cut.
+
 Output layout: ES is (N_P, n, 3) per step and vehicle, rows ``[h, v, a]`` for a CAV
 and ``[h, v, dv]`` for an HDV (units m, m/s, m/s^2 or m/s); flattened row
 ``k * 3n + 3 i + r`` for step k+1.
@@ -48,14 +53,16 @@ class CondensedPredictor:
             leader.
         A: (d, d), B: (d, 1), C: (3, d) Koopman blocks in physical units (C rows h, v, dv).
         dt: step [s]. horizon: N_P [steps].
+        held: positions whose leader speed is held (an external input); must include 0.
     Attributes:
         n, G, d, N: vehicles, CAVs, Koopman dim, horizon. ny = 3 n outputs per step.
-        gamma: (N ny, N G) input response. psi_unit: (N ny,) response to v_0 = 1 m/s.
+        gamma: (N ny, N G) input response. psi_unit: (N ny, n_held) response to each
+            held speed at 1 m/s.
         cav_idx, hdv_idx: positions of CAVs / HDVs in ``kinds``.
     """
 
     def __init__(self, kinds: Sequence[str], A: np.ndarray, B: np.ndarray, C: np.ndarray,
-                 dt: float, horizon: int = 10) -> None:
+                 dt: float, horizon: int = 10, held: Sequence[int] = (0,)) -> None:
         self.kinds = tuple(kinds)
         bad = [k for k in self.kinds if k not in KINDS]
         if bad or not self.kinds:
@@ -73,6 +80,9 @@ class CondensedPredictor:
         self.dt, self.N = float(dt), int(horizon)
         self.n = len(self.kinds)
         self.ny = 3 * self.n
+        self.held = np.array(sorted(set(int(i) for i in held)), dtype=int)
+        if len(self.held) == 0 or self.held[0] != 0 or self.held[-1] >= self.n:
+            raise DataError(f"held: {list(self.held)}; allowed: positions in 0..{self.n - 1} including 0")
         self.is_cav = np.array([k == "cav" for k in self.kinds])
         self.cav_idx = np.flatnonzero(self.is_cav)
         self.hdv_idx = np.flatnonzero(~self.is_cav)
@@ -101,11 +111,11 @@ class CondensedPredictor:
 
     def _step(self, cav: np.ndarray, hdv: np.ndarray, v0: np.ndarray
               ) -> tuple[np.ndarray, np.ndarray]:
-        """(S, v0) -> A_S S + w v0 without input; v0 (m,) leader speed of vehicle 0."""
+        """(S, v0) -> A_S S + w v0 without input; v0 (n_held, m) held leader speeds."""
         v = self._speeds(cav, hdv)
         vl = np.empty_like(v)
-        vl[0] = v0
         vl[1:] = v[:-1]
+        vl[self.held] = v0
         dt = self.dt
         cav_n = np.empty_like(cav)
         if self.G:
@@ -150,7 +160,7 @@ class CondensedPredictor:
         cav, hdv = self._zeros(G)
         cav[2, np.arange(G), np.arange(G)] = self.dt  # B_S: jerk enters a with dt
         marks = [self._output(cav, hdv).reshape(ny, G)]
-        zero = np.zeros(G)
+        zero = np.zeros((len(self.held), G))
         for _ in range(N - 1):
             cav, hdv = self._step(cav, hdv, zero)
             marks.append(self._output(cav, hdv).reshape(ny, G))
@@ -160,23 +170,25 @@ class CondensedPredictor:
         return gamma
 
     def _build_psi(self) -> np.ndarray:
-        cav, hdv = self._zeros(1)
-        return self._rollout(cav, hdv, np.ones(1)).reshape(-1)
+        m = len(self.held)
+        cav, hdv = self._zeros(m)
+        return self._rollout(cav, hdv, np.eye(m)).reshape(-1, m)
 
     # ---- per step ------------------------------------------------------------------
-    def free_response(self, cav_x: np.ndarray, hdv_s: np.ndarray, v0: float) -> np.ndarray:
+    def free_response(self, cav_x: np.ndarray, hdv_s: np.ndarray, v0: float | np.ndarray) -> np.ndarray:
         """``Phi S(t) + psi v_0`` (the prediction for U = 0), flattened (N ny,).
 
         Args:
             cav_x: (G, 3) CAV states [h m, v m/s, a m/s^2] in composition order.
             hdv_s: (nh, d) Koopman states of the HDVs in composition order.
-            v0: held speed of vehicle 0's leader [m/s].
+            v0: held leader speed [m/s], one per ``held`` position (a scalar for one).
         """
         cav = np.asarray(cav_x, float).reshape(self.G, 3).T[:, :, None].copy()
         hdv = np.asarray(hdv_s, float).reshape(self.nh, self.d).T[:, :, None].copy()
-        return self._rollout(cav, hdv, np.array([float(v0)])).reshape(-1)
+        v0 = np.asarray(v0, float).reshape(len(self.held), 1)
+        return self._rollout(cav, hdv, v0).reshape(-1)
 
-    def predict(self, cav_x: np.ndarray, hdv_s: np.ndarray, v0: float, U: np.ndarray) -> np.ndarray:
+    def predict(self, cav_x: np.ndarray, hdv_s: np.ndarray, v0: float | np.ndarray, U: np.ndarray) -> np.ndarray:
         """Condensed prediction ES (N, n, 3) for the input sequence U (N G,) [m/s^3]."""
         es = self.free_response(cav_x, hdv_s, v0) + self.gamma @ np.asarray(U, float)
         return es.reshape(self.N, self.n, 3)
@@ -208,23 +220,24 @@ class CondensedPredictor:
                 cav[:, j] = eye[o:o + 3]
             else:
                 hdv[:, j] = eye[o:o + self.d]
-        return self._rollout(cav, hdv, np.zeros(self.nS)).reshape(self.N * self.ny, self.nS)
+        return self._rollout(cav, hdv, np.zeros((len(self.held), self.nS))).reshape(self.N * self.ny, self.nS)
 
     def stacked(self) -> tuple[sp.csr_matrix, sp.csr_matrix, sp.csr_matrix, np.ndarray]:
-        """Sparse A_S (nS, nS), B_S (nS, G), C_S (ny, nS) and w (nS,) of Eq. 25-26."""
+        """Sparse A_S (nS, nS), B_S (nS, G), C_S (ny, nS) and w (nS, n_held) of Eq. 25-26."""
         Acav, Bcav, Ecav = cav_matrices(self.dt)
         rows: list[list] = [[None] * self.n for _ in range(self.n)]
         cblk: list[list] = [[None] * self.n for _ in range(self.n)]
         bcol: list[list] = [[None] * max(self.G, 1) for _ in range(self.n)]
-        w = np.zeros(self.nS)
+        w = np.zeros((self.nS, len(self.held)))
+        held = {int(h): j for j, h in enumerate(self.held)}
         for i in range(self.n):
             cav = self.is_cav[i]
             rows[i][i] = Acav if cav else self.A
             cblk[i][i] = np.eye(3) if cav else self.C
             into = Ecav if cav else self.B  # how the leader speed enters vehicle i
-            if i == 0:
-                o = self.offsets[0]
-                w[o:o + into.shape[0]] = into[:, 0]
+            if i in held:
+                o = self.offsets[i]
+                w[o:o + into.shape[0], held[i]] = into[:, 0]
             else:
                 out_v = (np.array([[0.0, 1.0, 0.0]]) if self.is_cav[i - 1] else self._Cv[None, :])
                 rows[i][i - 1] = into @ out_v
@@ -234,7 +247,10 @@ class CondensedPredictor:
         for i in range(self.n):  # give empty blocks their shape for sp.bmat
             if bcol[i][0] is None and self.G:
                 bcol[i][0] = sp.csr_matrix((size[i], 1))
-        A_S = sp.bmat(rows, format="csr")
-        C_S = sp.bmat(cblk, format="csr")
-        B_S = sp.bmat(bcol, format="csr") if self.G else sp.csr_matrix((self.nS, 0))
+        def sparse(blocks: list[list]) -> sp.csr_matrix:
+            # sparse blocks: sp.bmat would read a 1x1 grid of ndarrays as a 4-D array
+            return sp.bmat([[None if b is None else sp.csr_matrix(b) for b in r] for r in blocks], format="csr")
+
+        A_S, C_S = sparse(rows), sparse(cblk)
+        B_S = sparse(bcol) if self.G else sp.csr_matrix((self.nS, 0))
         return A_S, B_S, C_S, w

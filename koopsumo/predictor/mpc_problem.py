@@ -79,7 +79,11 @@ class MpcProblem:
                     cost_rows.append(pred.row(k, i, 2)); cost_w.append(weights.q_hdv_dv)
         self.cost_rows = np.array(cost_rows, dtype=int)
         self.cost_w = np.array(cost_w)
-        self._cost_cav = np.tile(pred.is_cav, N)  # which cost rows track a reference
+        cost_cav = np.tile(pred.is_cav, N)  # which cost rows track a reference
+        cav_of = np.full(n, -1)
+        cav_of[pred.cav_idx] = np.arange(G)
+        self._ref_rows = np.flatnonzero(cost_cav)
+        self._ref_cav = np.tile(cav_of, N)[self._ref_rows]
         # constraint rows and their slack groups: h, v of all vehicles, a of CAVs
         groups: list[tuple[int, int]] = [(i, 0) for i in range(n)] + [(i, 1) for i in range(n)]
         groups += [(int(i), 2) for i in pred.cav_idx]
@@ -112,30 +116,52 @@ class MpcProblem:
         self.m = self.A.shape[0]
         self._u_lo = np.full(nu, self.b.u_min)
         self._u_hi = np.full(nu, self.b.u_max)
+        self._zeros_s = np.zeros(ns)
+        self._shift_cache: dict[int, tuple[np.ndarray, np.ndarray]] = {}
 
-    def vectors(self, free: np.ndarray, v_ref: np.ndarray, v_max: np.ndarray
+    def state_bounds(self, v_max: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Bounds (lo, hi) of the soft state rows, given the speed limit per vehicle (n,) [m/s]."""
+        b = self.b
+        lo = np.array([b.h_min, b.v_min, b.a_min])[self._con_qty]
+        hi = np.array([b.h_max, 0.0, b.a_max])[self._con_qty]
+        is_v = self._con_qty == 1
+        hi[is_v] = np.asarray(v_max, float)[self._con_veh[is_v]]
+        return lo, hi
+
+    def vectors(self, free: np.ndarray, v_ref: np.ndarray, lo: np.ndarray, hi: np.ndarray
                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """q, l, u for this step.
 
         Args:
             free: (N ny,) free response ``Phi S(t) + psi v_0``.
             v_ref: (G,) reference speed per CAV [m/s] (held over the horizon).
-            v_max: (n,) speed limit per vehicle [m/s].
+            lo, hi: from :meth:`state_bounds` (fixed per composition).
         """
-        f_cost = free[self.cost_rows]
-        ref = np.zeros(self.pred.n)
-        ref[self.pred.cav_idx] = v_ref
-        err = f_cost - np.where(self._cost_cav, np.tile(ref, self.pred.N), 0.0)
-        q = np.concatenate([self._M @ err, np.zeros(self.ns)])
-        b = self.b
-        lo_tab = np.array([b.h_min, b.v_min, b.a_min])
-        hi_q = np.array([b.h_max, np.nan, b.a_max])
-        lo = lo_tab[self._con_qty]
-        hi = np.where(self._con_qty == 1, np.asarray(v_max, float)[self._con_veh], hi_q[self._con_qty])
+        err = free[self.cost_rows]
+        err[self._ref_rows] -= np.asarray(v_ref, float)[self._ref_cav]
         f_con = free[self.con_rows]
-        l = np.concatenate([lo - f_con, self._u_lo])
-        u = np.concatenate([hi - f_con, self._u_hi])
-        return q, l, u
+        return (np.concatenate([self._M @ err, self._zeros_s]),
+                np.concatenate([lo - f_con, self._u_lo]), np.concatenate([hi - f_con, self._u_hi]))
+
+    def shift_index(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """Gather indices that move x and y ``k`` steps ahead in time (last step repeated).
+
+        x = [U (N, G); s (N, groups)] and y = [state rows (N, groups); jerk rows (N, G)],
+        each block time-major. Cached per k.
+        """
+        k = int(min(max(k, 0), self.pred.N))
+        if k not in self._shift_cache:
+            N = self.pred.N
+            t = np.minimum(np.arange(N) + k, N - 1)
+
+            def blk(width: int, base: int) -> np.ndarray:
+                return (base + t[:, None] * width + np.arange(width)[None, :]).reshape(-1)
+
+            G, ng = self.pred.G, self.n_groups
+            ix = np.concatenate([blk(G, 0), blk(ng, self.nu)])
+            iy = np.concatenate([blk(ng, 0), blk(G, self.ns)])
+            self._shift_cache[k] = (ix, iy)
+        return self._shift_cache[k]
 
     def slacks(self, x: np.ndarray) -> np.ndarray:
         """The slack part of a solution (ns,) [m, m/s, m/s^2 by group]."""
@@ -147,10 +173,8 @@ class MpcProblem:
 
     def cost(self, x: np.ndarray, free: np.ndarray, v_ref: np.ndarray) -> float:
         """Full cost of Eq. 29 incl. the constant, for tests and diagnostics."""
-        es = free + self.pred.gamma @ x[: self.nu]
-        ref = np.zeros(self.pred.n)
-        ref[self.pred.cav_idx] = v_ref
-        err = es[self.cost_rows] - np.where(self._cost_cav, np.tile(ref, self.pred.N), 0.0)
+        err = (free + self.pred.gamma @ x[: self.nu])[self.cost_rows]
+        err[self._ref_rows] -= np.asarray(v_ref, float)[self._ref_cav]
         s = self.slacks(x)
         return float(np.sum(self.cost_w * err ** 2) + self.w.r_u * np.sum(x[: self.nu] ** 2)
                      + self.w.slack * np.sum(s ** 2))

@@ -26,8 +26,9 @@ paths inside the scenario resolve against the base scenario file's folder (inlin
 the sweep file's folder).
 
 Each run's folder is ``<readable parts>-<hash>``: the hash (12 hex digits of SHA-1)
-covers the whole scenario mapping of that run except ``name`` and ``outputs``, so the
-same scenario always lands in the same folder, whichever sweep asks for it.
+covers the whole validated scenario of that run (defaults filled in) except ``name``
+and ``outputs``, so the same scenario always has the same hash, whichever sweep asks
+for it; a sweep reuses a finished run of another sweep in the same ``runs_dir``.
 """
 from __future__ import annotations
 
@@ -132,7 +133,8 @@ def _check_keys(where: str, mapping: dict[str, Any]) -> None:
 
 
 def run_hash(data: dict[str, Any]) -> str:
-    """12 hex digits identifying the simulated system of a scenario mapping."""
+    """12 hex digits identifying the simulated system of a validated scenario mapping
+    (every default filled in, so spelling a default out does not change the hash)."""
     content = {k: v for k, v in data.items() if k not in _UNHASHED}
     text = json.dumps(content, sort_keys=True, default=str, separators=(",", ":"))
     return hashlib.sha1(text.encode()).hexdigest()[:12]
@@ -151,15 +153,19 @@ def _short(value: Any) -> str:
 
 
 def readable_name(params: dict[str, Any]) -> str:
-    """``label_key=value_...`` from a run's varied parameters (file-name safe, <= 80 chars)."""
-    parts = []
+    """``label_key=value_...`` from a run's varied parameters (file-name safe, <= 80 chars);
+    a value equal to the label is left out, a path shows only its last part."""
+    label = _short(params["label"]) if "label" in params else None
+    parts = [label] if label else []
     for key, value in params.items():
-        if key == "label":
-            parts.insert(0, _short(value))
+        text = _short(value)
+        if key == "label" or text == label:
             continue
+        if isinstance(value, str) and "/" in value:
+            text = Path(value).name
         segs = key.split(".")
         short = segs[-2] if segs[-1] == "type" and len(segs) > 1 else segs[-1]
-        parts.append(f"{short}={_short(value)}")
+        parts.append(f"{short}={text[:24]}")
     text = re.sub(r"[^A-Za-z0-9._=+-]+", "-", "_".join(parts)).strip("-_") or "run"
     return text[:80]
 
@@ -243,10 +249,10 @@ def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str |
         shown = ", ".join(f"{k}={_short(v)}" for k, v in params.items()) or "base"
         idx = len(tasks)
         try:
-            scenario_from_dict(copy.deepcopy(data), base_dir=base_dir)
+            sc = scenario_from_dict(copy.deepcopy(data), base_dir=base_dir)
         except ConfigError as exc:
             raise ConfigError(f"sweep run {idx} ({shown}): {exc}") from None
-        h = run_hash(data)
+        h = run_hash(sc.model_dump(mode="json"))
         if h in seen:
             raise ConfigError(f"sweep run {idx} ({shown}): same scenario as run {seen[h]}; "
                               "allowed: every run different")

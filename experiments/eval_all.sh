@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Paper Table 2 on the generated SUMO test split and on the OpenACC test split.
+# Writes trained_models/eval/{sumo_test,openacc_test}/ (table2.csv, per_step.csv, eval.json, figures).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PYTHONPATH="${PYTHONPATH:-}:$(pwd)"
+PY="${PYTHON:-.venv/bin/python}"
+"$PY" -m koopsumo.evaluate --data sumo:cache/sumo_events.parquet --split test --stride 6 \
+  --max-windows 8000 --out trained_models/eval/sumo_test
+OPENACC=../shared/realdata
+"$PY" -m koopsumo.evaluate \
+  --data "field:${OPENACC}/openacc_zalazone_human,${OPENACC}/openacc_astazero_human" \
+  --split test --stride 2 --max-windows 8000 --out trained_models/eval/openacc_test

@@ -1,0 +1,157 @@
+"""Controller ``deep_lcc``: DeeP-LCC (Wang et al., IEEE TCST 2023), data from SUMO.
+
+Model-free: it never reads ``Observation.idm``. Pieces:
+
+* offline data (:mod:`koopsumo.control.deep_lcc_data`): the scenario's platoon driven
+  in SUMO near ``v*`` (default: the scenario's initial speed) with persistently
+  exciting CAV accelerations and head speeds, seeded, cached on disk;
+* Hankel matrices and the regularised QP in g (:mod:`koopsumo.control.deep_lcc_core`),
+  OSQP set up once per run (only q, l, u change), eps 1e-4, polishing off;
+* each step: ``v*`` = mean head speed over the last Tini samples, the CAV's desired
+  spacing ``s*(v*)`` from its spacing policy, past samples k-Tini..k-1 re-expressed
+  around the current (v*, s*), spacing bounds re-expressed around the current s*
+  (the reference computes them once), apply the first input as the speed command
+  ``v + dt u``. A failed solve reuses the previous plan shifted (counted).
+
+Spacing policy: the reference updates s* with a nominal OVM spacing policy (a model of
+what the CAV wants, not of the HDVs). Here the CAV's policy is the IDM equilibrium gap
+of the scenario's vType for the CAV's own type (car), bumper to bumper: at 25 m/s 41.6 m.
+
+Defaults: reference weights (1, 0.5, 0.1), lambda_g = 100, lambda_y = 1e4, u in [-5, 2];
+horizons kept in seconds at dt = 0.12 s: Tini = 8 (0.96 s), N = 21 (2.52 s); T = 1200
+samples (144 s, Distributed-DeeP-LCC's T): g has T - L + 1 = 1172 entries against
+(m + 1 + p) L = 435 Hankel rows in the small scenario. Spacing bounds: the paper's CAV
+gap bounds [20, 150] m (the reference's [5, 40] m belong to its OVM at 15 m/s).
+Measured on the small scenario (seed 7): the input Hankel ``[U; E]`` has full row rank
+87/87 (persistently exciting); the full ``[U; E; Y]`` has numerical rank 324/435 (an
+LTI platoon of order 20 would give 87 + 20 = 107; IDM's nonlinearity adds the rest).
+OSQP: eps 1e-4, polishing off (baselines.md), ``check_termination`` 5 (see
+:data:`~koopsumo.control.deep_lcc_core.DEEP_LCC_OSQP`).
+"""
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from koopsumo.control.base import Observation, register
+from koopsumo.control.baseline_common import (check_bounds, parse_params, past_window, shifted,
+                                              timings)
+from koopsumo.control.deep_lcc_core import DEEP_LCC_OSQP, DeepLccCore, DeepLccSettings
+from koopsumo.control.deep_lcc_data import data_spec, load_or_collect
+from koopsumo.control.lcc_model import idm_equilibrium_gap
+from koopsumo.errors import ConfigError
+
+DEFAULTS: dict[str, Any] = {
+    "t_ini": 8, "horizon": 21, "T": 1200,
+    "weight_v": 1.0, "weight_s": 0.5, "weight_u": 0.1, "lambda_g": 100.0, "lambda_y": 1e4,
+    "u_min": -5.0, "u_max": 2.0, "s_min": 20.0, "s_max": 150.0,
+    "data_v_star": -1.0,  # < 0: the scenario's initial speed
+    "data_seed": -1,  # < 0: the scenario's seed
+    "data_k_s": 0.03, "data_k_v": 0.3,
+    "eps_abs": 1e-4, "eps_rel": 1e-4, "max_iter": 10000, "check_termination": 5,
+    "cache_dir": "",
+}
+
+
+@register("deep_lcc")
+class DeepLcc:
+    name = "deep_lcc"
+    drives_cavs = True
+
+    def __init__(self, params: dict[str, Any], scenario: Any) -> None:
+        p = parse_params(self.name, params, DEFAULTS,
+                         positive=("t_ini", "horizon", "T", "weight_v", "weight_u", "lambda_g",
+                                   "lambda_y", "eps_abs", "max_iter", "check_termination"))
+        check_bounds(self.name, "u_min", "u_max", p)
+        check_bounds(self.name, "s_min", "s_max", p)
+        if scenario is None:
+            raise ConfigError("controller 'deep_lcc': needs the scenario to collect its data; allowed: a Scenario")
+        if getattr(scenario, "sumo", None) is not None:
+            raise ConfigError("controller.type: 'deep_lcc' collects its data on the generated road and "
+                              "needs a fixed platoon; allowed: a scenario with 'vehicles' (no 'sumo')")
+        L = p["t_ini"] + p["horizon"]
+        if p["T"] < 2 * L:
+            raise ConfigError(f"controller.params.T: {p['T']} is not allowed for 'deep_lcc'; "
+                              f"allowed: >= {2 * L} (2 (t_ini + horizon))")
+        self.p = p
+        self.dt = float(scenario.dt)
+        self.vtypes = scenario.vtypes
+        v_data = p["data_v_star"] if p["data_v_star"] >= 0 else float(scenario.initial_speed)
+        seed = p["data_seed"] if p["data_seed"] >= 0 else int(scenario.seed)
+        t0 = time.perf_counter()
+        spec = data_spec(scenario, p["T"], v_data, seed, p["data_k_s"], p["data_k_v"])
+        raw, self.data_path, self.data_cached = load_or_collect(
+            spec, Path(p["cache_dir"]).expanduser() if p["cache_dir"] else None)
+        self.data_s = time.perf_counter() - t0
+        self.is_cav = raw["is_cav"].astype(bool)
+        cav = np.flatnonzero(self.is_cav)
+        self.cav = cav
+        self.composition = tuple(("cav" if c else f"hdv:{rv.type}")
+                                 for c, rv in zip(self.is_cav[1:], scenario.platoon()))
+        s_data = np.array([self._s_star(scenario.platoon()[i - 1].type, v_data) for i in cav])
+        yd = np.hstack([raw["v"][:, 1:] - v_data, raw["h"][:, cav] - s_data])
+        settings = DeepLccSettings(
+            t_ini=p["t_ini"], horizon=p["horizon"], weight_v=p["weight_v"], weight_s=p["weight_s"],
+            weight_u=p["weight_u"], lambda_g=p["lambda_g"], lambda_y=p["lambda_y"], u_min=p["u_min"],
+            u_max=p["u_max"], osqp={**DEEP_LCC_OSQP, "eps_abs": p["eps_abs"], "eps_rel": p["eps_rel"],
+                                    "max_iter": p["max_iter"],
+                                    "check_termination": p["check_termination"]})
+        t1 = time.perf_counter()
+        self.core = DeepLccCore(raw["u"], raw["eps"], yd, settings)
+        self.setup_s = time.perf_counter() - t1
+        self.rank = self.core.rank
+        self._plan: np.ndarray | None = None
+        self._last = timings(0.0, 0.0, 0.0, 0.0)
+        self.failures = self.steps = self.mismatch = 0
+
+    def _s_star(self, vtype: str, v: float) -> float:
+        prm = getattr(self.vtypes, vtype).model_dump()
+        return idm_equilibrium_gap(prm, min(v, 0.999 * prm["v0"]))
+
+    def reset(self, obs: Observation) -> None:
+        self._plan = None
+        self.failures = self.steps = self.mismatch = 0
+
+    def act(self, obs: Observation) -> dict[str, float]:
+        t0 = time.perf_counter()
+        p, Tini, dt = self.p, self.p["t_ini"], self.dt
+        if obs.composition() != self.composition:
+            self.mismatch += 1  # the data describe another platoon: leave the CAVs to SUMO
+            return {}
+        cav = self.cav
+        v_star = float(np.mean(obs.speed_history[0, -Tini:]))
+        s_star = np.array([self._s_star(obs.vtype[i], v_star) for i in cav])
+        v, h, a_next, v_next = past_window(obs, Tini)
+        u_ini = a_next[cav].T  # (Tini, m)
+        e_ini = v_next[0] - v_star  # eps(j) = v_0(j+1) - v*
+        y_ini = np.hstack([v[1:].T - v_star, h[cav].T - s_star])
+        t1 = time.perf_counter()
+        u_plan, _, res = self.core.solve(u_ini, e_ini, y_ini, p["s_min"] - s_star, p["s_max"] - s_star)
+        self.steps += 1
+        m, N = len(cav), p["horizon"]
+        if res.ok:
+            plan = u_plan
+        else:
+            self.failures += 1
+            plan = shifted(self._plan, N, m)
+        plan = np.clip(plan, p["u_min"], p["u_max"])
+        self._plan = plan
+        out = {obs.ids[i]: float(max(0.0, obs.speed[i] + dt * plan[0, j])) for j, i in enumerate(cav)}
+        t2 = time.perf_counter()
+        self._last = {**timings((t1 - t0) * 1e3, 0.0, res.solve_ms, (t2 - t0) * 1e3),
+                      "solver_status": res.status, "iterations": res.iterations,
+                      "solver_failed": int(not res.ok), "v_star": v_star}
+        return out
+
+    def stats(self) -> dict[str, Any]:
+        return dict(self._last)
+
+    def summary(self) -> dict[str, Any]:
+        return {"solver_failures": self.failures, "controller_steps": self.steps,
+                "composition_mismatch_steps": self.mismatch,
+                "hankel_rank": self.rank, "data_file": str(self.data_path),
+                "data_from_cache": self.data_cached, "data_s": round(self.data_s, 3),
+                "qp_setup_s": round(self.setup_s, 3), "qp_variables": self.core.ng}

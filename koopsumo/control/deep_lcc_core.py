@@ -1,0 +1,161 @@
+"""DeeP-LCC's data-driven predictive control, plant-independent (numpy + OSQP).
+
+Wang, Zheng, Li, Xu, "DeeP-LCC: Data-EnablEd Predictive Leading Cruise Control in
+Mixed Traffic Flow", IEEE TCST 2023; reference code soc-ucsd/DeeP-LCC
+(``qp_DeeP_LCC``). See ``baselines.md``.
+
+Offline: samples ``(u(j), eps(j), y(j))``, j = 0..T-1, with u (m,) CAV accelerations
+[m/s^2], eps the head's speed error [m/s] and y (p,) = ``[v~_1..v~_n, s~ of CAVs]``
+[m/s, m]. Block Hankel matrices of depth ``L = Tini + N`` (column j stacks samples
+j..j+L-1, time-major) split into past (first Tini block rows: Up, Ep, Yp) and future
+(last N: Uf, Ef, Yf).
+
+Online QP in ``g`` (T-L+1,), OSQP form ``0.5 g'Pg + q'g``::
+
+    min  ||Yf g||^2_Qbar + ||Uf g||^2_Rbar + lambda_g ||g||^2 + lambda_y ||Yp g - y_ini||^2
+    s.t. Up g = u_ini,  Ep g = eps_ini,  Ef g = 0,
+         u_min <= Uf g <= u_max,  s_lo <= (Yf g)_s <= s_hi
+
+``Qbar = I_N kron diag(weight_v I_n, weight_s I_m)``, ``Rbar = I_N kron weight_u I_m``.
+P and the constraint matrix are constant: OSQP is set up once, each step updates q, l,
+u (warm-started from the previous solution). Scale as the reference's ``quadprog``
+call: P = H, q = -lambda_y Yp' y_ini (the objective above halved). The Hessian is badly conditioned
+(lambda_y Yp'Yp next to lambda_g I); ``baselines.md``: eps_abs = eps_rel = 1e-4 with
+polishing off solves every step; tighter tolerances were much slower.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from koopsumo.control.qp import QPResult
+from koopsumo.control.qp_dense import DenseQP
+
+#: OSQP settings of baselines.md for DeeP-LCC
+#: (check_termination 5 instead of OSQP's 25: warm-started steps converge in 5-15
+#: iterations, and each KKT solve costs ~1 M flops, so checking every 25 wasted half
+#: of the time; the solutions agree to the tolerance)
+DEEP_LCC_OSQP: dict[str, Any] = {"eps_abs": 1e-4, "eps_rel": 1e-4, "polishing": False,
+                                 "max_iter": 10000, "check_termination": 5}
+
+
+def hankel(w: np.ndarray, depth: int) -> np.ndarray:
+    """Block Hankel matrix of a signal.
+
+    Args:
+        w: (T, d) samples, time first. depth: L block rows.
+    Returns:
+        (L d, T - L + 1); column j is ``[w(j); w(j+1); ...; w(j+L-1)]``.
+    """
+    w = np.asarray(w, float)
+    if w.ndim == 1:
+        w = w[:, None]
+    T, d = w.shape
+    cols = T - depth + 1
+    if cols < 1:
+        raise ValueError(f"hankel: {T} samples are fewer than the depth {depth}")
+    idx = np.arange(depth)[:, None] + np.arange(cols)[None, :]
+    return w[idx].transpose(0, 2, 1).reshape(depth * d, cols)
+
+
+@dataclass
+class DeepLccSettings:
+    """Horizons [steps], weights, regularisation and bounds (reference defaults at
+    Ts = 0.05 s: Tini 20, N 50; koopsumo's controller rescales them to dt)."""
+
+    t_ini: int = 20
+    horizon: int = 50
+    weight_v: float = 1.0
+    weight_s: float = 0.5
+    weight_u: float = 0.1
+    lambda_g: float = 100.0
+    lambda_y: float = 1e4
+    u_min: float = -5.0
+    u_max: float = 2.0
+    osqp: dict[str, Any] = field(default_factory=lambda: dict(DEEP_LCC_OSQP))
+
+
+class DeepLccCore:
+    """Hankel matrices and the set-up QP of one data set.
+
+    Args:
+        ud: (T, m) inputs. ed: (T,) head errors. yd: (T, p) outputs, p = n + m, the
+            last m the CAV spacing errors.
+        settings: :class:`DeepLccSettings`. backend: QP backend name.
+    Attributes:
+        rank: dict with the ranks and row counts of the input Hankel ``[Up;Ep;Uf;Ef]``
+            and of the full ``[U;E;Y]`` (the fundamental lemma needs the first to have
+            full row rank).
+    """
+
+    def __init__(self, ud: np.ndarray, ed: np.ndarray, yd: np.ndarray,
+                 settings: DeepLccSettings | None = None, backend: str = "osqp") -> None:
+        s = settings or DeepLccSettings()
+        self.s = s
+        ud = np.asarray(ud, float).reshape(len(ud), -1)
+        ed = np.asarray(ed, float).reshape(-1, 1)
+        yd = np.asarray(yd, float).reshape(len(yd), -1)
+        self.m, self.p = ud.shape[1], yd.shape[1]
+        self.n = self.p - self.m
+        Ti, N = s.t_ini, s.horizon
+        L = Ti + N
+        U, E, Y = hankel(ud, L), hankel(ed, L), hankel(yd, L)
+        m, p = self.m, self.p
+        self.Up, self.Uf = U[:Ti * m], U[Ti * m:]
+        self.Ep, self.Ef = E[:Ti], E[Ti:]
+        self.Yp, self.Yf = Y[:Ti * p], Y[Ti * p:]
+        self.ng = U.shape[1]
+        inputs = np.vstack([U, E])
+        full = np.vstack([U, E, Y])
+        self.rank = {"inputs": int(np.linalg.matrix_rank(inputs)), "inputs_rows": inputs.shape[0],
+                     "full": int(np.linalg.matrix_rank(full)), "full_rows": full.shape[0],
+                     "columns": self.ng}
+        qy = np.tile(np.concatenate([np.full(self.n, s.weight_v), np.full(m, s.weight_s)]), N)
+        P = (self.Yf.T @ (qy[:, None] * self.Yf) + s.weight_u * (self.Uf.T @ self.Uf)
+             + s.lambda_g * np.eye(self.ng) + s.lambda_y * (self.Yp.T @ self.Yp))
+        self.P = P  # the reference's quadprog scale (0.5 g'Pg): same minimiser, same tolerances
+        s_rows = np.array([k * p + self.n + c for k in range(N) for c in range(m)], dtype=int)
+        self.A = np.vstack([self.Up, self.Ep, self.Ef, self.Uf, self.Yf[s_rows]])
+        self.n_eq = Ti * m + Ti + N
+        self.qp = DenseQP(backend, **(s.osqp if backend == "osqp" else {}))
+        rows = self.A.shape[0]
+        self.qp.setup(self.P, np.zeros(self.ng), self.A, np.full(rows, -np.inf), np.full(rows, np.inf))
+        self._u_lo = np.full(N * m, s.u_min)
+        self._u_hi = np.full(N * m, s.u_max)
+        self.g: np.ndarray | None = None
+
+    def solve(self, u_ini: np.ndarray, e_ini: np.ndarray, y_ini: np.ndarray,
+              s_lo: np.ndarray, s_hi: np.ndarray) -> tuple[np.ndarray, np.ndarray, QPResult]:
+        """One DeeP-LCC step.
+
+        Args:
+            u_ini: (Tini, m). e_ini: (Tini,). y_ini: (Tini, p) past samples.
+            s_lo, s_hi: (m,) bounds on each CAV's spacing error [m].
+        Returns:
+            u (N, m) planned inputs ``Uf g``, y (N, p) predicted outputs ``Yf g``, and
+            the solver result (u, y are None-free only when ``res.x`` exists).
+        """
+        N, m = self.s.horizon, self.m
+        y_col = np.asarray(y_ini, float).reshape(-1)
+        q = -self.s.lambda_y * (self.Yp.T @ y_col)
+        eq = np.concatenate([np.asarray(u_ini, float).reshape(-1), np.asarray(e_ini, float).reshape(-1),
+                             np.zeros(N)])
+        lo = np.concatenate([eq, self._u_lo, np.tile(np.asarray(s_lo, float), N)])
+        hi = np.concatenate([eq, self._u_hi, np.tile(np.asarray(s_hi, float), N)])
+        self.qp.update(q=q, l=lo, u=hi)
+        res = self.qp.solve()
+        if res.x is None:
+            return np.full((N, m), np.nan), np.full((N, self.p), np.nan), res
+        self.g = res.x
+        return (self.Uf @ res.x).reshape(N, m), (self.Yf @ res.x).reshape(N, self.p), res
+
+    def predict(self, u_ini: np.ndarray, e_ini: np.ndarray, y_ini: np.ndarray,
+                u_f: np.ndarray, e_f: np.ndarray) -> np.ndarray:
+        """Fundamental-lemma prediction (no regularisation): the least-norm g with
+        ``[Up;Ep;Yp;Uf;Ef] g = [u_ini;e_ini;y_ini;u_f;e_f]``; returns ``Yf g`` (N, p)."""
+        M = np.vstack([self.Up, self.Ep, self.Yp, self.Uf, self.Ef])
+        b = np.concatenate([np.ravel(u_ini), np.ravel(e_ini), np.ravel(y_ini), np.ravel(u_f), np.ravel(e_f)])
+        g = np.linalg.lstsq(M, b, rcond=None)[0]
+        return (self.Yf @ g).reshape(self.s.horizon, self.p)

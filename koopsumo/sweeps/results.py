@@ -1,0 +1,147 @@
+"""One row per run (its parameters and metrics), completed-run lookup, the results table.
+
+Row columns, in order: ``run_id``, ``status`` (``ok`` ran now, ``cached`` found complete
+on disk, ``failed``, ``not_run`` when the sweep was interrupted first), ``error`` (one
+line), the sweep's varied parameters under their dotted keys, then the metrics:
+
+- ``v_std`` [m/s], ``h_std`` [m], ``max_abs_accel`` [m/s^2], ``min_gap`` [m],
+  ``min_ttc`` [s], ``mean_speed`` [m/s], ``collisions``, ``emergency_brakes``,
+  ``safety_interventions``, ``solver_failures``, ``fuel_l``, ``co2_g``;
+- controller time per step [ms] from metrics.json: ``ctrl_<phase>_median_ms`` and
+  ``ctrl_<phase>_p99_ms`` for phase in encode, assemble, solve, total; and from
+  timings.csv: ``ctrl_total_mean_ms`` and ``act_mean_ms`` / ``act_p99_ms`` (wall time of
+  the controller's ``act`` call as the runner measured it, the same for every controller);
+- ``wall_s``, ``real_time_factor``, ``steps``, ``duration_s``, ``n_vehicles``, ``n_cav``,
+  ``teleports``, ``partial``; further scalar entries of metrics.json (controller
+  summaries) follow; ``out_dir`` last.
+"""
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from koopsumo.sweeps.spec import RunTask
+
+METRIC_COLUMNS = (
+    "v_std", "h_std", "max_abs_accel", "min_gap", "min_ttc", "mean_speed", "collisions",
+    "emergency_brakes", "safety_interventions", "solver_failures", "fuel_l", "co2_g",
+    "ctrl_total_median_ms", "ctrl_total_p99_ms", "ctrl_total_mean_ms", "act_mean_ms", "act_p99_ms",
+    "ctrl_encode_median_ms", "ctrl_encode_p99_ms", "ctrl_assemble_median_ms", "ctrl_assemble_p99_ms",
+    "ctrl_solve_median_ms", "ctrl_solve_p99_ms",
+    "wall_s", "real_time_factor", "steps", "duration_s", "n_vehicles", "n_cav", "teleports", "partial",
+)
+#: metrics.json entries that are not one number per run
+_SKIP = {"controller_ms", "events", "v_std_per_vehicle", "vehicle_order", "out_dir", "error"}
+
+
+def one_line(exc: BaseException) -> str:
+    """``Type: first line of the message`` (at most 300 characters)."""
+    text = str(exc).strip().splitlines()
+    return f"{type(exc).__name__}: {text[0] if text else ''}"[:300]
+
+
+def read_metrics(run_dir: Path) -> dict[str, Any] | None:
+    """metrics.json of a run folder, or None when absent or unreadable."""
+    try:
+        return json.loads((run_dir / "metrics.json").read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def find_complete(runs_dir: Path, task: RunTask) -> Path | None:
+    """The folder holding a finished (``partial: false``) run of this task's scenario:
+    its own folder, or any ``*-<hash>`` folder another sweep left in ``runs_dir``."""
+    own = Path(task.out_dir)
+    candidates = [own] + sorted(p for p in runs_dir.glob(f"*-{task.run_hash}") if p != own)
+    for path in candidates:
+        if path.name.startswith("."):
+            continue
+        m = read_metrics(path)
+        if m is not None and m.get("partial") is False:
+            return path
+    return None
+
+
+def _timing_stats(run_dir: Path) -> dict[str, float | None]:
+    try:
+        t = pd.read_csv(run_dir / "timings.csv")
+    except (OSError, ValueError):
+        return {}
+    out: dict[str, float | None] = {}
+    if "total_ms" in t and len(t):
+        out["ctrl_total_mean_ms"] = float(np.nanmean(t["total_ms"].to_numpy(float)))
+    if "act_ms" in t and len(t):
+        act = t["act_ms"].to_numpy(float)
+        out["act_mean_ms"] = float(np.nanmean(act))
+        out["act_p99_ms"] = float(np.nanpercentile(act, 99))
+    return out
+
+
+def _scalar(v: Any) -> bool:
+    return v is None or isinstance(v, (bool, int, float, str))
+
+
+def make_row(task: RunTask, status: str, metrics: dict[str, Any] | None = None,
+             run_dir: Path | None = None, error: str | None = None) -> dict[str, Any]:
+    """The table row of one run."""
+    row: dict[str, Any] = {"run_id": task.run_id, "status": status, "error": error}
+    for k, v in task.params.items():
+        row[k] = v if _scalar(v) else json.dumps(v, sort_keys=True)
+    m = metrics or {}
+    if m.get("partial") and status != "failed":
+        status = row["status"] = "failed"
+    if m.get("error") and not row["error"]:
+        row["error"] = str(m["error"]).splitlines()[0][:300]
+    metric_part: dict[str, Any] = {c: None for c in METRIC_COLUMNS}
+    for phase, stats in (m.get("controller_ms") or {}).items():
+        for stat in ("median", "p99"):
+            metric_part[f"ctrl_{phase}_{stat}_ms"] = (stats or {}).get(stat)
+    if run_dir is not None and metrics is not None:
+        metric_part.update(_timing_stats(run_dir))
+    for k, v in m.items():
+        if k not in _SKIP and _scalar(v) and not k.startswith("ctrl_"):
+            metric_part[k] = v
+    for k, v in metric_part.items():
+        row[f"m_{k}" if k in row else k] = v
+    row["out_dir"] = str(run_dir) if run_dir is not None else task.out_dir
+    return row
+
+
+def results_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
+    """Rows -> table; a column that mixes numbers and text is stored as text."""
+    df = pd.DataFrame(rows)
+    for col in df.columns:
+        s = df[col]
+        if s.dtype != object:
+            continue
+        kinds = {type(v) for v in s if v is not None and not (isinstance(v, float) and np.isnan(v))}
+        if kinds <= {bool}:
+            df[col] = s.astype("boolean")
+        elif kinds <= {int, float, bool} and kinds:
+            df[col] = pd.to_numeric(s)
+        elif kinds - {str}:
+            df[col] = s.map(lambda v: None if v is None else str(v))
+    return df
+
+
+def write_table(df: pd.DataFrame, out: Path, stem: str = "results") -> list[Path]:
+    """Write ``<out>/<stem>.csv`` and ``.parquet`` atomically (temp name, then rename)."""
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    tmp_csv = out / f".{stem}.csv.tmp"
+    df.to_csv(tmp_csv, index=False)
+    os.replace(tmp_csv, out / f"{stem}.csv")
+    written.append(out / f"{stem}.csv")
+    try:
+        tmp_pq = out / f".{stem}.parquet.tmp"
+        df.to_parquet(tmp_pq, index=False)
+        os.replace(tmp_pq, out / f"{stem}.parquet")
+        written.append(out / f"{stem}.parquet")
+    except ImportError:
+        pass  # no pyarrow: CSV only
+    return written

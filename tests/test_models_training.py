@@ -1,0 +1,70 @@
+"""One-epoch CPU training smoke test on a tiny config, resume, config validation."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+import torch
+import yaml
+
+from koopsumo.data.events import write_events
+from koopsumo.data.synthetic import synthetic_events
+from koopsumo.errors import ConfigError
+from koopsumo.models.config import load_run_config
+from koopsumo.models.export import load_model
+from koopsumo.models.training import train
+
+torch.set_num_threads(1)  # robust on a shared, oversubscribed CPU
+
+
+def _config(tmp: Path, **over: object) -> Path:
+    write_events(synthetic_events(12, 70), tmp / "events.parquet")
+    cfg = {
+        "name": "tiny", "variant": "AdapKoopnet",
+        "model": {"d_model": 16, "d_att": 4, "n_heads": 2},
+        "data": {"type": "events", "path": "events.parquet", "stride": 2, "max_train_windows": 64, "max_eval_windows": 64},
+        "training": {"epochs": 1, "lr": 1e-3, "batch_size": 32, "seed": 0},
+        "out_dir": "models", "work_dir": "work",
+    }
+    cfg.update(over)
+    p = tmp / "train.yaml"
+    p.write_text(yaml.safe_dump(cfg))
+    return p
+
+
+def test_one_epoch_smoke_and_resume(tmp_path: Path) -> None:
+    cfg_path = _config(tmp_path)
+    out = train(load_run_config(cfg_path), command="pytest smoke")
+    card = json.loads((out / "card.json").read_text())
+    assert card["variant"] == "AdapKoopnet" and card["command"] == "pytest smoke"
+    assert card["training"]["epochs_done"] == 1 and len(card["training"]["log"]) == 1
+    assert set(card["test_metrics"]) >= {"v_0.6s", "v_1.8s", "v_avg", "h_avg", "windows"}
+    assert card["training_data"]["windows"]["train"] == 64
+    em = load_model(out, backend="numpy")
+    assert em.d == 16 and em.C.shape == (3, 16)
+    # resume: a second epoch continues from the saved state, not from scratch
+    out2 = train(load_run_config(cfg_path, {"training.epochs": 2}), resume=True, command="pytest resume")
+    card2 = json.loads((out2 / "card.json").read_text())
+    log = card2["training"]["log"]
+    assert [e["epoch"] for e in log] == [1, 2]
+    assert log[0] == card["training"]["log"][0]
+
+
+def test_seeded_training_is_reproducible(tmp_path: Path) -> None:
+    cfg_path = _config(tmp_path, variant="Koopnet", work_dir="w1")
+    a = json.loads((train(load_run_config(cfg_path)) / "card.json").read_text())
+    cfg_path = _config(tmp_path, variant="Koopnet", work_dir="w2")
+    b = json.loads((train(load_run_config(cfg_path)) / "card.json").read_text())
+    assert a["training"]["log"][0]["L_P"] == pytest.approx(b["training"]["log"][0]["L_P"], rel=1e-6)
+
+
+@pytest.mark.parametrize("over, msg", [
+    ({"variant": "BigKoop"}, "unknown variant"),
+    ({"bogus": 1}, "bogus"),
+    ({"training": {"epochs": 0}}, "epochs"),
+    ({"data": {"type": "ftp", "path": "x"}}, "data.type"),
+])
+def test_config_validation(tmp_path: Path, over: dict, msg: str) -> None:
+    with pytest.raises(ConfigError, match=msg):
+        load_run_config(_config(tmp_path, **over))
