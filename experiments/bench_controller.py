@@ -68,7 +68,7 @@ def run_case(yaml_name: str, overrides: list[str], params: dict, args: argparse.
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--model", default=str(ROOT / "trained_models" / "adapkoopnet"))
+    p.add_argument("--model", default=str(ROOT / "trained_models" / "AdapKoopnet"))
     p.add_argument("--duration", type=float, default=30.0, help="simulated seconds per case")
     p.add_argument("--threads", type=int, default=1, help="BLAS threads (0: leave as is)")
     p.add_argument("--linear-idm", action="store_true", help="linearised-IDM model instead of a trained one")

@@ -28,7 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--model", default=str(ROOT / "trained_models" / "adapkoopnet"))
+    p.add_argument("--model", default=str(ROOT / "trained_models" / "AdapKoopnet"))
     p.add_argument("--linear-idm", action="store_true")
     p.add_argument("--scenario", default=str(ROOT / "sumo_scenarios" / "small.yaml"))
     p.add_argument("--duration", type=float, default=60.0)

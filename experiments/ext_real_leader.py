@@ -22,7 +22,7 @@ def main() -> None:
     raw, folder, notes = pl.prepare("real_leader", args)
     df = pl.run(EXP, raw, folder, args)
     report(EXP, df, pl.exp_dir(EXP, args), "Extension — penetration sweep behind the OpenACC leader trace",
-           notes + ["0 %: no CAV, so the controller is 'none'"], "real_leader")
+           notes + ["0 %: no CAV, so the controller is 'none'"], "real_leader", t_from=0.0)
 
 
 if __name__ == "__main__":

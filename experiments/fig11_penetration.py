@@ -23,7 +23,7 @@ import pandas as pd
 import paperlib as pl
 
 EXP = "fig11_penetration"
-COLS = ("v_std", "h_std", "max_abs_accel", "min_gap", "collisions", "safety_interventions",
+COLS = ("v_std", "h_std", "v_std_veh", "h_std_veh", "max_abs_accel", "min_gap", "collisions", "safety_interventions",
         "solver_failures", "act_mean_ms", "wall_s")
 
 
@@ -31,6 +31,7 @@ def metric_rows(agg: pd.DataFrame, key: str, key_name: str, fmt_key=lambda v: v)
     return [{key_name: fmt_key(r[key]),
              "v_std [m/s]": pl.fmt(r["v_std_mean"], r["v_std_min"], r["v_std_max"], 3),
              "h_std [m]": pl.fmt(r["h_std_mean"], r["h_std_min"], r["h_std_max"], 3),
+             "per-vehicle v / h std [m/s, m]": f"{r['v_std_veh_mean']:.3f} / {r['h_std_veh_mean']:.3f}",
              "max abs a [m/s²]": pl.fmt(r["max_abs_accel_mean"], r["max_abs_accel_min"], r["max_abs_accel_max"], 2),
              "min gap [m]": pl.fmt(r["min_gap_mean"], r["min_gap_min"], r["min_gap_max"], 1),
              "collisions": f"{r['collisions_max']:.0f}",
@@ -56,11 +57,13 @@ def per_vehicle_plot(ax: plt.Axes, df: pd.DataFrame, key: str, fmt_key) -> None:
     ax.legend(fontsize=8)
 
 
-def report(exp: str, df: pd.DataFrame, d: Path, title: str, notes: list[str], fig_prefix: str) -> pd.DataFrame:
+def report(exp: str, df: pd.DataFrame, d: Path, title: str, notes: list[str], fig_prefix: str,
+           t_from: float = 4.8) -> pd.DataFrame:
     """Table, time-space panels, metrics-vs-penetration and per-vehicle plots of a
     penetration sweep (column ``vehicles.penetration``)."""
     key = "vehicles.penetration"
     pct = lambda v: f"{100 * float(v):.0f} %"  # noqa: E731
+    df = pl.with_per_vehicle_std(df, t_from)
     agg = pl.spread(df, [key], COLS).sort_values(key)
     pl.write_tables(d, agg, metric_rows(agg, key, "penetration", pct), title, notes, df)
     runs = [(f"{pct(p)} CAVs", run) for p in sorted(df[key].unique()) if (run := pl.first_seed_run(df, **{key: p}))]

@@ -28,6 +28,7 @@ def main() -> None:
     raw, folder, notes = pl.prepare("communication", args)
     df = pl.run(EXP, raw, folder, args)
     d = pl.exp_dir(EXP, args)
+    df = pl.with_per_vehicle_std(df, 4.8)
     agg = pl.spread(df, ["label", KEY], COLS).sort_values(["label", KEY])
     agg["case"] = agg["label"] + " @ " + (100 * agg[KEY]).round().astype(int).astype(str) + " %"
     pl.write_tables(d, agg, metric_rows(agg, "case", "communication @ penetration"),

@@ -26,6 +26,7 @@ def main() -> None:
     raw, folder, notes = pl.prepare("placement", args)
     df = pl.run(EXP, raw, folder, args)
     d = pl.exp_dir(EXP, args)
+    df = pl.with_per_vehicle_std(df, 4.8)
     agg = pl.spread(df, [KEY], COLS)
     pl.write_tables(d, agg, metric_rows(agg, KEY, "placement"), "Fig. 13 — CAV placement at 10 % (50 vehicles)",
                     notes + ["front/middle/rear/uniform fix the CAV slots; the seed changes the truck positions"], df)

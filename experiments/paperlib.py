@@ -247,6 +247,22 @@ def per_vehicle_std(df: pd.DataFrame) -> dict[str, list[np.ndarray]]:
     return out
 
 
+def with_per_vehicle_std(df: pd.DataFrame, t_from: float) -> pd.DataFrame:
+    """Add ``v_std_veh`` and ``h_std_veh``: the mean over followers of each vehicle's own
+    speed / gap std after ``t_from`` [s]. Unlike the pooled v_std / h_std, these do not
+    count the fixed difference between car and truck equilibrium gaps as oscillation."""
+    out = df.copy()
+    for col in ("v_std_veh", "h_std_veh"):
+        out[col] = np.nan
+    for i, r in out[out["status"].isin(["ok", "cached"])].iterrows():
+        tr = trajectories(r["out_dir"])
+        fol = tr[(tr["role"] != "head") & (tr["t"] >= t_from - 1e-9)]
+        per = fol.groupby("id")[["speed", "gap"]].std(ddof=0)
+        out.loc[i, "v_std_veh"] = float(per["speed"].mean())
+        out.loc[i, "h_std_veh"] = float(per["gap"].mean())
+    return out
+
+
 def first_seed_run(df: pd.DataFrame, **match: Any) -> str | None:
     """Run folder of the lowest-seed finished run matching ``column=value`` pairs."""
     ok = df[df["status"].isin(["ok", "cached"])]

@@ -35,6 +35,7 @@ def main() -> None:
     raw, folder, notes = pl.prepare("deployment", args, grid={KEY: deployed} if deployed else None)
     df = pl.run(EXP, raw, folder, args)
     d = pl.exp_dir(EXP, args)
+    df = pl.with_per_vehicle_std(df, 4.8)
     agg = pl.spread(df, [KEY], COLS).sort_values(KEY)
     base = agg[agg[KEY] == 0]
     v0 = float(base["v_std_mean"].iloc[0]) if len(base) else float("nan")
@@ -48,6 +49,7 @@ def main() -> None:
                      "paper v_std": f"{pv:.2f}",
                      "h_std [m]": pl.fmt(r["h_std_mean"], r["h_std_min"], r["h_std_max"], 2),
                      "paper h_std": f"{ph:.2f}",
+                     "per-vehicle v / h std": f"{r['v_std_veh_mean']:.2f} / {r['h_std_veh_mean']:.2f}",
                      "v_std change vs 0": f"{100 * (r['v_std_mean'] / v0 - 1):+.1f} %",
                      "paper v_std change": f"{100 * (pv / PAPER[0][0] - 1):+.1f} %",
                      "h_std change vs 0": f"{100 * (r['h_std_mean'] / h0 - 1):+.1f} %",

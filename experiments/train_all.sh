@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerate the SUMO training data and every shipped model (about 40 min on 2 CPU cores).
+# Regenerate the SUMO training data and every shipped model (about 20 min on an idle 2-core CPU with threads: 1; data 2 min).
 # Usage: bash experiments/train_all.sh [--skip-data]
 set -euo pipefail
 cd "$(dirname "$0")/.."

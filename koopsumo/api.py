@@ -6,7 +6,7 @@
     traci.start(["sumo", "-c", "my.sumocfg", "--step-length", "0.12"])
     kc = KoopsumoController({"controller": {"type": "adapkooppc"},
                              "sumo": {"cav": {"vtype": "cav"}, "communication_range": 150}},
-                            model="trained_models/adapkoopnet")
+                            model="trained_models/AdapKoopnet")
     while traci.simulation.getMinExpectedNumber() > 0:
         systems = kc.observe(traci)              # local systems, one Observation each
         commands = kc.act(systems)               # {cav_id: speed [m/s]}, safety-filtered

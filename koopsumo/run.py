@@ -6,6 +6,14 @@ Bad input: one line on stderr, exit status 2, nothing written.
 """
 from __future__ import annotations
 
+import os
+
+# One BLAS / OpenMP thread per process, unless the user chose otherwise: the per-step
+# encoder and QP are small, extra threads only contend (measured: 8 ms vs 594 ms encode
+# under load), and sweeps run one process per core. Set before numpy / torch import.
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
 import argparse
 import sys
 from pathlib import Path

@@ -37,7 +37,11 @@ def test_every_variant_builds_and_trains_one_step(name: str) -> None:
     m = small(name).train()
     xw, es, vl = batch()
     terms = m.loss_terms(xw, es, vl, lc_windows=2)
-    assert set(terms) == ({"L_C", "L_P", "L_E"} if VARIANTS[name].kind == "koopman" else {"L_P"})
+    if VARIANTS[name].state_in_koopman:
+        expected = {"L_P", "L_E"}  # C = [I, 0] fixed: L_C is identically 0
+    else:
+        expected = {"L_C", "L_P", "L_E"} if VARIANTS[name].kind == "koopman" else {"L_P"}
+    assert set(terms) == expected
     loss = sum(terms.values())
     loss.backward()
     assert torch.isfinite(loss)
@@ -187,3 +191,36 @@ def test_other_linear_variants_export(tmp_path: Path, name: str) -> None:
         em = load_model(out, backend=backend)
         np.testing.assert_allclose(em.predict(w.history(), w.v_leader()), predict_physical(m, norm, w),
                                    rtol=1e-4, atol=1e-3)
+
+
+def test_state_inclusive_variant_export(tmp_path: Path) -> None:
+    """AdapKoopnet-S: s = [es / es_scale, g], C = [I, 0] fixed (physical: [diag(es_scale), 0]);
+    every backend's encoder + exported A, B, C reproduce the torch multi-step prediction."""
+    w = build_windows(synthetic_events(3, 60), stride=3)
+    norm = Normalizer.fit(w)
+    m = small("AdapKoopnet-S")
+    m.set_normalization(norm.x_mean, norm.x_std, norm.es_scale)
+    assert not any(n.startswith("C.") for n, _ in m.named_parameters())  # C not trained
+    with torch.no_grad():
+        m.B.weight.mul_(10)
+    out = save_model(m, tmp_path / "aks", {"variant": "AdapKoopnet-S", "normalization": norm.to_dict()})
+    ref = predict_physical(m, norm, w)
+    for backend in ("numpy", "torch", "jit", "fast"):
+        em = load_model(out, backend=backend)
+        assert em.A.shape == (32, 32) and em.B.shape == (32, 1) and em.C.shape == (3, 32)
+        np.testing.assert_allclose(em.C[:, :3], np.diag(norm.es_scale), rtol=1e-12)
+        assert np.all(em.C[:, 3:] == 0)
+        s = em.encode(w.history())
+        es_T = w.es()[:, 0]  # exact, linear reconstruction of [h, v, dv] at T
+        np.testing.assert_allclose(s @ em.C.T, es_T, rtol=1e-5, atol=1e-4)
+        got = em.predict(w.history(), w.v_leader())
+        np.testing.assert_allclose(got, ref, rtol=1e-4, atol=1e-3 * np.abs(ref).max())
+
+
+def test_save_model_replaces_folder_atomically(tmp_path: Path) -> None:
+    norm = Normalizer(np.zeros(5), np.ones(5), np.ones(3), 1.0)
+    out = save_model(small("Koopnet"), tmp_path / "k", {"normalization": norm.to_dict(), "description": "one"})
+    out = save_model(small("Koopnet"), tmp_path / "k", {"normalization": norm.to_dict(), "description": "two"})
+    assert json.loads((out / "card.json").read_text())["description"] == "two"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["k"]  # no .tmp / .old left behind
+    load_model(out, backend="numpy")

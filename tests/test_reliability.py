@@ -207,3 +207,38 @@ def test_truncated_and_binary_scenario_files(tmp_path):
         with pytest.raises(ConfigError) as ei:
             load_scenario(tmp_path / f)
         assert "\n" not in str(ei.value)
+
+
+class _Payload:
+    """Unpickling this creates a marker file: proof that code ran."""
+
+    def __init__(self, marker: str) -> None:
+        self.marker = marker
+
+    def __reduce__(self):
+        return (Path.touch, (Path(self.marker),))
+
+
+def test_loading_a_model_executes_no_code(tmp_path):
+    import pickle
+    import shutil
+
+    from koopsumo.errors import DataError
+    from koopsumo.models.export import load_model
+
+    root = Path(__file__).resolve().parents[1] / "trained_models" / "_dev_random"
+    bad = tmp_path / "evil"
+    shutil.copytree(root, bad)
+    marker = tmp_path / "code_ran"
+    (bad / "model.safetensors").write_bytes(pickle.dumps(_Payload(str(marker))))
+    with pytest.raises(DataError) as ei:
+        load_model(bad)
+    assert "\n" not in str(ei.value)
+    assert not marker.exists()
+    # a pickle beside valid weights is never opened either
+    shutil.rmtree(bad)
+    shutil.copytree(root, bad)
+    (bad / "model.pt").write_bytes(pickle.dumps(_Payload(str(marker))))
+    (bad / "extra.pkl").write_bytes(pickle.dumps(_Payload(str(marker))))
+    load_model(bad, backend="numpy")
+    assert not marker.exists()

@@ -62,6 +62,12 @@ from koopsumo.predictor.systems import split_systems
 
 __all__ = ["AdapKoopPC", "PARAMS", "REPO_ROOT", "check_model", "parse_params", "resolve_model_path"]
 
+def _torch_available() -> bool:
+    import importlib.util
+
+    return importlib.util.find_spec("torch") is not None
+
+
 @dataclass
 class _System:
     """One controlled system of the current chain."""
@@ -108,7 +114,10 @@ class AdapKoopPC:
         if model is None:
             from koopsumo.models.export import load_model
 
-            model = load_model(resolve_model_path(self.cfg["model"], scenario), backend=self.cfg["encoder_backend"])
+            backend = self.cfg["encoder_backend"]
+            if backend == "auto":  # fastest measured (docs/PERFORMANCE.md); numpy without torch
+                backend = "fast" if _torch_available() else "numpy"
+            model = load_model(resolve_model_path(self.cfg["model"], scenario), backend=backend)
         check_model(model)
         self.model = model
         self.A, self.B, self.C = (np.asarray(getattr(model, k), np.float64) for k in ("A", "B", "C"))

@@ -16,7 +16,7 @@ from koopsumo.errors import ConfigError, DataError
 from koopsumo.predictor.systems import COMMUNICATION, PARTITION
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
-DEFAULT_MODEL = "trained_models/adapkoopnet"
+DEFAULT_MODEL = "trained_models/AdapKoopnet"
 #: ``model: linear_idm``: the car IDM linearised at the initial speed, no training
 #: (:class:`koopsumo.predictor.linear_idm.LinearIdmKoopman`), a sanity reference
 LINEAR_IDM = "linear_idm"
@@ -25,7 +25,7 @@ LINEAR_IDM = "linear_idm"
 #: "bool", "path", "auto_pos" ('auto' or > 0), or a tuple of allowed strings
 PARAMS: dict[str, tuple[Any, Any]] = {
     "model": (DEFAULT_MODEL, "path"),  # trained_models/<name> (YAML folder, cwd, repo; any case) or linear_idm
-    "encoder_backend": ("auto", ("auto", "numpy", "jit", "torch")),  # load_model(backend=)
+    "encoder_backend": ("auto", ("auto", "numpy", "jit", "torch", "fast")),  # auto: fast (torch), else numpy
     "horizon": (10, "int"),  # N_P [steps]
     "q_cav_v": (10.0, "nonneg"),  # CAV speed tracking weight
     "q_hdv_dv": (20.0, "nonneg"),  # HDV speed-difference weight

@@ -3,7 +3,7 @@
 Example::
 
     name: AdapKoopnet               # model folder name under out_dir
-    variant: AdapKoopnet            # AdapKoopnet, S-AdapKoopnet, Koopnet, N-AdapKoopnet,
+    variant: AdapKoopnet            # AdapKoopnet, S-AdapKoopnet, Koopnet, N-AdapKoopnet, AdapKoopnet-S,
                                     # N-Koopnet, MLP, LSTM
     data: {type: sumo, path: ../data/sumo_events.parquet, max_train_windows: 40000}
     training: {epochs: 5, lr: 1.0e-3, lr_decay: 0.6, batch_size: 256, seed: 0}

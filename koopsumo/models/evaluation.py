@@ -86,7 +86,7 @@ def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_
         from koopsumo.models import plots as P
 
         P.plot_rmse_per_step(per_step, out / "fig5a_rmse_per_step.png")
-        main = _main_model(loaded)
+        main = _main_model(loaded, data_type)
         if main is not None:
             P.plot_pred_vs_true(preds[main], true, out / f"fig5b_pred_vs_true_{main}.png", main, step=w.F)
             model, norm, card = loaded[main]
@@ -101,8 +101,10 @@ def _data_path(card: dict) -> Any:
     return td.get("path") if isinstance(td, dict) else td
 
 
-def _main_model(loaded: dict) -> str | None:
-    for name in ("AdapKoopnet-OpenACC", "AdapKoopnet"):
+def _main_model(loaded: dict, data_type: str) -> str | None:
+    """The model the figures show: the field-tuned AdapKoopnet on field data, else AdapKoopnet."""
+    prefer = ("AdapKoopnet-OpenACC", "AdapKoopnet") if data_type == "field" else ("AdapKoopnet", "AdapKoopnet-OpenACC")
+    for name in prefer:
         if name in loaded:
             return name
     return next(iter(loaded), None)

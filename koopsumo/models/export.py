@@ -7,7 +7,9 @@ Layout of ``trained_models/<name>/``:
   float64 and PHYSICAL units: ``s(t+1) = A s(t) + B v_leader(t)`` with v_leader in
   m/s, and ``C s = [h m, v m/s, dv m/s]``. The network works on scaled quantities
   (v_leader / vl_scale, es / es_scale, no offsets), so ``B = B_n / vl_scale`` and
-  ``C = diag(es_scale) C_n`` exactly; ``A`` is unchanged.
+  ``C = diag(es_scale) C_n`` exactly; ``A`` is unchanged. For the state-inclusive
+  variant (``spec.state_in_koopman``, ``AdapKoopnet-S``) ``C_n = [I_3, 0]`` is fixed,
+  so ``C = [diag(es_scale), 0]``: s[:3] holds [h, v, dv] / es_scale.
 - ``card.json``: name, variant, resolved spec, dims, dt, P, F, normalisation,
   training data, test metrics, the command that made it.
 
@@ -20,6 +22,8 @@ backends (same outputs to float tolerance, checked by tests):
   ``optimize_for_inference``); fastest measured on this machine (see
   ``experiments/bench_models.py``). Nothing is unpickled: the trace is built here
   from the package's own module code and the safetensors weights.
+- ``"fast"``: :class:`koopsumo.models.fast_encoder.FastEncoder` (torch kernels, no
+  TorchScript, normalisation folded into the first layers; no per-batch-size warm-up).
 - ``"auto"`` (default): ``"jit"`` when torch imports, else ``"numpy"``.
 """
 from __future__ import annotations
@@ -89,10 +93,45 @@ def save_model(model: Any, out_dir: str | Path, card: dict[str, Any]) -> Path:
     (tmp / CARD_FILE).write_text(json.dumps(full, indent=2, default=float))
     for f in (tmp / WEIGHTS_FILE, tmp / CARD_FILE):
         os.chmod(f, 0o644)  # safetensors writes 0600; other tools/users read these
+    # swap in so that a reader never sees a half-written folder: on Linux one atomic
+    # renameat2(RENAME_EXCHANGE) of tmp and out (no moment without a model at all);
+    # elsewhere the old folder is renamed aside, the new one renamed in (a window of two
+    # rename syscalls without ``out``), then the old one deleted. A reader that already
+    # opened files of the old folder keeps reading them until it closes them.
+    if out.exists() and _exchange(tmp, out):
+        shutil.rmtree(tmp)  # now holds the previous model
+        return out
+    old = out.with_name(out.name + ".old")
+    if old.exists():
+        shutil.rmtree(old)
     if out.exists():
-        shutil.rmtree(out)
-    tmp.replace(out)
+        out.replace(old)
+    try:
+        tmp.replace(out)
+    except OSError:
+        if old.exists() and not out.exists():
+            old.replace(out)  # put the previous model back
+        raise
+    if old.exists():
+        shutil.rmtree(old)
     return out
+
+
+def _exchange(a: Path, b: Path) -> bool:
+    """Atomically swap two paths (Linux renameat2 RENAME_EXCHANGE); False if unsupported."""
+    import ctypes
+    import sys
+
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        fn = libc.renameat2
+    except (OSError, AttributeError):
+        return False
+    AT_FDCWD, RENAME_EXCHANGE = -100, 2
+    fn.argtypes = [ctypes.c_int, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_uint]
+    return fn(AT_FDCWD, os.fsencode(a), AT_FDCWD, os.fsencode(b), RENAME_EXCHANGE) == 0
 
 
 def read_card(path: str | Path) -> dict[str, Any]:
@@ -136,11 +175,11 @@ class ExportedModel:
         card = read_card(path)
         if not card.get("linear_koopman", False):
             raise DataError(f"model {path}: {card.get('variant', '?')} has no linear decoder; "
-                            "only AdapKoopnet, S-AdapKoopnet and Koopnet export A, B, C")
+                            "only AdapKoopnet, S-AdapKoopnet, Koopnet and AdapKoopnet-S export A, B, C")
         if backend == "auto":
             backend = "jit" if _torch_available() else "numpy"
-        if backend not in ("numpy", "torch", "jit"):
-            raise DataError(f"load_model: backend {backend!r}; allowed: auto, numpy, torch, jit")
+        if backend not in ("numpy", "torch", "jit", "fast"):
+            raise DataError(f"load_model: backend {backend!r}; allowed: auto, numpy, torch, jit, fast")
         w = read_weights(path)
         self.card, self.name, self.backend = card, str(card.get("name", path.name)), backend
         self.d, self.P, self.F, self.dt = int(card["d"]), int(card["P"]), int(card["F"]), float(card["dt"])
@@ -158,7 +197,8 @@ class ExportedModel:
         from koopsumo.models.numpy_encoder import NumpyEncoder
 
         self._np_enc = NumpyEncoder(w, card["spec"])
-        if tuple(w["fuse.lin.weight"].shape)[0] != 2 * self.d:
+        n_g = self.d - 3 if card["spec"].get("state_in_koopman", False) else self.d
+        if tuple(w["fuse.lin.weight"].shape)[0] != 2 * n_g:
             raise DataError(f"model {path}: encoder output width does not match d={self.d}")
         self._torch = None
         self._jit = None
@@ -166,6 +206,11 @@ class ExportedModel:
             self._torch = _torch_module(card, w)
         if backend == "jit":
             self._jit = _jit_encoder(self._torch, self.P)
+        self._fast = None
+        if backend == "fast":
+            from koopsumo.models.fast_encoder import FastEncoder
+
+            self._fast = FastEncoder(w, card["spec"], self.x_mean, self.x_std)
 
     def _check(self, x: np.ndarray) -> np.ndarray:
         x = np.asarray(x)
@@ -187,7 +232,12 @@ class ExportedModel:
     def encode_with_probs(self, x: np.ndarray, scenario_probs: np.ndarray | None = None
                           ) -> tuple[np.ndarray, np.ndarray | None]:
         """As :meth:`encode`, also returning scenario probabilities (n, K) (None for Koopnet)."""
+        if self._fast is not None and scenario_probs is None:
+            return self._fast.encode_with_probs(x)
         xn = self._check(x)
+        if self._fast is not None:  # forced scenario mix (diagnostics): the numpy path
+            s, p = self._np_enc(xn, scenario_probs)
+            return s.astype(np.float64), p
         if self._torch is not None:
             import torch
 

@@ -1,7 +1,7 @@
 """Pure-numpy forward pass of the Koopman encoder (inference only, no torch).
 
 Mirrors :meth:`koopsumo.models.koopnet.KoopmanNet.encode` in eval mode (dropout off)
-operation by operation, in float32, for the online controller: at batch sizes of a
+operation by operation (state-inclusive variant included), in float32, for the online controller: at batch sizes of a
 platoon (8-50 vehicles) the per-op overhead of eager torch dominates, and numpy with
 BLAS matmuls is faster (measured in ``experiments/bench_models.py``). A test checks
 that both give the same s to float tolerance.
@@ -36,8 +36,12 @@ def expected_shapes(spec: dict) -> dict[str, tuple[int, ...]]:
     for i in range(spec["ese_layers"]):
         shp[f"ese.net.{2 + 3 * i}.weight"] = (D, D)
         shp[f"ese.net.{2 + 3 * i}.bias"] = (D,)
-    shp["fuse.lin.weight"] = (2 * d, 2 * D if spec["adaptive"] else D)
-    shp["fuse.lin.bias"] = (2 * d,)
+    g = d - 3 if spec.get("state_in_koopman", False) else d  # GLU feature width
+    shp["fuse.lin.weight"] = (2 * g, 2 * D if spec["adaptive"] else D)
+    shp["fuse.lin.bias"] = (2 * g,)
+    if spec.get("state_in_koopman", False):  # s = [es / es_scale, g]: es = xn[es] * w + b
+        shp["es_in_w"] = (3,)
+        shp["es_in_b"] = (3,)
     if spec["adaptive"]:
         shp.update({"ite.lin.weight": (D, 5), "ite.lin.bias": (D,), "dsr.se": (D,),
                     "dsr.head.weight": (K, D), "dsr.head.bias": (K,), "dcse.w_fc": (D, K)})
@@ -125,4 +129,7 @@ class NumpyEncoder:
             z = np.concatenate([dc, z], axis=-1)
         g = z @ w["fuse.lin.weight"] + w["fuse.lin.bias"]
         a_, b_ = np.split(g, 2, axis=-1)
-        return a_ / (1.0 + np.exp(-b_)), probs
+        s = a_ / (1.0 + np.exp(-b_))
+        if spec.get("state_in_koopman", False):  # state-inclusive: s = [es / es_scale, g]
+            s = np.concatenate([xn[:, -1, ES_INDEX] * w["es_in_w"] + w["es_in_b"], s], axis=-1)
+        return s, probs

@@ -88,7 +88,10 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
     init_norm = Normalizer.from_dict(init_card["normalization"]) if init_card else None
     parts, norm, data_desc = prepare_data(cfg, init_norm)
     spec = replace(VARIANTS[cfg.variant], **cfg.model) if cfg.model else VARIANTS[cfg.variant]
-    model = build_model(spec).to(device)
+    model = build_model(spec)
+    if hasattr(model, "set_normalization"):  # state-inclusive variant: es -> es / es_scale
+        model.set_normalization(norm.x_mean, norm.x_std, norm.es_scale)
+    model = model.to(device)
     if init_model is not None:
         try:
             model.load_state_dict(init_model.state_dict())

@@ -20,7 +20,10 @@ Nothing here forms powers of A_S. Every product with A_S is one batched step of 
 chain (``A @ [s_1 ... s_nh]`` as a single matmul plus the leader couplings), so
 Gamma (N_P Markov blocks of G impulse responses) costs O(N_P n d^2 G) once per
 composition, and the free response ``Phi S(t) + psi v_0`` costs O(N_P n d^2) per
-step without ever storing Phi (about 1500 x 5000 at 50 vehicles). ``phi()`` and
+step without ever storing Phi (about 1500 x 5000 at 50 vehicles). Per step the free
+response goes through :class:`koopsumo.predictor.free_response.FreeResponseMap`
+(own responses of all vehicles in one GEMM, leader couplings as one sparse banded
+product); the rollout stays as the reference (``free_response_rollout``). ``phi()`` and
 ``stacked()`` build the explicit matrices for tests and small systems.
 
 Cut chains: ``held`` lists the vehicles whose leader speed is held (default: vehicle 0
@@ -97,6 +100,7 @@ class CondensedPredictor:
         self.nS = int(sizes.sum())
         self.gamma = self._build_gamma()
         self.psi_unit = self._build_psi()
+        self._free_map = None  # FreeResponseMap, see free_response()
 
     # ---- one batched step of the chain ---------------------------------------------
     def _speeds(self, cav: np.ndarray, hdv: np.ndarray) -> np.ndarray:
@@ -183,6 +187,17 @@ class CondensedPredictor:
             hdv_s: (nh, d) Koopman states of the HDVs in composition order.
             v0: held leader speed [m/s], one per ``held`` position (a scalar for one).
         """
+        if self._free_map is None:  # built on first use: Gamma-only users never pay for it
+            from koopsumo.predictor.free_response import FreeResponseMap
+
+            self._free_map = FreeResponseMap(self)
+        return self._free_map(np.asarray(cav_x, float).reshape(self.G, 3),
+                              np.asarray(hdv_s, float).reshape(self.nh, self.d),
+                              np.asarray(v0, float).reshape(len(self.held)))
+
+    def free_response_rollout(self, cav_x: np.ndarray, hdv_s: np.ndarray, v0: float | np.ndarray) -> np.ndarray:
+        """:meth:`free_response` by the step-by-step batched rollout of the chain (the
+        reference the fast map is tested against)."""
         cav = np.asarray(cav_x, float).reshape(self.G, 3).T[:, :, None].copy()
         hdv = np.asarray(hdv_s, float).reshape(self.nh, self.d).T[:, :, None].copy()
         v0 = np.asarray(v0, float).reshape(len(self.held), 1)

@@ -120,9 +120,11 @@ def results_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
         if s.dtype != object:
             continue
         kinds = {type(v) for v in s if v is not None and not (isinstance(v, float) and np.isnan(v))}
+        if not kinds:
+            continue  # all empty (e.g. no run failed): left as nulls
         if kinds <= {bool}:
             df[col] = s.astype("boolean")
-        elif kinds <= {int, float, bool} and kinds:
+        elif kinds <= {int, float, bool}:
             df[col] = pd.to_numeric(s)
         elif kinds - {str}:
             df[col] = s.map(lambda v: None if v is None else str(v))
