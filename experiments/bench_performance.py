@@ -22,7 +22,8 @@ Side by side, in the same process on the same inputs (interleaved repeats, media
 - QP backends on QPs recorded in the loop: OSQP (the loop's own warm-started solve),
   DAQP (dense, from the PyPI package) and the paper's SciPy SLSQP on the identical
   condensed problem (same P, q, A, l, u, same warm start x0); for a batched
-  block-diagonal QP SLSQP solves each system's QP on its own (cheaper for it). Ratios
+  block-diagonal QP (per_cav) DAQP and SLSQP solve each system's QP on its own (cheaper
+  for them), the times summed. Ratios
   come from the same run, with the max |U| difference against OSQP.
 
 The machine is shared: every case records the load average before and after.
@@ -115,16 +116,20 @@ def compare_qps(recs: list[dict], ctrl, max_slsqp_vars: int) -> dict:
     systems = ctrl._groups[0].systems if ctrl._groups else []
     for rec in recs:
         osqp_ms.append(rec["ms"])
-        d = make_qp("daqp")
-        d.setup(rec["P"], rec["q"], rec["A"], rec["l"], rec["u"])
-        r = d.solve()
-        daqp_ms.append(r.solve_ms)
         nu = sum(s.problem.nu for s in systems)
-        U_idx = np.concatenate([np.arange(s.xs.start, s.xs.start + s.problem.nu) for s in systems])
-        if r.x is not None:
-            du_daqp.append(float(np.abs(r.x[U_idx] - rec["x"][U_idx]).max()))
-        parts = _split_blocks(rec, systems) if len(systems) > 1 else [
-            {**rec, "nu": nu}]
+        parts = _split_blocks(rec, systems) if len(systems) > 1 else [{**rec, "nu": nu}]
+        # dense DAQP on each system's QP (a dense 4000-variable block-diagonal QP would
+        # be a straw man); its time includes the per-call setup it needs
+        t_d, err_d = 0.0, 0.0
+        for p in parts:
+            d = make_qp("daqp")
+            d.setup(p["P"], p["q"], p["A"], p["l"], p["u"])
+            r = d.solve()
+            t_d += r.solve_ms
+            if r.x is not None:
+                err_d = max(err_d, float(np.abs(r.x[: p["nu"]] - p["x"][: p["nu"]]).max()))
+        daqp_ms.append(t_d)
+        du_daqp.append(err_d)
         if max(len(p["q"]) for p in parts) > max_slsqp_vars:
             continue
         tot, err = 0.0, 0.0
@@ -242,7 +247,7 @@ def run_case(spec: dict) -> dict:
         obs = sim.observe()
         ctrl.reset(obs)
         sim.take_control()
-        t_start = time.perf_counter()
+        t_start, c_start = time.perf_counter(), time.process_time()
         for k in range(sim.n_steps):
             t0 = time.perf_counter()
             clock[0] = k
@@ -257,9 +262,10 @@ def run_case(spec: dict) -> dict:
             if k == sim.n_steps // 2:
                 hist = obs.history[ctrl._hdv_pos, -ctrl.P:, :].copy()
         wall = time.perf_counter() - t_start
+        cpu = time.process_time() - c_start  # CPU seconds: what an unshared core would need
         collisions = sim.collisions
     out = {**{k: spec[k] for k in ("label", "n", "pen", "model")}, "params": spec["params"],
-           "steps": len(rows), "wall_s": wall, "rtf": len(rows) * sc.dt / wall, "collisions": collisions,
+           "steps": len(rows), "wall_s": wall, "cpu_s": cpu, "rtf": len(rows) * sc.dt / wall, "collisions": collisions,
            "first_total_ms": rows[0]["total_ms"], "n_systems": rows[-1]["n_systems"],
            "n_cav": int(sum(obs.is_cav)), "n_hdv_encoded": int(len(ctrl._hdv_pos)),
            "solver_failures": ctrl.summary()["solver_failures"],
@@ -354,7 +360,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--pens", default="0.1,0.2")
     p.add_argument("--model-small", default="trained_models/AdapKoopnet")
     p.add_argument("--model-large", default="trained_models/S-AdapKoopnet")
-    p.add_argument("--backend", default="fast", help="encoder backend of the controller")
+    p.add_argument("--backend", default="auto", help="encoder backend of the controller (auto: jit)")
     p.add_argument("--qp-samples", type=int, default=12, help="recorded QPs per case for the QP comparison")
     p.add_argument("--max-slsqp-vars", type=int, default=400, help="skip SLSQP on QPs with more variables")
     p.add_argument("--repeats", type=int, default=15)
@@ -377,7 +383,10 @@ def main(argv: list[str] | None = None) -> int:
             continue
         r = json.loads(line[0][7:])
         results.append(r)
+        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.out).write_text(json.dumps({"partial": True, "results": results}, indent=1))
         print(f"  {r['label']}: total {r['total_ms']['median']:.2f} ms median, RTF {r['rtf']:.1f}, "
+              f"loop wall {r['wall_s']:.1f} s / CPU {r['cpu_s']:.1f} s, "
               f"{time.perf_counter() - t:.0f} s, load {r['load'][0]:.1f}", flush=True)
     report(results)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)

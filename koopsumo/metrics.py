@@ -9,8 +9,11 @@ from ``trajectories.csv``:
   (amplification along the platoon).
 - ``max_abs_accel`` [m/s^2], ``min_gap`` [m], ``min_ttc`` [s] (over followers, whole run;
   TTC only where the follower is closing in), ``mean_speed`` [m/s].
-- ``emergency_brakes``: onsets of a deceleration of at least ``EMERGENCY_DECEL`` by a
-  follower (``emergency_brakes_cav`` counts those of CAVs).
+- ``emergency_brakes``: onsets of a deceleration of at least ``EMERGENCY_DECEL`` = 9 m/s^2
+  by a follower, SUMO's own definition (its emergencyDecel, which SUMO reports as
+  emergency braking); ``emergency_brakes_cav`` counts those of CAVs.
+- ``hard_brakes`` / ``hard_brakes_cav``: onsets of a deceleration of at least
+  ``HARD_DECEL`` = 6 m/s^2 (beyond the IDM's comfortable 4 and the MPC's bound of 6).
 """
 from __future__ import annotations
 
@@ -20,9 +23,11 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-#: deceleration that counts as emergency braking [m/s^2]: beyond the IDM comfortable
-#: decel (4) and the MPC's bound (6)
-EMERGENCY_DECEL = 6.0
+#: deceleration that counts as emergency braking [m/s^2]: SUMO's emergencyDecel (the
+#: vTypes keep its default 9), at which SUMO itself reports emergency braking
+EMERGENCY_DECEL = 9.0
+#: deceleration that counts as hard braking [m/s^2]: beyond the MPC's bound
+HARD_DECEL = 6.0
 
 
 def _finite_or_none(x: float) -> float | None:
@@ -47,13 +52,15 @@ def trajectory_metrics(traj: pd.DataFrame, t_disturbance: float = 0.0) -> dict[s
     ttc = (fol["gap"][mask] / closing[mask]).min() if mask.any() else math.inf
     out["min_ttc"] = _finite_or_none(ttc)
     out["mean_speed"] = float(fol["speed"].mean()) if len(fol) else None
-    # onsets per vehicle: a hard-braking step whose previous step was not one
     f2 = fol.sort_values(["id", "t"], kind="stable")
-    h2 = (f2["accel"] <= -EMERGENCY_DECEL).to_numpy()
     same = np.r_[False, f2["id"].to_numpy()[1:] == f2["id"].to_numpy()[:-1]]
-    onset = h2 & ~(np.r_[False, h2[:-1]] & same)
-    out["emergency_brakes"] = int(onset.sum())
-    out["emergency_brakes_cav"] = int((onset & (f2["role"].to_numpy() == "cav")).sum())
+    is_cav = f2["role"].to_numpy() == "cav"
+    for name, limit in (("emergency_brakes", EMERGENCY_DECEL), ("hard_brakes", HARD_DECEL)):
+        # onsets per vehicle: a braking step past the limit whose previous step was not one
+        h2 = (f2["accel"] <= -limit + 1e-9).to_numpy()
+        onset = h2 & ~(np.r_[False, h2[:-1]] & same)
+        out[name] = int(onset.sum())
+        out[f"{name}_cav"] = int((onset & is_cav).sum())
     return out
 
 

@@ -122,7 +122,7 @@ def run_scenario(sc: Scenario, out_dir: Path | None = None, progress: bool | Non
     if stage.exists():
         shutil.rmtree(stage)
     stage.mkdir(parents=True)
-    safety = SafetyFilter(**{k: v for k, v in sc.safety.model_dump().items()})
+    safety = SafetyFilter(**sc.safety.model_dump())
     wall0 = time.perf_counter()
     error: str | None = None
     old_handler = signal.signal(signal.SIGTERM, _on_sigterm) if _main_thread() else None

@@ -143,8 +143,8 @@ def test_slsqp_reference_agrees_with_osqp():
 
 
 def test_controller_fast_backend_same_commands(tmp_path):
-    """The controller's default encoder (auto -> fast) commands what the eager torch
-    encoder commands, on a hand-made observation."""
+    """The controller with the fast encoder commands what it commands with the eager
+    torch encoder, on a hand-made observation."""
     from koopsumo.data.windows import Normalizer
     from koopsumo.models.export import load_model, save_model
     from koopsumo.models.koopnet import VARIANTS, build_model
@@ -163,4 +163,4 @@ def test_controller_fast_backend_same_commands(tmp_path):
     assert cmds["torch"].keys() == cmds["fast"].keys()
     for k in cmds["torch"]:
         assert abs(cmds["torch"][k] - cmds["fast"][k]) < 1e-3
-    assert AdapKoopPC({"model": str(path)}, None).model.backend == "fast"
+    assert AdapKoopPC({"model": str(path), "encoder_backend": "fast"}, None).model.backend == "fast"

@@ -62,12 +62,6 @@ from koopsumo.predictor.systems import split_systems
 
 __all__ = ["AdapKoopPC", "PARAMS", "REPO_ROOT", "check_model", "parse_params", "resolve_model_path"]
 
-def _torch_available() -> bool:
-    import importlib.util
-
-    return importlib.util.find_spec("torch") is not None
-
-
 @dataclass
 class _System:
     """One controlled system of the current chain."""
@@ -114,10 +108,7 @@ class AdapKoopPC:
         if model is None:
             from koopsumo.models.export import load_model
 
-            backend = self.cfg["encoder_backend"]
-            if backend == "auto":  # fastest measured (docs/PERFORMANCE.md); numpy without torch
-                backend = "fast" if _torch_available() else "numpy"
-            model = load_model(resolve_model_path(self.cfg["model"], scenario), backend=backend)
+            model = load_model(resolve_model_path(self.cfg["model"], scenario), backend=self.cfg["encoder_backend"])
         check_model(model)
         self.model = model
         self.A, self.B, self.C = (np.asarray(getattr(model, k), np.float64) for k in ("A", "B", "C"))

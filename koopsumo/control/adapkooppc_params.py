@@ -25,7 +25,7 @@ LINEAR_IDM = "linear_idm"
 #: "bool", "path", "auto_pos" ('auto' or > 0), or a tuple of allowed strings
 PARAMS: dict[str, tuple[Any, Any]] = {
     "model": (DEFAULT_MODEL, "path"),  # trained_models/<name> (YAML folder, cwd, repo; any case) or linear_idm
-    "encoder_backend": ("auto", ("auto", "numpy", "jit", "torch", "fast")),  # auto: fast (torch), else numpy
+    "encoder_backend": ("auto", ("auto", "numpy", "jit", "torch", "fast")),  # load_model(backend=); jit, fast, onnxruntime measured alike (docs/PERFORMANCE.md)
     "horizon": (10, "int"),  # N_P [steps]
     "q_cav_v": (10.0, "nonneg"),  # CAV speed tracking weight
     "q_hdv_dv": (20.0, "nonneg"),  # HDV speed-difference weight

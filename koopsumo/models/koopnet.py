@@ -89,6 +89,15 @@ VARIANTS: dict[str, ModelSpec] = {
 }
 
 
+#: card.json note for state-inclusive models (written by training)
+STATE_INCLUSIVE_NOTE = (
+    "departure from the paper: state-inclusive Koopman state s = [h, v, dv scaled by es_scale, "
+    "GLU-fused features (d - 3)], decoder C = [I_3, 0] fixed (not trained; physical C = "
+    "[diag(es_scale), 0]), A and B learned and bias-free; loss L_P + L_E (L_C is identically 0). "
+    "A standard deep-Koopman choice (state-inclusive observables), made so that the linear "
+    "decoder reconstructs h, v, dv exactly and training shapes A, B for the MPC.")
+
+
 class FixedSelector(nn.Module):
     """The fixed decoder C = [I_3, 0] (a persistent buffer ``weight`` (3, d), not trained)."""
 
