@@ -242,3 +242,16 @@ def test_loading_a_model_executes_no_code(tmp_path):
     (bad / "extra.pkl").write_bytes(pickle.dumps(_Payload(str(marker))))
     load_model(bad, backend="numpy")
     assert not marker.exists()
+
+
+def test_own_network_broken_file_is_a_clear_error(tmp_path):
+    """A user's truncated network: one-line error, not a crash of the process."""
+    (tmp_path / "my.net.xml").write_text("<net version='1.20'><edge id='a'")
+    (tmp_path / "my.rou.xml").write_text("<routes></routes>")
+    sc = scenario_from_dict({"name": "own", "duration": 10,
+                             "sumo": {"net": "my.net.xml", "routes": ["my.rou.xml"], "cav": {"vtype": "cav"}}},
+                            tmp_path)
+    with pytest.raises(KoopsumoError) as ei:
+        run_scenario(sc, tmp_path / "out", progress=False)
+    assert "\n" not in str(ei.value)
+    assert not (tmp_path / "out" / "metrics.json").exists()

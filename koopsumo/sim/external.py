@@ -32,6 +32,7 @@ import sumolib
 
 from koopsumo.config import Scenario
 from koopsumo.errors import ConfigError, SimulationError
+from koopsumo.sim.session import start_libsumo
 
 #: file options of a .sumocfg that are copied into the output folder
 FILE_OPTIONS = ("net-file", "route-files", "additional-files")
@@ -201,11 +202,9 @@ class ExternalSession:
             cmd += ["--fcd-output", str(self.fcd_path), "--fcd-output.acceleration", "true", "--precision", "6"]
         if self.gui:
             cmd += ["--start", "true", "--quit-on-end", "true"]
-        try:
-            libsumo.start(cmd)
-        except Exception as exc:  # libsumo raises its own TraCIException / FatalTraCIError
-            msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-            raise SimulationError(f"SUMO failed to start: {msg}") from None
+        # the user's files are loaded once in a subprocess first: libsumo crashes the whole
+        # process on some broken inputs
+        start_libsumo(cmd, self.files.sumocfg, [])
         self._running = True
         return self
 

@@ -50,6 +50,18 @@ def preflight(sumocfg: Path, options: list[str]) -> None:
         raise SimulationError(f"SUMO failed to start: {errs[0].strip()}")
 
 
+def start_libsumo(cmd: list[str], sumocfg: Path, options: list[str]) -> None:
+    """Preflight the configuration, then ``libsumo.start(cmd)``; SimulationError on failure."""
+    import libsumo
+
+    preflight(sumocfg, options)
+    try:
+        libsumo.start(cmd)
+    except Exception as exc:  # libsumo raises its own TraCIException / FatalTraCIError
+        msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise SimulationError(f"SUMO failed to start: {msg}") from None
+
+
 class SumoSession:
     """One SUMO simulation of a scenario on the generated single-lane road.
 
@@ -103,11 +115,7 @@ class SumoSession:
                     "--precision", "6"]
         if self.gui:
             cmd += ["--start", "true", "--quit-on-end", "true"]
-        preflight(self.files.sumocfg, sumo_options(self.sc))
-        try:
-            libsumo.start(cmd)
-        except Exception as exc:  # libsumo raises its own TraCIException / FatalTraCIError
-            raise SimulationError(f"SUMO failed to start: {str(exc).strip().splitlines()[0] if str(exc) else type(exc).__name__}") from None
+        start_libsumo(cmd, self.files.sumocfg, sumo_options(self.sc))
         self._running = True
         # insert the platoon (depart = 0) and check that every vehicle departed
         self._set_head_speed(self.profile.speed(0.0))
