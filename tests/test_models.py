@@ -217,6 +217,46 @@ def test_state_inclusive_variant_export(tmp_path: Path) -> None:
         np.testing.assert_allclose(got, ref, rtol=1e-4, atol=1e-3 * np.abs(ref).max())
 
 
+def test_kinematic_variant_export(tmp_path: Path) -> None:
+    """AdapKoopnet-K: s = [h, v, dv, a (physical), g]; the h, v, dv rows of A, B are fixed
+    (not trained) to the exact one-step kinematics, C = [I_3, 0]; every backend's encoder
+    + exported A, B, C reproduce the torch multi-step prediction."""
+    w = build_windows(synthetic_events(3, 60), stride=3)
+    norm = Normalizer.fit(w)
+    m = small("AdapKoopnet-K")
+    m.set_normalization(norm.x_mean, norm.x_std, norm.es_scale, norm.vl_scale)
+    trained = {n for n, _ in m.named_parameters()}
+    assert "A.free" in trained and "B.free" in trained
+    assert not any(n in trained for n in ("A.fixed", "B.fixed", "C.weight"))  # fixed rows, C
+    assert tuple(m.A.free.shape) == (29, 32) and tuple(m.B.free.shape) == (29, 1)
+    with torch.no_grad():
+        m.B.free.mul_(10)
+    out = save_model(m, tmp_path / "akk", {"variant": "AdapKoopnet-K", "normalization": norm.to_dict(),
+                                           "dt": 0.12})
+    ref = predict_physical(m, norm, w)
+    dt = 0.12
+    A_kin = np.zeros((3, 32))
+    A_kin[0, :2] = [1.0, -dt]
+    A_kin[1, [1, 3]] = [1.0, dt]
+    A_kin[2, [1, 3]] = [-1.0, -dt]
+    for backend in ("numpy", "torch", "jit", "fast"):
+        em = load_model(out, backend=backend)
+        assert em.A.shape == (32, 32) and em.B.shape == (32, 1) and em.C.shape == (3, 32)
+        assert np.array_equal(em.A[:3], A_kin)  # exact kinematics, not float32 copies
+        assert np.array_equal(em.B[:3, 0], [dt, 0.0, 1.0])
+        assert np.array_equal(em.C, np.eye(3, 32))
+        s = em.encode(w.history())
+        raw = w.history()[:, -1]  # [v, h, dv, a, l]
+        np.testing.assert_allclose(s[:, :4], raw[:, [1, 0, 2, 3]], rtol=1e-5, atol=1e-4)
+        got = em.predict(w.history(), w.v_leader())
+        np.testing.assert_allclose(got, ref, rtol=1e-4, atol=1e-3 * np.abs(ref).max())
+    # a +1 m/s leader step from the same state: the one-step response is the kinematics
+    em = load_model(out, backend="numpy")
+    s = em.encode(w.history()[:1])
+    d1 = (em.A @ s[0] + em.B[:, 0] * 1.0) - (em.A @ s[0])
+    np.testing.assert_allclose(em.C @ d1, [dt, 0.0, 1.0], atol=1e-12)
+
+
 def test_save_model_replaces_folder_atomically(tmp_path: Path) -> None:
     norm = Normalizer(np.zeros(5), np.ones(5), np.ones(3), 1.0)
     out = save_model(small("Koopnet"), tmp_path / "k", {"normalization": norm.to_dict(), "description": "one"})

@@ -255,3 +255,57 @@ def test_own_network_broken_file_is_a_clear_error(tmp_path):
         run_scenario(sc, tmp_path / "out", progress=False)
     assert "\n" not in str(ei.value)
     assert not (tmp_path / "out" / "metrics.json").exists()
+
+
+# ---- model and solver faults in the closed loop (issue 7.2, 7.3) ------------------------
+class _Perturbed:
+    """A loaded model with perturbed A, B or C (badly wrong predictions)."""
+
+    def __init__(self, base, which: str) -> None:
+        self._base = base
+        self.P, self.dt, self.d, self.name = base.P, base.dt, base.d, f"{base.name}-{which}"
+        self.card = base.card
+        rng = np.random.default_rng(0)
+        self.A, self.B, self.C = base.A.copy(), base.B.copy(), base.C.copy()
+        if which == "A":
+            self.A = self.A * 1.05 + 0.01 * rng.standard_normal(self.A.shape)  # unstable
+        elif which == "B":
+            self.B = -10.0 * self.B
+        else:
+            self.C = self.C[[1, 0, 2]] * 3.0
+
+    def encode(self, x):
+        return self._base.encode(x)
+
+
+@pytest.mark.parametrize("which", ["A", "B", "C"])
+def test_badly_wrong_model_never_unsafe(tmp_path, which):
+    from koopsumo.control import adapkooppc as ak
+    from koopsumo.models.export import load_model
+
+    base = load_model(Path(__file__).resolve().parents[1] / "trained_models" / "AdapKoopnet")
+    name = f"_test_perturbed_{which}"
+    register(name)(lambda params, scenario: ak.AdapKoopPC({}, scenario, model=_Perturbed(base, which)))
+    sc = _small(tmp_path, controller={"type": name}, duration=40)
+    m = run_scenario(sc, tmp_path / "o", progress=False)
+    assert m["partial"] is False and m["collisions"] == 0 and m["min_gap"] > 2.0
+    assert m["emergency_brakes_cav"] == 0
+
+
+def test_out_of_distribution_drivers_stay_safe(tmp_path):
+    """Trucks and a very different driver behind CAVs (the model saw IDM cars/trucks
+    around the paper's values): may control worse, never unsafe."""
+    order = [{"role": "cav"}, {"role": "hdv", "type": "truck", "idm": {"T": 2.6, "a": 0.5, "s0": 4.0}},
+             {"role": "hdv", "idm": {"T": 0.6, "a": 2.5, "b": 1.5}}, {"role": "cav"},
+             {"role": "hdv", "type": "truck"}, {"role": "hdv", "type": "truck"}]
+    sc = _small(tmp_path, controller={"type": "adapkooppc"}, duration=40, vehicles={"order": order})
+    m = run_scenario(sc, tmp_path / "o", progress=False)
+    assert m["partial"] is False and m["collisions"] == 0 and m["emergency_brakes_cav"] == 0
+
+
+@pytest.mark.parametrize("params", [{"max_iter": 1}, {"time_limit": 1e-7}])
+def test_unsolved_qp_falls_back_and_is_counted(tmp_path, params):
+    sc = _small(tmp_path, controller={"type": "adapkooppc", "params": params}, duration=30)
+    m = run_scenario(sc, tmp_path / "o", progress=False)
+    assert m["partial"] is False and m["collisions"] == 0
+    assert m["solver_failures"] > 0

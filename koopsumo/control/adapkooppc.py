@@ -224,8 +224,11 @@ class AdapKoopPC:
     def _solver_settings(self) -> dict[str, Any]:
         if self.cfg["solver"] != "osqp":
             return {}
-        return {"eps_abs": self.cfg["eps_abs"], "eps_rel": self.cfg["eps_rel"], "max_iter": self.cfg["max_iter"],
-                "warm_starting": self.cfg["warm_start"], "check_termination": self.cfg["check_termination"]}
+        out = {"eps_abs": self.cfg["eps_abs"], "eps_rel": self.cfg["eps_rel"], "max_iter": self.cfg["max_iter"],
+               "warm_starting": self.cfg["warm_start"], "check_termination": self.cfg["check_termination"]}
+        if self.cfg["time_limit"] > 0:
+            out["time_limit"] = self.cfg["time_limit"]
+        return out
 
     # ---- protocol --------------------------------------------------------------------
     def reset(self, obs: Observation) -> None:

@@ -46,6 +46,7 @@ PARAMS: dict[str, tuple[Any, Any]] = {
     "eps_abs": (1e-4, "pos"),  # OSQP tolerances
     "eps_rel": (1e-4, "pos"),
     "max_iter": (4000, "int"),
+    "time_limit": (0.0, "nonneg"),  # OSQP wall-clock limit per solve [s]; 0: none
     "check_termination": (5, "int"),  # OSQP checks convergence every k iterations
     "warm_start": (True, "bool"),  # shifted previous primal and dual solution
     "slack_tol": (1e-2, "pos"),  # a slack above this counts as active [m, m/s, m/s^2]

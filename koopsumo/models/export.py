@@ -9,7 +9,11 @@ Layout of ``trained_models/<name>/``:
   (v_leader / vl_scale, es / es_scale, no offsets), so ``B = B_n / vl_scale`` and
   ``C = diag(es_scale) C_n`` exactly; ``A`` is unchanged. For the state-inclusive
   variant (``spec.state_in_koopman``, ``AdapKoopnet-S``) ``C_n = [I_3, 0]`` is fixed,
-  so ``C = [diag(es_scale), 0]``: s[:3] holds [h, v, dv] / es_scale.
+  so ``C = [diag(es_scale), 0]``: s[:3] holds [h, v, dv] / es_scale. For the
+  physics-structured variant (``spec.kinematic_rows``, ``AdapKoopnet-K``) s[:4] holds the
+  physical [h, v, dv, a]; A and B are stored as fixed rows (``A.fixed``, ``B.fixed``)
+  plus learned rows (``A.free``, ``B.free``), and the export writes the fixed h, v, dv
+  rows of A, B and C = [I_3, 0] EXACTLY (float64 kinematics with the card's dt).
 - ``card.json``: name, variant, resolved spec, dims, dt, P, F, normalisation,
   training data, test metrics, the command that made it.
 
@@ -47,11 +51,36 @@ CARD_FILE = "card.json"
 FORMAT_VERSION = 1
 
 
-def physical_abc(state: dict[str, np.ndarray], norm: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Fold the scales into B and C: returns A (d,d), B (d,1), C (3,d) float64, physical units."""
-    A = np.asarray(state["A.weight"], np.float64)
-    B = np.asarray(state["B.weight"], np.float64) / float(norm["vl_scale"])
+def kinematic_rows(d: int, dt: float = 0.12) -> tuple[np.ndarray, np.ndarray]:
+    """The fixed h, v, dv rows of the kinematic variant in PHYSICAL units: A (3, d),
+    B (3, 1) float64 (state [h, v, dv, a, g...], input v_leader m/s, leader speed held)."""
+    A = np.zeros((3, d))
+    A[0, 0], A[0, 1] = 1.0, -dt          # h'  = h - dt v + dt v_l
+    A[1, 1], A[1, 3] = 1.0, dt           # v'  = v + dt a
+    A[2, 1], A[2, 3] = -1.0, -dt         # dv' = -v - dt a + v_l
+    B = np.array([[dt], [0.0], [1.0]])
+    return A, B
+
+
+def _weight(state: dict[str, np.ndarray], name: str) -> np.ndarray:
+    if f"{name}.weight" in state:
+        return np.asarray(state[f"{name}.weight"], np.float64)
+    return np.concatenate([np.asarray(state[f"{name}.fixed"], np.float64),
+                           np.asarray(state[f"{name}.free"], np.float64)], axis=0)
+
+
+def physical_abc(state: dict[str, np.ndarray], norm: dict, spec: dict | None = None,
+                 dt: float = 0.12) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Fold the scales into B and C: returns A (d,d), B (d,1), C (3,d) float64, physical units.
+
+    With ``spec["kinematic_rows"]`` the fixed h, v, dv rows of A, B and C = [I_3, 0] are
+    written exactly (float64, step ``dt``) instead of folding their float32 copies."""
+    A = _weight(state, "A")
+    B = _weight(state, "B") / float(norm["vl_scale"])
     C = np.asarray(norm["es_scale"], np.float64)[:, None] * np.asarray(state["C.weight"], np.float64)
+    if spec is not None and spec.get("kinematic_rows", False):
+        A[:3], B[:3] = kinematic_rows(A.shape[0], dt)
+        C = np.eye(3, A.shape[0])
     return A, B, C
 
 
@@ -76,7 +105,7 @@ def save_model(model: Any, out_dir: str | Path, card: dict[str, Any]) -> Path:
     linear = spec["kind"] == "koopman" and spec["linear_decoder"]
     tensors = dict(state)
     if linear:
-        A, B, C = physical_abc(state, card["normalization"])
+        A, B, C = physical_abc(state, card["normalization"], spec, float(card.get("dt", 0.12)))
         tensors.update({"A": A, "B": B, "C": C})
     full = dict(card)
     full.update({
@@ -175,7 +204,7 @@ class ExportedModel:
         card = read_card(path)
         if not card.get("linear_koopman", False):
             raise DataError(f"model {path}: {card.get('variant', '?')} has no linear decoder; "
-                            "only AdapKoopnet, S-AdapKoopnet, Koopnet and AdapKoopnet-S export A, B, C")
+                            "only AdapKoopnet, S-AdapKoopnet, Koopnet, AdapKoopnet-S and AdapKoopnet-K export A, B, C")
         if backend == "auto":
             backend = "jit" if _torch_available() else "numpy"
         if backend not in ("numpy", "torch", "jit", "fast"):
@@ -197,7 +226,9 @@ class ExportedModel:
         from koopsumo.models.numpy_encoder import NumpyEncoder
 
         self._np_enc = NumpyEncoder(w, card["spec"])
-        n_g = self.d - 3 if card["spec"].get("state_in_koopman", False) else self.d
+        from koopsumo.models.numpy_encoder import state_index
+
+        n_g = self.d - len(state_index(card["spec"]))
         if tuple(w["fuse.lin.weight"].shape)[0] != 2 * n_g:
             raise DataError(f"model {path}: encoder output width does not match d={self.d}")
         self._torch = None

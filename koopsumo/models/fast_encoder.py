@@ -30,7 +30,7 @@ from typing import Any
 import numpy as np
 
 from koopsumo.errors import DataError
-from koopsumo.models.numpy_encoder import ES_INDEX, expected_shapes, sinusoidal_encoding
+from koopsumo.models.numpy_encoder import ES_INDEX, expected_shapes, sinusoidal_encoding, state_index
 
 
 class FastEncoder:
@@ -92,16 +92,17 @@ class FastEncoder:
             w["head.w"] = t(np.asarray(weights["dsr.head.weight"]).T)
             w["head.b"] = t(weights["dsr.head.bias"])
             w["wfc"] = t(weights["dcse.w_fc"])
-        self.state_in = bool(spec.get("state_in_koopman", False))
+        self.state_idx = state_index(spec)  # [] / [h, v, dv] / kinematic [h, v, dv, a]
+        self.state_in = bool(self.state_idx)
         if self.state_in:
-            # s[:3] = ((x - mean) / std)[es] * es_in_w + es_in_b = x[es] * ws + bs (raw input)
+            # s[:k] = ((x - mean) / std)[idx] * es_in_w + es_in_b = x[idx] * ws + bs (raw input)
             ew = np.asarray(weights["es_in_w"], np.float64)
             eb = np.asarray(weights["es_in_b"], np.float64)
-            idx = list(ES_INDEX)
+            idx = self.state_idx
             w["es.w"] = t(ew / std[idx])
             w["es.b"] = t(eb - ew * mean[idx] / std[idx])
         self.w = w
-        self.d = int(np.shape(weights["fuse.lin.weight"])[0]) // 2 + (3 if self.state_in else 0)
+        self.d = int(np.shape(weights["fuse.lin.weight"])[0]) // 2 + len(self.state_idx)
 
     # ---- blocks -------------------------------------------------------------------
     def _attention(self, x: Any, qkv: Any, p: str) -> Any:
@@ -154,7 +155,7 @@ class FastEncoder:
         """State-inclusive variant: s = [es / es_scale (from the raw last step), g]."""
         if not self.state_in:
             return g
-        es = x[:, -1, list(ES_INDEX)] * self.w["es.w"] + self.w["es.b"]
+        es = x[:, -1, self.state_idx] * self.w["es.w"] + self.w["es.b"]
         return self._torch.cat([es, g], dim=-1)
 
     def encode_with_probs(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:

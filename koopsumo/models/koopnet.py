@@ -18,6 +18,23 @@ Flags of :class:`ModelSpec` pick the variant:
   inclusive lifting"): the MPC then reads h, v, dv straight from s, and the training
   signal goes entirely into the dynamics (A, B) rather than into a learned C. L_C is
   identically zero for it and is not part of its loss (only L_P and L_E).
+- ``kinematic_rows`` (needs ``state_in_koopman``): PHYSICS-STRUCTURED Koopman state
+  (variant ``AdapKoopnet-K``), a further documented departure from the paper. Learned
+  A/B splits were not identifiable from smooth car-following data (v_leader ~ v + dv),
+  so the input response came out physically wrong. Here ``s = [h, v, dv, a, g]`` with
+  the first four the RAW physical values of the last history step (h m, v m/s, dv m/s,
+  a m/s^2; copied from the input, not learned) and ``g`` the paper's GLU features
+  (dimension ``d - 4``). The rows of A, B for h, v, dv are FIXED buffers (not trained),
+  the exact kinematics over one step dt = 0.12 s with the leader speed held::
+
+      h'  = h + dt (v_l - v)      v'  = v + dt a      dv' = v_l - v - dt a
+
+  The rows for a and g stay learned, linear and bias-free. C decodes h, v, dv: physical
+  C = [I_3, 0] (internally [diag(1 / es_scale), 0], since the loss works on scaled es).
+  The net's input is the scaled leader speed, so its fixed B rows hold
+  ``[dt, 0, 1] * vl_scale``; export folds that back to exactly ``[dt, 0, 1]`` (and writes
+  the fixed rows exactly in float64). Loss L_P + L_E; L_E divides the four physical
+  entries by their scales (es_scale, std of a) so that no unit dominates.
 
 All tensors here are normalised (see :mod:`koopsumo.data.windows`): encoder input x by
 mean/std, explicit state es = [h, v, dv] and leader speed by scale only. The Koopman
@@ -30,10 +47,11 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
-from koopsumo import F_HORIZON, P_HISTORY
+from koopsumo import DT, F_HORIZON, P_HISTORY
 from koopsumo.data.windows import ES_INDEX
 from koopsumo.models.blocks import (AttentionLayer, CharacteristicExtraction, ExplicitStateEncoder,
                                     GluFusion, InputTemporalEmbedding, ScenarioRecognition)
+from koopsumo.models.export import kinematic_rows
 
 
 @dataclass
@@ -50,6 +68,8 @@ class ModelSpec:
             explicit-state encoder (3). dropout: 0.2 (ESE), also used in attention.
         adaptive: driving-characteristic block on/off. linear_decoder: C linear or MLP.
         state_in_koopman: s = [es_scaled, g] with C = [I_3, 0] fixed (needs linear_decoder).
+        kinematic_rows: s = [h, v, dv, a (physical), g] with the h, v, dv rows of A, B
+            fixed to the one-step kinematics (needs state_in_koopman).
         P, F: history and horizon [steps].
     """
 
@@ -65,6 +85,7 @@ class ModelSpec:
     adaptive: bool = True
     linear_decoder: bool = True
     state_in_koopman: bool = False
+    kinematic_rows: bool = False
     P: int = P_HISTORY
     F: int = F_HORIZON
 
@@ -86,6 +107,8 @@ VARIANTS: dict[str, ModelSpec] = {
     "LSTM": ModelSpec(kind="lstm", d_model=128),
     # not in the paper: state-inclusive Koopman state, C = [I_3, 0] fixed (see module docstring)
     "AdapKoopnet-S": ModelSpec(state_in_koopman=True),
+    # not in the paper: physics-structured Koopman state, fixed kinematic rows (see docstring)
+    "AdapKoopnet-K": ModelSpec(state_in_koopman=True, kinematic_rows=True),
 }
 
 
@@ -97,6 +120,35 @@ STATE_INCLUSIVE_NOTE = (
     "A standard deep-Koopman choice (state-inclusive observables), made so that the linear "
     "decoder reconstructs h, v, dv exactly and training shapes A, B for the MPC.")
 
+#: card.json note for the physics-structured (kinematic-rows) model (written by training)
+KINEMATIC_NOTE = (
+    "departure from the paper: physics-structured Koopman state s = [h, v, dv, a in physical "
+    "units (raw last input step, not learned), GLU-fused features (d - 4)]; the rows of A, B "
+    "for h, v, dv are FIXED to the exact one-step kinematics with dt = 0.12 s (h' = h + dt (v_l - v), "
+    "v' = v + dt a, dv' = v_l - v - dt a, leader speed held), the rows for a and g are learned, "
+    "linear and bias-free; C = [I_3, 0] fixed (physical). Loss L_P + L_E (L_C is identically 0). "
+    "Made because learned A/B splits were not identifiable from smooth data and gave a "
+    "physically wrong leader-speed response for the MPC.")
+
+
+class RowFixedLinear(nn.Module):
+    """Bias-free linear map whose first rows are a fixed buffer ``fixed`` and the rest
+    a parameter ``free``; ``weight`` is their concatenation (as nn.Linear's)."""
+
+    bias = None
+
+    def __init__(self, d_in: int, d_out: int, n_fixed: int) -> None:
+        super().__init__()
+        self.register_buffer("fixed", torch.zeros(n_fixed, d_in))
+        self.free = nn.Parameter(torch.empty(d_out - n_fixed, d_in).uniform_(-d_in ** -0.5, d_in ** -0.5))
+
+    @property
+    def weight(self) -> torch.Tensor:
+        return torch.cat([self.fixed, self.free], dim=0)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return nn.functional.linear(x, self.weight)
+
 
 class FixedSelector(nn.Module):
     """The fixed decoder C = [I_3, 0] (a persistent buffer ``weight`` (3, d), not trained)."""
@@ -107,6 +159,14 @@ class FixedSelector(nn.Module):
 
     def forward(self, s: torch.Tensor) -> torch.Tensor:
         return s[..., :3]
+
+
+class ScaledSelector(FixedSelector):
+    """Kinematic variant's fixed decoder: s[:3] physical -> es / es_scale; ``weight``
+    (3, d) = [diag(1 / es_scale), 0], set by ``set_normalization``."""
+
+    def forward(self, s: torch.Tensor) -> torch.Tensor:
+        return s[..., :3] * self.weight.diagonal()
 
 
 class KoopmanNet(nn.Module):
@@ -124,41 +184,74 @@ class KoopmanNet(nn.Module):
             self.dcse = CharacteristicExtraction(D, spec.n_scenarios)
         self.ese = ExplicitStateEncoder(3, D, spec.ese_layers, spec.dropout)
         self.state_in = bool(spec.state_in_koopman)
+        self.kinematic = bool(spec.kinematic_rows)
+        if self.kinematic and not self.state_in:
+            raise ValueError("kinematic_rows needs state_in_koopman=True")
+        self.state_idx = (ES_INDEX + (3,)) if self.kinematic else ES_INDEX
+        k = len(self.state_idx) if self.state_in else 0  # leading entries of s copied from x
         if self.state_in:
-            if not spec.linear_decoder or d <= 3:
-                raise ValueError("state_in_koopman needs linear_decoder=True and d_koop > 3")
-            # es_scaled = xn[es] * es_in_w + es_in_b = es_raw / es_scale; set from the
-            # Normalizer by set_normalization() before training, then saved with the weights
-            self.register_buffer("es_in_w", torch.ones(3))
-            self.register_buffer("es_in_b", torch.zeros(3))
-        self.fuse = GluFusion(2 * D if spec.adaptive else D, d - 3 if self.state_in else d)
-        self.A = nn.Linear(d, d, bias=False)
-        self.B = nn.Linear(1, d, bias=False)
-        with torch.no_grad():  # start near a stable identity so long rollouts stay bounded
-            self.A.weight.copy_(0.98 * torch.eye(d) + 0.01 * torch.randn(d, d) / d ** 0.5)
-        if self.state_in:
+            if not spec.linear_decoder or d <= k:
+                raise ValueError(f"state_in_koopman needs linear_decoder=True and d_koop > {k}")
+            # es_scaled = xn[es] * es_in_w + es_in_b = es_raw / es_scale (kinematic: the raw
+            # [h, v, dv, a]); set from the Normalizer by set_normalization() before
+            # training, then saved with the weights
+            self.register_buffer("es_in_w", torch.ones(k))
+            self.register_buffer("es_in_b", torch.zeros(k))
+        self.fuse = GluFusion(2 * D if spec.adaptive else D, d - k)
+        if self.kinematic:
+            self.A = RowFixedLinear(d, d, 3)
+            self.B = RowFixedLinear(1, d, 3)
+            a_fix, b_fix = kinematic_rows(d, DT)
+            with torch.no_grad():
+                self.A.fixed.copy_(torch.from_numpy(a_fix).float())
+                self.B.fixed.copy_(torch.from_numpy(b_fix).float())  # x vl_scale in set_normalization
+                self.A.free.copy_(0.98 * torch.eye(d)[3:] + 0.01 * torch.randn(d - 3, d) / d ** 0.5)
+            # L_E weights: 1 / [es_scale, std(a)] on the physical entries, 1 on g
+            self.register_buffer("le_w", torch.ones(d))
+        else:
+            self.A = nn.Linear(d, d, bias=False)
+            self.B = nn.Linear(1, d, bias=False)
+            with torch.no_grad():  # start near a stable identity so long rollouts stay bounded
+                self.A.weight.copy_(0.98 * torch.eye(d) + 0.01 * torch.randn(d, d) / d ** 0.5)
+        if self.kinematic:
+            self.C = ScaledSelector(d)
+        elif self.state_in:
             self.C = FixedSelector(d)
         elif spec.linear_decoder:
             self.C = nn.Linear(d, 3, bias=False)
         else:
             self.dec = nn.Sequential(nn.Linear(d, D), nn.ReLU(), nn.Linear(D, D), nn.ReLU(), nn.Linear(D, 3))
 
-    def set_normalization(self, x_mean, x_std, es_scale) -> None:
-        """State-inclusive only: the map from normalised input es to es / es_scale."""
+    def set_normalization(self, x_mean, x_std, es_scale, vl_scale: float = 1.0) -> None:
+        """State-inclusive only: the map from normalised input es to es / es_scale.
+
+        Kinematic variant: the map to the raw [h, v, dv, a], C = [diag(1 / es_scale), 0],
+        fixed B rows [dt, 0, 1] * vl_scale (the net's input is v_leader / vl_scale)."""
         if not self.state_in:
             return
-        idx = list(ES_INDEX)
+        idx = list(self.state_idx)
         mean = torch.as_tensor(x_mean, dtype=torch.float64)[idx]
         std = torch.as_tensor(x_std, dtype=torch.float64)[idx]
         scale = torch.as_tensor(es_scale, dtype=torch.float64)
         with torch.no_grad():
-            self.es_in_w.copy_((std / scale).float())
-            self.es_in_b.copy_((mean / scale).float())
+            if not self.kinematic:
+                self.es_in_w.copy_((std / scale).float())
+                self.es_in_b.copy_((mean / scale).float())
+                return
+            self.es_in_w.copy_(std.float())
+            self.es_in_b.copy_(mean.float())
+            self.C.weight.zero_()
+            self.C.weight[:, :3].copy_(torch.diag(1.0 / scale).float())
+            _, b_fix = kinematic_rows(self.spec.d_koop, DT)
+            self.B.fixed.copy_((torch.from_numpy(b_fix) * float(vl_scale)).float())
+            self.le_w.fill_(1.0)
+            self.le_w[:3].copy_((1.0 / scale).float())
+            self.le_w[3] = float(1.0 / max(float(std[3]), 1e-2))
 
     def _with_state(self, xn: torch.Tensor, g: torch.Tensor) -> torch.Tensor:
         if not self.state_in:
             return g
-        es = xn[:, -1, list(ES_INDEX)] * self.es_in_w + self.es_in_b
+        es = xn[:, -1, list(self.state_idx)] * self.es_in_w + self.es_in_b
         return torch.cat([es, g], dim=-1)
 
     def encode(self, xn: torch.Tensor, scenario_probs: torch.Tensor | None = None
@@ -224,7 +317,10 @@ class KoopmanNet(nn.Module):
         s_all = s_all.view(n, len(fs), -1)
         s_pred = self.rollout(s_all[:, 0], vl)
         l_p = ((self.decode(s_pred) - es_t[:, 1:]) ** 2).mean()
-        l_e = ((s_pred[:, -1] - s_all[:, -1]) ** 2).mean()
+        e = s_pred[:, -1] - s_all[:, -1]
+        if self.kinematic:  # physical h, v, dv, a -> scaled, so that no unit dominates
+            e = e * self.le_w
+        l_e = (e ** 2).mean()
         if self.state_in:  # C = [I, 0] and s[:3] = es(T): L_C is identically 0
             return {"L_P": l_p, "L_E": l_e}
         l_c = ((self.decode(s_all) - es_t[:, fs]) ** 2).mean()

@@ -15,6 +15,16 @@ import numpy as np
 from koopsumo.errors import DataError
 
 ES_INDEX = [1, 0, 2]
+#: kinematic variant (``kinematic_rows``): s[:4] = raw [h, v, dv, a] of the last step
+KIN_INDEX = [1, 0, 2, 3]
+
+
+def state_index(spec: dict) -> list[int]:
+    """Input features copied into s ahead of the GLU features g: [] (paper variants),
+    [h, v, dv] (``state_in_koopman``) or [h, v, dv, a] (``kinematic_rows``)."""
+    if not spec.get("state_in_koopman", False):
+        return []
+    return list(KIN_INDEX) if spec.get("kinematic_rows", False) else list(ES_INDEX)
 
 
 def sinusoidal_encoding(n_pos: int, dim: int) -> np.ndarray:
@@ -36,12 +46,13 @@ def expected_shapes(spec: dict) -> dict[str, tuple[int, ...]]:
     for i in range(spec["ese_layers"]):
         shp[f"ese.net.{2 + 3 * i}.weight"] = (D, D)
         shp[f"ese.net.{2 + 3 * i}.bias"] = (D,)
-    g = d - 3 if spec.get("state_in_koopman", False) else d  # GLU feature width
+    k = len(state_index(spec))
+    g = d - k  # GLU feature width
     shp["fuse.lin.weight"] = (2 * g, 2 * D if spec["adaptive"] else D)
     shp["fuse.lin.bias"] = (2 * g,)
-    if spec.get("state_in_koopman", False):  # s = [es / es_scale, g]: es = xn[es] * w + b
-        shp["es_in_w"] = (3,)
-        shp["es_in_b"] = (3,)
+    if k:  # s = [es / es_scale (kinematic: raw [h, v, dv, a]), g]: es = xn[idx] * w + b
+        shp["es_in_w"] = (k,)
+        shp["es_in_b"] = (k,)
     if spec["adaptive"]:
         shp.update({"ite.lin.weight": (D, 5), "ite.lin.bias": (D,), "dsr.se": (D,),
                     "dsr.head.weight": (K, D), "dsr.head.bias": (K,), "dcse.w_fc": (D, K)})
@@ -130,6 +141,7 @@ class NumpyEncoder:
         g = z @ w["fuse.lin.weight"] + w["fuse.lin.bias"]
         a_, b_ = np.split(g, 2, axis=-1)
         s = a_ / (1.0 + np.exp(-b_))
-        if spec.get("state_in_koopman", False):  # state-inclusive: s = [es / es_scale, g]
-            s = np.concatenate([xn[:, -1, ES_INDEX] * w["es_in_w"] + w["es_in_b"], s], axis=-1)
+        idx = state_index(spec)
+        if idx:  # state-inclusive: s = [es / es_scale, g]; kinematic: s = [h, v, dv, a (raw), g]
+            s = np.concatenate([xn[:, -1, idx] * w["es_in_w"] + w["es_in_b"], s], axis=-1)
         return s, probs

@@ -28,7 +28,7 @@ from koopsumo.data.windows import Normalizer, Windows, build_windows, cap_window
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.models.config import RunConfig
 from koopsumo.models.export import load_torch_model, save_model
-from koopsumo.models.koopnet import STATE_INCLUSIVE_NOTE, VARIANTS, build_model
+from koopsumo.models.koopnet import KINEMATIC_NOTE, STATE_INCLUSIVE_NOTE, VARIANTS, build_model
 from koopsumo.models.metrics import predict_physical, table_row, to_tensors, true_future
 
 
@@ -90,7 +90,7 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
     spec = replace(VARIANTS[cfg.variant], **cfg.model) if cfg.model else VARIANTS[cfg.variant]
     model = build_model(spec)
     if hasattr(model, "set_normalization"):  # state-inclusive variant: es -> es / es_scale
-        model.set_normalization(norm.x_mean, norm.x_std, norm.es_scale)
+        model.set_normalization(norm.x_mean, norm.x_std, norm.es_scale, norm.vl_scale)
     model = model.to(device)
     if init_model is not None:
         try:
@@ -168,7 +168,9 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
         "test_metrics": {"split": "test", "windows": len(test), **metrics},
         "command": command or "python -m koopsumo.train " + " ".join(shlex.quote(a) for a in sys.argv[1:]),
     }
-    if getattr(model.spec, "state_in_koopman", False):
+    if getattr(model.spec, "kinematic_rows", False):
+        card["departure_from_paper"] = KINEMATIC_NOTE
+    elif getattr(model.spec, "state_in_koopman", False):
         card["departure_from_paper"] = STATE_INCLUSIVE_NOTE
     out = save_model(model, Path(cfg.out_dir) / cfg.name, card)
     print(f"saved {out}  test: " + ", ".join(f"{k}={v:.3f}" for k, v in metrics.items()))
