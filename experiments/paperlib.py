@@ -58,6 +58,8 @@ def parser(doc: str) -> argparse.ArgumentParser:
     p.add_argument("--root", type=Path, default=ROOT / "results" / "experiments",
                    help="results root: <root>/<experiment>/ and the shared run cache <root>/runs")
     p.add_argument("--plot-only", action="store_true", help="only redraw figures/tables from the sweep table")
+    p.add_argument("--rerun", action="store_true",
+                   help="run every point again, even if cached (e.g. to time all controllers under one load)")
     return p
 
 
@@ -126,7 +128,7 @@ def run(exp: str, raw: dict[str, Any], folder: Path, args: argparse.Namespace) -
     sweep = expand_sweep(copy.deepcopy(raw), folder, out=str(out), runs_dir=str(Path(args.root) / "runs"),
                          workers=args.workers, engine=args.engine, scheduler=args.scheduler)
     t0 = time.perf_counter()
-    df = run_sweep(sweep)
+    df = run_sweep(sweep, rerun=args.rerun)
     print(f"{exp}: {len(df)} runs in {time.perf_counter() - t0:.0f} s "
           f"({(df['status'] == 'failed').sum()} failed, {(df['status'] == 'cached').sum()} cached)")
     return df

@@ -29,6 +29,7 @@ CASES = [
     ("deep_lcc", "deep_lcc", {}),
     ("adapkooppc (AdapKoopnet)", "adapkooppc", {"model": "trained_models/AdapKoopnet"}),
     ("adapkooppc (AdapKoopnet-S)", "adapkooppc", {"model": "trained_models/AdapKoopnet-S"}),
+    ("adapkooppc (AdapKoopnet-K)", "adapkooppc", {"model": "trained_models/AdapKoopnet-K"}),
     ("adapkooppc (linearised IDM, oracle)", "adapkooppc", {"model": "linear_idm"}),
 ]
 PAPER_MS = {"lti_mpc": "4", "deep_lcc": "326", "adapkooppc": "9"}

@@ -16,7 +16,7 @@ from koopsumo.errors import ConfigError, DataError
 from koopsumo.predictor.systems import COMMUNICATION, PARTITION
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
-DEFAULT_MODEL = "trained_models/AdapKoopnet"
+DEFAULT_MODEL = "trained_models/AdapKoopnet-K"
 #: ``model: linear_idm``: the car IDM linearised at the initial speed, no training
 #: (:class:`koopsumo.predictor.linear_idm.LinearIdmKoopman`), a sanity reference
 LINEAR_IDM = "linear_idm"
