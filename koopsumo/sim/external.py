@@ -32,7 +32,7 @@ import sumolib
 
 from koopsumo.config import Scenario
 from koopsumo.errors import ConfigError, SimulationError
-from koopsumo.sim.session import start_libsumo
+from koopsumo.sim.session import LibsumoLifecycle, start_libsumo
 
 #: file options of a .sumocfg that are copied into the output folder
 FILE_OPTIONS = ("net-file", "route-files", "additional-files")
@@ -167,7 +167,7 @@ def _redirect_outputs(cfg: Path) -> None:
         tree.write(cfg, encoding="UTF-8", xml_declaration=True)
 
 
-class ExternalSession:
+class ExternalSession(LibsumoLifecycle):
     """libsumo on ``run.sumocfg``; counts collisions, teleports, departures, arrivals.
 
     Args:
@@ -207,20 +207,6 @@ class ExternalSession:
         start_libsumo(cmd, self.files.sumocfg, [])
         self._running = True
         return self
-
-    def __exit__(self, *exc: Any) -> None:
-        self.close()
-
-    def close(self) -> None:
-        if self._running:
-            try:
-                self.traci.close()
-            finally:
-                self._running = False
-
-    @property
-    def time(self) -> float:
-        return float(self.traci.simulation.getTime())
 
     def step(self) -> None:
         """Advance SUMO by dt; count what happened in that step."""

@@ -62,7 +62,30 @@ def start_libsumo(cmd: list[str], sumocfg: Path, options: list[str]) -> None:
         raise SimulationError(f"SUMO failed to start: {msg}") from None
 
 
-class SumoSession:
+class LibsumoLifecycle:
+    """Context-manager end of a libsumo session (``traci`` is the libsumo module and
+    ``_running`` is set by ``__enter__``) and the simulation clock."""
+
+    traci: Any
+    _running: bool
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+    def close(self) -> None:
+        if self._running:
+            try:
+                self.traci.close()
+            finally:
+                self._running = False
+
+    @property
+    def time(self) -> float:
+        """Time of the current state [s]."""
+        return float(self.traci.simulation.getTime())
+
+
+class SumoSession(LibsumoLifecycle):
     """One SUMO simulation of a scenario on the generated single-lane road.
 
     Args:
@@ -129,21 +152,7 @@ class SumoSession:
         self._set_head_speed(self.profile.speed(self.time))
         return self
 
-    def __exit__(self, *exc: Any) -> None:
-        self.close()
-
-    def close(self) -> None:
-        if self._running:
-            try:
-                self.traci.close()
-            finally:
-                self._running = False
-
     # ---- per step --------------------------------------------------------------------
-    @property
-    def time(self) -> float:
-        return float(self.traci.simulation.getTime())
-
     def _set_head_speed(self, v: float) -> None:
         self.traci.vehicle.setSpeed(HEAD_ID, float(v))
 
