@@ -185,3 +185,14 @@ def test_local_workers_run_single_threaded(monkeypatch):
     monkeypatch.setattr(worker.ctypes, "CDLL", no_libc)
     worker.init_local_worker(None)
     assert os.environ["OMP_NUM_THREADS"] == "1" and os.environ["MKL_NUM_THREADS"] == "3"
+
+
+def test_run_hash_follows_the_files_a_scenario_names(tmp_path):
+    trace = tmp_path / "lead.csv"
+    trace.write_text("t,speed\n0,25\n100,25\n")
+    spec = {"base": {"vehicles": {"count": 3}, "duration": 10,
+                     "head": {"type": "trace", "file": "lead.csv"}}, "grid": {"seed": [1]}}
+    first = expand_sweep(spec, tmp_path, out=str(tmp_path / "o"), check_controllers=False).tasks[0]
+    trace.write_text("t,speed\n0,25\n100,20\n")  # the same name, other data
+    second = expand_sweep(spec, tmp_path, out=str(tmp_path / "o"), check_controllers=False).tasks[0]
+    assert first.run_hash != second.run_hash

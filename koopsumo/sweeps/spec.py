@@ -27,8 +27,11 @@ the sweep file's folder).
 
 Each run's folder is ``<readable parts>-<hash>``: the hash (12 hex digits of SHA-1)
 covers the whole validated scenario of that run (defaults filled in) except ``name``
-and ``outputs``, so the same scenario always has the same hash, whichever sweep asks
-for it; a sweep reuses a finished run of another sweep in the same ``runs_dir``.
+and ``outputs``, and the contents of the files it names (trace, model folder), so the
+same scenario always has the same hash, whichever sweep asks for it; a sweep reuses a
+finished run of another sweep in the same ``runs_dir``. Not covered: the code. A
+change of the schema's defaults changes every hash (runs are redone); a change of a
+controller's code does not (use ``--rerun``).
 """
 from __future__ import annotations
 
@@ -132,12 +135,54 @@ def _check_keys(where: str, mapping: dict[str, Any]) -> None:
                               "allowed: e.g. vehicles.penetration or controller.params.communication")
 
 
-def run_hash(data: dict[str, Any]) -> str:
+def run_hash(data: dict[str, Any], files: dict[str, str] | None = None) -> str:
     """12 hex digits identifying the simulated system of a validated scenario mapping
-    (every default filled in, so spelling a default out does not change the hash)."""
-    content = {k: v for k, v in data.items() if k not in _UNHASHED}
+    (every default filled in, so spelling a default out does not change the hash) and
+    the contents of the files it names (``files``: value -> fingerprint)."""
+    content: Any = {k: v for k, v in data.items() if k not in _UNHASHED}
+    if files:
+        content = {"scenario": content, "files": files}
     text = json.dumps(content, sort_keys=True, default=str, separators=(",", ":"))
     return hashlib.sha1(text.encode()).hexdigest()[:12]
+
+
+def _fingerprint(path: Path) -> str:
+    """SHA-1 (16 hex digits) of a file's bytes, or of every file in a folder (names included)."""
+    h = hashlib.sha1()
+    files = [path] if path.is_file() else sorted(p for p in path.rglob("*") if p.is_file())
+    for f in files:
+        if path.is_dir():
+            h.update(f.relative_to(path).as_posix().encode())
+        with open(f, "rb") as fh:
+            for chunk in iter(lambda: fh.read(1 << 20), b""):
+                h.update(chunk)
+    return h.hexdigest()[:16]
+
+
+def referenced_files(data: Any, roots: list[Path]) -> dict[str, str]:
+    """Fingerprints of the files and folders a scenario names (a head trace, a
+    controller's model folder, ...): every string value with a '/' or '.' that exists
+    under one of ``roots``. A retrained model or an edited trace changes the run hash,
+    so a finished run made with the old file is not taken for a run with the new one."""
+    found: dict[str, str] = {}
+
+    def walk(obj: Any) -> None:
+        if isinstance(obj, dict):
+            for v in obj.values():
+                walk(v)
+        elif isinstance(obj, list):
+            for v in obj:
+                walk(v)
+        elif isinstance(obj, str) and ("/" in obj or "." in obj) and len(obj) < 1000 and obj not in found:
+            cand = Path(obj).expanduser()
+            for root in ([Path("/")] if cand.is_absolute() else roots):
+                p = cand if cand.is_absolute() else root / cand
+                if p.exists():
+                    found[obj] = _fingerprint(p)
+                    break
+
+    walk(data)
+    return found
 
 
 def _short(value: Any) -> str:
@@ -238,6 +283,7 @@ def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str |
     out_dir = Path(out or spec.out or Path("results") / "sweeps" / name).expanduser().resolve()
     runs_dir_p = Path(runs_dir or spec.runs_dir or out_dir / "runs").expanduser().resolve()
     grid_points = [dict(zip(spec.grid, combo)) for combo in itertools.product(*spec.grid.values())]
+    roots = list(dict.fromkeys([Path(base_dir), Path.cwd(), Path(__file__).resolve().parents[2]]))
     tasks: list[RunTask] = []
     seen: dict[str, int] = {}
     for case, point in itertools.product(spec.cases or [{}], grid_points):
@@ -252,7 +298,8 @@ def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str |
             sc = scenario_from_dict(copy.deepcopy(data), base_dir=base_dir)
         except ConfigError as exc:
             raise ConfigError(f"sweep run {idx} ({shown}): {exc}") from None
-        h = run_hash(sc.model_dump(mode="json"))
+        dump = sc.model_dump(mode="json")
+        h = run_hash(dump, referenced_files(dump, roots))
         if h in seen:
             raise ConfigError(f"sweep run {idx} ({shown}): same scenario as run {seen[h]}; "
                               "allowed: every run different")
