@@ -460,16 +460,21 @@ def scenario_from_dict(data: Any, base_dir: str | Path = ".") -> Scenario:
     return sc
 
 
+def read_yaml(p: Path, what: str) -> Any:
+    """Parse a YAML file; ConfigError ``<what>: ...`` when missing or not valid YAML."""
+    if not p.is_file():
+        raise ConfigError(f"{what}: {str(p)!r} does not exist; allowed: a path to a .yaml file")
+    try:
+        return yaml.safe_load(p.read_text())
+    except (yaml.YAMLError, UnicodeDecodeError) as exc:
+        first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise ConfigError(f"{what}: {str(p)!r} is not valid YAML ({first})") from None
+
+
 def load_scenario(path: str | Path, overrides: list[str] | None = None) -> Scenario:
     """Read, override and validate a scenario YAML. Raises ConfigError (one line)."""
     p = Path(path)
-    if not p.is_file():
-        raise ConfigError(f"scenario file: {str(p)!r} does not exist; allowed: a path to a .yaml file")
-    try:
-        data = yaml.safe_load(p.read_text())
-    except (yaml.YAMLError, UnicodeDecodeError) as exc:
-        first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-        raise ConfigError(f"scenario file: {str(p)!r} is not valid YAML ({first})") from None
+    data = read_yaml(p, "scenario file")
     if data is None:
         data = {}
     if not isinstance(data, dict):

@@ -211,18 +211,8 @@ class ExternalSession(LibsumoLifecycle):
     def step(self) -> None:
         """Advance SUMO by dt; count what happened in that step."""
         self.traci.simulationStep()
+        self._count_step_events()
         sim = self.traci.simulation
-        if sim.getCollidingVehiclesNumber():
-            for c in sim.getCollisions():
-                self.collisions += 1
-                self.collided_ids.update([c.collider, c.victim])
-                self.events.append({"t": self.time, "event": "collision", "id": c.collider,
-                                    "victim": c.victim, "type": c.type})
-        tp = sim.getStartingTeleportNumber()
-        if tp:
-            self.teleports += tp
-            for vid in sim.getStartingTeleportIDList():
-                self.events.append({"t": self.time, "event": "teleport", "id": vid})
         self.departed += sim.getDepartedNumber()
         self.arrived += sim.getArrivedNumber()
         self.emergency_stops += sim.getEmergencyStoppingVehiclesNumber()

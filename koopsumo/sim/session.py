@@ -84,6 +84,22 @@ class LibsumoLifecycle:
         """Time of the current state [s]."""
         return float(self.traci.simulation.getTime())
 
+    def _count_step_events(self) -> None:
+        """After a step: count SUMO's collisions and teleports, record them as events
+        (needs ``collisions``, ``collided_ids``, ``teleports``, ``events``)."""
+        sim = self.traci.simulation
+        if sim.getCollidingVehiclesNumber():
+            for c in sim.getCollisions():
+                self.collisions += 1
+                self.collided_ids.update([c.collider, c.victim])
+                self.events.append({"t": self.time, "event": "collision", "id": c.collider,
+                                    "victim": c.victim, "type": c.type})
+        tp = sim.getStartingTeleportNumber()
+        if tp:
+            self.teleports += tp
+            for vid in sim.getStartingTeleportIDList():
+                self.events.append({"t": self.time, "event": "teleport", "id": vid})
+
 
 class SumoSession(LibsumoLifecycle):
     """One SUMO simulation of a scenario on the generated single-lane road.
@@ -217,19 +233,7 @@ class SumoSession(LibsumoLifecycle):
         if HEAD_ID in self.traci.vehicle.getIDList():
             self._set_head_speed(self.profile.speed(t_next))
         self.traci.simulationStep()
-        sim = self.traci.simulation
-        n_col = sim.getCollidingVehiclesNumber()
-        if n_col:
-            for c in sim.getCollisions():
-                self.collisions += 1
-                self.collided_ids.update([c.collider, c.victim])
-                self.events.append({"t": self.time, "event": "collision", "id": c.collider,
-                                    "victim": c.victim, "type": c.type})
-        tp = sim.getStartingTeleportNumber()
-        if tp:
-            self.teleports += tp
-            for vid in sim.getStartingTeleportIDList():
-                self.events.append({"t": self.time, "event": "teleport", "id": vid})
+        self._count_step_events()
 
     def vehicles_left(self) -> int:
         """Vehicles still running or waiting to depart."""

@@ -48,7 +48,7 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from koopsumo.config import scenario_from_dict
+from koopsumo.config import read_yaml, scenario_from_dict
 from koopsumo.errors import ConfigError
 
 _KEY = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$")
@@ -218,13 +218,7 @@ def readable_name(params: dict[str, Any]) -> str:
 def load_sweep_file(path: str | Path) -> tuple[dict[str, Any], Path]:
     """Read a sweep YAML into a mapping; return it with the folder it lives in."""
     p = Path(path)
-    if not p.is_file():
-        raise ConfigError(f"sweep file: {str(p)!r} does not exist; allowed: a path to a .yaml file")
-    try:
-        data = yaml.safe_load(p.read_text())
-    except (yaml.YAMLError, UnicodeDecodeError) as exc:
-        first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-        raise ConfigError(f"sweep file: {str(p)!r} is not valid YAML ({first})") from None
+    data = read_yaml(p, "sweep file")
     if not isinstance(data, dict):
         raise ConfigError(f"sweep file: {str(p)!r}: top level must be a mapping of keys")
     data.setdefault("name", p.stem)
