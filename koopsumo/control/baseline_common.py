@@ -13,7 +13,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from koopsumo.control.base import Observation
+from koopsumo.observation import Observation
 from koopsumo.errors import ConfigError
 
 

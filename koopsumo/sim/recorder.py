@@ -6,7 +6,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from koopsumo.control.base import Observation
+from koopsumo.observation import Observation
 
 TIMING_KEYS = ("encode_ms", "assemble_ms", "solve_ms", "total_ms")
 

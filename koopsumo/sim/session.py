@@ -21,7 +21,7 @@ import sumolib
 
 from koopsumo import P_HISTORY
 from koopsumo.config import Scenario
-from koopsumo.control.base import Observation
+from koopsumo.observation import Observation
 from koopsumo.errors import SimulationError
 from koopsumo.sim.network import HEAD_ID, LANE_ID, SumoFiles, build_scenario_files, sumo_options
 from koopsumo.sim.profiles import make_profile

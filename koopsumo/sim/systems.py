@@ -36,7 +36,7 @@ from typing import Any
 import numpy as np
 
 from koopsumo import P_HISTORY
-from koopsumo.control.base import Observation
+from koopsumo.observation import Observation
 
 #: SUMO vClass -> model class; other classes fall back to the class of nearest length
 DEFAULT_CLASS_MAP: dict[str, str] = {"passenger": "car", "truck": "truck", "trailer": "truck",
