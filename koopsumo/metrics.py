@@ -30,48 +30,61 @@ EMERGENCY_DECEL = 9.0
 HARD_DECEL = 6.0
 
 
-def _finite_or_none(x: float) -> float | None:
-    return float(x) if x is not None and math.isfinite(x) else None
-
-
 def trajectory_metrics(traj: pd.DataFrame, t_disturbance: float = 0.0) -> dict[str, Any]:
-    """Metrics from a trajectories table (columns t, id, role, speed, accel, gap, leader_speed)."""
+    """Metrics from a trajectories table (columns t, id, role, speed, accel, gap, leader_speed).
+
+    Samples at ``t >= t_disturbance`` (within 1 ns) count for the standard deviations;
+    the extremes (max |a|, min gap, min TTC) and the braking counts use the whole run.
+    An empty table gives ``None`` for every value.
+    """
     fol = traj[traj["role"] != "head"]
     after = fol[fol["t"] >= t_disturbance - 1e-9]
     out: dict[str, Any] = {}
     out["v_std"] = float(after["speed"].std(ddof=0)) if len(after) else None
     out["h_std"] = float(after["gap"].std(ddof=0)) if len(after) else None
-    per = traj[traj["t"] >= t_disturbance - 1e-9].groupby("id", sort=False)["speed"].std(ddof=0)
-    order = traj.drop_duplicates("id")[["id"]]
-    out["v_std_per_vehicle"] = [float(per.get(i, float("nan"))) for i in order["id"]]
-    out["vehicle_order"] = list(order["id"])
+    per = traj[traj["t"] >= t_disturbance - 1e-9].groupby("id")["speed"].std(ddof=0)
+    order = list(traj.drop_duplicates("id")["id"])
+    out["v_std_per_vehicle"] = [float(per[i]) if i in per.index else math.nan for i in order]
+    out["vehicle_order"] = order
     out["max_abs_accel"] = float(fol["accel"].abs().max()) if len(fol) else None
     out["min_gap"] = float(fol["gap"].min()) if len(fol) else None
     closing = fol["speed"] - fol["leader_speed"]
     mask = closing > 1e-6
-    ttc = (fol["gap"][mask] / closing[mask]).min() if mask.any() else math.inf
-    out["min_ttc"] = _finite_or_none(ttc)
+    ttc = float((fol["gap"][mask] / closing[mask]).min())  # NaN when nobody closes in
+    out["min_ttc"] = ttc if math.isfinite(ttc) else None
     out["mean_speed"] = float(fol["speed"].mean()) if len(fol) else None
-    f2 = fol.sort_values(["id", "t"], kind="stable")
-    same = np.r_[False, f2["id"].to_numpy()[1:] == f2["id"].to_numpy()[:-1]]
+    out.update(braking_onsets(fol))
+    return out
+
+
+def braking_onsets(fol: pd.DataFrame) -> dict[str, int]:
+    """Onsets of emergency and hard braking per vehicle: a step at or past the limit whose
+    previous step (of the same vehicle) was not one. Keys ``emergency_brakes``,
+    ``hard_brakes`` and their ``_cav`` counts."""
+    f2 = fol.sort_values(["id", "t"])
+    ids = f2["id"].to_numpy()
     is_cav = f2["role"].to_numpy() == "cav"
+    out = {}
     for name, limit in (("emergency_brakes", EMERGENCY_DECEL), ("hard_brakes", HARD_DECEL)):
-        # onsets per vehicle: a braking step past the limit whose previous step was not one
-        h2 = (f2["accel"] <= -limit + 1e-9).to_numpy()
-        onset = h2 & ~(np.r_[False, h2[:-1]] & same)
+        braking = (f2["accel"] <= -limit + 1e-9).to_numpy()
+        continued = np.zeros(len(braking), dtype=bool)
+        continued[1:] = braking[:-1] & (ids[1:] == ids[:-1])
+        onset = braking & ~continued
         out[name] = int(onset.sum())
         out[f"{name}_cav"] = int((onset & is_cav).sum())
     return out
 
 
 def timing_summary(timings: pd.DataFrame) -> dict[str, dict[str, float]]:
-    """``{encode, assemble, solve, total}`` each ``{median, p99}`` in ms."""
+    """``{encode, assemble, solve, total}`` each ``{median, p99}`` in ms; non-finite
+    values are ignored, a missing or empty column gives zeros."""
     res = {}
     for key in ("encode", "assemble", "solve", "total"):
         col = f"{key}_ms"
-        vals = timings[col].to_numpy(float) if col in timings else np.zeros(1)
-        vals = vals[np.isfinite(vals)] if len(vals) else np.zeros(1)
-        if len(vals) == 0:
-            vals = np.zeros(1)
-        res[key] = {"median": float(np.median(vals)), "p99": float(np.percentile(vals, 99))}
+        vals = timings[col].to_numpy(dtype=float) if col in timings else np.empty(0)
+        vals = vals[np.isfinite(vals)]
+        if len(vals):
+            res[key] = {"median": float(np.median(vals)), "p99": float(np.percentile(vals, 99))}
+        else:
+            res[key] = {"median": 0.0, "p99": 0.0}
     return res

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Mutation testing (mutmut 3) of koopsumo's checked core, one target at a time.
+#
+#   bash scripts/mutation.sh                 # every target
+#   bash scripts/mutation.sh metrics safety  # some targets
+#   MUTATION_MIN_SCORE=90 bash scripts/mutation.sh metrics   # fail below 90 %
+#
+# Each target mutates one source file and runs only the tests named for it, in a scratch
+# copy of the repository (mutmut writes a mutants/ folder; the checkout stays clean).
+# Prints "target: killed/total = score %" per target and the surviving mutants' diffs;
+# exits 1 when a target scores below MUTATION_MIN_SCORE (default: no threshold).
+# Surviving mutants and why each is equivalent or not yet killed: docs/MUTATION.md.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ROOT=$PWD
+PY=${PYTHON:-$ROOT/.venv/bin/python}
+"$PY" -c "import mutmut" 2>/dev/null || "$PY" -m pip install -q --disable-pip-version-check "mutmut==3.8.1"
+
+declare -A SRC TESTS
+SRC[metrics]=koopsumo/metrics.py;                 TESTS[metrics]="tests/test_metrics_known.py"
+SRC[safety]=koopsumo/control/safety.py;           TESTS[safety]="tests/test_safety_filter.py"
+SRC[mpc]=koopsumo/predictor/mpc_problem.py;       TESTS[mpc]="tests/test_predictor_qp.py"
+SRC[condensed]=koopsumo/predictor/condensed.py;   TESTS[condensed]="tests/test_predictor.py"
+ORDER=(metrics safety mpc condensed)
+targets=("$@")
+[ ${#targets[@]} -eq 0 ] && targets=("${ORDER[@]}")
+min=${MUTATION_MIN_SCORE:-0}
+status=0
+for t in "${targets[@]}"; do
+  src=${SRC[$t]:-}; tests=${TESTS[$t]:-}
+  if [ -z "$src" ]; then echo "error: unknown target '$t'; allowed: ${ORDER[*]}" >&2; exit 2; fi
+  if [ ! -f "$src" ]; then echo "$t: skipped ($src does not exist)"; continue; fi
+  work=$(mktemp -d /tmp/koopsumo-mutation-XXXXXX)
+  cp -r koopsumo tests pyproject.toml "$work"/
+  [ -d sumo_scenarios ] && cp -r sumo_scenarios "$work"/
+  [ -d trained_models ] && cp -r trained_models "$work"/
+  tests_toml=$(printf '"%s", ' $tests)
+  cat >> "$work/pyproject.toml" <<TOML
+
+[tool.mutmut]
+source_paths = ["$src"]
+pytest_add_cli_args_test_selection = [${tests_toml%, }]
+pytest_add_cli_args = ["-p", "no:cacheprovider", "-q"]
+TOML
+  ( cd "$work" && "$PY" -m mutmut run >/dev/null 2>&1 || true
+    "$PY" -m mutmut export-cicd-stats >/dev/null 2>&1 || true )
+  read -r killed total < <("$PY" - "$work/mutants/mutmut-cicd-stats.json" <<'PYEOF'
+import json, sys
+s = json.load(open(sys.argv[1]))
+print(s["killed"] + s.get("timeout", 0) + s.get("segfault", 0), s["total"] - s.get("skipped", 0))
+PYEOF
+  )
+  score=$("$PY" -c "print(f'{100.0 * $killed / max($total, 1):.1f}')")
+  echo "$t: $src: killed $killed/$total = $score %"
+  ( cd "$work" && for m in $("$PY" -m mutmut results 2>/dev/null | awk -F: '/survived/{print $1}'); do
+      echo "  survived $m"; "$PY" -m mutmut show "$m" 2>/dev/null | grep -E '^[-+] ' | sed 's/^/    /'; done )
+  if "$PY" -c "import sys; sys.exit(0 if $score >= $min else 1)"; then :; else
+    echo "$t: score $score % below the threshold $min %" >&2; status=1; fi
+  rm -rf "$work"
+done
+exit $status
