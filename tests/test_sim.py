@@ -93,12 +93,34 @@ def _amplitude(t, v, omega):
     return float(np.hypot(c[0], c[1]))
 
 
-@pytest.mark.parametrize("omega,expected", [(0.1667, 0.9773), (0.1, 1.0211)])
-def test_string_stability_matches_linear_theory(tmp_path, omega, expected):
-    """Homogeneous cars, 0.3 m/s sinusoid: successive amplitude ratio = |Gamma(j w)|.
+def _discrete_idm_gain(omega: float, dt: float = 0.12, v: float = 25.0) -> float:
+    """|G(e^{j omega dt})| of one HDV behind a leader, IDM linearised at v (docs/DESIGN.md).
 
-    Linear theory (DESIGN.md) gives 0.975 at 0.1667 rad/s and 1.021 at 0.1 rad/s; the
-    discrete-time SUMO values (0.9773 / 1.0211) are within 0.003 of theory. Tolerance: 0.004.
+    Derived here, independently of koopsumo's code, from the paper's car parameters and
+    SUMO's Euler update: a_k = a1 s_k - a2 v_k + a3 vl_k, v_{k+1} = v_k + dt a_k,
+    s_{k+1} = s_k + dt (vl_{k+1} - v_{k+1}) (positions advance with the new speed). In
+    the z domain: G(z) = (dt^2 a1 z + dt a3 (z - 1)) / ((z - 1)(z - 1 + dt a2) + dt^2 a1 z).
+    """
+    a, b, s0, T, v0, delta = 1.13, 4.0, 8.16, 1.13, 35.96, 4
+    s_eq = (s0 + T * v) / np.sqrt(1 - (v / v0) ** delta)
+    a1 = 2 * a * (s0 + T * v) ** 2 / s_eq**3
+    a3 = np.sqrt(a / b) * v * (s0 + T * v) / s_eq**2
+    a2 = a3 + a * delta * v ** (delta - 1) / v0**delta + 2 * a * T * (s0 + T * v) / s_eq**2
+    z = np.exp(1j * omega * dt)
+    return float(abs((dt**2 * a1 * z + dt * a3 * (z - 1)) / ((z - 1) * (z - 1 + dt * a2) + dt**2 * a1 * z)))
+
+
+@pytest.mark.parametrize("omega", [0.1667, 0.1])
+def test_string_stability_matches_linear_theory(tmp_path, omega):
+    """Homogeneous cars, 0.3 m/s sinusoid: each follower's amplitude ratio = |G|.
+
+    The expectation is the discrete-time linear theory above (0.9774 at 0.1667 rad/s,
+    1.0211 at 0.1 rad/s; the continuous-time values are 0.9747 / 1.0213). SUMO 1.28
+    measures 0.9786 / 1.0222: 0.0011-0.0012 above the theory at both frequencies (a small
+    offset of SUMO's update that this derivation does not model). Tolerance 0.0015: a 5 %
+    change of the cars' time headway T moves the gain by 0.007 at 0.1667 rad/s, so a
+    wrong vType, step or parameter mapping fails here; at 0.1 rad/s the test checks that
+    the band is string-unstable (gain > 1) with the theory's size.
     """
     period = 2 * np.pi / omega
     n = 6
@@ -114,11 +136,9 @@ def test_string_stability_matches_linear_theory(tmp_path, omega, expected):
         g = t[(t["id"] == vid) & (t["t"] >= t0)]
         amps.append(_amplitude(g["t"].to_numpy(), g["speed"].to_numpy(), omega))
     ratios = np.array(amps[1:]) / np.array(amps[:-1])
-    # theory from the linearised IDM (alpha1, alpha2, alpha3 of DESIGN.md)
-    a1, a2, a3 = 0.0416, 0.3757, 0.2797
-    theory = np.sqrt((a1**2 + a3**2 * omega**2) / ((a1 - omega**2) ** 2 + a2**2 * omega**2))
-    assert abs(theory - expected) < 0.003
-    np.testing.assert_allclose(ratios, expected, atol=0.004)
+    np.testing.assert_allclose(ratios, _discrete_idm_gain(omega), atol=0.0015)
+    if omega < 0.142:  # inside the cars' unstable band: every follower amplifies
+        assert np.all(ratios > 1.0)
 
 
 def test_large_platoon_uncontrolled(tmp_path, large_yaml):
