@@ -16,7 +16,7 @@ from xml.sax.saxutils import quoteattr
 
 import sumolib
 
-from koopsumo.config import IDMParams, Scenario, equilibrium_gap
+from koopsumo.config import IDMParams, Scenario, equilibrium_gap, platoon_length
 from koopsumo.errors import SimulationError
 
 EDGE_ID = "road"
@@ -60,8 +60,6 @@ def write_network(folder: Path, length_m: float, speed_limit: float) -> Path:
 def initial_positions(sc: Scenario) -> tuple[float, list[float]]:
     """Front-bumper positions [m] of the head and of vehicles 1..n at equilibrium."""
     platoon = sc.platoon()
-    from koopsumo.config import platoon_length
-
     head_pos = platoon_length(sc) + 20.0
     pos = []
     lead_pos, lead_len = head_pos, sc.vtypes.car.length
