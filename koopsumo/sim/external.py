@@ -32,7 +32,7 @@ import sumolib
 
 from koopsumo.config import Scenario
 from koopsumo.errors import ConfigError, SimulationError
-from koopsumo.sim.session import LibsumoLifecycle, start_libsumo
+from koopsumo.sim.session import LibsumoLifecycle, start_libsumo, sumo_error
 
 #: file options of a .sumocfg that are copied into the output folder
 FILE_OPTIONS = ("net-file", "route-files", "additional-files")
@@ -146,8 +146,7 @@ def prepare_run_files(sc: Scenario, folder: Path) -> RunFiles:
              *sc.sumo.options, "--save-configuration", str(out_cfg), "--save-configuration.relative", "true"]
     res = subprocess.run(argv, capture_output=True, text=True, cwd=str(folder))
     if res.returncode != 0 or not out_cfg.is_file():
-        last = (res.stderr or res.stdout).strip().splitlines()
-        raise SimulationError(f"SUMO rejected the configuration: {last[-1] if last else res.returncode}")
+        raise SimulationError(f"SUMO rejected the configuration: {sumo_error(res.stderr, res.stdout, res.returncode)}")
     _redirect_outputs(out_cfg)
     inputs = [p for v in files.values() for p in v]
     return RunFiles(out_cfg, float(begin), duration, inputs, warnings)

@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import math
 import os
+import subprocess
+import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Any
 
@@ -30,24 +32,57 @@ from koopsumo.sim.profiles import make_profile
 SPEED_MODE_EXACT = 0
 
 
+def sumo_error(stderr: str, stdout: str = "", returncode: int | None = None) -> str:
+    """SUMO's own reason for failing, on one line: its first ``Error:`` message joined
+    with the indented lines that continue it (``Error: On processing option '--x':`` is
+    followed by `` No option with the name 'x' exists.``), never ``Quitting (on error).``"""
+    lines = [ln.rstrip() for ln in f"{stderr or ''}\n{stdout or ''}".splitlines() if ln.strip()]
+    for i, ln in enumerate(lines):
+        if ln.startswith("Error:"):
+            parts = [ln[len("Error:"):].strip()]
+            for nxt in lines[i + 1:]:
+                if not nxt.startswith((" ", "\t")):
+                    break
+                parts.append(nxt.strip())
+            return " ".join(p for p in parts if p)
+    rest = [ln.strip() for ln in lines if not ln.startswith(("Warning:", "Quitting"))]
+    return rest[-1] if rest else f"exit status {returncode}"
+
+
+def _config_begin(sumocfg: Path, options: list[str]) -> str:
+    """The begin time SUMO will use, as written (seconds or h:m:s): the last ``--begin`` /
+    ``-b`` in ``options``, else the config's ``<begin value=...>``, else ``"0"``."""
+    begin = None
+    for flag, value in zip(options, options[1:]):
+        if flag in ("--begin", "-b"):
+            begin = value
+    if begin is not None:
+        return begin
+    try:
+        for el in ET.parse(sumocfg).getroot().iter("begin"):
+            if el.attrib.get("value", "").strip():
+                return el.attrib["value"].strip()
+    except (ET.ParseError, OSError):
+        pass  # SUMO itself reports an unreadable config below
+    return "0"
+
+
 def preflight(sumocfg: Path, options: list[str]) -> None:
-    """Load the configuration once with the ``sumo`` binary (no steps) in a subprocess.
+    """Load the configuration once with the ``sumo`` binary in a subprocess, ending at
+    its own begin time (so only the first time step runs, whatever ``begin`` is).
 
     libsumo crashes the whole process (segmentation fault) on some broken inputs, such
-    as a truncated network file; a separate process turns that into a clear error.
+    as a truncated network file; a separate process turns that into a clear error, with
+    SUMO's own reason (:func:`sumo_error`).
     """
-    import subprocess
-
-    cmd = [sumolib.checkBinary("sumo"), "-c", str(sumocfg), *options, "--end", "0",
+    cmd = [sumolib.checkBinary("sumo"), "-c", str(sumocfg), *options, "--end", _config_begin(sumocfg, options),
            "--no-step-log", "true", "--duration-log.disable", "true", "--no-warnings", "true"]
     try:
         res = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     except (OSError, subprocess.TimeoutExpired) as exc:
         raise SimulationError(f"SUMO failed to start: {type(exc).__name__}: {exc}") from None
     if res.returncode != 0:
-        lines = [ln for ln in (res.stderr or "").splitlines() if ln.strip()]
-        errs = [ln for ln in lines if ln.startswith("Error")] or lines or [f"exit status {res.returncode}"]
-        raise SimulationError(f"SUMO failed to start: {errs[0].strip()}")
+        raise SimulationError(f"SUMO failed to start: {sumo_error(res.stderr, res.stdout, res.returncode)}")
 
 
 def start_libsumo(cmd: list[str], sumocfg: Path, options: list[str]) -> None:
