@@ -110,7 +110,7 @@ def _split_blocks(rec: dict, systems: list) -> list[dict]:
 def compare_qps(recs: list[dict], ctrl, max_slsqp_vars: int) -> dict:
     import numpy as np
 
-    from koopsumo.control.qp import make_qp
+    from koopsumo.predictor.qp import make_qp
 
     osqp_ms, daqp_ms, sl_ms, du_daqp, du_sl, sl_fail = [], [], [], [], [], 0
     systems = ctrl._groups[0].systems if ctrl._groups else []
@@ -224,7 +224,7 @@ def run_case(spec: dict) -> dict:
     import torch
 
     torch.set_num_threads(1)
-    import koopsumo.control.adapkooppc as akp
+    import koopsumo.control.adapkooppc.controller as akp
     from koopsumo.config import load_scenario
     from koopsumo.control.safety import SafetyFilter
     from koopsumo.sim.session import SumoSession

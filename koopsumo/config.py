@@ -30,6 +30,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from koopsumo.errors import ConfigError
+from koopsumo.idm import equilibrium_gap  # noqa: F401  (the one IDM; re-exported for the schema's users)
 
 
 class Strict(BaseModel):
@@ -291,14 +292,6 @@ class ResolvedVehicle(BaseModel):
     type: Literal["car", "truck"]
     idm: IDMParams
     custom: bool = False  # per-vehicle IDM override -> own SUMO vType
-
-
-def equilibrium_gap(p: IDMParams, v: float) -> float:
-    """IDM equilibrium bumper-to-bumper gap at speed v [m] (inf if v >= v0)."""
-    ratio = 1.0 - (v / p.v0) ** p.delta
-    if ratio <= 0:
-        return math.inf
-    return (p.s0 + p.T * v) / math.sqrt(ratio)
 
 
 def _arrangement(v: Vehicles, seed: int) -> tuple[list[str], list[str]]:

@@ -7,7 +7,7 @@ import pytest
 from koopsumo.config import CAR
 from koopsumo.control.adapkooppc import AdapKoopPC, parse_params
 from koopsumo.control.base import Observation, make_controller
-from koopsumo.control.qp import QPResult
+from koopsumo.predictor.qp import QPResult
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.predictor import command_speed
 from koopsumo.predictor.linear_idm import LinearIdmKoopman
@@ -59,7 +59,7 @@ def ctrl(params=None, model=None) -> AdapKoopPC:
     ({"bogus": 1}, "unknown key"),
     ({"communication": "radio"}, "allowed: full, follower_only"),
     ({"partition": "all"}, "allowed: none, per_cav"),
-    ({"horizon": 0}, "integer >= 1"),
+    ({"horizon": 0}, ">= 1"),
     ({"r_u": 0}, "> 0"),
     ({"h_min": 200}, "h_min < h_max"),
     ({"warm_start": "yes"}, "true, false"),

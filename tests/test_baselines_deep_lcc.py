@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from koopsumo.config import CAR, TRUCK
-from koopsumo.control.deep_lcc_core import DeepLccCore, DeepLccSettings, hankel
-from koopsumo.control.lcc_model import euler, idm_linearization, lcc_continuous, output_matrix
+from koopsumo.control.deep_lcc.core import DeepLccCore, DeepLccSettings, hankel
+from koopsumo.idm import linearization as idm_linearization
+from koopsumo.predictor.lcc import euler, lcc_continuous, output_matrix
 
 IS_CAV = [True, False, False, True, False]
 
@@ -77,7 +78,7 @@ def test_qp_plan_is_a_trajectory_of_the_platoon_and_respects_bounds() -> None:
     assert np.allclose(core.Ef @ g, 0, atol=1e-3)
     # any g combines Hankel columns into an exact trajectory of the linear platoon:
     # re-simulate from the state its past implies and compare with the prediction
-    from koopsumo.control.lcc_model import lifted
+    from koopsumo.predictor.lcc import lifted
 
     W = np.hstack([Bd, Hd])
     w_past = np.hstack([(core.Up @ g).reshape(Ti, 2), (core.Ep @ g)[:, None]])
@@ -100,7 +101,7 @@ def test_reference_ovm_brake_scenario_saves_about_25_percent_fuel() -> None:
     lambda_g 100, lambda_y 1e4). Published: ~25 % less fuel than all-HDV traffic.
     Measured here: 24.7 % (seeded). Tolerance: 20..30 %. About 4-8 min on 2 busy cores
     (780 QPs in 1931 variables), hence slow and opt-in (KOOPSUMO_SLOW_TESTS=1)."""
-    from koopsumo.control.ovm_reference import brake_simulation, collect_data, fuel_consumption
+    from ovm_reference import brake_simulation, collect_data, fuel_consumption
 
     ud, ed, yd = collect_data(2000, np.random.default_rng(1))
     core = DeepLccCore(ud, ed, yd, DeepLccSettings())

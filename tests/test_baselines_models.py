@@ -5,8 +5,10 @@ import numpy as np
 import pytest
 
 from koopsumo.config import CAR, TRUCK, equilibrium_gap
-from koopsumo.control.lcc_model import (euler, idm_accel, idm_equilibrium_gap, idm_linearization,
-                                        lcc_continuous, lifted, output_matrix)
+from koopsumo.idm import accel as idm_accel
+from koopsumo.idm import equilibrium_gap as idm_equilibrium_gap
+from koopsumo.idm import linearization as idm_linearization
+from koopsumo.predictor.lcc import euler, lcc_continuous, lifted, output_matrix
 
 PARAMS = {"car": CAR.model_dump(), "truck": TRUCK.model_dump()}
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from koopsumo.control.adapkooppc import AdapKoopPC
-from koopsumo.control.qp import make_qp
+from koopsumo.predictor.qp import make_qp
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
 

@@ -6,7 +6,7 @@ import pytest
 from scipy.optimize import lsq_linear
 
 from koopsumo.config import CAR
-from koopsumo.control.qp import make_qp
+from koopsumo.predictor.qp import make_qp
 from koopsumo.predictor.linear_idm import LinearIdmKoopman
 from koopsumo.predictor import CondensedPredictor
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights

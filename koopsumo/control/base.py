@@ -1,4 +1,4 @@
-"""Controller protocol, the per-step observation and the controller registry.
+"""Controller protocol (the registry is :mod:`koopsumo.control.registry`, re-exported).
 
 Every controller (``none``, ``basic_mpc``, ``lti_mpc``, ``deep_lcc``, ``adapkooppc``)
 sees the same :class:`Observation` and returns speed commands for the CAVs, which the
@@ -6,8 +6,9 @@ session passes through the safety filter and applies with ``vehicle.setSpeed``.
 """
 from __future__ import annotations
 
-from typing import Any, Callable, Protocol, runtime_checkable
+from typing import Any, Protocol, runtime_checkable
 
+from koopsumo.control.registry import available, make_controller, register
 from koopsumo.observation import Observation
 
 __all__ = ["Controller", "Observation", "available", "make_controller", "register"]
@@ -36,53 +37,6 @@ class Controller(Protocol):
 
     def summary(self) -> dict[str, Any]:
         """Run-level counters merged into metrics.json (e.g. ``solver_failures``)."""
-
-
-ControllerFactory = Callable[..., Controller]
-_REGISTRY: dict[str, ControllerFactory] = {}
-
-
-def register(name: str) -> Callable[[ControllerFactory], ControllerFactory]:
-    """Class decorator: make a controller available as ``controller.type: name``."""
-
-    def deco(factory: ControllerFactory) -> ControllerFactory:
-        _REGISTRY[name] = factory
-        return factory
-
-    return deco
-
-
-def available() -> list[str]:
-    _load_builtin()
-    return sorted(_REGISTRY)
-
-
-def make_controller(name: str, params: dict[str, Any], scenario: Any) -> Controller:
-    """Build the controller ``name`` with its ``params`` for a resolved scenario.
-
-    Factories have the signature ``factory(params: dict, scenario) -> Controller``
-    and raise :class:`koopsumo.errors.ConfigError` for a bad parameter.
-    """
-    from koopsumo.errors import ConfigError
-
-    _load_builtin()
-    if name not in _REGISTRY:
-        raise ConfigError(
-            f"controller.type: unknown controller {name!r}; allowed: {', '.join(sorted(_REGISTRY))}"
-        )
-    return _REGISTRY[name](params, scenario)
-
-
-def _load_builtin() -> None:
-    """Import the built-in controller modules so they register themselves."""
-    import importlib
-
-    for mod in ("none", "basic_mpc", "lti_mpc", "deep_lcc", "adapkooppc"):
-        try:
-            importlib.import_module(f"koopsumo.control.{mod}")
-        except ModuleNotFoundError as exc:  # a controller not written yet
-            if exc.name != f"koopsumo.control.{mod}":
-                raise
 
 
 class ZeroTimingMixin:

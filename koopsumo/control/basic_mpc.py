@@ -19,33 +19,47 @@ up once per run (P and A are the same for every CAV); each step updates q, l, u.
 from __future__ import annotations
 
 import time
-from typing import Any
+from typing import Any, ClassVar, Literal
 
 import numpy as np
+from pydantic import Field
 
-from koopsumo.control.base import Observation, register
-from koopsumo.control.baseline_common import parse_params, shifted, timings
-from koopsumo.control.qp import make_qp
+from koopsumo.control.base import Observation
+from koopsumo.control.common import shifted, timings
+from koopsumo.control.settings import ControllerSettings, check_order, parse_settings
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.kinematics import command_speed
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
-
-DEFAULTS: dict[str, Any] = {
-    "horizon": 10, "q_cav_v": 10.0, "r_u": 2.0, "slack": 1e4,
-    "h_min": 20.0, "h_max": 150.0, "v_max": 150.0,
-    "a_min": -6.0, "a_max": 6.0, "u_min": -6.0, "u_max": 6.0,
-    "qp_backend": "osqp",
-}
+from koopsumo.predictor.qp import make_qp
 
 
-@register("basic_mpc")
+class BasicMpcSettings(ControllerSettings):
+    """Parameters of ``basic_mpc`` (paper Table 3 values)."""
+
+    horizon: int = Field(10, gt=0, description="N_P [steps]")
+    q_cav_v: float = Field(10.0, gt=0, description="speed tracking weight")
+    r_u: float = Field(2.0, gt=0, description="jerk weight")
+    slack: float = Field(1e4, gt=0, description="quadratic slack penalty")
+    h_min: float = Field(20.0, description="gap bounds [m]")
+    h_max: float = 150.0
+    v_max: float = Field(150.0, description="speed bound [m/s]")
+    a_min: float = Field(-6.0, description="acceleration bounds [m/s^2]")
+    a_max: float = 6.0
+    u_min: float = Field(-6.0, description="jerk bounds [m/s^3]")
+    u_max: float = 6.0
+    qp_backend: Literal["osqp", "daqp"] = "osqp"
+
+
 class BasicMpc:
     name = "basic_mpc"
     drives_cavs = True
+    Settings: ClassVar[type[ControllerSettings]] = BasicMpcSettings
 
-    def __init__(self, params: dict[str, Any], scenario: Any = None) -> None:
-        p = parse_params(self.name, params, DEFAULTS, positive=("horizon", "q_cav_v", "r_u", "slack"))
-        self.p = p
+    def __init__(self, params: dict[str, Any] | None = None, scenario: Any = None) -> None:
+        cfg = parse_settings(self.Settings, self.name, params)
+        check_order(self.name, cfg, ("h_min", "h_max"), ("a_min", "a_max"), ("u_min", "u_max"))
+        self.cfg = cfg
+        p = self.p = cfg.model_dump()
         self.dt = float(getattr(scenario, "dt", 0.12))
         # a one-CAV "composition" behind a held leader; the Koopman blocks are unused
         z = np.zeros((1, 1))

@@ -9,12 +9,12 @@ Each step k:
 1. Equilibrium: ``v*`` = mean head speed over the last Tini samples; ``s*_i`` = the
    IDM equilibrium gap of vehicle i's own parameters at v* (cars and trucks differ;
    a CAV's desired spacing is its own vType's equilibrium gap). Bumper-to-bumper gaps.
-2. Model: IDM linearised per vehicle at (s*_i, 0, v*) (:mod:`koopsumo.control.lcc_model`),
+2. Model: IDM linearised per vehicle at (s*_i, 0, v*) (:mod:`koopsumo.predictor.lcc`),
    CAV block for CAVs (vehicle 1 included), head error ``eps = v_0 - v*`` entering
    vehicle 1, forward Euler at dt.
 3. State estimate: least squares on the observability matrix from the last Tini outputs
    ``y = [v~_1..v~_n, s~ of CAVs]`` and inputs ``(u, eps)`` (samples k-Tini..k-1, see
-   :mod:`koopsumo.control.baseline_common`), propagated to x(k).
+   :mod:`koopsumo.control.common`), propagated to x(k).
 4. QP over N steps: ``min sum ||y||_Q^2 + ||u||_R^2``, Q = diag(weight_v per v~,
    weight_s per CAV s~), R = weight_u I, future head error 0, ``u_min <= u <= u_max``
    and ``s_min - s* <= s~_CAV <= s_max - s*`` (hard, as in the reference). Rows whose
@@ -33,36 +33,47 @@ equilibrium gap at 25 m/s is 41.6 m (car), so koopsumo uses the paper's CAV gap 
 from __future__ import annotations
 
 import time
-from typing import Any
+from typing import Any, ClassVar, Literal
 
 import numpy as np
+from pydantic import Field
 
-from koopsumo.control.base import Observation, register
-from koopsumo.control.baseline_common import (check_bounds, parse_params, past_window, shifted,
-                                              timings)
-from koopsumo.control.lcc_model import (euler, idm_linearization, lcc_continuous, lifted,
-                                        output_matrix)
-from koopsumo.control.qp_dense import DenseQP
-
-DEFAULTS: dict[str, Any] = {
-    "t_ini": 8, "horizon": 21,
-    "weight_v": 1.0, "weight_s": 0.5, "weight_u": 0.1,
-    "u_min": -5.0, "u_max": 2.0, "s_min": 20.0, "s_max": 150.0,
-    "qp_backend": "osqp", "eps_abs": 1e-5, "eps_rel": 1e-5, "max_iter": 4000,
-}
+from koopsumo.control.base import Observation
+from koopsumo.control.common import past_window, shifted, timings
+from koopsumo.control.settings import ControllerSettings, check_order, parse_settings
+from koopsumo.idm import linearization
+from koopsumo.predictor.lcc import euler, lcc_continuous, lifted, output_matrix
+from koopsumo.predictor.qp import DenseQP
 
 
-@register("lti_mpc")
+class LtiMpcSettings(ControllerSettings):
+    """Parameters of ``lti_mpc`` (reference weights, horizons kept in seconds)."""
+
+    t_ini: int = Field(8, gt=0, description="past samples for the state estimate [steps]")
+    horizon: int = Field(21, gt=0, description="N [steps]")
+    weight_v: float = Field(1.0, gt=0)
+    weight_s: float = Field(0.5, ge=0)
+    weight_u: float = Field(0.1, gt=0)
+    u_min: float = Field(-5.0, description="acceleration bounds [m/s^2]")
+    u_max: float = 2.0
+    s_min: float = Field(20.0, description="CAV gap bounds [m]")
+    s_max: float = 150.0
+    qp_backend: Literal["osqp", "daqp"] = "osqp"
+    eps_abs: float = Field(1e-5, gt=0)
+    eps_rel: float = Field(1e-5, ge=0)
+    max_iter: int = Field(4000, gt=0)
+
+
 class LtiMpc:
     name = "lti_mpc"
     drives_cavs = True
+    Settings: ClassVar[type[ControllerSettings]] = LtiMpcSettings
 
-    def __init__(self, params: dict[str, Any], scenario: Any = None) -> None:
-        p = parse_params(self.name, params, DEFAULTS,
-                         positive=("t_ini", "horizon", "weight_v", "weight_u", "eps_abs", "max_iter"))
-        check_bounds(self.name, "u_min", "u_max", p)
-        check_bounds(self.name, "s_min", "s_max", p)
-        self.p = p
+    def __init__(self, params: dict[str, Any] | None = None, scenario: Any = None) -> None:
+        cfg = parse_settings(self.Settings, self.name, params)
+        check_order(self.name, cfg, ("u_min", "u_max"), ("s_min", "s_max"))
+        self.cfg = cfg
+        p = self.p = cfg.model_dump()
         self.dt = float(getattr(scenario, "dt", 0.12))
         self._key: tuple | None = None
         self._plan: np.ndarray | None = None
@@ -129,7 +140,7 @@ class LtiMpc:
         lin = []
         for i in range(1, n + 1):
             prm = obs.idm[i]
-            lin.append(idm_linearization(prm, min(v_star, 0.999 * prm["v0"])))
+            lin.append(linearization(prm, min(v_star, 0.999 * prm["v0"])))
         lin_a = np.array(lin)  # (n, 4): s*, alpha1..3
         s_star = lin_a[:, 0]
         # 2. model

@@ -1,23 +1,24 @@
 """Controller ``none``: CAV slots are driven by SUMO's car IDM (0 % control)."""
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, ClassVar
 
-from koopsumo.control.base import Observation, ZeroTimingMixin, register
-from koopsumo.errors import ConfigError
+from koopsumo.control.base import Observation, ZeroTimingMixin
+from koopsumo.control.settings import ControllerSettings, parse_settings
 
 
-@register("none")
+class NoSettings(ControllerSettings):
+    """``none`` takes no parameters."""
+
+
 class NoControl(ZeroTimingMixin):
     name = "none"
     #: the session leaves CAVs in SUMO's default speed mode with the car IDM
     drives_cavs = False
+    Settings: ClassVar[type[ControllerSettings]] = NoSettings
 
-    def __init__(self, params: dict[str, Any], scenario: Any = None) -> None:
-        if params:
-            raise ConfigError(
-                f"controller.params: 'none' takes no parameters, got {sorted(params)}; allowed: (none)"
-            )
+    def __init__(self, params: dict[str, Any] | None = None, scenario: Any = None) -> None:
+        self.cfg = parse_settings(self.Settings, self.name, params)
 
     def reset(self, obs: Observation) -> None:
         pass

@@ -19,17 +19,7 @@ from typing import Any
 
 import numpy as np
 
-
-def idm_accel(h: float, v: float, vl: float, a: float, b: float, s0: float, T: float,
-              v0: float, delta: float = 4.0) -> float:
-    """IDM acceleration [m/s^2] at bumper-to-bumper gap h [m], speed v, leader speed vl [m/s]."""
-    s_star = s0 + max(0.0, v * T + v * (v - vl) / (2.0 * np.sqrt(a * b)))
-    return a * (1.0 - (v / v0) ** delta - (s_star / h) ** 2)
-
-
-def idm_equilibrium_gap(v: float, s0: float, T: float, v0: float, delta: float = 4.0, **_: Any) -> float:
-    """Equilibrium bumper-to-bumper gap at speed v [m]."""
-    return (s0 + T * v) / np.sqrt(1.0 - (v / v0) ** delta)
+from koopsumo.idm import IdmParams, accel, equilibrium_gap
 
 
 class LinearIdmKoopman:
@@ -44,9 +34,10 @@ class LinearIdmKoopman:
     def __init__(self, idm: dict[str, float], v_eq: float = 25.0, dt: float = 0.12, P: int = 31) -> None:
         p = {k: float(idm[k]) for k in ("a", "b", "s0", "T", "v0")}
         p["delta"] = float(idm.get("delta", 4.0))
-        h_eq = idm_equilibrium_gap(v_eq, **p)
+        prm = IdmParams(**p)
+        h_eq = equilibrium_gap(prm, v_eq)
         eps = 1e-4
-        f = lambda h, v, vl: idm_accel(h, v, vl, **p)  # noqa: E731
+        f = lambda h, v, vl: accel(h, v, vl, prm)  # noqa: E731
         a_h = (f(h_eq + eps, v_eq, v_eq) - f(h_eq - eps, v_eq, v_eq)) / (2 * eps)
         a_v = (f(h_eq, v_eq + eps, v_eq) - f(h_eq, v_eq - eps, v_eq)) / (2 * eps)
         a_l = (f(h_eq, v_eq, v_eq + eps) - f(h_eq, v_eq, v_eq - eps)) / (2 * eps)

@@ -2,10 +2,10 @@
 
 Model-free: it never reads ``Observation.idm``. Pieces:
 
-* offline data (:mod:`koopsumo.control.deep_lcc_data`): the scenario's platoon driven
+* offline data (:mod:`koopsumo.control.deep_lcc.data`): the scenario's platoon driven
   in SUMO near ``v*`` (default: the scenario's initial speed) with persistently
   exciting CAV accelerations and head speeds, seeded, cached on disk;
-* Hankel matrices and the regularised QP in g (:mod:`koopsumo.control.deep_lcc_core`),
+* Hankel matrices and the regularised QP in g (:mod:`koopsumo.control.deep_lcc.core`),
   OSQP set up once per run (only q, l, u change), eps 1e-4, polishing off;
 * each step: ``v*`` = mean head speed over the last Tini samples, the CAV's desired
   spacing ``s*(v*)`` from its spacing policy, past samples k-Tini..k-1 re-expressed
@@ -26,47 +26,62 @@ Measured on the small scenario (seed 7): the input Hankel ``[U; E]`` has full ro
 87/87 (persistently exciting); the full ``[U; E; Y]`` has numerical rank 324/435 (an
 LTI platoon of order 20 would give 87 + 20 = 107; IDM's nonlinearity adds the rest).
 OSQP: eps 1e-4, polishing off (baselines.md), ``check_termination`` 5 (see
-:data:`~koopsumo.control.deep_lcc_core.DEEP_LCC_OSQP`).
+:data:`~koopsumo.control.deep_lcc.core.DEEP_LCC_OSQP`).
 """
 from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
+from pydantic import Field
 
-from koopsumo.control.base import Observation, register
-from koopsumo.control.baseline_common import (check_bounds, parse_params, past_window, shifted,
-                                              timings)
-from koopsumo.control.deep_lcc_core import DEEP_LCC_OSQP, DeepLccCore, DeepLccSettings
-from koopsumo.control.deep_lcc_data import data_spec, load_or_collect
-from koopsumo.control.lcc_model import idm_equilibrium_gap
+from koopsumo.control.base import Observation
+from koopsumo.control.common import past_window, shifted, timings
+from koopsumo.control.deep_lcc.core import DEEP_LCC_OSQP, DeepLccCore, DeepLccSettings
+from koopsumo.control.deep_lcc.data import data_spec, load_or_collect
+from koopsumo.control.settings import ControllerSettings, check_order, parse_settings
 from koopsumo.errors import ConfigError
-
-DEFAULTS: dict[str, Any] = {
-    "t_ini": 8, "horizon": 21, "T": 1200,
-    "weight_v": 1.0, "weight_s": 0.5, "weight_u": 0.1, "lambda_g": 100.0, "lambda_y": 1e4,
-    "u_min": -5.0, "u_max": 2.0, "s_min": 20.0, "s_max": 150.0,
-    "data_v_star": -1.0,  # < 0: the scenario's initial speed
-    "data_seed": -1,  # < 0: the scenario's seed
-    "data_k_s": 0.03, "data_k_v": 0.3,
-    "eps_abs": 1e-4, "eps_rel": 1e-4, "max_iter": 10000, "check_termination": 5,
-    "cache_dir": "",
-}
+from koopsumo.idm import equilibrium_gap
 
 
-@register("deep_lcc")
+class DeepLccParams(ControllerSettings):
+    """Parameters of ``deep_lcc`` (reference weights; horizons kept in seconds)."""
+
+    t_ini: int = Field(8, gt=0)
+    horizon: int = Field(21, gt=0)
+    T: int = Field(1200, gt=0, description="offline samples")
+    weight_v: float = Field(1.0, gt=0)
+    weight_s: float = Field(0.5, ge=0)
+    weight_u: float = Field(0.1, gt=0)
+    lambda_g: float = Field(100.0, gt=0)
+    lambda_y: float = Field(1e4, gt=0)
+    u_min: float = Field(-5.0, description="acceleration bounds [m/s^2]")
+    u_max: float = 2.0
+    s_min: float = Field(20.0, description="CAV gap bounds [m]")
+    s_max: float = 150.0
+    data_v_star: float = Field(-1.0, description="< 0: the scenario's initial speed [m/s]")
+    data_seed: int = Field(-1, description="< 0: the scenario's seed")
+    data_k_s: float = 0.03
+    data_k_v: float = 0.3
+    eps_abs: float = Field(1e-4, gt=0)
+    eps_rel: float = Field(1e-4, ge=0)
+    max_iter: int = Field(10000, gt=0)
+    check_termination: int = Field(5, gt=0)
+    cache_dir: str = ""
+
+
 class DeepLcc:
     name = "deep_lcc"
     drives_cavs = True
+    Settings: ClassVar[type[ControllerSettings]] = DeepLccParams
 
-    def __init__(self, params: dict[str, Any], scenario: Any) -> None:
-        p = parse_params(self.name, params, DEFAULTS,
-                         positive=("t_ini", "horizon", "T", "weight_v", "weight_u", "lambda_g",
-                                   "lambda_y", "eps_abs", "max_iter", "check_termination"))
-        check_bounds(self.name, "u_min", "u_max", p)
-        check_bounds(self.name, "s_min", "s_max", p)
+    def __init__(self, params: dict[str, Any] | None, scenario: Any) -> None:
+        cfg = parse_settings(self.Settings, self.name, params)
+        check_order(self.name, cfg, ("u_min", "u_max"), ("s_min", "s_max"))
+        self.cfg = cfg
+        p = cfg.model_dump()
         if scenario is None:
             raise ConfigError("controller 'deep_lcc': needs the scenario to collect its data; allowed: a Scenario")
         if getattr(scenario, "sumo", None) is not None:
@@ -109,7 +124,7 @@ class DeepLcc:
 
     def _s_star(self, vtype: str, v: float) -> float:
         prm = getattr(self.vtypes, vtype).model_dump()
-        return idm_equilibrium_gap(prm, min(v, 0.999 * prm["v0"]))
+        return equilibrium_gap(prm, min(v, 0.999 * prm["v0"]))
 
     def reset(self, obs: Observation) -> None:
         self._plan = None

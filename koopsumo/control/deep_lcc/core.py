@@ -30,8 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from koopsumo.control.qp import QPResult
-from koopsumo.control.qp_dense import DenseQP
+from koopsumo.predictor.qp import DenseQP, QPResult
 
 #: OSQP settings of baselines.md for DeeP-LCC
 #: (check_termination 5 instead of OSQP's 25: warm-started steps converge in 5-15

@@ -46,21 +46,23 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
+import scipy.sparse as sp
 
-from koopsumo.control.adapkooppc_params import (FALLBACK_GAIN, LINEAR_IDM, PARAMS, REPO_ROOT, check_model,
-                                                linear_idm_model, parse_params, resolve_model_path)
-from koopsumo.control.base import Observation, register
-from koopsumo.control.qp import make_qp
+from koopsumo.control.adapkooppc.settings import (FALLBACK_GAIN, LINEAR_IDM, AdapKoopPCSettings, check_model,
+                                                  linear_idm_model, parse_params, resolve_model_path)
+from koopsumo.control.base import Observation
 from koopsumo.errors import ConfigError, DataError
+from koopsumo.models.export import load_model
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.kinematics import command_speed
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
+from koopsumo.predictor.qp import make_qp
 from koopsumo.predictor.systems import split_systems
 
-__all__ = ["AdapKoopPC", "PARAMS", "REPO_ROOT", "check_model", "parse_params", "resolve_model_path"]
+__all__ = ["AdapKoopPC"]
 
 @dataclass
 class _System:
@@ -93,21 +95,21 @@ class _Group:
     u: np.ndarray
 
 
-@register("adapkooppc")
 class AdapKoopPC:
     """Composition-adaptive Koopman MPC. ``AdapKoopPC(params, scenario, model=None)``;
     ``model`` (an object with A, B, C, P, dt, encode) overrides ``params.model``."""
 
     name = "adapkooppc"
     drives_cavs = True
+    Settings: ClassVar[type[AdapKoopPCSettings]] = AdapKoopPCSettings
 
-    def __init__(self, params: dict[str, Any] | None, scenario: Any = None, model: Any = None) -> None:
-        self.cfg = parse_params(dict(params or {}))
+    def __init__(self, params: dict[str, Any] | AdapKoopPCSettings | None = None, scenario: Any = None,
+                 model: Any = None) -> None:
+        self.settings = parse_params(params)
+        self.cfg = self.settings.model_dump()
         if model is None and self.cfg["model"] == LINEAR_IDM:
             model = linear_idm_model(scenario)
         if model is None:
-            from koopsumo.models.export import load_model
-
             model = load_model(resolve_model_path(self.cfg["model"], scenario), backend=self.cfg["encoder_backend"])
         check_model(model)
         self.model = model
@@ -204,8 +206,6 @@ class AdapKoopPC:
         self._s_prev = None  # staggered re-encoding restarts from a full encoding
 
     def _make_group(self, systems: list[_System]) -> _Group:
-        import scipy.sparse as sp
-
         x0 = y0 = 0
         for sysm in systems:
             sysm.xs = slice(x0, x0 + sysm.problem.nx)

@@ -1,5 +1,7 @@
 """Linearised mixed-platoon model of leading cruise control (LCC), for ``lti_mpc``.
 
+The per-vehicle linearisation (alpha1..alpha3) is :func:`koopsumo.idm.linearization`.
+
 Follows ``baselines.md`` (Wang et al.'s LCC model, as in soc-ucsd/DeeP-LCC's
 ``traffic_linear_model``), with koopsumo's gap convention: the spacing ``s`` is the
 bumper-to-bumper gap [m], which is the ``s`` of the IDM formula SUMO simulates
@@ -21,51 +23,9 @@ error enters vehicle 1's rows (1 in s~_1, alpha3 in v~_1 for an HDV).
 """
 from __future__ import annotations
 
-import math
-from typing import Mapping, Sequence
+from typing import Sequence
 
 import numpy as np
-
-IdmParams = Mapping[str, float]
-
-
-def idm_accel(s: float, v: float, v_leader: float, p: IdmParams) -> float:
-    """IDM acceleration [m/s^2] as SUMO 1.28 computes it (``MSCFModel_IDM``).
-
-    ``s_d = s0 + max(0, v T + v (v - v_l) / (2 sqrt(a b)))``,
-    ``a_idm = a (1 - (v / v0)^delta - (s_d / s)^2)``.
-
-    Args:
-        s: bumper-to-bumper gap [m]. v, v_leader: speeds [m/s].
-        p: IDM parameters a, b, s0, T, v0, delta (keys as in ``Observation.idm``).
-    """
-    a, b = p["a"], p["b"]
-    s_d = p["s0"] + max(0.0, v * p["T"] + v * (v - v_leader) / (2.0 * math.sqrt(a * b)))
-    return a * (1.0 - (v / p["v0"]) ** p["delta"] - (s_d / s) ** 2)
-
-
-def idm_equilibrium_gap(p: IdmParams, v: float) -> float:
-    """Equilibrium gap ``s*(v) = (s0 + T v) / sqrt(1 - (v / v0)^delta)`` [m] (inf at v >= v0)."""
-    r = 1.0 - (v / p["v0"]) ** p["delta"]
-    return (p["s0"] + p["T"] * v) / math.sqrt(r) if r > 0 else math.inf
-
-
-def idm_linearization(p: IdmParams, v_star: float) -> tuple[float, float, float, float]:
-    """``(s*, alpha1, alpha2, alpha3)`` of IDM at speed ``v_star`` [m/s], any delta.
-
-    Units: s* [m], alpha1 [1/s^2], alpha2 and alpha3 [1/s].
-    """
-    a, b, T, v0, dl = p["a"], p["b"], p["T"], p["v0"], p["delta"]
-    v = max(float(v_star), 0.0)
-    s = idm_equilibrium_gap(p, v)
-    if not math.isfinite(s):
-        raise ValueError(f"v_star {v_star} has no IDM equilibrium (v0 = {v0})")
-    sd = p["s0"] + T * v
-    alpha1 = 2.0 * a * sd ** 2 / s ** 3
-    alpha3 = math.sqrt(a / b) * v * sd / s ** 2
-    free = a * dl * v ** (dl - 1.0) / v0 ** dl if v > 0 else 0.0
-    alpha2 = alpha3 + free + 2.0 * a * T * sd / s ** 2
-    return s, alpha1, alpha2, alpha3
 
 
 def lcc_continuous(is_cav: Sequence[bool], alphas: np.ndarray

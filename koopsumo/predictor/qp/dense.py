@@ -1,4 +1,4 @@
-"""Dense QPs on the sparse backends of :mod:`koopsumo.control.qp` with a fixed pattern.
+"""Dense QPs on the sparse backends of :mod:`koopsumo.predictor.qp.backends` with a fixed pattern.
 
 The baselines' condensed QPs (``lti_mpc``, ``deep_lcc``) have dense blocks whose values
 change from step to step but whose sparsity pattern does not. OSQP's ``update(Px=,
@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 import scipy.sparse as sp
 
-from koopsumo.control.qp import QPResult, make_qp
+from koopsumo.predictor.qp.backends import QPResult, make_qp
 
 
 class _Pattern:

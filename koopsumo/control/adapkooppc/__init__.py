@@ -1,0 +1,13 @@
+"""Controller ``adapkooppc``: the composition-adaptive deep Koopman MPC (paper Section 4).
+
+:mod:`.controller` (the controller), :mod:`.settings` (its parameters, model lookup
+and checks).
+"""
+from __future__ import annotations
+
+from koopsumo.control.adapkooppc.controller import AdapKoopPC
+from koopsumo.control.adapkooppc.settings import (DEFAULT_MODEL, REPO_ROOT, AdapKoopPCSettings, parse_params,
+                                                  resolve_model_path)
+
+__all__ = ["AdapKoopPC", "AdapKoopPCSettings", "DEFAULT_MODEL", "REPO_ROOT", "parse_params",
+           "resolve_model_path"]

@@ -1,0 +1,123 @@
+"""Parameters, model lookup and model checks of controller ``adapkooppc``.
+
+Every parameter (``controller.params``) with its default; all are validated with one
+-line :class:`~koopsumo.errors.ConfigError` messages naming key, value and allowed.
+Defaults are the paper's (Table 3), except ``v_max: auto`` (see
+:mod:`koopsumo.control.adapkooppc.controller`) and the solver settings.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+from pydantic import Field, field_validator
+
+from koopsumo.config import CAR
+from koopsumo.control.settings import ControllerSettings, parse_settings
+from koopsumo.errors import ConfigError, DataError
+from koopsumo.predictor.linear_idm import LinearIdmKoopman
+from koopsumo.predictor.systems import COMMUNICATION, PARTITION
+
+REPO_ROOT = Path(__file__).resolve().parents[3]
+DEFAULT_MODEL = "trained_models/AdapKoopnet-K"
+#: ``model: linear_idm``: the car IDM linearised at the initial speed, no training
+#: (:class:`koopsumo.predictor.linear_idm.LinearIdmKoopman`), a sanity reference
+LINEAR_IDM = "linear_idm"
+
+
+class AdapKoopPCSettings(ControllerSettings):
+    """Parameters of ``adapkooppc`` (``controller.params``)."""
+
+    model: str = Field(DEFAULT_MODEL, min_length=1,
+                       description="trained_models/<name> (YAML folder, cwd, repo; any case) or linear_idm")
+    encoder_backend: Literal["auto", "numpy", "jit", "torch", "fast"] = "auto"
+    horizon: int = Field(10, ge=1, description="N_P [steps]")
+    q_cav_v: float = Field(10.0, ge=0, description="CAV speed tracking weight")
+    q_hdv_dv: float = Field(20.0, ge=0, description="HDV speed-difference weight")
+    r_u: float = Field(2.0, gt=0, description="jerk weight")
+    slack_weight: float = Field(1e4, gt=0, description="quadratic penalty per soft-constraint slack")
+    h_min: float = Field(20.0, description="gap bounds [m]")
+    h_max: float = 150.0
+    v_min: float = Field(0.0, description="speed bounds [m/s]; auto: min(road limit, vType maxSpeed)")
+    v_max: float | Literal["auto"] = "auto"
+    a_min: float = Field(-6.0, description="CAV acceleration bounds [m/s^2]")
+    a_max: float = 6.0
+    u_min: float = Field(-6.0, description="CAV jerk bounds [m/s^3] (hard)")
+    u_max: float = 6.0
+    communication: Literal[COMMUNICATION] = "full"  # type: ignore[valid-type]
+    partition: Literal[PARTITION] = "none"  # type: ignore[valid-type]
+    solver: Literal["osqp", "daqp"] = "osqp"
+    batch_systems: bool = Field(True, description="partitioned systems: one block-diagonal QP call")
+    eps_abs: float = Field(1e-4, gt=0, description="OSQP tolerances")
+    eps_rel: float = Field(1e-4, gt=0)
+    max_iter: int = Field(4000, ge=1)
+    time_limit: float = Field(0.0, ge=0, description="OSQP wall-clock limit per solve [s]; 0: none")
+    check_termination: int = Field(5, ge=1, description="OSQP checks convergence every k iterations")
+    warm_start: bool = Field(True, description="shifted previous primal and dual solution")
+    slack_tol: float = Field(1e-2, gt=0, description="a slack above this counts as active")
+    reencode_every: int = Field(1, ge=1, description="1: encode every HDV every step (paper); k: round robin")
+
+    @field_validator("v_max")
+    @classmethod
+    def _positive(cls, v: Any) -> Any:
+        if v != "auto" and v <= 0:
+            raise ValueError("> 0 or auto")
+        return v
+
+
+#: gain of the tracking fallback [1/s]
+FALLBACK_GAIN = 0.5
+
+
+def parse_params(params: dict[str, Any] | None) -> AdapKoopPCSettings:
+    """Validated settings; ConfigError names key, value and what is allowed."""
+    cfg = parse_settings(AdapKoopPCSettings, "adapkooppc", params)
+    for lo, hi in (("h_min", "h_max"), ("v_min", "v_max"), ("a_min", "a_max"), ("u_min", "u_max")):
+        a, b = getattr(cfg, lo), getattr(cfg, hi)
+        if b != "auto" and not a < b:
+            raise ConfigError(f"controller.params.{lo}: {a} >= {hi} {b}; allowed: {lo} < {hi}")
+    if not (cfg.a_min <= 0 <= cfg.a_max and cfg.u_min <= 0 <= cfg.u_max):
+        raise ConfigError("controller.params.a_min/a_max/u_min/u_max: the range must contain 0; "
+                          f"got a [{cfg.a_min}, {cfg.a_max}], u [{cfg.u_min}, {cfg.u_max}]")
+    return cfg
+
+
+def resolve_model_path(p: str, scenario: Any) -> Path:
+    """The model folder: against the YAML's folder, then the working dir, then the repo."""
+    cands = []
+    if scenario is not None and hasattr(scenario, "resolve_path"):
+        cands.append(Path(scenario.resolve_path(p)))
+    cands += [Path(p).expanduser(), REPO_ROOT / p]
+    for c in cands:
+        if c.is_dir():
+            return c
+    for c in cands:  # model folders are named AdapKoopnet, S-AdapKoopnet, ...: ignore case
+        if c.parent.is_dir():
+            hit = [x for x in c.parent.iterdir() if x.is_dir() and x.name.lower() == c.name.lower()]
+            if hit:
+                return hit[0]
+    raise ConfigError(f"controller.params.model: {p!r} not found (tried {', '.join(str(c) for c in dict.fromkeys(cands))}); "
+                      "allowed: a trained_models/<name> folder holding card.json and model.safetensors")
+
+
+def check_model(model: Any) -> None:
+    """DataError unless ``model`` has A (d,d), B (d,1), C (3,d), P and encode."""
+    for attr in ("A", "B", "C", "P", "encode"):
+        if not hasattr(model, attr):
+            raise DataError(f"model: lacks {attr!r}; a Koopman model needs A, B, C, P, dt and encode()")
+    A, B, C = (np.asarray(getattr(model, k)) for k in ("A", "B", "C"))
+    d = A.shape[0] if A.ndim == 2 else -1
+    if A.shape != (d, d) or B.shape != (d, 1) or C.shape != (3, d):
+        raise DataError(f"model {getattr(model, 'name', '?')}: A {A.shape}, B {B.shape}, C {C.shape}; "
+                        "expected (d, d), (d, 1), (3, d)")
+    if not all(np.all(np.isfinite(m)) for m in (A, B, C)):
+        raise DataError(f"model {getattr(model, 'name', '?')}: A, B or C has non-finite entries")
+
+
+def linear_idm_model(scenario: Any) -> Any:
+    """The linearised car IDM of the scenario (or the paper's car at 25 m/s) as a model."""
+    car = scenario.vtypes.car if scenario is not None and hasattr(scenario, "vtypes") else CAR
+    v_eq = float(getattr(scenario, "initial_speed", 25.0)) if scenario is not None else 25.0
+    dt = float(getattr(scenario, "dt", 0.12)) if scenario is not None else 0.12
+    return LinearIdmKoopman(car.model_dump(), v_eq=v_eq, dt=dt)

@@ -1,0 +1,95 @@
+"""One settings mechanism for every controller: a pydantic model declared on the
+controller class (``Settings: ClassVar[type[ControllerSettings]]``), validated where the
+controller is made (:func:`parse_settings`, called by the controllers' constructors).
+
+Errors are one line (:class:`~koopsumo.errors.ConfigError`) naming the key, the value
+and what is allowed; an unknown key names every allowed key.
+"""
+from __future__ import annotations
+
+from typing import Any, Mapping, TypeVar
+
+from pydantic import BaseModel, ConfigDict, ValidationError
+
+from koopsumo.errors import ConfigError
+
+__all__ = ["ControllerSettings", "parse_settings", "check_order"]
+
+
+class ControllerSettings(BaseModel):
+    """Base of every controller's settings: strict types, unknown keys refused."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, validate_default=True, frozen=True,
+                              allow_inf_nan=False)
+
+
+S = TypeVar("S", bound=BaseModel)
+
+
+_TYPE_WORDS = {"int_type": "an integer", "int_from_float": "an integer", "float_type": "a finite number",
+               "finite_number": "a finite number", "bool_type": "true, false", "string_type": "a string"}
+_BOUND_WORDS = {"greater_than": ("gt", ">"), "greater_than_equal": ("ge", ">="),
+                "less_than": ("lt", "<"), "less_than_equal": ("le", "<=")}
+
+
+def _allowed(errors: list[Mapping[str, Any]]) -> str:
+    """'allowed: ...' text from the pydantic errors of one field."""
+    words: list[str] = []
+    for err in errors:
+        kind, ctx = err.get("type", ""), err.get("ctx") or {}
+        if kind == "literal_error":
+            w = str(ctx.get("expected", "")).replace("'", "").replace(" or ", ", ")
+        elif kind in _BOUND_WORDS:
+            key, sym = _BOUND_WORDS[kind]
+            w = f"{sym} {ctx.get(key)}"
+        else:
+            msg = str(err.get("msg", "a valid value")).removeprefix("Value error, ")
+            w = _TYPE_WORDS.get(kind, msg[:1].lower() + msg[1:])
+        if w not in words:
+            words.append(w)
+    return " or ".join(words)
+
+
+def parse_settings(model: type[S], name: str, params: Mapping[str, Any] | BaseModel | None) -> S:
+    """Validate ``params`` against ``model`` (the controller ``name``'s settings).
+
+    Accepts an instance of ``model`` as is. Ints are accepted where floats are
+    expected (YAML writes ``10`` for ``10.0``); bools are never numbers.
+    """
+    if isinstance(params, model):
+        return params
+    data = dict(params or {})
+    unknown = sorted(set(data) - set(model.model_fields))
+    if unknown:
+        raise ConfigError(f"controller.params.{unknown[0]}: unknown key for {name!r}; "
+                          f"allowed: {', '.join(sorted(model.model_fields)) or '(none)'}")
+    for key, val in data.items():  # strict mode refuses int for float: allow it, not bool
+        ann = model.model_fields[key].annotation
+        if isinstance(val, int) and not isinstance(val, bool) and _wants_float(ann):
+            data[key] = float(val)
+    try:
+        return model(**data)
+    except ValidationError as exc:
+        errs = exc.errors()
+        key = str(errs[0]["loc"][0]) if errs[0].get("loc") else ""
+        if not key:  # a model-level check (e.g. one bound against another)
+            raise ConfigError(f"controller.params: {_allowed(errs[:1])} (controller {name!r})") from None
+        same = [e for e in errs if e.get("loc") and str(e["loc"][0]) == key]
+        raise ConfigError(f"controller.params.{key}: {data.get(key)!r} is not allowed for {name!r}; "
+                          f"allowed: {_allowed(same)}") from None
+
+
+def _wants_float(ann: Any) -> bool:
+    if ann is float:
+        return True
+    args = getattr(ann, "__args__", ())
+    return float in args and int not in args
+
+
+def check_order(name: str, s: BaseModel, *pairs: tuple[str, str]) -> None:
+    """ConfigError unless ``s.lo < s.hi`` for every (lo, hi) pair of field names."""
+    for lo, hi in pairs:
+        a, b = getattr(s, lo), getattr(s, hi)
+        if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not a < b:
+            raise ConfigError(f"controller.params.{lo}: {a!r} is not allowed for {name!r}; "
+                              f"allowed: < {hi} ({b!r})")

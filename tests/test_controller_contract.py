@@ -1,0 +1,119 @@
+"""Contract of every registered controller: settings declared on the class and
+validated (unknown keys refused with the allowed list), reset / act / stats / summary
+on a constructed observation of the small scenario's platoon in equilibrium."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from koopsumo.config import load_scenario
+from koopsumo.control.registry import BUILTIN, available, make_controller, resolve
+from koopsumo.control.settings import ControllerSettings
+from koopsumo.errors import ConfigError
+from koopsumo.idm import equilibrium_gap
+from koopsumo.observation import Observation
+
+TIMING_KEYS = ("encode_ms", "assemble_ms", "solve_ms", "total_ms")
+
+
+def equilibrium_observation(sc, v: float = 25.0, H: int = 40) -> Observation:
+    """The scenario's platoon at speed v [m/s], IDM equilibrium gaps, H steady steps."""
+    plat = sc.platoon()
+    n1 = len(plat) + 1
+    vtype = ["car"] + [rv.type for rv in plat]
+    idm = [sc.vtypes.car.model_dump()] + [rv.idm.model_dump() for rv in plat]
+    length = np.array([p["length"] for p in idm])
+    gap = np.array([np.nan] + [equilibrium_gap(rv.idm, v) for rv in plat])
+    pos = np.zeros(n1)
+    for i in range(1, n1):
+        pos[i] = pos[i - 1] - length[i - 1] - gap[i]
+    speed, accel, dv = np.full(n1, v), np.zeros(n1), np.zeros(n1)
+    hist = np.stack([speed, np.nan_to_num(gap, nan=0.0), dv, accel, length], axis=1)
+    return Observation(t=10.0, dt=sc.dt, ids=["head"] + [rv.vid for rv in plat],
+                       is_cav=np.array([False] + [rv.role == "cav" for rv in plat]), vtype=vtype,
+                       length=length, pos=pos, speed=speed, accel=accel, gap=gap, dv=dv,
+                       history=np.repeat(hist[:, None, :], H, axis=1),
+                       speed_history=np.full((n1, H), v), idm=idm)
+
+
+@pytest.fixture(scope="module")
+def scenario(small_yaml_path):
+    return load_scenario(small_yaml_path)
+
+
+@pytest.fixture(scope="module")
+def small_yaml_path():
+    from conftest import SCENARIOS
+
+    return SCENARIOS / "small.yaml"
+
+
+def _params(name: str, tmp) -> dict:
+    return {"cache_dir": str(tmp), "T": 200} if name == "deep_lcc" else {}
+
+
+def test_builtin_names_resolve_lazily_to_classes_with_settings() -> None:
+    assert set(BUILTIN) <= set(available())
+    for name in BUILTIN:
+        cls = resolve(name)
+        assert issubclass(cls.Settings, ControllerSettings), name
+
+
+@pytest.mark.parametrize("name", sorted(BUILTIN))
+def test_controller_contract(name, scenario, tmp_path_factory) -> None:
+    ctl = make_controller(name, _params(name, tmp_path_factory.mktemp(name)), scenario)
+    obs = equilibrium_observation(scenario)
+    ctl.reset(obs)
+    cav_ids = {obs.ids[i] for i in obs.cav_indices}
+    for _ in range(3):
+        cmds = ctl.act(obs)
+        st = ctl.stats()
+    if getattr(ctl, "drives_cavs", True):
+        assert set(cmds) == cav_ids
+        for vid, v_cmd in cmds.items():  # at equilibrium: hold speed within one step's bound
+            assert np.isfinite(v_cmd) and abs(v_cmd - 25.0) < 0.72, (vid, v_cmd)
+    else:
+        assert cmds == {}
+    for k in TIMING_KEYS:
+        assert k in st and st[k] >= 0.0
+    summ = ctl.summary()
+    json.dumps(summ, default=str)
+    assert summ.get("solver_failures", 0) == 0
+
+
+@pytest.mark.parametrize("name", sorted(BUILTIN))
+def test_unknown_key_is_refused_naming_the_allowed_keys(name, scenario) -> None:
+    cls = resolve(name)
+    with pytest.raises(ConfigError) as exc:
+        make_controller(name, {"no_such_key": 1}, scenario)
+    msg = str(exc.value)
+    assert "\n" not in msg and msg.startswith("controller.params.no_such_key: unknown key")
+    for key in cls.Settings.model_fields:
+        assert key in msg
+
+
+@pytest.mark.parametrize("name, params, match", [
+    ("basic_mpc", {"horizon": 0}, "controller.params.horizon: 0 is not allowed for 'basic_mpc'; allowed: > 0"),
+    ("basic_mpc", {"q_cav_v": True}, "allowed: a finite number"),
+    ("lti_mpc", {"s_min": 200.0}, "allowed: < s_max"),
+    ("lti_mpc", {"qp_backend": "cplex"}, "allowed: osqp, daqp"),
+    ("deep_lcc", {"lambda_g": float("nan")}, "lambda_g"),
+    ("adapkooppc", {"v_max": -1}, "allowed: > 0 or auto"),
+])
+def test_bad_values_are_one_line_config_errors(name, params, match, scenario) -> None:
+    with pytest.raises(ConfigError, match=match.replace("(", r"\(").replace(")", r"\)")) as exc:
+        make_controller(name, params, scenario)
+    assert "\n" not in str(exc.value)
+
+
+def test_a_user_class_is_named_by_module_and_class(scenario) -> None:
+    ctl = make_controller("koopsumo.control.none:NoControl", {}, scenario)
+    assert ctl.name == "none"
+    with pytest.raises(ConfigError, match="cannot import 'no_such_pkg.mod'"):
+        make_controller("no_such_pkg.mod:Thing", {}, scenario)
+    with pytest.raises(ConfigError, match="has no class 'Nope'"):
+        make_controller("koopsumo.control.none:Nope", {}, scenario)
+    with pytest.raises(ConfigError, match="unknown controller 'nonesuch'; allowed: .*adapkooppc"):
+        make_controller("nonesuch", {}, scenario)
