@@ -5,9 +5,10 @@ Gap ``s`` is bumper to bumper [m]; speeds [m/s]; accelerations [m/s^2].
 """
 from __future__ import annotations
 
-import math
 
 from pydantic import BaseModel, ConfigDict, Field
+
+from koopsumo.idm import equilibrium_gap  # the one IDM; re-exported for the schema's users
 
 
 class Strict(BaseModel):
@@ -50,9 +51,3 @@ class VTypes(Strict):
     truck: IDMParams = TRUCK
 
 
-def equilibrium_gap(p: IDMParams, v: float) -> float:
-    """IDM equilibrium bumper-to-bumper gap at speed v [m] (inf if v >= v0)."""
-    ratio = 1.0 - (v / p.v0) ** p.delta
-    if ratio <= 0:
-        return math.inf
-    return (p.s0 + p.T * v) / math.sqrt(ratio)
