@@ -28,7 +28,7 @@ CASES = [
     ("lti_mpc", "lti_mpc", {}),
     ("deep_lcc", "deep_lcc", {}),
     ("adapkooppc (AdapKoopnet)", "adapkooppc", {"model": "trained_models/AdapKoopnet"}),
-    ("adapkooppc (AdapKoopnet-S)", "adapkooppc", {"model": "trained_models/AdapKoopnet-S"}),
+    ("adapkooppc (AdapKoopnet-SI)", "adapkooppc", {"model": "trained_models/AdapKoopnet-SI"}),
     ("adapkooppc (AdapKoopnet-K)", "adapkooppc", {"model": "trained_models/AdapKoopnet-K"}),
     ("adapkooppc (linearised IDM, oracle)", "adapkooppc", {"model": "linear_idm"}),
 ]

@@ -194,16 +194,16 @@ def test_other_linear_variants_export(tmp_path: Path, name: str) -> None:
 
 
 def test_state_inclusive_variant_export(tmp_path: Path) -> None:
-    """AdapKoopnet-S: s = [es / es_scale, g], C = [I, 0] fixed (physical: [diag(es_scale), 0]);
+    """AdapKoopnet-SI: s = [es / es_scale, g], C = [I, 0] fixed (physical: [diag(es_scale), 0]);
     every backend's encoder + exported A, B, C reproduce the torch multi-step prediction."""
     w = build_windows(synthetic_events(3, 60), stride=3)
     norm = Normalizer.fit(w)
-    m = small("AdapKoopnet-S")
+    m = small("AdapKoopnet-SI")
     m.set_normalization(norm.x_mean, norm.x_std, norm.es_scale)
     assert not any(n.startswith("C.") for n, _ in m.named_parameters())  # C not trained
     with torch.no_grad():
         m.B.weight.mul_(10)
-    out = save_model(m, tmp_path / "aks", {"variant": "AdapKoopnet-S", "normalization": norm.to_dict()})
+    out = save_model(m, tmp_path / "aks", {"variant": "AdapKoopnet-SI", "normalization": norm.to_dict()})
     ref = predict_physical(m, norm, w)
     for backend in ("numpy", "torch", "jit", "fast"):
         em = load_model(out, backend=backend)

@@ -106,7 +106,7 @@ class AdapKoopPC:
         if model is None and self.cfg["model"] == LINEAR_IDM:
             model = linear_idm_model(scenario)
         if model is None:
-            from koopsumo.models.export import load_model
+            from koopsumo.models.loader import load_model
 
             model = load_model(resolve_model_path(self.cfg["model"], scenario), backend=self.cfg["encoder_backend"])
         check_model(model)

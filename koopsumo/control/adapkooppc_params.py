@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from koopsumo.errors import ConfigError, DataError
+from koopsumo.models.lookup import resolve_model
 from koopsumo.predictor.systems import COMMUNICATION, PARTITION
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -99,21 +100,10 @@ def parse_params(params: dict[str, Any]) -> dict[str, Any]:
 
 
 def resolve_model_path(p: str, scenario: Any) -> Path:
-    """The model folder: against the YAML's folder, then the working dir, then the repo."""
-    cands = []
-    if scenario is not None and hasattr(scenario, "resolve_path"):
-        cands.append(Path(scenario.resolve_path(p)))
-    cands += [Path(p).expanduser(), REPO_ROOT / p]
-    for c in cands:
-        if c.is_dir():
-            return c
-    for c in cands:  # model folders are named AdapKoopnet, S-AdapKoopnet, ...: ignore case
-        if c.parent.is_dir():
-            hit = [x for x in c.parent.iterdir() if x.is_dir() and x.name.lower() == c.name.lower()]
-            if hit:
-                return hit[0]
-    raise ConfigError(f"controller.params.model: {p!r} not found (tried {', '.join(str(c) for c in dict.fromkeys(cands))}); "
-                      "allowed: a trained_models/<name> folder holding card.json and model.safetensors")
+    """The model folder: user paths (the YAML's folder, the working dir) win, then the
+    shipped models by name (:func:`koopsumo.models.lookup.resolve_model`)."""
+    bases = [scenario.base_dir] if getattr(scenario, "base_dir", None) else []
+    return resolve_model(p, bases, what="controller.params.model")
 
 
 def check_model(model: Any) -> None:

@@ -1,6 +1,8 @@
-"""AdapKoopnet, its variants and baselines (torch), training, evaluation, export.
+"""AdapKoopnet, its variants and baselines: specs and encoder layout (no torch), the
+torch modules and training (torch), export, and the runtime loader (numpy only).
 
-Torch stays inside this package; :func:`koopsumo.models.export.load_model` gives the
-controller plain numpy A, B, C and a fast encoder.
+:func:`koopsumo.models.loader.load_model` gives the controller plain numpy A, B, C and
+an encoder without importing torch; :func:`koopsumo.models.lookup.resolve_model` finds
+a model folder by name or path.
 """
 from __future__ import annotations

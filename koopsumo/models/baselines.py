@@ -10,7 +10,7 @@ from __future__ import annotations
 import torch
 from torch import nn
 
-from koopsumo.models.koopnet import ModelSpec
+from koopsumo.models.spec import ModelSpec
 
 
 class _DirectPredictor(nn.Module):

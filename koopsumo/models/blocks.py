@@ -10,16 +10,12 @@ import math
 import torch
 from torch import nn
 
+from koopsumo.models import spec
+
 
 def sinusoidal_encoding(n_pos: int, dim: int) -> torch.Tensor:
-    """Eq. 8: TE[t, 2i] = sin(t / 10000^(2i/D)), TE[t, 2i+1] = cos(...); shape (n_pos, dim)."""
-    pos = torch.arange(n_pos, dtype=torch.float32)[:, None]
-    i2 = torch.arange(0, dim, 2, dtype=torch.float32)[None, :]
-    ang = pos / torch.pow(10000.0, i2 / dim)
-    te = torch.zeros(n_pos, dim)
-    te[:, 0::2] = torch.sin(ang)
-    te[:, 1::2] = torch.cos(ang[:, : dim // 2])
-    return te
+    """Eq. 8 as a tensor (n_pos, dim): the table of :func:`koopsumo.models.spec.sinusoidal_encoding`."""
+    return torch.from_numpy(spec.sinusoidal_encoding(n_pos, dim))
 
 
 class InputTemporalEmbedding(nn.Module):
@@ -123,3 +119,18 @@ class GluFusion(nn.Module):
     def forward(self, z: torch.Tensor) -> torch.Tensor:
         a, g = self.lin(z).chunk(2, dim=-1)
         return a * torch.sigmoid(g)
+
+
+class WindowMlp(nn.ModuleList):
+    """ReLU MLP on the flattened window (window-MLP encoder): (n, P, 5) -> (n, D).
+
+    ``sizes``: (n_in, n_out) per layer, the first n_in = P * 5; names ``wmlp.<i>``."""
+
+    def __init__(self, sizes: list[tuple[int, int]]) -> None:
+        super().__init__(nn.Linear(a, b) for a, b in sizes)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        z = x.flatten(1)
+        for lin in self:
+            z = torch.relu(lin(z))
+        return z

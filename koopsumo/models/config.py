@@ -3,8 +3,7 @@
 Example::
 
     name: AdapKoopnet               # model folder name under out_dir
-    variant: AdapKoopnet            # AdapKoopnet, S-AdapKoopnet, Koopnet, N-AdapKoopnet, AdapKoopnet-S,
-                                    # N-Koopnet, MLP, LSTM
+    variant: AdapKoopnet            # a name of koopsumo.models.spec.VARIANTS
     data: {type: sumo, path: ../data/sumo_events.parquet, max_train_windows: 40000}
     training: {epochs: 5, lr: 1.0e-3, lr_decay: 0.6, batch_size: 256, seed: 0}
     out_dir: ../trained_models
@@ -20,6 +19,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from koopsumo.errors import ConfigError
+from koopsumo.models.spec import ALIASES, VARIANTS
 
 
 class _Strict(BaseModel):
@@ -85,8 +85,7 @@ class RunConfig(_Strict):
     @field_validator("variant")
     @classmethod
     def _known_variant(cls, v: str) -> str:
-        from koopsumo.models.koopnet import VARIANTS
-
+        v = ALIASES.get(v, v)
         if v not in VARIANTS:
             raise ValueError(f"unknown variant {v!r}; allowed: {', '.join(VARIANTS)}")
         return v

@@ -6,8 +6,8 @@ Flags of :class:`ModelSpec` pick the variant:
   history; False gives Koopnet (the encoder sees only the current explicit state).
 - ``linear_decoder``: bias-free linear C (Eq. 17); False gives the N- variants
   (nonlinear MLP decoder), which cannot drive the MPC.
-- ``d_model`` / ``d_att`` halved: the S- variant.
-- ``state_in_koopman``: STATE-INCLUSIVE Koopman state (variant ``AdapKoopnet-S``), a
+- ``d_model`` / ``d_att`` halved: the S- (small) variant ``S-AdapKoopnet``.
+- ``state_in_koopman``: STATE-INCLUSIVE Koopman state (variant ``AdapKoopnet-SI``, formerly ``AdapKoopnet-S``), a
   documented departure from the paper. The Koopman state is
   ``s = [es_scaled(T), g(T)]``: the three explicit states ``[h, v, dv]`` divided by
   ``es_scale`` (exactly the decoder targets), followed by the paper's GLU-fused
@@ -42,93 +42,16 @@ evolution s(t+1) = A s(t) + B v_leader(t) and the decoder es = C s are bias-free
 """
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
-
 import torch
 from torch import nn
 
-from koopsumo import DT, F_HORIZON, P_HISTORY
-from koopsumo.data.windows import ES_INDEX
+from koopsumo import DT
+from koopsumo.models.baselines import LstmEncDec, MlpPredictor
 from koopsumo.models.blocks import (AttentionLayer, CharacteristicExtraction, ExplicitStateEncoder,
-                                    GluFusion, InputTemporalEmbedding, ScenarioRecognition)
-from koopsumo.models.export import kinematic_rows
-
-
-@dataclass
-class ModelSpec:
-    """Architecture of one model. Dimensions in units of features.
-
-    Attributes:
-        kind: "koopman", "mlp" or "lstm".
-        d_model: model dimension D (128; S-variant 64).
-        d_koop: Koopman state dimension d (defaults to d_model when 0).
-        n_heads: attention heads (4). d_att: per-head attention dimension (64).
-        d_ffn: FFN hidden width (defaults to 2 * d_model when 0).
-        n_scenarios: latent scenarios K (3). ese_layers: tanh layers of the
-            explicit-state encoder (3). dropout: 0.2 (ESE), also used in attention.
-        adaptive: driving-characteristic block on/off. linear_decoder: C linear or MLP.
-        state_in_koopman: s = [es_scaled, g] with C = [I_3, 0] fixed (needs linear_decoder).
-        kinematic_rows: s = [h, v, dv, a (physical), g] with the h, v, dv rows of A, B
-            fixed to the one-step kinematics (needs state_in_koopman).
-        P, F: history and horizon [steps].
-    """
-
-    kind: str = "koopman"
-    d_model: int = 128
-    d_koop: int = 0
-    n_heads: int = 4
-    d_att: int = 64
-    d_ffn: int = 0
-    n_scenarios: int = 3
-    ese_layers: int = 3
-    dropout: float = 0.2
-    adaptive: bool = True
-    linear_decoder: bool = True
-    state_in_koopman: bool = False
-    kinematic_rows: bool = False
-    P: int = P_HISTORY
-    F: int = F_HORIZON
-
-    def resolved(self) -> "ModelSpec":
-        d = asdict(self)
-        d["d_koop"] = self.d_koop or self.d_model
-        d["d_ffn"] = self.d_ffn or 2 * self.d_model
-        return ModelSpec(**d)
-
-
-#: the seven models of paper Table 2, all from the flags above
-VARIANTS: dict[str, ModelSpec] = {
-    "AdapKoopnet": ModelSpec(),
-    "S-AdapKoopnet": ModelSpec(d_model=64, d_att=32),
-    "Koopnet": ModelSpec(adaptive=False),
-    "N-AdapKoopnet": ModelSpec(linear_decoder=False),
-    "N-Koopnet": ModelSpec(adaptive=False, linear_decoder=False),
-    "MLP": ModelSpec(kind="mlp", d_model=256),
-    "LSTM": ModelSpec(kind="lstm", d_model=128),
-    # not in the paper: state-inclusive Koopman state, C = [I_3, 0] fixed (see module docstring)
-    "AdapKoopnet-S": ModelSpec(state_in_koopman=True),
-    # not in the paper: physics-structured Koopman state, fixed kinematic rows (see docstring)
-    "AdapKoopnet-K": ModelSpec(state_in_koopman=True, kinematic_rows=True),
-}
-
-
-#: card.json note for state-inclusive models (written by training)
-STATE_INCLUSIVE_NOTE = (
-    "departure from the paper: state-inclusive Koopman state s = [h, v, dv scaled by es_scale, "
-    "GLU-fused features (d - 3)], decoder C = [I_3, 0] fixed (not trained; physical C = "
-    "[diag(es_scale), 0]), A and B learned and bias-free; loss L_P + L_E (L_C is identically 0). "
-    "A standard deep-Koopman choice (state-inclusive observables), made so that the linear "
-    "decoder reconstructs h, v, dv exactly and training shapes A, B for the MPC.")
-
-#: card.json note for the physics-structured (kinematic-rows) model (written by training)
-KINEMATIC_NOTE = (
-    "departure from the paper: physics-structured Koopman state s = [h, v, dv, a in physical "
-    "units (raw last input step, not learned), GLU-fused features (d - 4)]; the rows of A, B "
-    "for h, v, dv are FIXED to the exact one-step kinematics with dt = 0.12 s (h' = h + dt (v_l - v), "
-    "v' = v + dt a, dv' = v_l - v - dt a, leader speed held), the rows for a and g are learned, "
-    "linear and bias-free; C = [I_3, 0] fixed (physical). Loss L_P + L_E (L_C is identically 0). "
-    "Made because learned A/B splits were not identifiable from smooth data and gave a "
-    "physically wrong leader-speed response for the MPC.")
+                                    GluFusion, InputTemporalEmbedding, ScenarioRecognition, WindowMlp)
+from koopsumo.models.layout import encoder_layout
+from koopsumo.models.spec import (ES_INDEX, KINEMATIC_NOTE, STATE_INCLUSIVE_NOTE, VARIANTS,  # noqa: F401
+                                  ModelSpec, kinematic_rows)
 
 
 class RowFixedLinear(nn.Module):
@@ -175,29 +98,14 @@ class KoopmanNet(nn.Module):
     def __init__(self, spec: ModelSpec) -> None:
         super().__init__()
         self.spec = spec = spec.resolved()
-        D, d = spec.d_model, spec.d_koop
-        if spec.adaptive:
-            self.ite = InputTemporalEmbedding(5, D, spec.P)
-            self.dti = AttentionLayer(D, spec.n_heads, spec.d_att, spec.d_ffn, 0.0)
-            self.dsr = ScenarioRecognition(D, spec.n_heads, spec.d_att, spec.d_ffn, 0.0,
-                                           spec.P, spec.n_scenarios)
-            self.dcse = CharacteristicExtraction(D, spec.n_scenarios)
-        self.ese = ExplicitStateEncoder(3, D, spec.ese_layers, spec.dropout)
         self.state_in = bool(spec.state_in_koopman)
         self.kinematic = bool(spec.kinematic_rows)
         if self.kinematic and not self.state_in:
             raise ValueError("kinematic_rows needs state_in_koopman=True")
-        self.state_idx = (ES_INDEX + (3,)) if self.kinematic else ES_INDEX
-        k = len(self.state_idx) if self.state_in else 0  # leading entries of s copied from x
-        if self.state_in:
-            if not spec.linear_decoder or d <= k:
-                raise ValueError(f"state_in_koopman needs linear_decoder=True and d_koop > {k}")
-            # es_scaled = xn[es] * es_in_w + es_in_b = es_raw / es_scale (kinematic: the raw
-            # [h, v, dv, a]); set from the Normalizer by set_normalization() before
-            # training, then saved with the weights
-            self.register_buffer("es_in_w", torch.ones(k))
-            self.register_buffer("es_in_b", torch.zeros(k))
-        self.fuse = GluFusion(2 * D if spec.adaptive else D, d - k)
+        if self.state_in and (not spec.linear_decoder or spec.d_koop <= len(ES_INDEX) + self.kinematic):
+            raise ValueError(f"state_in_koopman needs linear_decoder=True and d_koop > {len(ES_INDEX) + self.kinematic}")
+        self._build_encoder(encoder_layout(spec), spec.dropout)
+        d = spec.d_koop
         if self.kinematic:
             self.A = RowFixedLinear(d, d, 3)
             self.B = RowFixedLinear(1, d, 3)
@@ -220,7 +128,31 @@ class KoopmanNet(nn.Module):
         elif spec.linear_decoder:
             self.C = nn.Linear(d, 3, bias=False)
         else:
+            D = spec.d_model
             self.dec = nn.Sequential(nn.Linear(d, D), nn.ReLU(), nn.Linear(D, D), nn.ReLU(), nn.Linear(D, 3))
+
+    def _build_encoder(self, lay, dropout: float) -> None:
+        """The encoder modules, sized and named by the layout (:mod:`koopsumo.models.layout`)."""
+        self.layout = lay
+        self.state_idx = lay.state_idx
+        if lay.encoder == "window_mlp":
+            self.wmlp = WindowMlp([(b.n_in, b.n_out) for b in lay.wmlp])
+        else:
+            self.ese = ExplicitStateEncoder(lay.ese[0].n_in, lay.d_model, len(lay.ese) - 1, dropout)
+        if lay.adaptive:
+            dti, dsr = lay.attention
+            self.ite = InputTemporalEmbedding(lay.ite.n_in, lay.d_model, lay.P)
+            self.dti = AttentionLayer(dti.d_model, dti.n_heads, dti.d_att, dti.d_ffn, 0.0)
+            self.dsr = ScenarioRecognition(dsr.d_model, dsr.n_heads, dsr.d_att, dsr.d_ffn, 0.0,
+                                           lay.P, lay.dsr_head.n_out)
+            self.dcse = CharacteristicExtraction(lay.d_model, lay.dcse_wfc.shape[1])
+        if lay.es_in:
+            # es_scaled = xn[es] * es_in_w + es_in_b = es_raw / es_scale (kinematic: the raw
+            # [h, v, dv, a]); set from the Normalizer by set_normalization() before
+            # training, then saved with the weights
+            self.register_buffer("es_in_w", torch.ones(lay.es_in[0].shape))
+            self.register_buffer("es_in_b", torch.zeros(lay.es_in[1].shape))
+        self.fuse = GluFusion(lay.fuse.n_in, lay.fuse.n_out // 2)
 
     def set_normalization(self, x_mean, x_std, es_scale, vl_scale: float = 1.0) -> None:
         """State-inclusive only: the map from normalised input es to es / es_scale.
@@ -264,6 +196,8 @@ class KoopmanNet(nn.Module):
         Returns:
             s (n, d), scenario probabilities (n, K) (None for Koopnet).
         """
+        if self.layout.encoder == "window_mlp":
+            return self._with_state(xn, self.fuse(self.wmlp(xn))), None
         es_enc = self.ese(xn[:, -1, list(ES_INDEX)])
         if not self.spec.adaptive:
             return self._with_state(xn, self.fuse(es_enc)), None
@@ -329,7 +263,5 @@ class KoopmanNet(nn.Module):
 
 def build_model(spec: ModelSpec) -> nn.Module:
     """The torch module for a spec (Koopman family or a baseline)."""
-    from koopsumo.models.baselines import LstmEncDec, MlpPredictor
-
     kinds = {"koopman": KoopmanNet, "mlp": MlpPredictor, "lstm": LstmEncDec}
     return kinds[spec.kind](spec)
