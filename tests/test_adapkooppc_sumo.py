@@ -7,7 +7,9 @@ import numpy as np
 import pytest
 
 from koopsumo.config import CAR, load_scenario
-from koopsumo.control.adapkooppc import REPO_ROOT, AdapKoopPC
+from koopsumo.control.adapkooppc import AdapKoopPC
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
 from koopsumo.control.safety import SafetyFilter
 from koopsumo.predictor.linear_idm import LinearIdmKoopman
 

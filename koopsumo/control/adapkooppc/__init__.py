@@ -6,8 +6,8 @@ and checks).
 from __future__ import annotations
 
 from koopsumo.control.adapkooppc.controller import AdapKoopPC
-from koopsumo.control.adapkooppc.settings import (DEFAULT_MODEL, REPO_ROOT, AdapKoopPCSettings, parse_params,
+from koopsumo.control.adapkooppc.settings import (DEFAULT_MODEL, AdapKoopPCSettings, parse_params,
                                                   resolve_model_path)
 
-__all__ = ["AdapKoopPC", "AdapKoopPCSettings", "DEFAULT_MODEL", "REPO_ROOT", "parse_params",
+__all__ = ["AdapKoopPC", "AdapKoopPCSettings", "DEFAULT_MODEL", "parse_params",
            "resolve_model_path"]

@@ -55,7 +55,7 @@ from koopsumo.control.adapkooppc.settings import (FALLBACK_GAIN, LINEAR_IDM, Ada
                                                   linear_idm_model, parse_params, resolve_model_path)
 from koopsumo.control.base import Observation
 from koopsumo.errors import ConfigError, DataError
-from koopsumo.models.export import load_model
+from koopsumo.models.loader import load_model
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.kinematics import command_speed
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights

@@ -16,10 +16,10 @@ from pydantic import Field, field_validator
 from koopsumo.config import CAR
 from koopsumo.control.settings import ControllerSettings, parse_settings
 from koopsumo.errors import ConfigError, DataError
+from koopsumo.models.lookup import resolve_model
 from koopsumo.predictor.linear_idm import LinearIdmKoopman
 from koopsumo.predictor.systems import COMMUNICATION, PARTITION
 
-REPO_ROOT = Path(__file__).resolve().parents[3]
 DEFAULT_MODEL = "trained_models/AdapKoopnet-K"
 #: ``model: linear_idm``: the car IDM linearised at the initial speed, no training
 #: (:class:`koopsumo.predictor.linear_idm.LinearIdmKoopman`), a sanity reference
@@ -84,21 +84,10 @@ def parse_params(params: dict[str, Any] | None) -> AdapKoopPCSettings:
 
 
 def resolve_model_path(p: str, scenario: Any) -> Path:
-    """The model folder: against the YAML's folder, then the working dir, then the repo."""
-    cands = []
-    if scenario is not None and hasattr(scenario, "resolve_path"):
-        cands.append(Path(scenario.resolve_path(p)))
-    cands += [Path(p).expanduser(), REPO_ROOT / p]
-    for c in cands:
-        if c.is_dir():
-            return c
-    for c in cands:  # model folders are named AdapKoopnet, S-AdapKoopnet, ...: ignore case
-        if c.parent.is_dir():
-            hit = [x for x in c.parent.iterdir() if x.is_dir() and x.name.lower() == c.name.lower()]
-            if hit:
-                return hit[0]
-    raise ConfigError(f"controller.params.model: {p!r} not found (tried {', '.join(str(c) for c in dict.fromkeys(cands))}); "
-                      "allowed: a trained_models/<name> folder holding card.json and model.safetensors")
+    """The model folder: user paths (the YAML's folder, the working dir) win, then the
+    shipped models by name (:func:`koopsumo.models.lookup.resolve_model`)."""
+    bases = [scenario.base_dir] if getattr(scenario, "base_dir", None) else []
+    return resolve_model(p, bases, what="controller.params.model")
 
 
 def check_model(model: Any) -> None:
