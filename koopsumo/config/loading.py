@@ -17,6 +17,7 @@ from pydantic import BaseModel, ValidationError
 from koopsumo.config.heads import HEADS
 from koopsumo.config.scenario import Scenario, platoon_length
 from koopsumo.config.sections import GENERATED_ONLY
+from koopsumo.config.shipped import resolve_scenario, shipped_scenarios
 from koopsumo.errors import ConfigError
 
 
@@ -122,8 +123,15 @@ def read_yaml(p: Path, what: str) -> Any:
 
 
 def load_scenario(path: str | Path, overrides: list[str] | None = None) -> Scenario:
-    """Read, override and validate a scenario YAML. Raises ConfigError (one line)."""
-    p = Path(path)
+    """Read, override and validate a scenario YAML. Raises ConfigError (one line).
+
+    ``path`` may also name a shipped example scenario (``small``, ``large``, ...).
+    """
+    p = resolve_scenario(path)
+    if not p.is_file():
+        names = ", ".join(n for n in shipped_scenarios() if "/" not in n)
+        raise ConfigError(f"scenario file: {str(path)!r} does not exist; allowed: a path to a .yaml file "
+                          f"or a shipped scenario name ({names})")
     data = read_yaml(p, "scenario file")
     if data is None:
         data = {}

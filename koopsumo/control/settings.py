@@ -60,6 +60,8 @@ def parse_settings(model: type[S], name: str, params: Mapping[str, Any] | BaseMo
         return params
     data = dict(params or {})
     unknown = sorted(set(data) - set(model.model_fields))
+    if unknown and not model.model_fields:
+        raise ConfigError(f"controller.params.{unknown[0]}: unknown key; {name!r} takes no parameters; allowed: {{}}")
     if unknown:
         raise ConfigError(f"controller.params.{unknown[0]}: unknown key for {name!r}; "
                           f"allowed: {', '.join(sorted(model.model_fields)) or '(none)'}")

@@ -48,6 +48,7 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from koopsumo.config.shipped import resolve_scenario
 from koopsumo.config import read_yaml, scenario_from_dict
 from koopsumo.errors import ConfigError
 
@@ -231,8 +232,11 @@ def _base_mapping(spec: SweepSpec, sweep_dir: Path) -> tuple[dict[str, Any], Pat
     path = Path(spec.base).expanduser()
     path = path if path.is_absolute() else sweep_dir / path
     if not path.is_file():
-        raise ConfigError(f"sweep.base: {spec.base!r} does not exist (looked at {str(path)!r}); "
-                          "allowed: a scenario YAML path relative to the sweep file, or a mapping")
+        path = resolve_scenario(spec.base)  # a shipped example scenario by name ('small', ...)
+    if not path.is_file():
+        raise ConfigError(f"sweep.base: {spec.base!r} does not exist (looked at {str(sweep_dir / spec.base)!r}); "
+                          "allowed: a scenario YAML path relative to the sweep file, a shipped scenario name "
+                          "(small, large, ...), or a mapping")
     try:
         data = yaml.safe_load(path.read_text())
     except (yaml.YAMLError, UnicodeDecodeError) as exc:
