@@ -1,34 +1,42 @@
-"""Performance of ``adapkooppc``, measured side by side (issue 9). Not a timed test.
+"""Performance of ``adapkooppc``, measured side by side (issues 9, 17). Not a timed test.
 
-    python experiments/bench_performance.py [--duration 30] [--sizes 10,50,100,200]
-        [--pens 0.1,0.2] [--qp-samples 12] [--extra] [--out results/bench_performance.json]
+    python experiments/bench_performance.py [--duration 20] [--sizes 10,50,200,1000]
+        [--pens 0.1,0.2] [--encoders AdapKoopnet-K:numpy,AdapKoopnet-KD:numpy]
+        [--current-max-n 200] [--qp-samples 3] [--startup-repeats 3] [--extra]
+        [--out results/bench_performance.json]
 
-Per case (platoon size x CAV share; each in its own subprocess, so that ``ru_maxrss``
-is that case's peak memory and libsumo runs one simulation per process): the real
-SUMO closed loop with the safety filter, per-step median and p99 of encode, assemble
-(predictor + QP vectors), QP solve and the controller total, of the whole loop step
-(observe + act + filter + apply + SUMO step) and the real-time factor (simulated /
-wall seconds). 10 vehicles at 20 % is the paper's small system (small.yaml); the
-others are large.yaml with ``vehicles.count``. Model: AdapKoopnet (d=128) up to 10
-vehicles, S-AdapKoopnet (d=64, the paper's choice for the large system) from 50;
-partition ``per_cav`` from 100 vehicles.
+Per case (platoon size x CAV share x encoder; each in its own subprocess, so that
+``ru_maxrss`` is that case's peak memory and libsumo runs one simulation per process):
+the real SUMO closed loop with the safety filter, per-step median and p99 of encode,
+assemble (predictor + QP vectors), QP solve and the controller total, of the whole loop
+step (observe + act + filter + apply + SUMO step), each stage's share of the loop's
+wall time, and the real-time factor (simulated / wall seconds). 10 vehicles at 20 % is
+the paper's small system (small.yaml); the others are large.yaml with
+``vehicles.count`` (1000 vehicles: one long single-lane road, length ``auto``);
+partition ``per_cav`` from 100 vehicles. ``--encoders`` lists ``model:backend`` pairs
+(the first is "current", the others "new"); the first runs the cases up to
+``--current-max-n`` vehicles (above, its encoder alone takes minutes per case), the
+others run every case.
 
 Side by side, in the same process on the same inputs (interleaved repeats, medians):
 
-- encoder backends (jit, fast, numpy, onnxruntime when installed) on the run's own
-  HDV histories, with the relative deviation from ``torch`` eager and the cost of the
-  first call at a new batch size;
+- encoders: every ``--encoders`` model with the backends numpy, fast, jit (and
+  onnxruntime when installed), on the run's own HDV histories, with the relative
+  deviation from that model's eager torch encoder and the first call at a new batch size;
 - free response: the sparse block map against the step-by-step rollout;
 - QP backends on QPs recorded in the loop: OSQP (the loop's own warm-started solve),
-  DAQP (dense, from the PyPI package) and the paper's SciPy SLSQP on the identical
-  condensed problem (same P, q, A, l, u, same warm start x0); for a batched
-  block-diagonal QP (per_cav) DAQP and SLSQP solve each system's QP on its own (cheaper
-  for them), the times summed. Ratios
-  come from the same run, with the max |U| difference against OSQP.
+  DAQP (dense) and the paper's SciPy SLSQP on the identical condensed problem (same
+  P, q, A, l, u, same warm start x0); for a batched block-diagonal QP (per_cav) DAQP
+  and SLSQP solve each system's QP on its own (cheaper for them), the times summed.
+
+Start-up: wall time from spawning ``python -m koopsumo.run`` to its first simulation
+step (libsumo.simulationStep), for small.yaml with the controller off, with adapkooppc
+and each encoder, and with the torch ``jit`` backend (the former default); whether
+torch was imported by then.
 
 The machine is shared: every case records the load average before and after.
-``--extra`` adds: 50 vehicles with AdapKoopnet (d=128), 50 with per_cav, and
-``reencode_every=4`` (a departure from the paper, reported apart).
+``--extra`` adds: 50 vehicles with per_cav and ``reencode_every=4`` (a departure from
+the paper, reported apart).
 """
 from __future__ import annotations
 
@@ -163,36 +171,45 @@ def _interleaved(fns: dict, x, repeats: int) -> dict:
     return {k: float(np.median(v)) for k, v in ts.items()}
 
 
-def compare_encoders(model_path: Path, x, repeats: int) -> dict:
-    """Backends on the same (n, P, 5) histories: median ms, deviation, first-call cost."""
+def compare_encoders(encoders: list[str], x, repeats: int) -> dict:
+    """Every ``model:backend``'s model with several backends on the same (n, P, 5)
+    histories: median ms, deviation from that model's eager torch, first-call cost."""
     import numpy as np
 
-    from koopsumo.models.export import load_model
+    from koopsumo.models.loader import load_model
+    from koopsumo.models.lookup import resolve_model
 
-    ms = {b: load_model(model_path, backend=b) for b in ("torch", "jit", "fast", "numpy")}
-    fns = {b: m.encode for b, m in ms.items()}
-    try:  # optional: pip install onnxruntime onnx (extra koopsumo[bench])
-        fns["onnxruntime"] = _ort_encoder(ms["torch"])
-    except ImportError:
-        pass
-    ref = ms["torch"].encode(x)
-    out = {"n_hdv": int(len(x)), "ms": _interleaved(fns, x, repeats),
-           "rel_dev": {k: float(np.abs(f(x) - ref).max() / np.abs(ref).max()) for k, f in fns.items()}}
-    first = {}
-    for b in ("jit", "fast"):  # a batch size never seen before, then the same again
+    fns, refs, dev, first = {}, {}, {}, {}
+    for model in dict.fromkeys(e.split(":")[0] for e in encoders):
+        path = resolve_model(model)
+        ref = load_model(path, backend="torch").encode(x)
+        for b in ("numpy", "fast", "jit"):
+            fns[f"{path.name}/{b}"] = load_model(path, backend=b).encode
+        try:  # optional: pip install onnxruntime onnx (extra koopsumo[bench])
+            fns[f"{path.name}/onnxruntime"] = _ort_encoder(path)
+        except ImportError:
+            pass
+        for k in [k for k in fns if k.startswith(path.name + "/")]:
+            dev[k] = float(np.abs(fns[k](x) - ref).max() / np.abs(ref).max())
+    for k, f in fns.items():  # a batch size never seen before, then the same again
         x2 = np.concatenate([x, x[:3]])
-        t = time.perf_counter(); fns[b](x2); t1 = time.perf_counter(); fns[b](x2); t2 = time.perf_counter()
-        first[b] = {"first_ms": (t1 - t) * 1e3, "second_ms": (t2 - t1) * 1e3}
-    out["new_batch_size"] = first
-    return out
+        t = time.perf_counter(); f(x2); t1 = time.perf_counter(); f(x2); t2 = time.perf_counter()
+        first[k] = {"first_ms": (t1 - t) * 1e3, "second_ms": (t2 - t1) * 1e3}
+    return {"n_hdv": int(len(x)), "ms": _interleaved(fns, x, repeats), "rel_dev": dev, "new_batch_size": first}
 
 
-def _ort_encoder(em):
+def _ort_encoder(path: Path):
     import tempfile
     import warnings
 
     import onnxruntime as ort
     import torch
+
+    from koopsumo.models.loader import load_model, read_weights
+    from koopsumo.models.torch_backends import torch_module
+
+    em = load_model(path, backend="numpy")
+    module = torch_module(em.card, read_weights(path))
 
     class Enc(torch.nn.Module):
         def __init__(self, m) -> None:
@@ -202,15 +219,15 @@ def _ort_encoder(em):
         def forward(self, x):
             return self.m.encode(x)[0]
 
-    path = Path(tempfile.mkdtemp()) / "enc.onnx"
+    onnx_path = Path(tempfile.mkdtemp()) / "enc.onnx"
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        torch.onnx.export(Enc(em._torch).eval(), (torch.zeros(3, em.P, 5),), str(path), input_names=["x"],
+        torch.onnx.export(Enc(module).eval(), (torch.zeros(3, em.P, 5),), str(onnx_path), input_names=["x"],
                           output_names=["s"], dynamic_axes={"x": {0: "n"}, "s": {0: "n"}}, dynamo=False)
     so = ort.SessionOptions()
     so.intra_op_num_threads = so.inter_op_num_threads = 1
     so.add_session_config_entry("session.intra_op.allow_spinning", "0")
-    sess = ort.InferenceSession(str(path), so, providers=["CPUExecutionProvider"])
+    sess = ort.InferenceSession(str(onnx_path), so, providers=["CPUExecutionProvider"])
     return lambda x: sess.run(None, {"x": em._check(x)})[0].astype("float64")
 
 
@@ -221,9 +238,7 @@ def run_case(spec: dict) -> dict:
     import tempfile
 
     import numpy as np
-    import torch
 
-    torch.set_num_threads(1)
     import koopsumo.control.adapkooppc as akp
     from koopsumo.config import load_scenario
     from koopsumo.control.safety import SafetyFilter
@@ -239,7 +254,7 @@ def run_case(spec: dict) -> dict:
     if spec["yaml"] == "large.yaml":
         ov += [f"vehicles.count={spec['n']}", f"vehicles.penetration={spec['pen']}"]
     sc = load_scenario(ROOT / "sumo_scenarios" / spec["yaml"], ov)
-    params = {"model": str(ROOT / spec["model"]), **spec["params"]}
+    params = {"model": spec["model"], **spec["params"]}  # a shipped name or a path
     ctrl = akp.AdapKoopPC(params, sc)
     safety = SafetyFilter(**sc.safety.model_dump())
     rows, loop, hist = [], [], None
@@ -273,13 +288,25 @@ def run_case(spec: dict) -> dict:
     for ph in PHASES:
         a = np.array(loop[1:]) if ph == "loop_ms" else np.array([r[ph] for r in rows[1:]])
         out[ph] = {"median": float(np.median(a)), "p99": float(np.percentile(a, 99))}
+    out["share"] = stage_shares(rows[1:], loop[1:])
+    out["maxrss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # the loop's peak
+    out["torch_in_loop"] = "torch" in sys.modules
     if spec["side_by_side"] and hist is not None and len(hist):
-        out["encoders"] = compare_encoders(ROOT / spec["model"], hist, spec["repeats"])
+        out["encoders"] = compare_encoders(spec["encoders"], hist, spec["repeats"])
         out["free_response"] = _compare_free(ctrl, obs, spec["repeats"])
         out["qp"] = compare_qps(qlog, ctrl, spec["max_slsqp_vars"])
-    out["maxrss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     out["load"] = [load0, os.getloadavg()[0]]
     return out
+
+
+def stage_shares(rows: list[dict], loop: list[float]) -> dict:
+    """Each stage's share of the loop's summed wall time: encode, assemble, QP solve,
+    the rest of the controller, and SUMO + observe + safety filter + apply."""
+    tot = {k: sum(r[k] for r in rows) for k in ("encode_ms", "assemble_ms", "solve_ms", "total_ms")}
+    wall = max(sum(loop), 1e-9)
+    return {"encode": tot["encode_ms"] / wall, "assemble": tot["assemble_ms"] / wall, "solve": tot["solve_ms"] / wall,
+            "controller_other": (tot["total_ms"] - tot["encode_ms"] - tot["assemble_ms"] - tot["solve_ms"]) / wall,
+            "sim_and_rest": (wall - tot["total_ms"]) / wall}
 
 
 def _compare_free(ctrl, obs, repeats: int) -> dict:
@@ -297,26 +324,75 @@ def _compare_free(ctrl, obs, repeats: int) -> dict:
 
 
 def cases(args: argparse.Namespace) -> list[dict]:
+    encoders = args.encoders.split(",")
     base = {"duration": args.duration, "qp_samples": args.qp_samples, "repeats": args.repeats,
-            "max_slsqp_vars": args.max_slsqp_vars, "side_by_side": True}
+            "max_slsqp_vars": args.max_slsqp_vars, "encoders": encoders}
     out = []
     for n in [int(v) for v in args.sizes.split(",")]:
         for pen in [float(v) for v in args.pens.split(",")]:
             small = n == 10 and abs(pen - 0.2) < 1e-9
-            model = args.model_small if n <= 10 else args.model_large
-            params = {"encoder_backend": args.backend} if n <= 50 else {"encoder_backend": args.backend, "partition": "per_cav"}
-            out.append({**base, "label": f"{n} veh {pen:.0%} CAV" + (" (small.yaml)" if small else ""), "n": n, "pen": pen,
-                        "yaml": "small.yaml" if small else "large.yaml", "model": model, "params": params})
+            for i, enc in enumerate(encoders):
+                if i == 0 and n > args.current_max_n:
+                    continue
+                model, backend = enc.split(":")
+                params = {"encoder_backend": backend}
+                if n >= 100:
+                    params["partition"] = "per_cav"
+                label = f"{n} veh {pen:.0%} CAV" + (" (small.yaml)" if small else "") + f" [{Path(model).name}]"
+                # the side-by-side encoder table once per case, in the run that reaches it first
+                first = i == 0 or (i == 1 and n > args.current_max_n)
+                out.append({**base, "label": label, "n": n, "pen": pen, "yaml": "small.yaml" if small else "large.yaml",
+                            "model": model, "params": params, "side_by_side": first})
     if args.extra:
-        big = {**base, "n": 50, "pen": 0.2, "yaml": "large.yaml"}
-        out += [{**big, "label": "50 veh 20% AdapKoopnet d=128", "model": args.model_small,
-                 "params": {"encoder_backend": args.backend}},
-                {**big, "label": "50 veh 20% per_cav", "model": args.model_large,
-                 "params": {"encoder_backend": args.backend, "partition": "per_cav"}},
-                {**big, "label": "50 veh 20% reencode_every=4 (not the paper)", "model": args.model_large,
-                 "params": {"encoder_backend": args.backend, "reencode_every": 4}, "side_by_side": False},
-                {**base, "n": 10, "pen": 0.2, "yaml": "small.yaml", "label": "small, backend jit (old default)",
-                 "model": args.model_small, "params": {"encoder_backend": "jit"}, "side_by_side": False}]
+        model, backend = encoders[-1].split(":")
+        m0, b0 = encoders[0].split(":")
+        big = {**base, "n": 50, "pen": 0.2, "yaml": "large.yaml", "model": model, "side_by_side": False}
+        out += [{**big, "label": f"50 veh 20% per_cav [{Path(model).name}]", "params": {"encoder_backend": backend, "partition": "per_cav"}},
+                {**big, "label": f"50 veh 20% reencode_every=4 (not the paper) [{Path(m0).name}]",
+                 "model": m0, "params": {"encoder_backend": b0, "reencode_every": 4}}]
+    return out
+
+
+def startup(encoders: list[str], repeats: int) -> list[dict]:
+    """Wall seconds from spawning ``python -m koopsumo.run`` to its first simulation step."""
+    import tempfile
+
+    hook = ("import os, sys, time, runpy, libsumo\n"
+            "def first(*a, **k):\n"
+            "    print(f'FIRST_STEP {time.time():.6f} {\"torch\" in sys.modules}', flush=True)\n"
+            "    os._exit(0)\n"
+            "libsumo.simulationStep = first\n"
+            "sys.argv = ['koopsumo.run'] + sys.argv[1:]\n"
+            "runpy.run_module('koopsumo.run', run_name='__main__')\n")
+    variants = [("small.yaml, controller none", [])]
+    for enc in encoders:
+        model, backend = enc.split(":")
+        variants.append((f"small.yaml, adapkooppc {Path(model).name} ({backend})",
+                         ["--set", "controller.type=adapkooppc", "--set", f"controller.params.model={model}",
+                          "--set", f"controller.params.encoder_backend={backend}"]))
+    model0 = encoders[0].split(":")[0]
+    variants.append((f"small.yaml, adapkooppc {Path(model0).name} (jit: torch, the former default)",
+                     ["--set", "controller.type=adapkooppc", "--set", f"controller.params.model={model0}",
+                      "--set", "controller.params.encoder_backend=jit"]))
+    out = []
+    for label, extra in variants:
+        ts, torch_seen = [], None
+        for _ in range(repeats):
+            with tempfile.TemporaryDirectory() as tmp:
+                t0 = time.time()
+                proc = subprocess.run([sys.executable, "-c", hook, str(ROOT / "sumo_scenarios" / "small.yaml"),
+                                       "--out", str(Path(tmp) / "run"), "--quiet", *extra],
+                                      capture_output=True, text=True, cwd=tmp)
+                line = [ln for ln in proc.stdout.splitlines() if ln.startswith("FIRST_STEP ")]
+                if not line:
+                    print(f"startup {label}: FAILED rc {proc.returncode}\n{proc.stderr[-1500:]}", flush=True)
+                    break
+                _, t1, torch_seen = line[0].split()
+                ts.append(float(t1) - t0)
+        if ts:
+            out.append({"label": label, "seconds": sorted(ts), "median_s": sorted(ts)[len(ts) // 2],
+                        "torch_imported": torch_seen == "True", "load": os.getloadavg()[0]})
+            print(f"  startup {label}: {out[-1]['median_s']:.2f} s median of {len(ts)}, torch {torch_seen}", flush=True)
     return out
 
 
@@ -324,46 +400,57 @@ def _fmt(r: dict, ph: str) -> str:
     return f"{r[ph]['median']:7.2f} /{r[ph]['p99']:7.2f}"
 
 
-def report(results: list[dict]) -> None:
-    print(f"\n{'case':44s} {'sys':>3s} {'hdv':>4s} " + " ".join(f"{p[:-3]:>16s}" for p in PHASES)
-          + f" {'RTF':>6s} {'MiB':>6s} {'load':>9s}")
-    for r in results:
-        print(f"{r['label']:44s} {r['n_systems']:3d} {r['n_hdv_encoded']:4d} " + " ".join(_fmt(r, p) for p in PHASES)
-              + f" {r['rtf']:6.1f} {r['maxrss_mb']:6.0f} {r['load'][0]:4.1f}-{r['load'][1]:<4.1f}")
-    print("cells: median / p99 [ms] over the steps after the first; loop = observe + act + filter + apply + SUMO step")
-    print(f"\n{'case':44s} {'OSQP':>7s} {'DAQP':>8s} {'SLSQP':>9s} {'SLSQP/OSQP':>10s} {'DAQP/OSQP':>9s} "
-          f"{'|dU| SLSQP':>10s} {'|dU| DAQP':>9s} {'n':>3s}")
-    for r in results:
-        q = r.get("qp")
-        if q:
-            print(f"{r['label']:44s} {q['osqp_ms']:7.3f} {q['daqp_ms']:8.3f} {q['slsqp_ms']:9.2f} {q['slsqp_over_osqp']:10.1f} "
-                  f"{q['daqp_over_osqp']:9.2f} {q['max_dU_slsqp']:10.2e} {q['max_dU_daqp']:9.2e} {q['slsqp_n']:3d}")
-    print("QP: median ms per step on the same recorded QPs; dU: max |U - U_osqp| [m/s^3]")
-    print(f"\n{'case':44s} {'hdv':>4s} " + " ".join(f"{b:>11s}" for b in ("torch", "jit", "fast", "numpy", "onnxruntime"))
-          + f" {'max dev':>8s} {'jit new-n':>10s} {'fast new-n':>10s} {'free map/rollout':>17s}")
-    for r in results:
-        e, f = r.get("encoders"), r.get("free_response")
-        if e:
-            cells = " ".join(f"{e['ms'].get(b, float('nan')):11.2f}" for b in ("torch", "jit", "fast", "numpy", "onnxruntime"))
-            nb = e["new_batch_size"]
-            print(f"{r['label']:44s} {e['n_hdv']:4d} {cells} {max(e['rel_dev'].values()):8.1e} "
-                  f"{nb['jit']['first_ms']:10.1f} {nb['fast']['first_ms']:10.1f} "
-                  f"{f['ms']['sparse_map']:7.3f}/{f['ms']['rollout']:7.3f}")
-    print("encoders: median ms per call on the run's own HDV histories; dev: max |s - s_torch| / max |s_torch|; "
-          "new-n: first call at an unseen batch size")
+def _md(header: list[str], rows: list[list[str]]) -> None:
+    print("| " + " | ".join(header) + " |\n|" + "---|" * len(header))
+    for r in rows:
+        print("| " + " | ".join(r) + " |")
+
+
+def report(results: list[dict], starts: list[dict]) -> None:
+    """Markdown tables: closed loop, stage shares, QP, encoders, start-up."""
+    print("\nClosed loop, ms per step, median / p99 (loop = observe + act + filter + apply + SUMO step)\n")
+    _md(["case", "sys", "HDVs", *[p[:-3] for p in PHASES], "RTF", "MiB", "load"],
+        [[r["label"], str(r["n_systems"]), str(r["n_hdv_encoded"]), *[_fmt(r, p) for p in PHASES],
+          f"{r['rtf']:.1f}", f"{r['maxrss_mb']:.0f}", f"{r['load'][0]:.1f}-{r['load'][1]:.1f}"] for r in results])
+    print("\nShare of the loop's wall time\n")
+    keys = ("encode", "assemble", "solve", "controller_other", "sim_and_rest")
+    _md(["case", *keys], [[r["label"], *[f"{100 * r['share'][k]:.0f} %" for k in keys]] for r in results])
+    qs = [r for r in results if r.get("qp")]
+    if qs:
+        print("\nQP on the same recorded QPs, median ms; dU = max |U - U_osqp| [m/s^3]\n")
+        _md(["case", "OSQP", "DAQP", "SLSQP", "SLSQP/OSQP", "|dU| SLSQP", "|dU| DAQP", "n"],
+            [[r["label"], f"{r['qp']['osqp_ms']:.3f}", f"{r['qp']['daqp_ms']:.3f}", f"{r['qp']['slsqp_ms']:.2f}",
+              f"{r['qp']['slsqp_over_osqp']:.1f}", f"{r['qp']['max_dU_slsqp']:.1e}", f"{r['qp']['max_dU_daqp']:.1e}",
+              str(r['qp']['slsqp_n'])] for r in qs])
+    es = [r for r in results if r.get("encoders")]
+    if es:
+        names = list(dict.fromkeys(k for r in es for k in r["encoders"]["ms"]))
+        print("\nEncoders on the run's own HDV histories, median ms per call (max rel. deviation from "
+              "the model's eager torch in the last row block); free response map / rollout ms\n")
+        _md(["case", "HDVs", *names, "free map/rollout"],
+            [[r["label"], str(r["encoders"]["n_hdv"]), *[f"{r['encoders']['ms'].get(k, float('nan')):.3f}" for k in names],
+              f"{r['free_response']['ms']['sparse_map']:.3f}/{r['free_response']['ms']['rollout']:.3f}"] for r in es])
+        _md(["case (max rel. dev)", *names], [[r["label"], *[f"{r['encoders']['rel_dev'].get(k, float('nan')):.1e}"
+                                                            for k in names]] for r in es])
+    if starts:
+        print("\nStart-up: spawn of python -m koopsumo.run to the first simulation step\n")
+        _md(["run", "median s", "all s", "torch imported", "load"],
+            [[s["label"], f"{s['median_s']:.2f}", " ".join(f"{t:.2f}" for t in s["seconds"]),
+              str(s["torch_imported"]), f"{s['load']:.1f}"] for s in starts])
 
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--duration", type=float, default=30.0, help="simulated seconds per case")
-    p.add_argument("--sizes", default="10,50,100,200")
+    p.add_argument("--duration", type=float, default=20.0, help="simulated seconds per case")
+    p.add_argument("--sizes", default="10,50,200,1000")
     p.add_argument("--pens", default="0.1,0.2")
-    p.add_argument("--model-small", default="trained_models/AdapKoopnet")
-    p.add_argument("--model-large", default="trained_models/S-AdapKoopnet")
-    p.add_argument("--backend", default="auto", help="encoder backend of the controller (auto: jit)")
-    p.add_argument("--qp-samples", type=int, default=12, help="recorded QPs per case for the QP comparison")
+    p.add_argument("--encoders", default="AdapKoopnet-K:numpy,AdapKoopnet-KD:numpy",
+                   help="model:backend pairs, the first the current one (models by name or path)")
+    p.add_argument("--current-max-n", type=int, default=200, help="largest case for the first encoder")
+    p.add_argument("--qp-samples", type=int, default=3, help="recorded QPs per case for the QP comparison")
     p.add_argument("--max-slsqp-vars", type=int, default=400, help="skip SLSQP on QPs with more variables")
-    p.add_argument("--repeats", type=int, default=15)
+    p.add_argument("--repeats", type=int, default=9)
+    p.add_argument("--startup-repeats", type=int, default=3, help="0: no start-up measurement")
     p.add_argument("--extra", action="store_true")
     p.add_argument("--out", default=str(ROOT / "results" / "bench_performance.json"))
     p.add_argument("--child", help=argparse.SUPPRESS)
@@ -371,8 +458,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.child:
         print("RESULT " + json.dumps(run_case(json.loads(args.child))), flush=True)
         return 0
+    _pin_threads()
     print(f"bench_performance: uptime {os.popen('uptime').read().strip()}; cpus {os.cpu_count()}; "
           f"{args.duration:g} s per case; 1 BLAS/torch thread", flush=True)
+    starts = startup(args.encoders.split(","), args.startup_repeats) if args.startup_repeats else []
     results = []
     for spec in cases(args):
         t = time.perf_counter()
@@ -384,13 +473,14 @@ def main(argv: list[str] | None = None) -> int:
         r = json.loads(line[0][7:])
         results.append(r)
         Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.out).write_text(json.dumps({"partial": True, "results": results}, indent=1))
+        Path(args.out).write_text(json.dumps({"partial": True, "startup": starts, "results": results}, indent=1))
         print(f"  {r['label']}: total {r['total_ms']['median']:.2f} ms median, RTF {r['rtf']:.1f}, "
               f"loop wall {r['wall_s']:.1f} s / CPU {r['cpu_s']:.1f} s, "
               f"{time.perf_counter() - t:.0f} s, load {r['load'][0]:.1f}", flush=True)
-    report(results)
+    report(results, starts)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    Path(args.out).write_text(json.dumps({"uptime_end": os.popen("uptime").read().strip(), "results": results}, indent=1))
+    Path(args.out).write_text(json.dumps({"uptime_end": os.popen("uptime").read().strip(), "startup": starts,
+                                          "results": results}, indent=1))
     print(f"\nwritten {args.out}; uptime {os.popen('uptime').read().strip()}")
     return 0
 

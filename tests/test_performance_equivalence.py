@@ -23,7 +23,7 @@ def _histories(n: int, seed: int = 0) -> np.ndarray:
     return rng.normal([20.0, 35.0, 0.0, 0.0, 5.0], [4.0, 8.0, 1.0, 0.4, 2.5], size=(n, 31, 5))
 
 
-@pytest.fixture(scope="module", params=["AdapKoopnet", "S-AdapKoopnet", "Koopnet", "AdapKoopnet-SI", "AdapKoopnet-K"])
+@pytest.fixture(scope="module", params=["AdapKoopnet", "S-AdapKoopnet", "Koopnet", "AdapKoopnet-SI", "AdapKoopnet-K", "AdapKoopnet-KD"])
 def export_dir(request, tmp_path_factory):
     from koopsumo.data.windows import Normalizer
     from koopsumo.models.export import save_model

@@ -26,7 +26,7 @@ from typing import Any, Iterator
 import numpy as np
 
 from koopsumo.errors import DataError
-from koopsumo.models.spec import spec_field, state_index
+from koopsumo.models.spec import ENCODERS, spec_field, state_index
 
 
 @dataclass(frozen=True)
@@ -161,6 +161,8 @@ def encoder_layout(spec: Any) -> EncoderLayout:
     g = lambda k: spec_field(spec, k)  # noqa: E731
     D, d, P = int(g("d_model")), int(g("d_koop")), int(g("P"))
     encoder = spec_field(spec, "encoder", "attention")
+    if encoder not in ENCODERS:
+        raise ValueError(f"encoder {encoder!r}; allowed: {', '.join(ENCODERS)}")
     idx = tuple(state_index(spec))
     ese = (Dense("ese.net.0", 3, D, "relu"),) + tuple(
         Dense(f"ese.net.{2 + 3 * i}", D, D, "tanh") for i in range(int(g("ese_layers"))))

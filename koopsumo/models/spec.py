@@ -107,6 +107,10 @@ VARIANTS: dict[str, ModelSpec] = {
     "AdapKoopnet-SI": ModelSpec(state_in_koopman=True),
     # not in the paper: physics-structured Koopman state, fixed kinematic rows
     "AdapKoopnet-K": ModelSpec(state_in_koopman=True, kinematic_rows=True),
+    # not in the paper: AdapKoopnet-K's state and A, B, C, window-MLP encoder (distilled
+    # from AdapKoopnet-K by koopsumo.models.distill; d_model is the MLP width)
+    "AdapKoopnet-KD": ModelSpec(state_in_koopman=True, kinematic_rows=True, encoder="window_mlp",
+                                adaptive=False, d_model=128, d_koop=128, mlp_layers=2),
 }
 #: former names still accepted in training configs (renamed for clarity)
 ALIASES = {"AdapKoopnet-S": "AdapKoopnet-SI"}
