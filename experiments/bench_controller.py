@@ -15,7 +15,6 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -33,35 +32,21 @@ def run_case(yaml_name: str, overrides: list[str], params: dict, args: argparse.
 
     from koopsumo.config import CAR, load_scenario
     from koopsumo.control.adapkooppc import AdapKoopPC
-    from koopsumo.control.safety import SafetyFilter
     from koopsumo.predictor.linear_idm import LinearIdmKoopman
-    from koopsumo.sim.session import SumoSession
+    from koopsumo.runtime import simulate
 
     sc = load_scenario(ROOT / "sumo_scenarios" / yaml_name, overrides + [f"duration={args.duration}"])
     model = LinearIdmKoopman(CAR.model_dump(), dt=sc.dt) if args.linear_idm else None
     if model is None:
         params = {**params, "model": str(Path(args.model).resolve())}
     ctrl = AdapKoopPC(params, sc, model=model)
-    safety = SafetyFilter(**sc.safety.model_dump())
-    rows = []
-    with tempfile.TemporaryDirectory() as tmp, SumoSession(sc, Path(tmp)) as sim:
-        obs = sim.observe()
-        ctrl.reset(obs)
-        sim.take_control()
-        for k in range(sim.n_steps):
-            if k:
-                obs = sim.observe()
-            cmd = ctrl.act(obs)
-            rows.append(ctrl.stats())
-            idx = {v: i for i, v in enumerate(obs.ids)}
-            sim.apply(safety.filter_many(cmd, idx, obs.speed, obs.gap, sc.dt))
-            sim.step()
-        collisions = sim.collisions
-    out = {"first_total_ms": rows[0]["total_ms"], "collisions": collisions, "steps": len(rows),
-           "iterations_median": float(np.median([r["iterations"] for r in rows[1:]])),
-           "n_systems": rows[-1]["n_systems"], "failures": ctrl.summary()["solver_failures"]}
+    res = simulate(sc, controller=ctrl)  # the runtime's step loop: guard, safety filter, SUMO
+    rows = res.timings  # one row per step: the controller's stats
+    out = {"first_total_ms": float(rows["total_ms"].iloc[0]), "collisions": res.collisions, "steps": len(rows),
+           "iterations_median": float(np.median(rows["iterations"].iloc[1:])),
+           "n_systems": int(rows["n_systems"].iloc[-1]), "failures": ctrl.summary()["solver_failures"]}
     for ph in PHASES:
-        a = np.array([r[ph] for r in rows[1:]])
+        a = rows[ph].to_numpy(float)[1:]
         out[ph] = (float(np.median(a)), float(np.percentile(a, 99)))
     return out
 

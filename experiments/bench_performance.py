@@ -218,7 +218,6 @@ def run_case(spec: dict) -> dict:
     """One closed-loop case (runs in its own subprocess)."""
     _pin_threads()
     import resource
-    import tempfile
 
     import numpy as np
     import torch
@@ -226,8 +225,7 @@ def run_case(spec: dict) -> dict:
     torch.set_num_threads(1)
     import koopsumo.control.adapkooppc as akp
     from koopsumo.config import load_scenario
-    from koopsumo.control.safety import SafetyFilter
-    from koopsumo.sim.session import SumoSession
+    from koopsumo.runtime import simulate
 
     load0 = os.getloadavg()[0]
     qlog: list = []
@@ -241,29 +239,25 @@ def run_case(spec: dict) -> dict:
     sc = load_scenario(ROOT / "sumo_scenarios" / spec["yaml"], ov)
     params = {"model": str(ROOT / spec["model"]), **spec["params"]}
     ctrl = akp.AdapKoopPC(params, sc)
-    safety = SafetyFilter(**sc.safety.model_dump())
-    rows, loop, hist = [], [], None
-    with tempfile.TemporaryDirectory() as tmp, SumoSession(sc, Path(tmp)) as sim:
-        obs = sim.observe()
-        ctrl.reset(obs)
-        sim.take_control()
-        t_start, c_start = time.perf_counter(), time.process_time()
-        for k in range(sim.n_steps):
-            t0 = time.perf_counter()
-            clock[0] = k
-            if k:
-                obs = sim.observe()
-            cmd = ctrl.act(obs)
-            idx = {v: i for i, v in enumerate(obs.ids)}
-            sim.apply(safety.filter_many(cmd, idx, obs.speed, obs.gap, sc.dt))
-            sim.step()
-            loop.append((time.perf_counter() - t0) * 1e3)
-            rows.append(ctrl.stats())
-            if k == sim.n_steps // 2:
-                hist = obs.history[ctrl._hdv_pos, -ctrl.P:, :].copy()
-        wall = time.perf_counter() - t_start
-        cpu = time.process_time() - c_start  # CPU seconds: what an unshared core would need
-        collisions = sim.collisions
+    n_steps = int(round(sc.duration / sc.dt))
+    seen: dict = {}
+    loop: list[float] = []  # whole step [ms]: observe, act, filter, apply, SUMO step, record
+    tick = [time.perf_counter()]
+
+    def on_step(k: int, systems: list) -> None:  # after the controller acted on step k
+        now = time.perf_counter()
+        loop.append((now - tick[0]) * 1e3)
+        tick[0] = now
+        clock[0] = k + 1  # the QPs of step k + 1 are recorded under k + 1
+        seen["obs"] = systems[0].obs
+        if k == n_steps // 2:
+            seen["hist"] = seen["obs"].history[ctrl._hdv_pos, -ctrl.P:, :].copy()
+
+    res = simulate(sc, controller=ctrl, on_step=on_step)  # the runtime's step loop
+    t = res.timings
+    rows = t.to_dict("records")
+    wall, cpu, collisions = res.wall_s, res.cpu_s, res.collisions  # CPU: what an unshared core would need
+    obs, hist = seen["obs"], seen.get("hist")
     out = {**{k: spec[k] for k in ("label", "n", "pen", "model")}, "params": spec["params"],
            "steps": len(rows), "wall_s": wall, "cpu_s": cpu, "rtf": len(rows) * sc.dt / wall, "collisions": collisions,
            "first_total_ms": rows[0]["total_ms"], "n_systems": rows[-1]["n_systems"],

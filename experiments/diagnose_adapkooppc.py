@@ -20,7 +20,6 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -42,9 +41,8 @@ def main(argv: list[str] | None = None) -> int:
 
     from koopsumo.config import CAR, load_scenario
     from koopsumo.control.adapkooppc import AdapKoopPC, resolve_model_path
-    from koopsumo.control.safety import SafetyFilter
     from koopsumo.predictor.linear_idm import LinearIdmKoopman
-    from koopsumo.sim.session import SumoSession
+    from koopsumo.runtime import simulate
 
     sc = load_scenario(args.scenario, [f"duration={args.duration}"])
     ref_model = LinearIdmKoopman(CAR.model_dump(), dt=sc.dt)
@@ -53,24 +51,21 @@ def main(argv: list[str] | None = None) -> int:
     if model is None:
         params["model"] = str(resolve_model_path(args.model, None))
     ctrl = AdapKoopPC(params, sc, model=model)
-    safety = SafetyFilter(**sc.safety.model_dump())
     N = ctrl.N
     preds: list[dict[str, np.ndarray]] = []
     truth: list[dict[str, np.ndarray]] = []
-    with tempfile.TemporaryDirectory() as tmp, SumoSession(sc, Path(tmp)) as sim:
-        obs = sim.observe()
-        ctrl.reset(obs)
-        sim.take_control()
-        for k in range(sim.n_steps):
-            if k:
-                obs = sim.observe()
-            third = np.where(obs.is_cav, obs.accel, obs.dv)
-            truth.append({vid: np.array([obs.gap[i], obs.speed[i], third[i]]) for i, vid in enumerate(obs.ids)})
-            idx = {v: i for i, v in enumerate(obs.ids)}
-            sim.apply(safety.filter_many(ctrl.act(obs), idx, obs.speed, obs.gap, sc.dt))
-            preds.append(ctrl.predicted_states())
-            sim.step()
-        cav_ids = {v for v, c in zip(obs.ids, obs.is_cav) if c}
+    last: list = []
+
+    def on_step(k: int, systems: list) -> None:  # after the controller acted on this state
+        obs = systems[0].obs
+        third = np.where(obs.is_cav, obs.accel, obs.dv)
+        truth.append({vid: np.array([obs.gap[i], obs.speed[i], third[i]]) for i, vid in enumerate(obs.ids)})
+        preds.append(ctrl.predicted_states())
+        last[:] = [obs]
+
+    simulate(sc, controller=ctrl, on_step=on_step)  # the runtime's step loop
+    obs = last[0]
+    cav_ids = {v for v, c in zip(obs.ids, obs.is_cav) if c}
     err = {"cav": [[] for _ in range(N)], "hdv": [[] for _ in range(N)]}
     for t, pr in enumerate(preds):
         for vid, es in pr.items():

@@ -37,7 +37,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
 
     from koopsumo.config import load_scenario
-    from koopsumo.runner import run_scenario
+    from koopsumo.runtime import run_scenario
 
     out = Path(args.out)
     net = build_network(out / "network")

@@ -67,3 +67,26 @@ def evolution(traj: pd.DataFrame, path: Path, title: str = "") -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def systems_plot(sysdf: pd.DataFrame, path: Path, title: str = "") -> None:
+    """Local systems over time: count, CAVs controlled, cumulative formed/dissolved."""
+    fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    t = sysdf["t"]
+    axes[0].step(t, sysdf["n_systems"], where="post", label="local systems", lw=1.6)
+    axes[0].step(t, sysdf["n_multi_cav_systems"], where="post", label="with >1 CAV", lw=1.0)
+    axes[0].step(t, sysdf["n_cav"], where="post", label="CAVs in network", lw=0.9, ls=":")
+    axes[0].step(t, sysdf["n_controlled"], where="post", label="CAVs controlled", lw=1.0, ls="--")
+    axes[0].set_ylabel("count [-]")
+    axes[0].legend(fontsize=8, loc="upper left")
+    axes[1].plot(t, sysdf["formed"].cumsum(), label="formed (cumulative)")
+    axes[1].plot(t, sysdf["dissolved"].cumsum(), label="dissolved (cumulative)")
+    axes[1].set_ylabel("systems [-]")
+    axes[1].set_xlabel("time [s]")
+    axes[1].legend(fontsize=8, loc="upper left")
+    axes[0].set_title(title or "local systems")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

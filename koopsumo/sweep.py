@@ -127,7 +127,7 @@ def _table(sweep: Sweep, rows: dict[int, dict[str, Any]]) -> pd.DataFrame:
 
 def _write_spec(sweep: Sweep) -> None:
     """``sweep.json``: the spec and every run's id and parameters (for reproduction)."""
-    from koopsumo.runner import atomic_write_text
+    from koopsumo.runtime.outputs import atomic_write_text
 
     doc = {"name": sweep.name, "spec": sweep.spec, "runs_dir": str(sweep.runs_dir),
            "runs": [{"index": t.index, "run_id": t.run_id, "params": t.params} for t in sweep.tasks]}

@@ -8,7 +8,6 @@ import pytest
 
 from koopsumo.config import CAR, load_scenario
 from koopsumo.control.adapkooppc import REPO_ROOT, AdapKoopPC
-from koopsumo.control.safety import SafetyFilter
 from koopsumo.predictor.linear_idm import LinearIdmKoopman
 
 SMALL = REPO_ROOT / "sumo_scenarios" / "small.yaml"
@@ -27,7 +26,7 @@ def test_runner_closed_loop_small_no_collisions(tmp_path):
     model = first_model()
     if model is None:
         pytest.skip("no trained model under trained_models/ (adapkoopnet or _dev_random)")
-    from koopsumo.runner import run_scenario
+    from koopsumo.runtime import run_scenario
 
     sc = load_scenario(SMALL, ["duration=30", "outputs.plots=false", "outputs.fcd=false",
                                "outputs.parquet=false", "controller.type=adapkooppc",
@@ -43,28 +42,22 @@ def test_runner_closed_loop_small_no_collisions(tmp_path):
 
 
 def run_loop(params: dict, duration: float = 20.0) -> tuple[AdapKoopPC, np.ndarray, int]:
-    """Own loop with the linearised-IDM model: (controller, speeds after 4.8 s, collisions)."""
-    import tempfile
-
-    from koopsumo.sim.session import SumoSession
+    """The runtime's step loop with the linearised-IDM model: (controller, speeds after
+    4.8 s, collisions)."""
+    from koopsumo.runtime import simulate
 
     sc = load_scenario(SMALL, [f"duration={duration}"])
     c = AdapKoopPC(params, sc, model=LinearIdmKoopman(CAR.model_dump(), v_eq=25.0, dt=sc.dt))
-    safety = SafetyFilter(**sc.safety.model_dump())
     speeds = []
-    with tempfile.TemporaryDirectory() as tmp, SumoSession(sc, Path(tmp)) as sim:
-        obs = sim.observe()
-        c.reset(obs)
-        sim.take_control()
-        for k in range(sim.n_steps):
-            if k:
-                obs = sim.observe()
-            idx = {v: i for i, v in enumerate(obs.ids)}
-            sim.apply(safety.filter_many(c.act(obs), idx, obs.speed, obs.gap, sc.dt))
-            sim.step()
-            if obs.t >= 4.8:
-                speeds.append(obs.speed.copy())
-        return c, np.array(speeds), sim.collisions
+
+    def keep(k, systems):
+        obs = systems[0].obs
+        if obs.t >= 4.8:
+            speeds.append(obs.speed.copy())
+
+    res = simulate(sc, controller=c, on_step=keep)
+    assert res.controller is c
+    return c, np.array(speeds), res.collisions
 
 
 @pytest.mark.slow

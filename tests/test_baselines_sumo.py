@@ -8,7 +8,7 @@ import pytest
 from koopsumo.config import load_scenario
 from koopsumo.control.base import available, make_controller
 from koopsumo.errors import ConfigError
-from koopsumo.runner import run_scenario
+from koopsumo.runtime import run_scenario
 
 BASELINES = ["basic_mpc", "lti_mpc", "deep_lcc"]
 

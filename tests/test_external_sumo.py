@@ -15,7 +15,7 @@ import yaml
 
 from koopsumo.config import load_scenario
 from koopsumo.control.base import ZeroTimingMixin, available, register
-from koopsumo.runner import run_scenario
+from koopsumo.runtime import run_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 IDM_CAR = 'carFollowModel="IDM" accel="1.13" decel="4" minGap="8.16" tau="1.13" maxSpeed="35.96" length="4.24"'

@@ -23,7 +23,7 @@ from koopsumo.config import load_scenario, scenario_from_dict
 from koopsumo.control.base import ZeroTimingMixin, register
 from koopsumo.control.safety import SafetyFilter
 from koopsumo.errors import ConfigError, KoopsumoError, SimulationError
-from koopsumo.runner import run_scenario
+from koopsumo.runtime import run_scenario
 from koopsumo.sim import session as session_mod
 
 QUIET = {"plots": False, "fcd": False, "parquet": False}
@@ -162,7 +162,7 @@ def test_killed_run_never_looks_complete(tmp_path):
     time.sleep(6.0)
     proc.send_signal(signal.SIGTERM)
     proc.wait(timeout=120)
-    assert proc.returncode == 1
+    assert proc.returncode == 143  # 128 + SIGTERM
     metrics = json.loads((out / "metrics.json").read_text())
     assert metrics["partial"] is True and "interrupted" in metrics["error"]
     assert not any(p.name.endswith(".tmp") for p in out.iterdir())

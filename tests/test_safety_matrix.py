@@ -8,7 +8,7 @@ from __future__ import annotations
 import pytest
 
 from koopsumo.config import scenario_from_dict
-from koopsumo.runner import run_scenario
+from koopsumo.runtime import run_scenario
 
 BRAKE = {"type": "brake", "v0": 25, "depth": 20, "t_start": 5, "decel": 5, "duration": 5, "accel": 2}
 CASES = [

@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from koopsumo.config import CAR, load_scenario, scenario_from_dict
-from koopsumo.runner import run_scenario
+from koopsumo.runtime import run_scenario
 
 
 def idm_accel(p, v, s, dv):

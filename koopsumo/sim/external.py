@@ -116,17 +116,34 @@ def input_files(sc: Scenario) -> tuple[dict[str, str], Path | None, dict[str, li
     return opts, cfg, files
 
 
-def prepare_run_files(sc: Scenario, folder: Path) -> RunFiles:
-    """Copy the inputs into ``folder`` and write ``folder/run.sumocfg`` (see module doc)."""
-    folder = Path(folder)
-    opts, cfg, files = input_files(sc)
-    warnings: list[str] = []
-    begin = _time(opts.get("begin"), "begin", 0.0)
+def run_window(sc: Scenario, opts: dict[str, str] | None = None) -> tuple[float, float]:
+    """(begin, duration) of the run [s]: the config's begin (default 0); the scenario's
+    ``duration`` when set, else the config's end - begin, else the default duration.
+
+    Raises ConfigError when the metrics window would be empty (``sumo.warmup`` not
+    shorter than the duration), before anything is written.
+    """
+    if opts is None:
+        opts = input_files(sc)[0]
+    begin = float(_time(opts.get("begin"), "begin", 0.0))
     end = _time(opts.get("end"), "end", None)
     if "duration" in sc.model_fields_set or end is None or end < 0 or end <= begin:
         duration = float(sc.duration)
     else:
         duration = float(end - begin)
+    if sc.sumo.warmup >= duration:
+        raise ConfigError(f"sumo.warmup: {sc.sumo.warmup:g} s is not shorter than the run's duration "
+                          f"{duration:g} s, so no step would count for the metrics; allowed: warmup < duration "
+                          f"(set duration, or the config's end)")
+    return begin, duration
+
+
+def prepare_run_files(sc: Scenario, folder: Path) -> RunFiles:
+    """Copy the inputs into ``folder`` and write ``folder/run.sumocfg`` (see module doc)."""
+    folder = Path(folder)
+    opts, cfg, files = input_files(sc)
+    warnings: list[str] = []
+    begin, duration = run_window(sc, opts)
     step = _time(opts.get("step-length"), "step-length", None)
     if step is not None and abs(step - sc.dt) > 1e-9:
         warnings.append(f"sumo: the config's step-length {step} s is replaced by dt {sc.dt} s (the model's step)")

@@ -23,6 +23,7 @@ from koopsumo import P_HISTORY
 from koopsumo.config import Scenario
 from koopsumo.observation import Observation
 from koopsumo.errors import SimulationError
+from koopsumo.sim.history import HistoryBank
 from koopsumo.sim.network import HEAD_ID, LANE_ID, SumoFiles, build_scenario_files, sumo_options
 from koopsumo.sim.profiles import make_profile
 
@@ -129,8 +130,7 @@ class SumoSession(LibsumoLifecycle):
         self.vtype_all = ["car"] + [rv.type for rv in self.platoon]
         self.length_all = np.array([sc.vtypes.car.length] + [rv.idm.length for rv in self.platoon])
         self.idm_all = [sc.vtypes.car.model_dump()] + [rv.idm.model_dump() for rv in self.platoon]
-        self._hist = np.zeros((len(self.all_ids), self.H, 5))
-        self._hist_init = np.zeros(len(self.all_ids), dtype=bool)
+        self.bank = HistoryBank(self.H, capacity=len(self.all_ids))
         self._controlled: set[str] = set()
         self.events: list[dict[str, Any]] = []
         self.collisions = 0
@@ -200,15 +200,7 @@ class SumoSession(LibsumoLifecycle):
         dv = np.zeros(len(ids))
         dv[1:] = speed[:-1] - speed[1:]
         feat = np.stack([speed, gap, dv, accel, length], axis=1)
-        # histories: shift left, append the newest; first sight fills the buffer
-        hist = self._hist
-        hist[slots, :-1] = hist[slots, 1:]
-        hist[slots, -1] = feat
-        new = ~self._hist_init[slots]
-        if new.any():
-            hist[slots[new]] = feat[new][:, None, :]
-            self._hist_init[slots[new]] = True
-        h = hist[slots]
+        h = self.bank.get(self.bank.update(ids, feat))  # first sight fills the buffer
         return Observation(
             t=self.time, dt=self.dt, ids=ids, is_cav=self.is_cav_all[slots].copy(),
             vtype=[self.vtype_all[s] for s in slots], length=length, pos=pos, speed=speed,

@@ -24,7 +24,8 @@ leaves its old chain in the same step.
 without SUMO); :class:`TrafficReader` reads the state of every vehicle from a
 ``traci`` or ``libsumo`` module, keeps a history of ``[v, h, dv, a, l]`` per vehicle
 id (kept across lane changes, deleted when the vehicle leaves), and builds one
-:class:`~koopsumo.control.base.Observation` per system.
+:class:`~koopsumo.observation.Observation` per system (histories in the one
+:class:`~koopsumo.sim.history.HistoryBank`).
 """
 from __future__ import annotations
 
@@ -37,6 +38,7 @@ import numpy as np
 
 from koopsumo import P_HISTORY
 from koopsumo.observation import Observation
+from koopsumo.sim.history import HistoryBank
 
 #: SUMO vClass -> model class; other classes fall back to the class of nearest length
 DEFAULT_CLASS_MAP: dict[str, str] = {"passenger": "car", "truck": "truck", "trailer": "truck",
@@ -158,46 +160,6 @@ def find_systems(leader: np.ndarray, gap: np.ndarray, length: np.ndarray, lane: 
 def _rank(i: int, j: int, lane: list[str], gap: np.ndarray) -> tuple[int, float]:
     """Tie-break key of follower candidate i of leader j (smaller wins)."""
     return (0 if lane[i] == lane[j] else 1, float(gap[i]))
-
-
-class HistoryBank:
-    """Last ``H`` steps of ``[v, h, dv, a, l]`` per vehicle id, oldest first.
-
-    One preallocated (capacity, H, 5) array; a vehicle keeps its slot while it is in
-    the network (lane changes included) and frees it when it leaves. On first sight
-    the buffer is filled with the first state (no past is invented beyond that).
-    """
-
-    def __init__(self, H: int = P_HISTORY, capacity: int = 256) -> None:
-        self.H = H
-        self.buf = np.zeros((capacity, H, 5))
-        self.slot: dict[str, int] = {}
-        self._free = list(range(capacity - 1, -1, -1))
-
-    def update(self, ids: list[str], feat: np.ndarray) -> np.ndarray:
-        """Append ``feat`` (n, 5) for ``ids``; drop ids not given; return their slots."""
-        present = set(ids)
-        for vid in [v for v in self.slot if v not in present]:
-            self._free.append(self.slot.pop(vid))
-        new = [i for i, v in enumerate(ids) if v not in self.slot]
-        if len(new) > len(self._free):
-            old = self.buf.shape[0]
-            grow = max(old, len(new))
-            self.buf = np.concatenate([self.buf, np.zeros((grow, self.H, 5))])
-            self._free.extend(range(old + grow - 1, old - 1, -1))
-        for i in new:
-            self.slot[ids[i]] = self._free.pop()
-        slots = np.array([self.slot[v] for v in ids], dtype=int)
-        if len(slots):
-            b = self.buf
-            b[slots, :-1] = b[slots, 1:]
-            b[slots, -1] = feat
-            if new:
-                b[slots[new]] = feat[new][:, None, :]
-        return slots
-
-    def get(self, slots: np.ndarray) -> np.ndarray:
-        return self.buf[slots].copy()
 
 
 class TrafficReader:

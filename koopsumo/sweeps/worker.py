@@ -26,7 +26,7 @@ _STOP: Any = None
 def execute_task(task: RunTask) -> dict[str, Any]:
     """Run one task and return its table row; every failure becomes a ``failed`` row."""
     from koopsumo.config import scenario_from_dict
-    from koopsumo.runner import run_scenario
+    from koopsumo.runtime import run_scenario
 
     with _SUMO_LOCK:
         if _STOP is not None and _STOP.is_set():

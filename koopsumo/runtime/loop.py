@@ -1,0 +1,172 @@
+"""THE step loop: traffic source → observation(s) → guarded controller → safety filter
+→ apply → SUMO step → recorder. Everything that runs SUMO with a controller uses it.
+
+- :func:`run_scenario`: one run with outputs (the CLI, sweeps, tests);
+- :func:`simulate`: the same loop without outputs, for benchmarks and experiments that
+  want the tables in memory, a controller object of their own, or a hook per step;
+- :func:`run_loop`: the loop itself, over a prepared source and a recorder.
+
+A run that ends early keeps what it has and is marked partial (``partial: true`` and
+``error`` in metrics.json): SUMO or controller failure mid-run, the head or every
+vehicle gone, or a signal (SIGTERM / SIGINT, see :mod:`koopsumo.runtime.signals`; the
+signal's name is ``interrupted_by``). A failure before the first recorded step is
+raised instead, with nothing written.
+"""
+from __future__ import annotations
+
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+import pandas as pd
+from tqdm import tqdm
+
+from koopsumo.errors import SimulationError
+from koopsumo.runtime.outputs import (check_out_dir, create_stage, default_out_dir, discard_stage,
+                                      move_into_place)
+from koopsumo.runtime.recorder import Recorder
+from koopsumo.runtime.signals import RunInterrupted, SignalState, catch_signals
+from koopsumo.runtime.sources import EndedEarly, make_source
+from koopsumo.runtime.summary import run_metrics, write_run
+
+#: ``on_step(k, systems)``: called after each step (the controller has acted on
+#: ``systems``, SUMO has stepped)
+StepHook = Callable[[int, list], None]
+
+
+def _one_line(exc: BaseException) -> str:
+    text = str(exc).strip()
+    return f"{type(exc).__name__}: {text.splitlines()[0] if text else ''}"
+
+
+def _steps(source: Any, rec: Recorder, sig: SignalState, bar: Any, on_step: StepHook | None) -> None:
+    pool = source.pool
+    for k in range(source.n_steps):
+        systems = source.observe()
+        t0 = time.perf_counter()
+        applied = pool.act(systems)
+        act_ms = (time.perf_counter() - t0) * 1e3
+        source.apply(applied)
+        extras = source.extras(systems)
+        t1 = time.perf_counter()
+        source.step()
+        sumo_ms = (time.perf_counter() - t1) * 1e3
+        with sig.deferred():  # a step's rows go in whole or not at all
+            source.record(rec, systems, applied, extras, act_ms, sumo_ms)
+        bar.update(1)
+        if on_step is not None:
+            on_step(k, systems)
+        sig.check()  # a signal swallowed on its way (a bare except) still ends the run
+        if source.finished():
+            break
+
+
+def run_loop(source: Any, rec: Recorder, sig: SignalState, progress: bool | None = None,
+             on_step: StepHook | None = None) -> str | None:
+    """Run the prepared ``source`` for its steps into ``rec``; the reason the run ended
+    early, or None. Raises what went wrong before the first recorded step (except a
+    signal, which always gives a partial run)."""
+    sc = source.sc
+    bar = tqdm(total=source.n_steps, desc=f"{sc.name} [{sc.controller.type}]", unit="step",
+               disable=(not progress) if progress is not None else None, leave=False)
+    try:
+        with source:
+            _steps(source, rec, sig, bar, on_step)
+    except RunInterrupted as exc:
+        return f"interrupted: {exc}"
+    except KeyboardInterrupt:  # outside the main thread no handler of ours is installed
+        return "interrupted: KeyboardInterrupt"
+    except EndedEarly as exc:
+        return f"simulation ended early: {exc}"
+    except Exception as exc:  # SUMO or controller failure mid-run: keep what we have
+        if rec.k == 0:
+            raise
+        return _one_line(exc)
+    finally:
+        bar.close()
+    return None
+
+
+def run_scenario(sc: Any, out_dir: Path | None = None, progress: bool | None = None, gui: bool = False,
+                 overwrite: bool = True) -> dict[str, Any]:
+    """Run ``sc``; write its outputs into ``out_dir``; return metrics.json's content
+    (plus ``out_dir``).
+
+    Raises ConfigError before anything is written when the controller's parameters or
+    files, or the output folder are wrong (see :mod:`koopsumo.runtime.outputs`; an
+    earlier run folder is replaced only with ``overwrite``, the CLI's ``--overwrite``).
+    A signal before the first step raises :class:`RunInterrupted`, nothing written.
+    """
+    out_dir = Path(out_dir).expanduser() if out_dir is not None else default_out_dir(sc).expanduser()
+    source = make_source(sc)  # ConfigError (controller, model, inputs) before anything is written
+    check_out_dir(out_dir, overwrite)
+    wall0 = time.perf_counter()
+    with catch_signals() as sig:
+        stage = create_stage(out_dir)
+        rec = Recorder(source.empty_columns)
+        try:
+            source.prepare(stage, fcd_path=stage / "fcd.xml" if sc.outputs.fcd else None, gui=gui)
+            error = run_loop(source, rec, sig, progress)
+        except BaseException:
+            discard_stage(stage)
+            raise
+        with sig.deferred():  # a second signal lets the outputs finish
+            traj, timings = rec.trajectories(), rec.timings()
+            m = run_metrics(sc, source, rec, traj, timings, time.perf_counter() - wall0, error, sig.name)
+            try:
+                write_run(stage, sc, source, rec, traj, timings, m)
+                move_into_place(stage, out_dir)
+            except BaseException:
+                discard_stage(stage)
+                raise
+    m["out_dir"] = str(out_dir)
+    m["interrupted_by"] = sig.name  # also a signal that came while the outputs were written
+    return m
+
+
+@dataclass
+class SimResult:
+    """What :func:`simulate` returns: the tables in memory and the source."""
+
+    trajectories: pd.DataFrame
+    timings: pd.DataFrame
+    source: Any
+    error: str | None
+    wall_s: float  #: the step loop's wall time [s]
+    cpu_s: float  #: the step loop's CPU time [s]
+
+    @property
+    def controller(self) -> Any:
+        return self.source.pool.first
+
+    @property
+    def collisions(self) -> int:
+        return int(self.source.sim.collisions)
+
+
+def simulate(sc: Any, controller: Any = None, on_step: StepHook | None = None,
+             folder: Path | None = None) -> SimResult:
+    """Run ``sc`` through the step loop without writing outputs.
+
+    Args:
+        sc: the scenario.
+        controller: a controller object to use (generated road only); default: built
+            from ``sc.controller``.
+        on_step: called after every step with ``(k, systems)``.
+        folder: where SUMO's network files go (default: a temporary folder).
+
+    Raises SimulationError when the run ends early or is interrupted (the tables of a
+    benchmark must not silently cover less than asked).
+    """
+    source = make_source(sc, controller)
+    with tempfile.TemporaryDirectory() as tmp, catch_signals() as sig:
+        source.prepare(Path(folder) if folder is not None else Path(tmp))
+        rec = Recorder(source.empty_columns)
+        t0, c0 = time.perf_counter(), time.process_time()
+        error = run_loop(source, rec, sig, progress=False, on_step=on_step)
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    if error is not None:
+        raise SimulationError(f"run ended early: {error}")
+    return SimResult(rec.trajectories(), rec.timings(), source, error, wall, cpu)
