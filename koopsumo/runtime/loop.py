@@ -23,7 +23,7 @@ from typing import Any, Callable
 import pandas as pd
 from tqdm import tqdm
 
-from koopsumo.errors import SimulationError
+from koopsumo.errors import KoopsumoError, SimulationError
 from koopsumo.runtime.outputs import (check_out_dir, create_stage, default_out_dir, discard_stage,
                                       move_into_place)
 from koopsumo.runtime.recorder import Recorder
@@ -118,6 +118,10 @@ def run_scenario(sc: Any, out_dir: Path | None = None, progress: bool | None = N
             try:
                 write_run(stage, sc, source, rec, traj, timings, m)
                 move_into_place(stage, out_dir)
+            except OSError as exc:  # a full disk, a folder taken away: no half-written run
+                discard_stage(stage)
+                raise KoopsumoError(f"the outputs could not be written to {str(out_dir)!r}: "
+                                    f"{exc.strerror or exc}; nothing was written") from None
             except BaseException:
                 discard_stage(stage)
                 raise
