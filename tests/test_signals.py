@@ -251,3 +251,19 @@ def test_cli_signalled_at_a_chosen_step(tmp_path, sig, where, controller):
     assert steps and max(steps) < 2.4  # SUMO closed its FCD output properly: a complete XML file
     assert not [p for p in out.rglob("*") if p.name.endswith(".tmp")]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["hook", "run"]  # no staging folder left
+
+
+def test_signal_before_the_run_starts_writes_nothing(tmp_path, capsys, monkeypatch):
+    from koopsumo.runtime import sources
+
+    def prepare(self, *a, **k):
+        os.kill(os.getpid(), signal.SIGTERM)
+
+    monkeypatch.setattr(sources.PlatoonSource, "prepare", prepare)
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump({"name": "early", "duration": 6, "outputs": QUIET,
+                                    "vehicles": {"order": [{"role": "cav"}, {"role": "hdv"}]}}))
+    assert main([str(path), "--out", str(tmp_path / "o"), "--quiet"]) == 143
+    err = capsys.readouterr().err.strip()
+    assert "SIGTERM" in err and "nothing written" in err and "\n" not in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.yaml"]

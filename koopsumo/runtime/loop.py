@@ -100,11 +100,11 @@ def run_scenario(sc: Any, out_dir: Path | None = None, progress: bool | None = N
     A signal before the first step raises :class:`RunInterrupted`, nothing written.
     """
     out_dir = Path(out_dir).expanduser() if out_dir is not None else default_out_dir(sc).expanduser()
-    source = make_source(sc)  # ConfigError (controller, model, inputs) before anything is written
-    check_out_dir(out_dir, overwrite)
-    wall0 = time.perf_counter()
     with catch_signals() as sig:
+        source = make_source(sc)  # ConfigError (controller, model, inputs) before anything is written
+        check_out_dir(out_dir, overwrite)
         stage = create_stage(out_dir)
+        wall0 = time.perf_counter()
         rec = Recorder(source.empty_columns)
         try:
             source.prepare(stage, fcd_path=stage / "fcd.xml" if sc.outputs.fcd else None, gui=gui)
@@ -113,20 +113,27 @@ def run_scenario(sc: Any, out_dir: Path | None = None, progress: bool | None = N
             discard_stage(stage)
             raise
         with sig.deferred():  # a second signal lets the outputs finish
-            traj, timings = rec.trajectories(), rec.timings()
-            m = run_metrics(sc, source, rec, traj, timings, time.perf_counter() - wall0, error, sig.name)
-            try:
-                write_run(stage, sc, source, rec, traj, timings, m)
-                move_into_place(stage, out_dir)
-            except OSError as exc:  # a full disk, a folder taken away: no half-written run
-                discard_stage(stage)
-                raise KoopsumoError(f"the outputs could not be written to {str(out_dir)!r}: "
-                                    f"{exc.strerror or exc}; nothing was written") from None
-            except BaseException:
-                discard_stage(stage)
-                raise
+            m = _finish(sc, source, rec, stage, out_dir, time.perf_counter() - wall0, error, sig.name)
     m["out_dir"] = str(out_dir)
     m["interrupted_by"] = sig.name  # also a signal that came while the outputs were written
+    return m
+
+
+def _finish(sc: Any, source: Any, rec: Recorder, stage: Path, out_dir: Path, wall: float,
+            error: str | None, signal_name: str | None) -> dict[str, Any]:
+    """metrics, files, and the staging folder moved into place (or discarded)."""
+    traj, timings = rec.trajectories(), rec.timings()
+    m = run_metrics(sc, source, rec, traj, timings, wall, error, signal_name)
+    try:
+        write_run(stage, sc, source, rec, traj, timings, m)
+        move_into_place(stage, out_dir)
+    except OSError as exc:  # a full disk, a folder taken away: no half-written run
+        discard_stage(stage)
+        raise KoopsumoError(f"the outputs could not be written to {str(out_dir)!r}: "
+                            f"{exc.strerror or exc}; nothing was written") from None
+    except BaseException:
+        discard_stage(stage)
+        raise
     return m
 
 

@@ -31,13 +31,15 @@ class NetworkControl:
     Args:
         sc: a validated scenario with a ``sumo`` section.
         params: controller parameters (default: the scenario's).
+        controller: a controller object for the first system (default: built here);
+            further systems get new instances sharing its loaded model.
     """
 
-    def __init__(self, sc: Any, params: dict[str, Any] | None = None) -> None:
+    def __init__(self, sc: Any, params: dict[str, Any] | None = None, controller: Any = None) -> None:
         self.sc, self.dt = sc, float(sc.dt)
         self.reader = TrafficReader(sc.sumo, sc.seed, {"car": sc.vtypes.car.length,
                                                        "truck": sc.vtypes.truck.length})
-        self.pool = ControllerPool(sc, params)  # ConfigError now, before anything runs
+        self.pool = ControllerPool(sc, params, controller)  # ConfigError now, before anything runs
         self.params = self.pool.params
         self.drives = self.pool.drives
         self.safety = self.pool.safety

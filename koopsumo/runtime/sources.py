@@ -46,7 +46,7 @@ class EndedEarly(Exception):
 
 def make_source(sc: Any, controller: Any = None) -> "PlatoonSource | NetworkSource":
     """The scenario's traffic source; its controller is built now (ConfigError early)."""
-    return NetworkSource(sc) if sc.sumo is not None else PlatoonSource(sc, controller)
+    return NetworkSource(sc, controller) if sc.sumo is not None else PlatoonSource(sc, controller)
 
 
 class _Source:
@@ -55,8 +55,12 @@ class _Source:
     n_steps: int
 
     def __enter__(self) -> Any:
-        self.sim.__enter__()
-        self.started()
+        try:
+            self.sim.__enter__()
+            self.started()
+        except BaseException:  # e.g. a vehicle that did not depart: SUMO is closed again
+            self.sim.close()
+            raise
         return self
 
     def __exit__(self, *exc: Any) -> None:
@@ -170,9 +174,9 @@ class NetworkSource(_Source):
     kind = "network"
     empty_columns = NETWORK_COLUMNS
 
-    def __init__(self, sc: Any) -> None:
+    def __init__(self, sc: Any, controller: Any = None) -> None:
         self.sc = sc
-        self.control = NetworkControl(sc)  # ConfigError (controller params, model) now
+        self.control = NetworkControl(sc, controller=controller)  # ConfigError (params, model) now
         self.pool = self.control.pool
         self.begin, self.duration = run_window(sc)  # ConfigError (inputs, warmup) now
 
