@@ -119,27 +119,11 @@ def find_systems(leader: np.ndarray, gap: np.ndarray, length: np.ndarray, lane: 
         if j >= 0 and (follower[j] < 0 or _rank(i, j, lane, gap) < _rank(int(follower[j]), j, lane, gap)):
             follower[j] = i
 
-    def covered(c: int) -> bool:
-        """Is CAV c within range behind an eligible CAV ahead (through follower links)?"""
-        d, cur, seen = float(gap[c]), c, {c}
-        while True:
-            j = int(leader[cur])
-            if j < 0 or follower[j] != cur or j in seen or d > comm_range:
-                return False
-            if eligible[j]:
-                return True
-            seen.add(j)
-            d += float(length[j])
-            if leader[j] < 0:
-                return False
-            d += float(gap[j])
-            cur = j
-
     systems: list[list[int]] = []
     taken: set[int] = set()
     for c in np.flatnonzero(eligible):
         c = int(c)
-        if c in taken or covered(c):
+        if c in taken or _covered(c, leader, follower, gap, length, eligible, comm_range):
             continue
         members, cur, d = [int(leader[c]), c], c, 0.0
         taken.add(c)
@@ -155,6 +139,24 @@ def find_systems(leader: np.ndarray, gap: np.ndarray, length: np.ndarray, lane: 
             cur = x
         systems.append(members)
     return systems
+
+
+def _covered(c: int, leader: np.ndarray, follower: np.ndarray, gap: np.ndarray, length: np.ndarray,
+             eligible: np.ndarray, comm_range: float) -> bool:
+    """Is CAV c within range behind an eligible CAV ahead (through follower links)?"""
+    d, cur, seen = float(gap[c]), c, {c}
+    while True:
+        j = int(leader[cur])
+        if j < 0 or follower[j] != cur or j in seen or d > comm_range:
+            return False
+        if eligible[j]:
+            return True
+        seen.add(j)
+        d += float(length[j])
+        if leader[j] < 0:
+            return False
+        d += float(gap[j])
+        cur = j
 
 
 def _rank(i: int, j: int, lane: list[str], gap: np.ndarray) -> tuple[int, float]:
