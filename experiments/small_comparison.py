@@ -47,7 +47,7 @@ def main() -> int:
         folder = out / label.replace(" ", "_").replace("(", "").replace(")", "").replace(",", "")
         if not (folder / "metrics.json").is_file() or (args.only and label.split(" ")[0] in args.only):
             cmd = [sys.executable, "-m", "koopsumo.run", str(ROOT / "sumo_scenarios" / "small.yaml"),
-                   "--out", str(folder), "--quiet", "--set", f"duration={args.duration}",
+                   "--out", str(folder), "--overwrite", "--quiet", "--set", f"duration={args.duration}",
                    "--set", f"controller.type={ctrl}"]
             cmd += [a for k, v in params.items() for a in ("--set", f"controller.params.{k}={v}")]
             print(label, flush=True)
