@@ -43,7 +43,7 @@ from typing import Any
 import pandas as pd
 from tqdm import tqdm
 
-from koopsumo.errors import KoopsumoError
+from koopsumo.errors import ConfigError, KoopsumoError
 from koopsumo.sweeps.results import find_complete, make_row, read_metrics, results_frame, write_table
 from koopsumo.sweeps.spec import Sweep, expand_sweep, load_sweep, load_sweep_file
 
@@ -66,9 +66,7 @@ def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False) -
     """
     from koopsumo.sweeps.engines import run_dask, run_local
 
-    sweep.out.mkdir(parents=True, exist_ok=True)
-    sweep.runs_dir.mkdir(parents=True, exist_ok=True)
-    _write_spec(sweep)
+    _make_folders(sweep)
     rows: dict[int, dict[str, Any]] = {}
     todo = []
     for task in sweep.tasks:
@@ -91,6 +89,7 @@ def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False) -
         write_table(_table(sweep, rows), sweep.out)
 
     old = signal.signal(signal.SIGTERM, _raise_interrupt) if _main_thread() else None
+    old_int = signal.getsignal(signal.SIGINT)
     t0 = time.perf_counter()
     try:
         if sweep.engine == "dask":
@@ -107,12 +106,29 @@ def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False) -
         raise SweepInterrupted("interrupted") from None
     finally:
         bar.close()
-        if old is not None:
+        if old is not None:  # the engines ignore both signals while they clean up
             signal.signal(signal.SIGTERM, old)
+            signal.signal(signal.SIGINT, old_int)
     df = _table(sweep, rows)
     write_table(df, sweep.out)
     df.attrs["wall_s"] = time.perf_counter() - t0
     return df
+
+
+def _make_folders(sweep: Sweep) -> None:
+    """Create the results and run folders and write sweep.json; ConfigError (nothing
+    else written) when a folder cannot be made there (under a file, read-only, full)."""
+    for key, folder in (("out", sweep.out), ("runs_dir", sweep.runs_dir)):
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise ConfigError(f"sweep {key}: cannot create {str(folder)!r} ({exc.strerror or exc}); "
+                              "allowed: a folder you can write") from None
+    try:
+        _write_spec(sweep)
+    except OSError as exc:
+        raise ConfigError(f"sweep out: cannot write into {str(sweep.out)!r} ({exc.strerror or exc}); "
+                          "allowed: a folder you can write") from None
 
 
 def _main_thread() -> bool:

@@ -178,11 +178,9 @@ def test_local_workers_run_single_threaded(monkeypatch):
     monkeypatch.setenv("MKL_NUM_THREADS", "3")  # a user's own setting is kept
     monkeypatch.setattr(worker.signal, "signal", lambda *a: None)
     monkeypatch.setattr(worker, "_STOP", None)
-
-    def no_libc(*a, **k):
-        raise OSError("not in a test")  # keep PR_SET_PDEATHSIG off the pytest process
-
-    monkeypatch.setattr(worker.ctypes, "CDLL", no_libc)
+    monkeypatch.setattr(worker, "_STARTED", None)
+    # keep PR_SET_PDEATHSIG off the pytest process
+    monkeypatch.setattr(worker, "die_with_parent", lambda *a: False)
     worker.init_local_worker(None)
     assert os.environ["OMP_NUM_THREADS"] == "1" and os.environ["MKL_NUM_THREADS"] == "3"
 

@@ -20,40 +20,79 @@ from __future__ import annotations
 import multiprocessing as mp
 import os
 import signal
+import threading
+import time
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
+from multiprocessing.connection import wait as wait_sentinels
+from pathlib import Path
 from typing import Any, Callable
 
 from koopsumo.errors import KoopsumoError
-from koopsumo.sweeps.results import make_row, one_line
+from koopsumo.sweeps.results import make_row, mark_partial, one_line
 from koopsumo.sweeps.spec import RunTask
 from koopsumo.sweeps.worker import execute_task, init_local_worker
 
 RowCallback = Callable[[dict[str, Any]], None]
 
 
+#: a task whose worker process died this many times (killed, crashed) is a failed run
+MAX_WORKER_DEATHS = 2
+#: seconds a worker has to end after SIGTERM before it gets SIGKILL
+TERM_GRACE_S = 10.0
+
+
 def run_local(tasks: list[RunTask], workers: int, on_row: RowCallback) -> None:
     """Run tasks in ``workers`` spawned processes (one simulation per process at a time).
 
+    A worker process that dies (killed, crashed) breaks the pool: its task and the
+    tasks that were running beside it are marked not complete on disk and run again
+    in a fresh pool, a task at most :data:`MAX_WORKER_DEATHS` times, then it is a
+    ``failed`` row; tasks that had not started are simply run again.
+
     On KeyboardInterrupt (or SIGTERM turned into one by the caller) pending runs are
-    cancelled and running workers get SIGTERM, which the runner turns into a run
-    marked partial; the exception then propagates.
+    cancelled and running workers get SIGTERM (SIGKILL after :data:`TERM_GRACE_S`);
+    their runs are written as partial; the exception then propagates.
     """
     if not tasks:
         return
     ctx = mp.get_context("spawn")  # fork after importing libsumo/torch is unsafe
     stop = ctx.Event()
-    pool = ProcessPoolExecutor(max_workers=max(1, min(workers, len(tasks))), mp_context=ctx,
-                               initializer=init_local_worker, initargs=(stop,))
-    futures: dict[Future, RunTask] = {}
+    started = ctx.Array("b", max(t.index for t in tasks) + 1, lock=False)
+    deaths: dict[int, int] = {}
+    todo, stalls = list(tasks), 0
+    while todo:
+        left = _pool_round(ctx, stop, started, todo, workers, on_row, deaths)
+        stalls = stalls + 1 if len(left) == len(todo) and not any(started[t.index] for t in left) else 0
+        if stalls >= MAX_WORKER_DEATHS:  # workers die before they start anything
+            for t in left:
+                on_row(make_row(t, "failed", error="worker process died before starting the run"))
+            return
+        for t in left:
+            started[t.index] = 0
+        todo = left
+
+
+def _pool_round(ctx: Any, stop: Any, started: Any, todo: list[RunTask], workers: int, on_row: RowCallback,
+                deaths: dict[int, int]) -> list[RunTask]:
+    """One process pool over ``todo``; returns the tasks to run again (a worker died)."""
+    pool = ProcessPoolExecutor(max_workers=max(1, min(workers, len(todo))), mp_context=ctx,
+                               initializer=init_local_worker, initargs=(stop, started, os.getpid()))
+    retry: list[RunTask] = []
     try:
-        futures = {pool.submit(execute_task, t): t for t in tasks}
+        futures = {pool.submit(execute_task, t): t for t in todo}
         pending = set(futures)
         while pending:
             done, pending = wait(pending, return_when=FIRST_COMPLETED)
             for fut in done:
-                on_row(_row_of(fut, futures[fut]))
+                task = futures[fut]
+                row = _row_of(fut, task, started, deaths)
+                if row is None:
+                    retry.append(task)
+                else:
+                    on_row(row)
     except BaseException:
+        _ignore_signals()
         stop.set()
         procs = list((getattr(pool, "_processes", None) or {}).values())
         pool.shutdown(wait=False, cancel_futures=True)
@@ -61,26 +100,58 @@ def run_local(tasks: list[RunTask], workers: int, on_row: RowCallback) -> None:
         raise
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
+    return sorted(retry, key=lambda t: t.index)
 
 
-def _row_of(fut: Future, task: RunTask) -> dict[str, Any]:
+def _row_of(fut: Future, task: RunTask, started: Any, deaths: dict[int, int]) -> dict[str, Any] | None:
+    """The task's row, or None when its worker died and it is to run again."""
     try:
         return fut.result()
     except BrokenProcessPool as exc:
-        return make_row(task, "failed", error=f"worker process died ({one_line(exc)})")
+        if not started[task.index]:
+            return None  # never started: run it in the next pool
+        # it ran when a worker died: whatever its folder holds is not a complete run
+        mark_partial(Path(task.out_dir), "interrupted: a worker process of the sweep died during this run")
+        deaths[task.index] = deaths.get(task.index, 0) + 1
+        if deaths[task.index] >= MAX_WORKER_DEATHS:
+            return make_row(task, "failed", error=f"worker process died {deaths[task.index]} times "
+                                                  f"({one_line(exc)})")
+        return None
     except Exception as exc:  # e.g. a result that failed to unpickle
         return make_row(task, "failed", error=one_line(exc))
 
 
-def _terminate(procs: list[Any]) -> None:
+def _ignore_signals() -> None:
+    """While the sweep cleans up after an interrupt, a second Ctrl-C or SIGTERM must
+    not cut the cleanup short (the caller restores its handlers)."""
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+
+
+def _terminate(procs: list[Any], grace_s: float = TERM_GRACE_S) -> None:
     """SIGTERM the worker processes (taken from the pool's private ``_processes``, stable
-    since Python 3.8; without it the workers still die with the parent on Linux)."""
+    since Python 3.8; without it the workers still die with the parent), then SIGKILL
+    those still alive after ``grace_s``. Waits on the process sentinels only (the pool's
+    own thread reaps the processes)."""
+    live: dict[Any, Any] = {}
     for proc in procs:
-        if proc.is_alive() and proc.pid:
+        try:
+            live[proc.sentinel] = proc
+        except ValueError:  # already closed
+            pass
+    for sig in (signal.SIGTERM, signal.SIGKILL):
+        for proc in live.values():
             try:
-                os.kill(proc.pid, signal.SIGTERM)
-            except ProcessLookupError:
+                os.kill(proc.pid, sig)
+            except (ProcessLookupError, TypeError):
                 pass
+        deadline = time.monotonic() + grace_s
+        while live and time.monotonic() < deadline:
+            for sentinel in wait_sentinels(list(live), timeout=deadline - time.monotonic()):
+                live.pop(sentinel, None)
+        if not live:
+            return
 
 
 def run_dask(tasks: list[RunTask], workers: int, on_row: RowCallback, scheduler: str | None = None) -> None:

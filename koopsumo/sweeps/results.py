@@ -46,11 +46,28 @@ def one_line(exc: BaseException) -> str:
 
 
 def read_metrics(run_dir: Path) -> dict[str, Any] | None:
-    """metrics.json of a run folder, or None when absent or unreadable."""
+    """metrics.json of a run folder, or None when absent, unreadable or not a mapping."""
     try:
-        return json.loads((run_dir / "metrics.json").read_text())
-    except (OSError, ValueError):
+        m = json.loads((run_dir / "metrics.json").read_text())
+    except (OSError, ValueError):  # missing, truncated, not text
         return None
+    return m if isinstance(m, dict) else None
+
+
+def mark_partial(run_dir: Path, reason: str) -> dict[str, Any] | None:
+    """Rewrite a run folder's metrics.json (atomically) as ``partial: true`` with
+    ``reason`` as its error, so that no sweep takes it as complete; its metrics, or None
+    when the folder has no readable metrics.json."""
+    m = read_metrics(run_dir)
+    if m is None:
+        return None
+    if m.get("partial") is not True:
+        m["partial"] = True
+        m["error"] = m.get("error") or reason
+        tmp = run_dir / ".metrics.json.tmp"
+        tmp.write_text(json.dumps(m, indent=1))
+        os.replace(tmp, run_dir / "metrics.json")
+    return m
 
 
 def find_complete(runs_dir: Path, task: RunTask) -> Path | None:

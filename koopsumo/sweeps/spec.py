@@ -242,19 +242,7 @@ def _base_mapping(spec: SweepSpec, sweep_dir: Path) -> tuple[dict[str, Any], Pat
     return data, path.resolve().parent
 
 
-def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str | None = None,
-                 runs_dir: str | None = None, workers: int | None = None, engine: str | None = None, scheduler: str | None = None,
-                 check_controllers: bool = True) -> Sweep:
-    """Validate a sweep mapping and every run's scenario; return the expanded :class:`Sweep`.
-
-    Raises ConfigError (one line) before anything runs or is written.
-    """
-    try:
-        spec = SweepSpec.model_validate(raw)
-    except ValidationError as exc:
-        raise ConfigError(_format(exc)) from None
-    sweep_dir = Path(sweep_dir)
-    name = spec.name or "sweep"
+def _check_spec(spec: SweepSpec, name: str) -> None:
     if not re.fullmatch(r"[A-Za-z0-9._-]+", name):
         raise ConfigError(f"sweep.name: {name!r} is not allowed; allowed: letters, digits, '.', '_', '-'")
     _check_keys("set", spec.fixed)
@@ -269,6 +257,31 @@ def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str |
         both = sorted(set(case) & set(spec.grid))
         if both:
             raise ConfigError(f"sweep.cases.{i}: key {both[0]!r} is also in grid; allowed: each key in one of them")
+
+
+def scenario_hash(sc: Any, base_dir: str | Path) -> str:
+    """The run hash of a validated scenario (:func:`run_hash` over its dump and the
+    files it names, looked up under its base folder, the working folder and the
+    repository); a sweep worker recomputes it to notice files changed mid-sweep."""
+    dump = sc.model_dump(mode="json")
+    roots = list(dict.fromkeys([Path(base_dir), Path.cwd(), Path(__file__).resolve().parents[2]]))
+    return run_hash(dump, referenced_files(dump, roots))
+
+
+def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str | None = None,
+                 runs_dir: str | None = None, workers: int | None = None, engine: str | None = None, scheduler: str | None = None,
+                 check_controllers: bool = True) -> Sweep:
+    """Validate a sweep mapping and every run's scenario; return the expanded :class:`Sweep`.
+
+    Raises ConfigError (one line) before anything runs or is written.
+    """
+    try:
+        spec = SweepSpec.model_validate(raw)
+    except ValidationError as exc:
+        raise ConfigError(_format(exc)) from None
+    sweep_dir = Path(sweep_dir)
+    name = spec.name or "sweep"
+    _check_spec(spec, name)
     base, base_dir = _base_mapping(spec, sweep_dir)
     for key, value in spec.fixed.items():
         set_dotted(base, key, value)
@@ -277,7 +290,6 @@ def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str |
     out_dir = Path(out or spec.out or Path("results") / "sweeps" / name).expanduser().resolve()
     runs_dir_p = Path(runs_dir or spec.runs_dir or out_dir / "runs").expanduser().resolve()
     grid_points = [dict(zip(spec.grid, combo)) for combo in itertools.product(*spec.grid.values())]
-    roots = list(dict.fromkeys([Path(base_dir), Path.cwd(), Path(__file__).resolve().parents[2]]))
     tasks: list[RunTask] = []
     seen: dict[str, int] = {}
     for case, point in itertools.product(spec.cases or [{}], grid_points):
@@ -292,8 +304,7 @@ def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str |
             sc = scenario_from_dict(copy.deepcopy(data), base_dir=base_dir)
         except ConfigError as exc:
             raise ConfigError(f"sweep run {idx} ({shown}): {exc}") from None
-        dump = sc.model_dump(mode="json")
-        h = run_hash(dump, referenced_files(dump, roots))
+        h = scenario_hash(sc, base_dir)
         if h in seen:
             raise ConfigError(f"sweep run {idx} ({shown}): same scenario as run {seen[h]}; "
                               "allowed: every run different")
