@@ -217,6 +217,7 @@ def _write_outputs(sc: Scenario, stage: Path, rec: Recorder, sim: SumoSession, c
     })
     if len(timings) and "slack_active" in timings:
         m["slack_active_steps"] = int((timings["slack_active"].astype(float) > 0).sum())
+    m.update(safety.summary())  # interventions by kind
     m.update(controller.summary())
     m.setdefault("solver_failures", 0)
     m.update(guard_summary)

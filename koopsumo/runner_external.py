@@ -181,6 +181,7 @@ def _write_outputs(sc: Scenario, stage: Path, rec: ExternalRecorder, sim: Extern
         "emergency_stops_sumo": int(sim.emergency_stops),
         "safety_interventions": int(kc.safety.interventions),
         "safety_nonfinite_commands": int(kc.safety.nonfinite),
+        **kc.safety.summary(),
         "solver_failures": summ.pop("solver_failures"),
         "fuel_l": float(np.nansum(traj["fuel_mg_s"]) * sc.dt / 1e3 / FUEL_DENSITY_G_PER_L) if len(traj) else 0.0,
         "co2_g": float(np.nansum(traj["co2_mg_s"]) * sc.dt / 1e3) if len(traj) else 0.0,

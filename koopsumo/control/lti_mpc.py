@@ -15,20 +15,26 @@ Each step k:
 3. State estimate: least squares on the observability matrix from the last Tini outputs
    ``y = [v~_1..v~_n, s~ of CAVs]`` and inputs ``(u, eps)`` (samples k-Tini..k-1, see
    :mod:`koopsumo.control.common`), propagated to x(k).
-4. QP over N steps: ``min sum ||y||_Q^2 + ||u||_R^2``, Q = diag(weight_v per v~,
-   weight_s per CAV s~), R = weight_u I, future head error 0, ``u_min <= u <= u_max``
-   and ``s_min - s* <= s~_CAV <= s_max - s*`` (hard, as in the reference). Rows whose
-   spacing does not depend on U (the first two steps under Euler) are left out: they
-   carry no decision and would make the QP infeasible whenever the current gap is
-   outside the bounds.
-5. Apply u(k): speed command ``v + dt u`` for the coming step. A failed solve reuses the
-   previous plan shifted by one step (counted in ``solver_failures``).
+4. QP over N steps: ``min sum ||y||_Q^2 + ||u||_R^2 + rho ||slack||^2``, Q =
+   diag(weight_v per v~, weight_s per CAV s~), R = weight_u I, ``u_min <= u <= u_max``
+   (hard) and the CAV spacing bounds, soft: ``h_lo(v) <= s <= h_hi(v)`` by speed from
+   the CAV type's IDM s0 and T, plus the safety filter's gap condition at the speeds
+   the shifted previous plan predicts (:mod:`koopsumo.control.envelope`); the future
+   head error from the head's decaying-acceleration prediction. Rows that do not
+   depend on U are left out (they carry no decision).
+5. Apply u(k): speed command ``max(0, v + dt u)`` for the coming step. A failed solve
+   reuses the previous plan shifted by one step (counted in ``solver_failures``).
+   Stalls are counted.
+
+``preset: paper`` is the reference's formulation exactly as before: hard
+``s_min - s* <= s~_CAV <= s_max - s*`` (20-150 m), future head error 0, no safety
+row, no slack; it is primal infeasible whenever the bounds cannot hold (urban speeds).
 
 Defaults: the reference's weights and acceleration bounds, horizons kept in seconds
 (Tini 20 x 0.05 s -> 8 x 0.12 s, N 50 x 0.05 s -> 21 x 0.12 s). The reference's
 spacing bounds [5, 40] m belong to its OVM at 15 m/s; with the paper's IDMs the
-equilibrium gap at 25 m/s is 41.6 m (car), so koopsumo uses the paper's CAV gap bounds
-(Table 3: 20 <= h <= 150 m), shared with adapkooppc.
+equilibrium gap at 25 m/s is 41.6 m (car), so the ``paper`` preset uses the paper's
+CAV gap bounds (Table 3: 20 <= h <= 150 m), shared with adapkooppc.
 """
 from __future__ import annotations
 
@@ -40,14 +46,19 @@ from pydantic import Field
 
 from koopsumo.control.base import Observation
 from koopsumo.control.common import past_window, shifted, timings
-from koopsumo.control.settings import ControllerSettings, check_order, parse_settings
+from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
+from koopsumo.control.settings import EnvelopeSettings, check_order, parse_settings
 from koopsumo.idm import linearization
 from koopsumo.predictor.lcc import euler, lcc_continuous, lifted, output_matrix
 from koopsumo.predictor.qp import DenseQP
 
+PAPER = {"gap_bounds": "paper", "leader": "hold", "safety_row": False, "soft": False}
 
-class LtiMpcSettings(ControllerSettings):
+
+class LtiMpcSettings(EnvelopeSettings):
     """Parameters of ``lti_mpc`` (reference weights, horizons kept in seconds)."""
+
+    PRESETS: ClassVar[dict[str, dict[str, Any]]] = {"default": {}, "paper": PAPER}
 
     t_ini: int = Field(8, gt=0, description="past samples for the state estimate [steps]")
     horizon: int = Field(21, gt=0, description="N [steps]")
@@ -56,8 +67,10 @@ class LtiMpcSettings(ControllerSettings):
     weight_u: float = Field(0.1, gt=0)
     u_min: float = Field(-5.0, description="acceleration bounds [m/s^2]")
     u_max: float = 2.0
-    s_min: float = Field(20.0, description="CAV gap bounds [m]")
+    s_min: float = Field(20.0, description="CAV gap bounds with gap_bounds: paper [m]")
     s_max: float = 150.0
+    soft: bool = Field(True, description="spacing bounds with slack (never infeasible)")
+    slack_weight: float = Field(1e4, gt=0, description="quadratic penalty per slack")
     qp_backend: Literal["osqp", "daqp"] = "osqp"
     eps_abs: float = Field(1e-5, gt=0)
     eps_rel: float = Field(1e-5, ge=0)
@@ -67,62 +80,128 @@ class LtiMpcSettings(ControllerSettings):
 class LtiMpc:
     name = "lti_mpc"
     drives_cavs = True
-    Settings: ClassVar[type[ControllerSettings]] = LtiMpcSettings
+    Settings: ClassVar[type[LtiMpcSettings]] = LtiMpcSettings
 
     def __init__(self, params: dict[str, Any] | None = None, scenario: Any = None) -> None:
         cfg = parse_settings(self.Settings, self.name, params)
         check_order(self.name, cfg, ("u_min", "u_max"), ("s_min", "s_max"))
         self.cfg = cfg
-        p = self.p = cfg.model_dump()
+        self.p = p = cfg.model_dump()
         self.dt = float(getattr(scenario, "dt", 0.12))
+        self.policy = policy_from(cfg)
+        self.filter = filter_params(scenario)
+        self.stall = StallMonitor(self.dt, cfg.stall_s)
         self._key: tuple | None = None
         self._plan: np.ndarray | None = None
         self._last = timings(0.0, 0.0, 0.0, 0.0)
-        self.failures = 0
-        self.steps = 0
+        self.failures = self.steps = self.clipped = self.slack_steps = 0
         self.last_prediction: np.ndarray | None = None
         self.last_state: np.ndarray | None = None
+        self._soft = p["soft"]
 
     # ---- composition-dependent structure -------------------------------------------
-    def _build(self, is_cav: np.ndarray) -> None:
+    def _build(self, is_cav: np.ndarray, cav_idm: list[dict[str, float]]) -> None:
         p, N = self.p, self.p["horizon"]
         n, m = len(is_cav), int(is_cav.sum())
         self.n, self.m = n, m
         self.cav = np.flatnonzero(is_cav)  # positions 0..n-1 among the followers
         self.C = output_matrix(is_cav)
         self.q_out = np.concatenate([np.full(n, p["weight_v"]), np.full(m, p["weight_s"])])
-        # spacing rows of the predicted outputs that U can move (Euler: from step 2 on)
+        self.lines = self.policy.lines(cav_idm)  # (m, 4) per CAV
+        # spacing rows (step k, CAV j, speed coefficient, kind) that U can move
         A, B, H = lcc_continuous(is_cav, np.full((n, 3), 0.5))
         Ad, Bd, _ = euler(A, B, H, self.dt)
         _, T = lifted(Ad, Bd, self.C, N)
-        rows = np.array([k * (n + m) + n + c for k in range(N) for c in range(m)], dtype=int)
-        keep = np.abs(T[rows]).max(axis=1) > 0
-        self.s_rows = rows[keep]
-        self.s_cav = np.tile(np.arange(m), N)[keep]  # which CAV each kept row belongs to
-        mask_s = np.abs(T[self.s_rows]) > 0
-        A_mask = np.vstack([np.eye(N * m, dtype=bool), mask_s])
+        kinds = [("h", 0.0)] if self.policy.fixed else [("lo", 1), ("hi", 3)]
+        spec = [(k, j, (0.0 if c == 0.0 else self.lines[j, c]), kd)
+                for k in range(N) for kd, c in kinds for j in range(m)]
+        s_rows = np.array([k * (n + m) + n + j for k, j, _, _ in spec], dtype=int)
+        v_rows = np.array([k * (n + m) + self.cav[j] for k, j, _, _ in spec], dtype=int)
+        coef = np.array([c for _, _, c, _ in spec])
+        comb = T[s_rows] - coef[:, None] * T[v_rows]
+        keep = np.abs(comb).max(axis=1) > 0
+        self.s_rows, self.v_rows, self.coef = s_rows[keep], v_rows[keep], coef[keep]
+        self.s_cav = np.array([x[1] for x in spec], dtype=int)[keep]
+        self.s_step = np.array([x[0] for x in spec])[keep]
+        self.s_kind = np.array([x[3] for x in spec])[keep]
+        self.ns = int(keep.sum()) if self._soft else 0
+        nv = N * m
+        mask_s = np.abs(comb[keep]) > 0
+        A_mask = np.vstack([np.hstack([np.eye(nv, dtype=bool), np.zeros((nv, self.ns), bool)]),
+                            np.hstack([mask_s, np.eye(len(mask_s), self.ns, dtype=bool)])])
         self.qp = DenseQP(p["qp_backend"], **({"eps_abs": p["eps_abs"], "eps_rel": p["eps_rel"],
                                                 "max_iter": p["max_iter"]}
                                                if p["qp_backend"] == "osqp" else {}))
         P, A_qp = self._matrices(T)
-        nv = N * m
-        self.qp.setup(P, np.zeros(nv), A_qp, np.full(A_qp.shape[0], -np.inf),
+        self.qp.setup(P, np.zeros(nv + self.ns), A_qp, np.full(A_qp.shape[0], -np.inf),
                       np.full(A_qp.shape[0], np.inf), A_mask=A_mask)
         self._plan = None
 
     def _matrices(self, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        N, m = self.p["horizon"], self.m
+        N, m, ns = self.p["horizon"], self.m, self.ns
+        nv = N * m
         Qd = np.tile(self.q_out, N)
-        P = 2.0 * (T.T @ (Qd[:, None] * T)) + 2.0 * self.p["weight_u"] * np.eye(N * m)
-        A_qp = np.vstack([np.eye(N * m), T[self.s_rows]])
-        return P, A_qp
+        P = 2.0 * (T.T @ (Qd[:, None] * T)) + 2.0 * self.p["weight_u"] * np.eye(nv)
+        S = T[self.s_rows] - self.coef[:, None] * T[self.v_rows]
+        if ns:
+            P = np.block([[P, np.zeros((nv, ns))], [np.zeros((ns, nv)), 2.0 * self.p["slack_weight"] * np.eye(ns)]])
+            S = np.hstack([S, np.eye(len(S), ns)])
+            return P, np.vstack([np.hstack([np.eye(nv), np.zeros((nv, ns))]), S])
+        return P, np.vstack([np.eye(nv), S])
 
     # ---- protocol ------------------------------------------------------------------
     def reset(self, obs: Observation) -> None:
         self._key = None
         self._plan = None
-        self.failures = 0
-        self.steps = 0
+        self.stall.reset()
+        self.failures = self.steps = self.clipped = self.slack_steps = 0
+
+    def _model(self, obs: Observation, is_cav: np.ndarray, v_star: float
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """s* (n,) and the Euler matrices Ad, Bd, Hd of the platoon linearised at v*."""
+        lin = []
+        for i in range(1, self.n + 1):
+            prm = obs.idm[i]
+            lin.append(linearization(prm, min(v_star, 0.999 * prm["v0"])))
+        lin_a = np.array(lin)  # (n, 4): s*, alpha1..3
+        A, B, H = lcc_continuous(is_cav, lin_a[:, 1:])
+        Ad, Bd, Hd = euler(A, B, H, self.dt)
+        return lin_a[:, 0], Ad, Bd, Hd
+
+    def _estimate(self, obs: Observation, v_star: float, s_star: np.ndarray, Ad: np.ndarray,
+                  W: np.ndarray) -> np.ndarray:
+        """x(k) by least squares on the observability matrix from samples k-Tini..k-1."""
+        Tini, cav = self.p["t_ini"], self.cav
+        v, h, a_next, _ = past_window(obs, Tini)
+        y = np.vstack([v[1:] - v_star, h[1 + cav] - s_star[cav][:, None]])  # (p, Tini)
+        w = np.vstack([a_next[1 + cav], v[:1] - v_star])  # (m+1, Tini): u(j), eps(j)
+        O, Tw = lifted(Ad, W, self.C, Tini)
+        rhs = y.T.reshape(-1) - Tw @ w.T.reshape(-1)
+        x = np.linalg.lstsq(O, rhs, rcond=None)[0]
+        for j in range(Tini):
+            x = Ad @ x + W @ w[:, j]
+        return x
+
+    def _bounds(self, free: np.ndarray, y_bar: np.ndarray, eps: np.ndarray, v_star: float,
+                s_star_cav: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Bounds of the spacing rows (in the row's error units) for this step."""
+        p, j = self.p, self.s_cav
+        f_s = free[self.s_rows] - self.coef * free[self.v_rows]
+        if self.policy.fixed:
+            return p["s_min"] - s_star_cav[j] - f_s, p["s_max"] - s_star_cav[j] - f_s
+        lo = np.full(len(j), -np.inf)
+        hi = np.full(len(j), np.inf)
+        is_lo = self.s_kind == "lo"
+        lo[is_lo] = self.lines[j[is_lo], 0] + self.coef[is_lo] * v_star - s_star_cav[j[is_lo]]
+        hi[~is_lo] = self.lines[j[~is_lo], 2] + self.coef[~is_lo] * v_star - s_star_cav[j[~is_lo]]
+        if self.cfg.safety_row:
+            v_bar = y_bar[self.v_rows[is_lo]] + v_star
+            lead = self.cav[j[is_lo]] - 1
+            rows_l = self.s_step[is_lo] * (self.n + self.m) + np.maximum(lead, 0)
+            v_l = np.where(lead < 0, eps[self.s_step[is_lo]], y_bar[rows_l]) + v_star
+            need = safe_gap(v_bar, v_l, *self.filter)
+            lo[is_lo] = np.maximum(lo[is_lo], need - s_star_cav[j[is_lo]] - self.coef[is_lo] * (v_bar - v_star))
+        return lo - f_s, hi - f_s
 
     def act(self, obs: Observation) -> dict[str, float]:
         t0 = time.perf_counter()
@@ -132,60 +211,33 @@ class LtiMpc:
         if not is_cav.any():
             return {}
         if key != self._key:
-            self._build(is_cav)
+            self._build(is_cav, [obs.idm[1 + c] for c in np.flatnonzero(is_cav)])
             self._key = key
         n, m, cav = self.n, self.m, self.cav
-        # 1. equilibrium
         v_star = float(np.mean(obs.speed_history[0, -Tini:]))
-        lin = []
-        for i in range(1, n + 1):
-            prm = obs.idm[i]
-            lin.append(linearization(prm, min(v_star, 0.999 * prm["v0"])))
-        lin_a = np.array(lin)  # (n, 4): s*, alpha1..3
-        s_star = lin_a[:, 0]
-        # 2. model
-        A, B, H = lcc_continuous(is_cav, lin_a[:, 1:])
-        Ad, Bd, Hd = euler(A, B, H, dt)
+        s_star, Ad, Bd, Hd = self._model(obs, is_cav, v_star)
         t1 = time.perf_counter()
-        # 3. estimate x(k) from samples k-Tini..k-1
-        v, h, a_next, _ = past_window(obs, Tini)
-        y = np.vstack([v[1:] - v_star, h[1 + cav] - s_star[cav][:, None]])  # (p, Tini)
-        w = np.vstack([a_next[1 + cav], v[:1] - v_star])  # (m+1, Tini): u(j), eps(j)
-        W = np.hstack([Bd, Hd])
-        O, Tw = lifted(Ad, W, self.C, Tini)
-        rhs = y.T.reshape(-1) - Tw @ w.T.reshape(-1)
-        x = np.linalg.lstsq(O, rhs, rcond=None)[0]
-        for j in range(Tini):
-            x = Ad @ x + W @ w[:, j]
-        self.last_state = x  # estimate of x(k) = [s~_1, v~_1, ...] [m, m/s]
+        x = self.last_state = self._estimate(obs, v_star, s_star, Ad, np.hstack([Bd, Hd]))
         t2 = time.perf_counter()
-        # 4. condensed QP (future eps = 0)
         O_N, T_N = lifted(Ad, Bd, self.C, N)
         free = O_N @ x
+        a0 = obs.accel[:1] if self.cfg.leader == "decay" else np.zeros(1)
+        eps = predict_leader(obs.speed[:1], a0, N, dt, self.cfg.leader_tau)[0] - v_star  # head, steps k..
+        if self.cfg.leader == "decay":  # the head's predicted speed error enters the prediction
+            free = free + lifted(Ad, Hd, self.C, N)[1] @ eps
         P, A_qp = self._matrices(T_N)
         Qd = np.tile(self.q_out, N)
-        q = 2.0 * T_N.T @ (Qd * free)
-        s_lo = p["s_min"] - s_star[cav][self.s_cav]
-        s_hi = p["s_max"] - s_star[cav][self.s_cav]
-        f_s = free[self.s_rows]
-        lo = np.concatenate([np.full(N * m, p["u_min"]), s_lo - f_s])
-        hi = np.concatenate([np.full(N * m, p["u_max"]), s_hi - f_s])
-        self.qp.update(q=q, l=lo, u=hi, P=P, A=A_qp)
         guess = shifted(self._plan, N, m)
-        self.qp.warm_start(x=guess.reshape(-1))
+        y_bar = free + T_N @ guess.reshape(-1)
+        s_lo, s_hi = self._bounds(free, y_bar, eps, v_star, s_star[cav])
+        nv = N * m
+        q = np.concatenate([2.0 * T_N.T @ (Qd * free), np.zeros(self.ns)])
+        self.qp.update(q=q, l=np.concatenate([np.full(nv, p["u_min"]), s_lo]),
+                       u=np.concatenate([np.full(nv, p["u_max"]), s_hi]), P=P, A=A_qp)
+        self.qp.warm_start(x=np.concatenate([guess.reshape(-1), np.zeros(self.ns)]))
         t3 = time.perf_counter()
         res = self.qp.solve()
-        self.steps += 1
-        if res.ok:
-            plan = res.x.reshape(N, m)
-        else:
-            self.failures += 1
-            plan = guess
-        plan = np.clip(plan, p["u_min"], p["u_max"])
-        self._plan = plan
-        self.last_prediction = (free + T_N @ plan.reshape(-1)).reshape(N, n + m)
-        u0 = plan[0]
-        out = {obs.ids[1 + c]: float(max(0.0, obs.speed[1 + c] + dt * u0[j])) for j, c in enumerate(cav)}
+        out = self._apply(obs, res, guess, free, T_N)
         t4 = time.perf_counter()
         self._last = {**timings((t2 - t1) * 1e3, (t1 - t0 + t3 - t2) * 1e3, res.solve_ms,
                                 (t4 - t0) * 1e3),
@@ -193,8 +245,30 @@ class LtiMpc:
                       "solver_failed": int(not res.ok), "v_star": v_star}
         return out
 
+    def _apply(self, obs: Observation, res: Any, guess: np.ndarray, free: np.ndarray,
+               T_N: np.ndarray) -> dict[str, float]:
+        """Commands from the solution (or the shifted plan); counters; stalls."""
+        p, N, m, dt, cav = self.p, self.p["horizon"], self.m, self.dt, self.cav
+        self.steps += 1
+        if res.ok:
+            plan = res.x[: N * m].reshape(N, m)
+            self.slack_steps += int(self.ns > 0 and np.max(np.abs(res.x[N * m:])) > 1e-2)
+        else:
+            self.failures += 1
+            plan = guess
+        plan = np.clip(plan, p["u_min"], p["u_max"])
+        self._plan = plan
+        self.last_prediction = (free + T_N @ plan.reshape(-1)).reshape(N, self.n + m)
+        v_cmd = obs.speed[1 + cav] + dt * plan[0]
+        self.clipped += int(np.sum(v_cmd < 0))
+        ids = [obs.ids[1 + c] for c in cav]
+        self.stall.update(ids, obs.speed[1 + cav], obs.speed[cav], obs.gap[1 + cav], self.lines[:, 0])
+        return {vid: float(max(0.0, v)) for vid, v in zip(ids, v_cmd)}
+
     def stats(self) -> dict[str, Any]:
         return dict(self._last)
 
     def summary(self) -> dict[str, Any]:
-        return {"solver_failures": self.failures, "controller_steps": self.steps}
+        return {"solver_failures": self.failures, "controller_steps": self.steps,
+                "slack_steps": self.slack_steps, "negative_commands_clipped": self.clipped,
+                "lti_mpc_preset": self.cfg.preset, **self.stall.summary()}

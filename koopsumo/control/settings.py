@@ -7,13 +7,13 @@ and what is allowed; an unknown key names every allowed key.
 """
 from __future__ import annotations
 
-from typing import Any, Mapping, TypeVar
+from typing import Any, ClassVar, Literal, Mapping, TypeVar
 
-from pydantic import BaseModel, ConfigDict, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from koopsumo.errors import ConfigError
 
-__all__ = ["ControllerSettings", "parse_settings", "check_order"]
+__all__ = ["ControllerSettings", "EnvelopeSettings", "PresetSettings", "check_order", "parse_settings"]
 
 
 class ControllerSettings(BaseModel):
@@ -93,3 +93,36 @@ def check_order(name: str, s: BaseModel, *pairs: tuple[str, str]) -> None:
         if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not a < b:
             raise ConfigError(f"controller.params.{lo}: {a!r} is not allowed for {name!r}; "
                               f"allowed: < {hi} ({b!r})")
+
+
+class PresetSettings(ControllerSettings):
+    """Settings with named presets: ``preset: <name>`` fills every key the user did not
+    give from ``PRESETS[name]`` (``default`` when absent)."""
+
+    PRESETS: ClassVar[dict[str, dict[str, Any]]] = {"default": {}}
+
+    @model_validator(mode="before")
+    @classmethod
+    def _fill_preset(cls, data: Any) -> Any:
+        if not isinstance(data, dict):
+            return data
+        name = data.get("preset", "default")
+        if name not in cls.PRESETS:
+            raise ValueError(f"preset {name!r}: allowed: {', '.join(cls.PRESETS)}")
+        return {**cls.PRESETS[name], **data}
+
+
+class EnvelopeSettings(PresetSettings):
+    """The operating-envelope keys every MPC shares (:mod:`koopsumo.control.envelope`)."""
+
+    preset: Literal["default", "paper"] = "default"
+    gap_bounds: Literal["speed", "paper"] = Field("speed", description="speed: s0/T lines per type; paper: fixed")
+    gap_lo_s0: float = Field(0.5, ge=0, description="lower bound: this x the type's IDM s0 [-]")
+    gap_lo_T: float = Field(0.5, ge=0, description="lower bound: this x the type's IDM T [-]")
+    gap_hi_s0: float = Field(4.0, gt=0, description="upper bound: this x s0 [-]")
+    gap_hi_T: float = Field(4.0, ge=0, description="upper bound: this x T [-]")
+    gap_floor: float = Field(2.5, ge=0, description="lowest standstill gap [m]")
+    leader: Literal["hold", "decay"] = Field("decay", description="leader prediction over the horizon")
+    leader_tau: float = Field(2.0, gt=0, description="decay time of the leader's acceleration [s]")
+    safety_row: bool = Field(True, description="the safety filter's gap condition in the QP")
+    stall_s: float = Field(3.0, gt=0, description="stopped this long behind a moving leader: a stall [s]")

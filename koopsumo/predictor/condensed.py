@@ -195,6 +195,27 @@ class CondensedPredictor:
                               np.asarray(hdv_s, float).reshape(self.nh, self.d),
                               np.asarray(v0, float).reshape(len(self.held)))
 
+    def leader_response(self) -> np.ndarray:
+        """(N ny, n_held N) response of ES to a 1 m/s change of each held leader's speed at
+        each step j = 0..N-1 alone (columns held-major); built once, on first use."""
+        if getattr(self, "_psi_seq", None) is None:
+            nh_, N = len(self.held), self.N
+            m = nh_ * N
+            cav, hdv = self._zeros(m)
+            out = np.empty((N, self.n, 3, m))
+            for k in range(N):
+                v0 = np.zeros((nh_, m))
+                v0[np.arange(nh_), np.arange(nh_) * N + k] = 1.0
+                cav, hdv = self._step(cav, hdv, v0)
+                out[k] = self._output(cav, hdv)
+            self._psi_seq = out.reshape(-1, m)
+        return self._psi_seq
+
+    def leader_correction(self, dv: np.ndarray) -> np.ndarray:
+        """ES change (N ny,) when the held leaders' speeds over the horizon differ from
+        the held values by ``dv`` (n_held, N) [m/s] (a predicted leader, not a held one)."""
+        return self.leader_response() @ np.asarray(dv, float).reshape(-1)
+
     def free_response_rollout(self, cav_x: np.ndarray, hdv_s: np.ndarray, v0: float | np.ndarray) -> np.ndarray:
         """:meth:`free_response` by the step-by-step batched rollout of the chain (the
         reference the fast map is tested against)."""

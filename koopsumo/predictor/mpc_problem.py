@@ -39,6 +39,7 @@ class MpcWeights:
     q_hdv_dv: float = 20.0  #: HDV speed difference [1/(m/s)^2]
     r_u: float = 2.0  #: jerk [1/(m/s^3)^2]
     slack: float = 1e4  #: quadratic penalty on each slack
+    q_cav_h: float = 0.0  #: CAV gap error to its desired gap [1/m^2] (0: the paper)
 
 
 @dataclass(frozen=True)
@@ -60,47 +61,88 @@ class MpcProblem:
     Args:
         pred: the condensed predictor of the composition.
         weights, bounds: see :class:`MpcWeights`, :class:`MpcBounds`.
+        gap_lines: (n, 4) per vehicle ``[lo0, loT, hi0, hiT]``: soft gap bounds
+            ``lo0 <= h - loT v`` and ``h - hiT v <= hi0`` (speed-dependent spacing,
+            :class:`koopsumo.control.envelope.SpacingPolicy`); None: the paper's one
+            row ``h_min <= h <= h_max`` per vehicle and step.
+        desired: (n, 2) ``[s0, T]`` of the desired CAV gap ``s0 + T v``, weighted by
+            ``weights.q_cav_h`` in the cost (rows of HDVs ignored).
     Attributes:
         P: (nx, nx) sparse upper-triangular. A: (m, nx) sparse. nu = N G, ns slacks.
         con_rows: flat ES rows of the soft state constraints (one slack each).
+        cav_gap_rows: (N, G) constraint rows of the CAVs' lower gap bound per step.
     """
 
-    def __init__(self, pred: CondensedPredictor, weights: MpcWeights, bounds: MpcBounds) -> None:
+    def __init__(self, pred: CondensedPredictor, weights: MpcWeights, bounds: MpcBounds,
+                 gap_lines: np.ndarray | None = None, desired: np.ndarray | None = None) -> None:
         self.pred, self.w, self.b = pred, weights, bounds
         N, n, G = pred.N, pred.n, pred.G
         self.nu = N * G
-        # cost rows: v of CAVs, dv of HDVs (quantity 1 resp. 2), every step
+        self.gap_lines = None if gap_lines is None else np.asarray(gap_lines, float).reshape(n, 4)
+        self._cost_rows(desired)
+        # constraint groups (vehicle, quantity, v coefficient, kind): h (or h_lo, h_hi), v, a
+        if self.gap_lines is None:
+            groups = [(i, 0, 0.0, "h") for i in range(n)]
+        else:
+            groups = ([(i, 0, self.gap_lines[i, 1], "lo") for i in range(n)]
+                      + [(i, 0, self.gap_lines[i, 3], "hi") for i in range(n)])
+        groups += [(i, 1, 0.0, "v") for i in range(n)] + [(int(i), 2, 0.0, "a") for i in pred.cav_idx]
+        self.groups = groups
+        self.n_groups = len(groups)  # constraint rows per step
+        con_rows = [pred.row(k, i, q) for k in range(1, N + 1) for (i, q, _, _) in groups]
+        self.con_rows = np.array(con_rows, dtype=int)
+        self._con_vrows = np.array([pred.row(k, i, 1) for k in range(1, N + 1) for (i, _, _, _) in groups], dtype=int)
+        self._con_coef = np.tile([c for (_, _, c, _) in groups], N)
+        self._has_coef = bool(np.any(self._con_coef != 0))
+        self.ns = len(self.con_rows)
+        self._con_kind = np.tile([g[3] for g in groups], N)
+        self._con_veh = np.tile([g[0] for g in groups], N)
+        lo_grp = {g[0]: j for j, g in enumerate(groups) if g[3] in ("h", "lo")}
+        self.cav_gap_rows = np.array([[k * self.n_groups + lo_grp[int(i)] for i in pred.cav_idx]
+                                      for k in range(N)], dtype=int).reshape(N, G)
+        self._build_matrices()
+
+    def _cost_rows(self, desired: np.ndarray | None) -> None:
+        """Cost rows: v of CAVs, dv of HDVs (quantity 1 resp. 2) every step; then, with
+        q_cav_h > 0, the CAVs' gap error ``h - T v - s0`` every step."""
+        pred, w = self.pred, self.w
+        N, n = pred.N, pred.n
         cost_rows, cost_w = [], []
         for k in range(1, N + 1):
             for i in range(n):
                 if pred.is_cav[i]:
-                    cost_rows.append(pred.row(k, i, 1)); cost_w.append(weights.q_cav_v)
+                    cost_rows.append(pred.row(k, i, 1)); cost_w.append(w.q_cav_v)
                 else:
-                    cost_rows.append(pred.row(k, i, 2)); cost_w.append(weights.q_hdv_dv)
+                    cost_rows.append(pred.row(k, i, 2)); cost_w.append(w.q_hdv_dv)
         self.cost_rows = np.array(cost_rows, dtype=int)
-        self.cost_w = np.array(cost_w)
-        cost_cav = np.tile(pred.is_cav, N)  # which cost rows track a reference
         cav_of = np.full(n, -1)
-        cav_of[pred.cav_idx] = np.arange(G)
+        cav_of[pred.cav_idx] = np.arange(pred.G)
+        cost_cav = np.tile(pred.is_cav, N)  # which cost rows track a reference
         self._ref_rows = np.flatnonzero(cost_cav)
         self._ref_cav = np.tile(cav_of, N)[self._ref_rows]
-        # constraint rows and their slack groups: h, v of all vehicles, a of CAVs
-        groups: list[tuple[int, int]] = [(i, 0) for i in range(n)] + [(i, 1) for i in range(n)]
-        groups += [(int(i), 2) for i in pred.cav_idx]
-        self.n_groups = len(groups)  # constraint rows per step
-        con_rows, con_grp = [], []
-        for k in range(1, N + 1):
-            for g, (i, q) in enumerate(groups):
-                con_rows.append(pred.row(k, i, q)); con_grp.append(g)
-        self.con_rows = np.array(con_rows, dtype=int)
-        self.ns = len(self.con_rows)
-        self._con_qty = np.array([groups[g][1] for g in con_grp], dtype=int)
-        self._con_veh = np.array([groups[g][0] for g in con_grp], dtype=int)
-        self._build_matrices()
+        self._ref_k = np.repeat(np.arange(N), n)[self._ref_rows]
+        self._gap_h = self._gap_v = np.zeros(0, dtype=int)
+        self._gap_T = self._gap_s0 = np.zeros(0)
+        if getattr(w, "q_cav_h", 0.0) > 0 and desired is not None and pred.G:
+            des = np.asarray(desired, float).reshape(n, 2)
+            ks = np.repeat(np.arange(1, N + 1), pred.G)
+            cs = np.tile(pred.cav_idx, N)
+            self._gap_h = np.array([pred.row(k, i, 0) for k, i in zip(ks, cs)], dtype=int)
+            self._gap_v = np.array([pred.row(k, i, 1) for k, i in zip(ks, cs)], dtype=int)
+            self._gap_T, self._gap_s0 = des[cs, 1], des[cs, 0]
+            cost_w += [w.q_cav_h] * len(cs)
+        self.cost_w = np.array(cost_w)
+
+    def _cost_gamma(self) -> np.ndarray:
+        g = self.pred.gamma
+        Gq = g[self.cost_rows]
+        if len(self._gap_h):
+            Gq = np.vstack([Gq, g[self._gap_h] - self._gap_T[:, None] * g[self._gap_v]])
+        return Gq
 
     def _build_matrices(self) -> None:
         nu, ns = self.nu, self.ns
-        Gq = self.pred.gamma[self.cost_rows]
+        Gq = self._cost_gamma()
         WG = self.cost_w[:, None] * Gq
         Puu = 2.0 * (Gq.T @ WG) + 2.0 * self.w.r_u * np.eye(nu)
         #: q_U = M (f_cost - ref_cost)
@@ -108,6 +150,8 @@ class MpcProblem:
         Pss = sp.identity(ns, format="csc") * (2.0 * self.w.slack)
         self.P = sp.triu(sp.block_diag([sp.csc_matrix(np.triu(Puu)), Pss], format="csc"), format="csc")
         Gc = self.pred.gamma[self.con_rows]
+        if self._has_coef:
+            Gc = Gc - self._con_coef[:, None] * self.pred.gamma[self._con_vrows]
         Gc[np.abs(Gc) < 1e-12] = 0.0  # exact zeros of the block structure stay structural
         top = sp.hstack([sp.csc_matrix(Gc), sp.identity(ns, format="csc")])
         bot = sp.hstack([sp.identity(nu, format="csc"), sp.csc_matrix((nu, ns))])
@@ -121,12 +165,48 @@ class MpcProblem:
 
     def state_bounds(self, v_max: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Bounds (lo, hi) of the soft state rows, given the speed limit per vehicle (n,) [m/s]."""
-        b = self.b
-        lo = np.array([b.h_min, b.v_min, b.a_min])[self._con_qty]
-        hi = np.array([b.h_max, 0.0, b.a_max])[self._con_qty]
-        is_v = self._con_qty == 1
-        hi[is_v] = np.asarray(v_max, float)[self._con_veh[is_v]]
+        b, kind, veh = self.b, self._con_kind, self._con_veh
+        lo, hi = np.empty(self.ns), np.empty(self.ns)
+        for k, (l_, h_) in {"h": (b.h_min, b.h_max), "v": (b.v_min, 0.0), "a": (b.a_min, b.a_max)}.items():
+            lo[kind == k], hi[kind == k] = l_, h_
+        if self.gap_lines is not None:
+            m = kind == "lo"
+            lo[m], hi[m] = self.gap_lines[veh[m], 0], np.inf
+            m = kind == "hi"
+            lo[m], hi[m] = -np.inf, self.gap_lines[veh[m], 2]
+        is_v = kind == "v"
+        hi[is_v] = np.asarray(v_max, float)[veh[is_v]]
         return lo, hi
+
+    def planned_speeds(self, free: np.ndarray, U: np.ndarray, v_held: np.ndarray
+                       ) -> tuple[np.ndarray, np.ndarray]:
+        """Speeds of each CAV and of its leader (N, G) over steps 1..N for the jerks U
+        (N G,); ``v_held`` (N,) the system's held leader at those steps [m/s]."""
+        pred = self.pred
+        es = (free + pred.gamma @ U).reshape(pred.N, pred.n, 3)
+        v_cav = es[:, pred.cav_idx, 1]
+        v_lead = es[:, np.maximum(pred.cav_idx - 1, 0), 1]
+        v_lead[:, pred.cav_idx == 0] = np.asarray(v_held, float).reshape(-1, 1)
+        return v_cav, v_lead
+
+    def raise_gap_rows(self, lo: np.ndarray, need: np.ndarray, v_cav: np.ndarray) -> np.ndarray:
+        """``lo`` with each CAV's lower gap row raised to the gap ``need`` (N, G) [m]
+        at the planned speeds ``v_cav`` (the row is ``h - coef v``)."""
+        rows = self.cav_gap_rows
+        out = lo.copy()
+        out[rows] = np.maximum(lo[rows], need - self._con_coef[rows] * v_cav)
+        return out
+
+    def coef_of(self, rows: np.ndarray) -> np.ndarray:
+        """The speed coefficient of constraint rows (``h - coef v``; 0 for other rows)."""
+        return self._con_coef[rows]
+
+    def constrained(self, free: np.ndarray) -> np.ndarray:
+        """The free response of the constraint rows (ns,) (``h - coef v`` for gap rows)."""
+        f = free[self.con_rows]
+        if self._has_coef:
+            f = f - self._con_coef * free[self._con_vrows]
+        return f
 
     def vectors(self, free: np.ndarray, v_ref: np.ndarray, lo: np.ndarray, hi: np.ndarray
                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -134,12 +214,16 @@ class MpcProblem:
 
         Args:
             free: (N ny,) free response ``Phi S(t) + psi v_0``.
-            v_ref: (G,) reference speed per CAV [m/s] (held over the horizon).
-            lo, hi: from :meth:`state_bounds` (fixed per composition).
+            v_ref: (G,) reference speed per CAV held over the horizon, or (N, G) one
+                per step [m/s].
+            lo, hi: from :meth:`state_bounds` (possibly tightened per step).
         """
         err = free[self.cost_rows]
-        err[self._ref_rows] -= np.asarray(v_ref, float)[self._ref_cav]
-        f_con = free[self.con_rows]
+        ref = np.asarray(v_ref, float)
+        err[self._ref_rows] -= ref[self._ref_cav] if ref.ndim == 1 else ref[self._ref_k, self._ref_cav]
+        if len(self._gap_h):
+            err = np.concatenate([err, free[self._gap_h] - self._gap_T * free[self._gap_v] - self._gap_s0])
+        f_con = self.constrained(free)
         return (np.concatenate([self._M @ err, self._zeros_s]),
                 np.concatenate([lo - f_con, self._u_lo]), np.concatenate([hi - f_con, self._u_hi]))
 
@@ -173,8 +257,12 @@ class MpcProblem:
 
     def cost(self, x: np.ndarray, free: np.ndarray, v_ref: np.ndarray) -> float:
         """Full cost of Eq. 29 incl. the constant, for tests and diagnostics."""
-        err = (free + self.pred.gamma @ x[: self.nu])[self.cost_rows]
-        err[self._ref_rows] -= np.asarray(v_ref, float)[self._ref_cav]
+        es = free + self.pred.gamma @ x[: self.nu]
+        err = es[self.cost_rows]
+        ref = np.asarray(v_ref, float)
+        err[self._ref_rows] -= ref[self._ref_cav] if ref.ndim == 1 else ref[self._ref_k, self._ref_cav]
+        if len(self._gap_h):
+            err = np.concatenate([err, es[self._gap_h] - self._gap_T * es[self._gap_v] - self._gap_s0])
         s = self.slacks(x)
         return float(np.sum(self.cost_w * err ** 2) + self.w.r_u * np.sum(x[: self.nu] ** 2)
                      + self.w.slack * np.sum(s ** 2))

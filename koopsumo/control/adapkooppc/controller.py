@@ -14,11 +14,20 @@ Each step:
 4. command ``v_next = v + dt (a + dt u0)`` from the first jerk u0
    (:func:`koopsumo.predictor.kinematics.command_speed` says why).
 
-Assumptions stated: the leader of each system (the head, or in a partition the vehicle
-ahead of the system's CAV) keeps its current speed over the horizon; each CAV's
-reference speed is the mean speed of its own leader over the last N_P steps; the
-speed bound ``v_max: auto`` is min(road speed limit, the vehicle type's maxSpeed = IDM
-v0) per vehicle, not Table 3's 150 m/s (a placeholder no vehicle can reach).
+Operating envelope (:mod:`koopsumo.control.envelope`; ``preset: paper`` turns each
+back to the paper): gap bounds by speed per vehicle type (paper: 20-150 m); the leader
+of each system (the head, or in a partition the vehicle ahead of the system's CAV)
+predicted with a decaying acceleration (paper: its current speed held); the safety
+filter's gap condition as a soft row on each CAV's gap (paper: none); each CAV's
+reference speed the mean speed of its own leader over ``v_ref_window`` steps (paper:
+N_P) or smoothed with ``v_ref_tau``; an optional gap term ``q_cav_h`` toward its type's
+IDM desired gap. Speed commands are never negative; stalls are counted. The speed
+bound ``v_max: auto`` is min(road speed limit, the vehicle type's maxSpeed = IDM v0)
+per vehicle, not Table 3's 150 m/s (a placeholder no vehicle can reach).
+
+Adaptation hook: :meth:`AdapKoopPC.set_hdv_blocks` replaces the HDV model's A, B (C
+stays) between steps, e.g. from an online estimate; the composition's predictors and
+QPs are rebuilt on the next step.
 
 Modes: ``communication: full`` with ``partition: none`` solves one system over every
 vehicle from the first CAV to the tail; ``partition: per_cav`` splits it into one
@@ -45,54 +54,24 @@ a changed composition) lands in ``assemble_ms`` of its step.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 import numpy as np
-import scipy.sparse as sp
 
+from koopsumo.control.adapkooppc.groups import Group, System, load_group, make_group
 from koopsumo.control.adapkooppc.settings import (FALLBACK_GAIN, LINEAR_IDM, AdapKoopPCSettings, check_model,
                                                   linear_idm_model, parse_params, resolve_model_path)
+from koopsumo.config import CAR, TRUCK
 from koopsumo.control.base import Observation
+from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.models.export import load_model
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.kinematics import command_speed
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
-from koopsumo.predictor.qp import make_qp
 from koopsumo.predictor.systems import split_systems
 
 __all__ = ["AdapKoopPC"]
-
-@dataclass
-class _System:
-    """One controlled system of the current chain."""
-
-    members: np.ndarray  #: positions in the observation, leader first
-    cav_pos: np.ndarray  #: positions of its CAVs in the observation
-    cav_sel: np.ndarray  #: its CAVs' indices among the chain's CAVs
-    rows: np.ndarray  #: its rows in the chain's flat free response
-    problem: MpcProblem
-    lo: np.ndarray  #: soft state bounds (fixed per composition)
-    hi: np.ndarray
-    xs: slice = field(default_factory=lambda: slice(0))  #: its variables in its group's QP
-    ys: slice = field(default_factory=lambda: slice(0))  #: its constraint rows in its group's QP
-    prev_x: np.ndarray | None = None
-    prev_y: np.ndarray | None = None
-    age: int = 0  #: steps since prev_x was solved
-
-
-@dataclass
-class _Group:
-    """Systems solved in one QP call: one system, or (``batch_systems``) all of them as
-    one block-diagonal QP. The systems share no variable and no constraint, so the
-    optimum is each system's own; one call saves the per-call overhead."""
-
-    systems: list[_System]
-    qp: Any
-    q: np.ndarray
-    l: np.ndarray
-    u: np.ndarray
 
 
 class AdapKoopPC:
@@ -106,11 +85,11 @@ class AdapKoopPC:
     def __init__(self, params: dict[str, Any] | AdapKoopPCSettings | None = None, scenario: Any = None,
                  model: Any = None) -> None:
         self.settings = parse_params(params)
-        self.cfg = self.settings.model_dump()
-        if model is None and self.cfg["model"] == LINEAR_IDM:
+        self.cfg = c = self.settings.model_dump()
+        if model is None and c["model"] == LINEAR_IDM:
             model = linear_idm_model(scenario)
         if model is None:
-            model = load_model(resolve_model_path(self.cfg["model"], scenario), backend=self.cfg["encoder_backend"])
+            model = load_model(resolve_model_path(c["model"], scenario), backend=c["encoder_backend"])
         check_model(model)
         self.model = model
         self.A, self.B, self.C = (np.asarray(getattr(model, k), np.float64) for k in ("A", "B", "C"))
@@ -120,16 +99,19 @@ class AdapKoopPC:
         if mdt is not None and abs(float(mdt) - self.dt) > 1e-9:
             raise ConfigError(f"controller.params.model: {getattr(model, 'name', '?')} has dt {mdt} s but the "
                               f"scenario runs dt {self.dt} s; allowed: a model trained at the scenario's dt")
-        self.N = int(self.cfg["horizon"])
-        self.weights = MpcWeights(self.cfg["q_cav_v"], self.cfg["q_hdv_dv"], self.cfg["r_u"], self.cfg["slack_weight"])
-        c = self.cfg
+        self.N = int(c["horizon"])
+        self.weights = MpcWeights(c["q_cav_v"], c["q_hdv_dv"], c["r_u"], c["slack_weight"], q_cav_h=c["q_cav_h"])
         self.bounds = MpcBounds(c["h_min"], c["h_max"], c["v_min"], c["a_min"], c["a_max"], c["u_min"], c["u_max"])
+        self.policy = policy_from(self.settings)
+        self._vtype_idm = self._type_idm(scenario)
+        self._b_safe, self._tau, self._margin = filter_params(scenario)
+        self._h_stop = {t: float(self.policy.lines([p])[0, 0]) for t, p in self._vtype_idm.items()}
         self._vmax_type = self._speed_limits(scenario)
-        self._predictors: dict[tuple[str, ...], tuple[CondensedPredictor, MpcProblem]] = {}
+        self._predictors: dict[tuple, tuple[CondensedPredictor, MpcProblem]] = {}
         self._chains: dict[tuple, CondensedPredictor] = {}
         self._key: tuple | None = None
-        self._systems: list[_System] = []
-        self._groups: list[_Group] = []
+        self._systems: list[System] = []
+        self._groups: list[Group] = []
         self._chain: CondensedPredictor | None = None
         self._hdv_pos = np.zeros(0, dtype=int)  #: chain HDVs (encoding order)
         self._cav_pos = np.zeros(0, dtype=int)  #: chain CAVs
@@ -139,10 +121,12 @@ class AdapKoopPC:
         self._last_ids: list[str] = []
         self._vl_prev = np.zeros(0)
         self._plans: dict[str, tuple[np.ndarray, int]] = {}
+        self._ema: dict[str, float] = {}
         self._last: dict[str, Any] = self._empty_stats()
+        self.stall = StallMonitor(self.dt, c["stall_s"])
         self._counts = {"steps": 0, "solver_failures": 0, "solver_failed_steps": 0, "slack_active_steps": 0,
                         "fallback_shifted_plan": 0, "fallback_track": 0, "rebuilds": 0, "qp_setups": 0,
-                        "iterations_total": 0}
+                        "iterations_total": 0, "negative_commands_clipped": 0}
 
     # ---- configuration helpers -----------------------------------------------------
     def _speed_limits(self, scenario: Any) -> dict[str, float]:
@@ -154,16 +138,37 @@ class AdapKoopPC:
         return {t: min(limit, float(getattr(scenario.vtypes, t).v0)) for t in ("car", "truck")}
 
     @staticmethod
+    def _type_idm(scenario: Any) -> dict[str, Any]:
+        """IDM of each vehicle type (the spacing policy's s0, T): the scenario's vTypes."""
+        vt = getattr(scenario, "vtypes", None)
+        return {"car": getattr(vt, "car", CAR), "truck": getattr(vt, "truck", TRUCK)}
+
+    @staticmethod
     def _empty_stats() -> dict[str, Any]:
         return {"encode_ms": 0.0, "assemble_ms": 0.0, "solve_ms": 0.0, "total_ms": 0.0,
                 "solver_status": "none", "iterations": 0, "slack_active": 0, "slack_max": 0.0,
                 "solver_failed": 0, "n_systems": 0}
 
-    def _problem(self, kinds: tuple[str, ...]) -> tuple[CondensedPredictor, MpcProblem]:
-        if kinds not in self._predictors:
+    def set_hdv_blocks(self, A: np.ndarray, B: np.ndarray) -> None:
+        """Adaptation hook: new HDV Koopman blocks A (d, d), B (d, 1) for the coming
+        steps (C and the encoder stay); caches are dropped and rebuilt on next act."""
+        A, B = np.asarray(A, np.float64), np.asarray(B, np.float64)
+        if A.shape != self.A.shape or B.shape != self.B.shape or not (np.isfinite(A).all() and np.isfinite(B).all()):
+            raise DataError(f"set_hdv_blocks: A {A.shape}, B {B.shape}; expected {self.A.shape}, {self.B.shape}, finite")
+        self.A, self.B = A, B
+        self._predictors.clear()
+        self._chains.clear()
+        self._key = None
+
+    def _problem(self, kinds: tuple[str, ...], types: tuple[str, ...]) -> tuple[CondensedPredictor, MpcProblem]:
+        key = (kinds, types if not self.policy.fixed or self.weights.q_cav_h > 0 else ())
+        if key not in self._predictors:
             pred = CondensedPredictor(kinds, self.A, self.B, self.C, self.dt, self.N)
-            self._predictors[kinds] = (pred, MpcProblem(pred, self.weights, self.bounds))
-        return self._predictors[kinds]
+            idm = [self._vtype_idm.get(t, self._vtype_idm["car"]) for t in types]
+            lines = None if self.policy.fixed else self.policy.lines(idm)
+            des = np.array([[float(p.s0), float(p.T)] for p in idm])
+            self._predictors[key] = (pred, MpcProblem(pred, self.weights, self.bounds, lines, des))
+        return self._predictors[key]
 
     def _rebuild(self, obs: Observation) -> None:
         """New composition: systems, predictors (cached per kinds), one QP setup each.
@@ -175,24 +180,25 @@ class AdapKoopPC:
         """
         self._counts["rebuilds"] += 1
         split = split_systems(obs.is_cav, self.cfg["communication"], self.cfg["partition"])
-        systems: list[_System] = []
+        systems: list[System] = []
         chain = np.concatenate([m for m, _ in split]) if split else np.zeros(0, dtype=int)
         starts = np.cumsum([0] + [len(m) for m, _ in split])[:-1]
         kinds = tuple("cav" if obs.is_cav[i] else "hdv" for i in chain)
         ny = 3 * len(chain)
         for (members, _), start in zip(split, starts):
-            _, prob = self._problem(kinds[start:start + len(members)])
+            _, prob = self._problem(kinds[start:start + len(members)], tuple(obs.vtype[i] for i in members))
             vmax = np.array([self._vmax_type.get(obs.vtype[i], 150.0) for i in members])
             local = (3 * start + np.arange(3 * len(members)))[None, :] + ny * np.arange(self.N)[:, None]
             lo, hi = prob.state_bounds(vmax)
             cav_here = members[obs.is_cav[members]]
             n_before = sum(len(x.cav_pos) for x in systems)
-            systems.append(_System(members=members, cav_pos=cav_here,
-                                   cav_sel=np.arange(n_before, n_before + len(cav_here)),
-                                   rows=local.reshape(-1), problem=prob, lo=lo, hi=hi))
+            systems.append(System(members=members, cav_pos=cav_here,
+                                  cav_sel=np.arange(n_before, n_before + len(cav_here)),
+                                  rows=local.reshape(-1), problem=prob, lo=lo, hi=hi))
         self._systems = systems
         batches = [systems] if (self.cfg["batch_systems"] and systems) else [[s] for s in systems]
-        self._groups = [self._make_group(b) for b in batches]
+        self._groups = [make_group(b, self.cfg) for b in batches]
+        self._counts["qp_setups"] += len(self._groups)
         self._chain = None
         if split:
             ckey = (kinds, tuple(starts.tolist()))
@@ -205,42 +211,20 @@ class AdapKoopPC:
         self._leaders = np.array([m[0] - 1 for m, _ in split], dtype=int)
         self._s_prev = None  # staggered re-encoding restarts from a full encoding
 
-    def _make_group(self, systems: list[_System]) -> _Group:
-        x0 = y0 = 0
-        for sysm in systems:
-            sysm.xs = slice(x0, x0 + sysm.problem.nx)
-            sysm.ys = slice(y0, y0 + sysm.problem.m)
-            x0, y0 = sysm.xs.stop, sysm.ys.stop
-        if len(systems) == 1:
-            P, A = systems[0].problem.P, systems[0].problem.A
-        else:
-            P = sp.block_diag([s.problem.P for s in systems], format="csc")
-            A = sp.block_diag([s.problem.A for s in systems], format="csc")
-        qp = make_qp(self.cfg["solver"], **self._solver_settings())
-        qp.setup(P, np.zeros(x0), A, np.full(y0, -np.inf), np.full(y0, np.inf))
-        self._counts["qp_setups"] += 1
-        return _Group(systems=systems, qp=qp, q=np.zeros(x0), l=np.zeros(y0), u=np.zeros(y0))
-
-    def _solver_settings(self) -> dict[str, Any]:
-        if self.cfg["solver"] != "osqp":
-            return {}
-        out = {"eps_abs": self.cfg["eps_abs"], "eps_rel": self.cfg["eps_rel"], "max_iter": self.cfg["max_iter"],
-               "warm_starting": self.cfg["warm_start"], "check_termination": self.cfg["check_termination"]}
-        if self.cfg["time_limit"] > 0:
-            out["time_limit"] = self.cfg["time_limit"]
-        return out
-
     # ---- protocol --------------------------------------------------------------------
     def reset(self, obs: Observation) -> None:
         H = obs.history.shape[1]
         if H < self.P:
             raise ConfigError(f"controller.params.model: needs P = {self.P} history steps, the session keeps "
                               f"{H}; allowed: a model with P <= {H}")
-        if obs.speed_history.shape[1] < self.N:
-            raise ConfigError(f"controller.params.horizon: {self.N} exceeds the speed history "
+        win = max(self.N, self.cfg["v_ref_window"])
+        if obs.speed_history.shape[1] < win:
+            raise ConfigError(f"controller.params.horizon/v_ref_window: {win} exceeds the speed history "
                               f"({obs.speed_history.shape[1]} steps); allowed: <= {obs.speed_history.shape[1]}")
         self._key = None
         self._plans = {}
+        self._ema = {}
+        self.stall.reset()
         self._counts.update({k: 0 for k in self._counts})
 
     def act(self, obs: Observation) -> dict[str, float]:
@@ -256,22 +240,62 @@ class AdapKoopPC:
             c = self._cav_pos
             cav_x = np.stack([obs.gap[c], obs.speed[c], obs.accel[c]], axis=1)
             free = self._chain.free_response(cav_x, s_all, obs.speed[self._leaders])
+            if self.cfg["leader"] == "decay":
+                vl = predict_leader(obs.speed[self._leaders], obs.accel[self._leaders], self.N, self.dt,
+                                    self.cfg["leader_tau"])
+                free = free + self._chain.leader_correction(vl - obs.speed[self._leaders][:, None])
             self._last_free, self._last_ids = free, obs.ids
-            v_ref = obs.speed_history[c - 1, -self.N:].mean(axis=1)
+            v_ref = self._reference(obs)
+            lo_of = self._safety_bounds(obs, free) if self.cfg["safety_row"] else None
             for grp in self._groups:
-                self._load_step(grp, free, v_ref)
+                load_group(grp, free, v_ref, self.cfg["warm_start"], lo_of)
         t3 = time.perf_counter()
         commands, st = self._solve_all(obs)
-        self._counts["steps"] += 1
-        self._counts["iterations_total"] += int(st["iterations"])
-        if st["solver_failed"]:
-            self._counts["solver_failed_steps"] += 1
-        if st["slack_active"]:
-            self._counts["slack_active_steps"] += 1
+        self._count_step(obs, st)
         st.update({"encode_ms": (t2 - t1) * 1e3, "assemble_ms": ((t1 - t0) + (t3 - t2)) * 1e3,
                    "total_ms": (time.perf_counter() - t0) * 1e3, "n_systems": len(self._systems)})
         self._last = st
         return commands
+
+    def _count_step(self, obs: Observation, st: dict[str, Any]) -> None:
+        self._counts["steps"] += 1
+        self._counts["iterations_total"] += int(st["iterations"])
+        self._counts["solver_failed_steps"] += int(bool(st["solver_failed"]))
+        self._counts["slack_active_steps"] += int(bool(st["slack_active"]))
+        c = self._cav_pos
+        if len(c):
+            h_stop = np.array([self._h_stop.get(obs.vtype[i], self._h_stop["car"]) for i in c])
+            self.stall.update([obs.ids[i] for i in c], obs.speed[c], obs.speed[c - 1], obs.gap[c], h_stop)
+
+    def _reference(self, obs: Observation) -> np.ndarray:
+        """Each chain CAV's reference speed (G,) [m/s]: its leader's mean speed over
+        ``v_ref_window`` steps (N_P when 0), or smoothed with time constant ``v_ref_tau``."""
+        c = self._cav_pos
+        tau = self.cfg["v_ref_tau"]
+        if tau <= 0:
+            win = self.cfg["v_ref_window"] or self.N
+            return obs.speed_history[c - 1, -win:].mean(axis=1)
+        out = np.empty(len(c))
+        g = min(1.0, self.dt / tau)
+        for j, i in enumerate(c):
+            vid, vl = obs.ids[i], float(obs.speed[i - 1])
+            prev = self._ema.get(vid, vl)
+            out[j] = self._ema[vid] = prev + g * (vl - prev)
+        return out
+
+    def _safety_bounds(self, obs: Observation, free: np.ndarray) -> dict[int, np.ndarray]:
+        """Per system, its lower bounds with each CAV's gap row raised to the safety
+        filter's condition at the speeds the shifted previous plan predicts."""
+        out: dict[int, np.ndarray] = {}
+        for sysm in self._systems:
+            lead = sysm.members[0] - 1
+            a0 = obs.accel[lead] if self.cfg["leader"] == "decay" else 0.0
+            v_held = predict_leader(obs.speed[lead:lead + 1], np.array([a0]), self.N + 1, self.dt,
+                                    self.cfg["leader_tau"])[0, 1:]
+            v_cav, v_lead = sysm.problem.planned_speeds(free[sysm.rows], sysm.planned_jerks(), v_held)
+            need = safe_gap(v_cav, v_lead, self._b_safe, self._tau, self._margin)
+            out[id(sysm)] = sysm.problem.raise_gap_rows(sysm.lo, need, v_cav)
+        return out
 
     def _encode(self, obs: Observation) -> np.ndarray:
         """Koopman states (nh, d) of the chain's HDVs, one batched encoder call.
@@ -302,22 +326,6 @@ class AdapKoopPC:
         if k > 1:
             self._s_prev, self._vl_prev = s, obs.speed[self._hdv_pos - 1].copy()
         return s
-
-    def _load_step(self, grp: _Group, free: np.ndarray, v_ref_all: np.ndarray) -> None:
-        """q, l, u of a group's systems from the chain's free response; warm start."""
-        warm = self.cfg["warm_start"] and all(s.prev_x is not None for s in grp.systems)
-        x_ws = np.empty(len(grp.q)) if warm else None
-        y_ws = np.empty(len(grp.l)) if warm else None
-        for sysm in grp.systems:
-            q, l, u = sysm.problem.vectors(free[sysm.rows], v_ref_all[sysm.cav_sel], sysm.lo, sysm.hi)
-            grp.q[sysm.xs], grp.l[sysm.ys], grp.u[sysm.ys] = q, l, u
-            if warm:
-                ix, iy = sysm.problem.shift_index(sysm.age)
-                x_ws[sysm.xs] = sysm.prev_x[ix]
-                y_ws[sysm.ys] = 0.0 if sysm.prev_y is None else sysm.prev_y[iy]
-        grp.qp.update(q=grp.q, l=grp.l, u=grp.u)
-        if warm:
-            grp.qp.warm_start(x=x_ws, y=y_ws if getattr(grp.qp, "last_y", None) is not None else None)
 
     def _solve_all(self, obs: Observation) -> tuple[dict[str, float], dict[str, Any]]:
         commands: dict[str, float] = {}
@@ -352,7 +360,11 @@ class AdapKoopPC:
                         u0 = float(U[0, g])
                     else:
                         u0 = self._fallback_jerk(vid, obs, int(i))
-                    commands[vid] = command_speed(float(obs.speed[i]), float(obs.accel[i]), u0, self.dt)
+                    v_cmd = command_speed(float(obs.speed[i]), float(obs.accel[i]), u0, self.dt)
+                    if v_cmd < 0.0:  # never command a negative speed (standstill)
+                        v_cmd = 0.0
+                        self._counts["negative_commands_clipped"] += 1
+                    commands[vid] = v_cmd
         if not self._systems:
             status = "no_cav"
         st.update({"solver_status": status, "solve_ms": solve_ms, "iterations": iters,
@@ -396,5 +408,6 @@ class AdapKoopPC:
         out.update({"adapkooppc_model": str(getattr(self.model, "name", "?")),
                     "adapkooppc_communication": self.cfg["communication"],
                     "adapkooppc_partition": self.cfg["partition"], "adapkooppc_horizon": self.N,
-                    "adapkooppc_solver": self.cfg["solver"]})
+                    "adapkooppc_solver": self.cfg["solver"], "adapkooppc_preset": self.cfg["preset"]})
+        out.update(self.stall.summary())
         return out

@@ -8,13 +8,13 @@ Defaults are the paper's (Table 3), except ``v_max: auto`` (see
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, ClassVar, Literal
 
 import numpy as np
 from pydantic import Field, field_validator
 
 from koopsumo.config import CAR
-from koopsumo.control.settings import ControllerSettings, parse_settings
+from koopsumo.control.settings import EnvelopeSettings, parse_settings
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.predictor.linear_idm import LinearIdmKoopman
 from koopsumo.predictor.systems import COMMUNICATION, PARTITION
@@ -26,8 +26,16 @@ DEFAULT_MODEL = "trained_models/AdapKoopnet-K"
 LINEAR_IDM = "linear_idm"
 
 
-class AdapKoopPCSettings(ControllerSettings):
+#: ``preset: paper``: the paper's setup exactly (Table 3 bounds, leader held at its
+#: current speed, reference = mean leader speed over N_P, no gap term, no safety row)
+PAPER = {"gap_bounds": "paper", "leader": "hold", "safety_row": False, "v_ref_window": 0, "v_ref_tau": 0.0,
+         "q_cav_h": 0.0}
+
+
+class AdapKoopPCSettings(EnvelopeSettings):
     """Parameters of ``adapkooppc`` (``controller.params``)."""
+
+    PRESETS: ClassVar[dict[str, dict[str, Any]]] = {"default": {}, "paper": PAPER}
 
     model: str = Field(DEFAULT_MODEL, min_length=1,
                        description="trained_models/<name> (YAML folder, cwd, repo; any case) or linear_idm")
@@ -37,7 +45,10 @@ class AdapKoopPCSettings(ControllerSettings):
     q_hdv_dv: float = Field(20.0, ge=0, description="HDV speed-difference weight")
     r_u: float = Field(2.0, gt=0, description="jerk weight")
     slack_weight: float = Field(1e4, gt=0, description="quadratic penalty per soft-constraint slack")
-    h_min: float = Field(20.0, description="gap bounds [m]")
+    q_cav_h: float = Field(0.0, ge=0, description="CAV gap error weight (desired gap s0 + T v of its type)")
+    v_ref_window: int = Field(0, ge=0, description="CAV reference: mean leader speed over this many steps; 0: N_P")
+    v_ref_tau: float = Field(0.0, ge=0, description="> 0: reference = the leader speed smoothed with this time constant [s]")
+    h_min: float = Field(20.0, description="gap bounds with gap_bounds: paper [m]")
     h_max: float = 150.0
     v_min: float = Field(0.0, description="speed bounds [m/s]; auto: min(road limit, vType maxSpeed)")
     v_max: float | Literal["auto"] = "auto"

@@ -41,13 +41,17 @@ from koopsumo.control.base import Observation
 from koopsumo.control.common import past_window, shifted, timings
 from koopsumo.control.deep_lcc.core import DEEP_LCC_OSQP, DeepLccCore, DeepLccSettings
 from koopsumo.control.deep_lcc.data import data_spec, load_or_collect
-from koopsumo.control.settings import ControllerSettings, check_order, parse_settings
+from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
+from koopsumo.control.settings import EnvelopeSettings, check_order, parse_settings
 from koopsumo.errors import ConfigError
 from koopsumo.idm import equilibrium_gap
 
 
-class DeepLccParams(ControllerSettings):
+class DeepLccParams(EnvelopeSettings):
     """Parameters of ``deep_lcc`` (reference weights; horizons kept in seconds)."""
+
+    PRESETS: ClassVar[dict[str, dict[str, Any]]] = {
+        "default": {}, "paper": {"gap_bounds": "paper", "leader": "hold", "safety_row": False, "soft": False}}
 
     t_ini: int = Field(8, gt=0)
     horizon: int = Field(21, gt=0)
@@ -59,8 +63,10 @@ class DeepLccParams(ControllerSettings):
     lambda_y: float = Field(1e4, gt=0)
     u_min: float = Field(-5.0, description="acceleration bounds [m/s^2]")
     u_max: float = 2.0
-    s_min: float = Field(20.0, description="CAV gap bounds [m]")
+    s_min: float = Field(20.0, description="CAV gap bounds with gap_bounds: paper [m]")
     s_max: float = 150.0
+    soft: bool = Field(True, description="spacing bounds with slack (never infeasible)")
+    slack_weight: float = Field(1e4, gt=0, description="quadratic penalty per slack")
     data_v_star: float = Field(-1.0, description="< 0: the scenario's initial speed [m/s]")
     data_seed: int = Field(-1, description="< 0: the scenario's seed")
     data_k_s: float = 0.03
@@ -114,21 +120,47 @@ class DeepLcc:
             u_max=p["u_max"], osqp={**DEEP_LCC_OSQP, "eps_abs": p["eps_abs"], "eps_rel": p["eps_rel"],
                                     "max_iter": p["max_iter"],
                                     "check_termination": p["check_termination"]})
+        self.policy = policy_from(cfg)
+        self.filter = filter_params(scenario)
+        self.lines = self.policy.lines([getattr(self.vtypes, scenario.platoon()[i - 1].type) for i in cav])
         t1 = time.perf_counter()
-        self.core = DeepLccCore(raw["u"], raw["eps"], yd, settings)
+        self.core = DeepLccCore(raw["u"], raw["eps"], yd, settings,
+                                spacing=None if self.policy.fixed else self.lines[:, [1, 3]],
+                                v_index=cav - 1, soft=p["soft"], slack_weight=p["slack_weight"])
         self.setup_s = time.perf_counter() - t1
         self.rank = self.core.rank
         self._plan: np.ndarray | None = None
+        self._y_prev: np.ndarray | None = None
         self._last = timings(0.0, 0.0, 0.0, 0.0)
-        self.failures = self.steps = self.mismatch = 0
+        self.stall = StallMonitor(self.dt, cfg.stall_s)
+        self.failures = self.steps = self.mismatch = self.slack_steps = 0
 
     def _s_star(self, vtype: str, v: float) -> float:
         prm = getattr(self.vtypes, vtype).model_dump()
         return equilibrium_gap(prm, min(v, 0.999 * prm["v0"]))
 
     def reset(self, obs: Observation) -> None:
-        self._plan = None
-        self.failures = self.steps = self.mismatch = 0
+        self._plan = self._y_prev = None
+        self.stall.reset()
+        self.failures = self.steps = self.mismatch = self.slack_steps = 0
+
+    def _bounds(self, v_star: float, s_star: np.ndarray, e_f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Bounds of the core's spacing rows [m] (in s~ - T v~ units) for this step."""
+        c, p = self.core, self.p
+        j = c.row_cav
+        if self.policy.fixed:
+            return p["s_min"] - s_star[j], p["s_max"] - s_star[j]
+        coef = np.where(c.row_kind == "lo", self.lines[j, 1], self.lines[j, 3])
+        lo = np.where(c.row_kind == "lo", self.lines[j, 0] + coef * v_star - s_star[j], -np.inf)
+        hi = np.where(c.row_kind == "hi", self.lines[j, 2] + coef * v_star - s_star[j], np.inf)
+        if self.cfg.safety_row and self._y_prev is not None:
+            y_bar = np.vstack([self._y_prev[1:], self._y_prev[-1:]])  # the previous prediction, shifted
+            k, vi = c.row_step, self.cav[j] - 1
+            v_bar = y_bar[k, vi] + v_star
+            v_l = np.where(vi == 0, e_f[k], y_bar[k, np.maximum(vi - 1, 0)]) + v_star
+            need = safe_gap(v_bar, v_l, *self.filter) - s_star[j] - coef * (v_bar - v_star)
+            lo = np.where(c.row_kind == "lo", np.maximum(lo, need), lo)
+        return lo, hi
 
     def act(self, obs: Observation) -> dict[str, float]:
         t0 = time.perf_counter()
@@ -144,17 +176,24 @@ class DeepLcc:
         e_ini = v_next[0] - v_star  # eps(j) = v_0(j+1) - v*
         y_ini = np.hstack([v[1:].T - v_star, h[cav].T - s_star])
         t1 = time.perf_counter()
-        u_plan, _, res = self.core.solve(u_ini, e_ini, y_ini, p["s_min"] - s_star, p["s_max"] - s_star)
-        self.steps += 1
         m, N = len(cav), p["horizon"]
+        a0 = obs.accel[:1] if self.cfg.leader == "decay" else np.zeros(1)
+        e_f = predict_leader(obs.speed[:1], a0, N + 1, dt, self.cfg.leader_tau)[0, 1:] - v_star  # v_0(k+1..)
+        s_lo, s_hi = self._bounds(v_star, s_star, e_f)
+        u_plan, y_plan, res = self.core.solve(u_ini, e_ini, y_ini, s_lo, s_hi,
+                                              e_f if self.cfg.leader == "decay" else None)
+        self.steps += 1
         if res.ok:
-            plan = u_plan
+            plan, self._y_prev = u_plan, y_plan
+            self.slack_steps += int(self.core.slack_max > 1e-2)
         else:
             self.failures += 1
             plan = shifted(self._plan, N, m)
         plan = np.clip(plan, p["u_min"], p["u_max"])
         self._plan = plan
-        out = {obs.ids[i]: float(max(0.0, obs.speed[i] + dt * plan[0, j])) for j, i in enumerate(cav)}
+        v_cmd = obs.speed[cav] + dt * plan[0]
+        self.stall.update([obs.ids[i] for i in cav], obs.speed[cav], obs.speed[cav - 1], obs.gap[cav], self.lines[:, 0])
+        out = {obs.ids[i]: float(max(0.0, v_cmd[j])) for j, i in enumerate(cav)}
         t2 = time.perf_counter()
         self._last = {**timings((t1 - t0) * 1e3, 0.0, res.solve_ms, (t2 - t0) * 1e3),
                       "solver_status": res.status, "iterations": res.iterations,
@@ -166,7 +205,8 @@ class DeepLcc:
 
     def summary(self) -> dict[str, Any]:
         return {"solver_failures": self.failures, "controller_steps": self.steps,
-                "composition_mismatch_steps": self.mismatch,
+                "composition_mismatch_steps": self.mismatch, "slack_steps": self.slack_steps,
+                "deep_lcc_preset": self.cfg.preset, **self.stall.summary(),
                 "hankel_rank": self.rank, "data_file": str(self.data_path),
                 "data_from_cache": self.data_cached, "data_s": round(self.data_s, 3),
                 "qp_setup_s": round(self.setup_s, 3), "qp_variables": self.core.ng}

@@ -83,6 +83,11 @@ class DeepLccCore:
         ud: (T, m) inputs. ed: (T,) head errors. yd: (T, p) outputs, p = n + m, the
             last m the CAV spacing errors.
         settings: :class:`DeepLccSettings`. backend: QP backend name.
+        spacing: None (the reference's rows on s~ of each CAV) or (m, 2) time gaps
+            ``[T_lo, T_hi]`` per CAV: rows ``s~ - T v~`` (speed-dependent bounds);
+            v_index (m,) the CAVs' v~ positions in y.
+        soft: one slack per spacing row (quadratic penalty ``slack_weight``), so the
+            QP is feasible whatever the bounds.
     Attributes:
         rank: dict with the ranks and row counts of the input Hankel ``[Up;Ep;Uf;Ef]``
             and of the full ``[U;E;Y]`` (the fundamental lemma needs the first to have
@@ -90,7 +95,9 @@ class DeepLccCore:
     """
 
     def __init__(self, ud: np.ndarray, ed: np.ndarray, yd: np.ndarray,
-                 settings: DeepLccSettings | None = None, backend: str = "osqp") -> None:
+                 settings: DeepLccSettings | None = None, backend: str = "osqp",
+                 spacing: np.ndarray | None = None, v_index: np.ndarray | None = None,
+                 soft: bool = False, slack_weight: float = 1e4) -> None:
         s = settings or DeepLccSettings()
         self.s = s
         ud = np.asarray(ud, float).reshape(len(ud), -1)
@@ -115,40 +122,73 @@ class DeepLccCore:
         P = (self.Yf.T @ (qy[:, None] * self.Yf) + s.weight_u * (self.Uf.T @ self.Uf)
              + s.lambda_g * np.eye(self.ng) + s.lambda_y * (self.Yp.T @ self.Yp))
         self.P = P  # the reference's quadprog scale (0.5 g'Pg): same minimiser, same tolerances
-        s_rows = np.array([k * p + self.n + c for k in range(N) for c in range(m)], dtype=int)
-        self.A = np.vstack([self.Up, self.Ep, self.Ef, self.Uf, self.Yf[s_rows]])
+        S, self.row_step, self.row_cav, self.row_kind = self._spacing_rows(spacing, v_index)
+        self.n_rows = S.shape[0]
+        self.ns = self.n_rows if soft else 0
+        self.A = np.vstack([self.Up, self.Ep, self.Ef, self.Uf, S])
         self.n_eq = Ti * m + Ti + N
+        if self.ns:  # one slack per spacing row, penalised like the cost (0.5 rho s^2)
+            ng = self.ng
+            self.A = np.hstack([self.A, np.vstack([np.zeros((self.A.shape[0] - self.ns, self.ns)), np.eye(self.ns)])])
+            self.P = np.block([[P, np.zeros((ng, self.ns))], [np.zeros((self.ns, ng)), slack_weight * np.eye(self.ns)]])
         self.qp = DenseQP(backend, **(s.osqp if backend == "osqp" else {}))
         rows = self.A.shape[0]
-        self.qp.setup(self.P, np.zeros(self.ng), self.A, np.full(rows, -np.inf), np.full(rows, np.inf))
+        self.qp.setup(self.P, np.zeros(self.ng + self.ns), self.A, np.full(rows, -np.inf), np.full(rows, np.inf))
         self._u_lo = np.full(N * m, s.u_min)
         self._u_hi = np.full(N * m, s.u_max)
         self.g: np.ndarray | None = None
+        self.slack_max = 0.0
+
+    def _spacing_rows(self, spacing: np.ndarray | None, v_index: np.ndarray | None
+                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Rows of the spacing constraints on g: per step k and CAV j, ``s~_j`` (paper) or
+        ``s~_j - T_lo v~_j`` (kind lo) and ``s~_j - T_hi v~_j`` (kind hi)."""
+        N, m, p, n = self.s.horizon, self.m, self.p, self.n
+        if spacing is None:
+            spec = [(k, j, 0.0, "h") for k in range(N) for j in range(m)]
+        else:
+            sp_ = np.asarray(spacing, float).reshape(m, 2)
+            spec = [(k, j, sp_[j, c], kd) for k in range(N) for c, kd in ((0, "lo"), (1, "hi")) for j in range(m)]
+        s_rows = np.array([k * p + n + j for k, j, _, _ in spec], dtype=int)
+        S = self.Yf[s_rows]
+        if spacing is not None:
+            vi = np.asarray(v_index, int)
+            v_rows = np.array([k * p + vi[j] for k, j, _, _ in spec], dtype=int)
+            S = S - np.array([c for _, _, c, _ in spec])[:, None] * self.Yf[v_rows]
+        return (S, np.array([x[0] for x in spec]), np.array([x[1] for x in spec]),
+                np.array([x[3] for x in spec]))
 
     def solve(self, u_ini: np.ndarray, e_ini: np.ndarray, y_ini: np.ndarray,
-              s_lo: np.ndarray, s_hi: np.ndarray) -> tuple[np.ndarray, np.ndarray, QPResult]:
+              s_lo: np.ndarray, s_hi: np.ndarray, e_future: np.ndarray | None = None
+              ) -> tuple[np.ndarray, np.ndarray, QPResult]:
         """One DeeP-LCC step.
 
         Args:
             u_ini: (Tini, m). e_ini: (Tini,). y_ini: (Tini, p) past samples.
-            s_lo, s_hi: (m,) bounds on each CAV's spacing error [m].
+            s_lo, s_hi: bounds of the spacing rows [m]: (m,) per CAV for every step,
+                or (n_rows,) one per row (``row_step``, ``row_cav``, ``row_kind``).
+            e_future: (N,) the future head error ``Ef g`` (default 0, the reference).
         Returns:
             u (N, m) planned inputs ``Uf g``, y (N, p) predicted outputs ``Yf g``, and
             the solver result (u, y are None-free only when ``res.x`` exists).
         """
         N, m = self.s.horizon, self.m
         y_col = np.asarray(y_ini, float).reshape(-1)
-        q = -self.s.lambda_y * (self.Yp.T @ y_col)
-        eq = np.concatenate([np.asarray(u_ini, float).reshape(-1), np.asarray(e_ini, float).reshape(-1),
-                             np.zeros(N)])
-        lo = np.concatenate([eq, self._u_lo, np.tile(np.asarray(s_lo, float), N)])
-        hi = np.concatenate([eq, self._u_hi, np.tile(np.asarray(s_hi, float), N)])
+        q = np.concatenate([-self.s.lambda_y * (self.Yp.T @ y_col), np.zeros(self.ns)])
+        ef = np.zeros(N) if e_future is None else np.asarray(e_future, float).reshape(N)
+        eq = np.concatenate([np.asarray(u_ini, float).reshape(-1), np.asarray(e_ini, float).reshape(-1), ef])
+        s_lo, s_hi = (np.asarray(b, float).reshape(-1) for b in (s_lo, s_hi))
+        if len(s_lo) != self.n_rows:
+            s_lo, s_hi = np.tile(s_lo, N), np.tile(s_hi, N)
+        lo = np.concatenate([eq, self._u_lo, s_lo])
+        hi = np.concatenate([eq, self._u_hi, s_hi])
         self.qp.update(q=q, l=lo, u=hi)
         res = self.qp.solve()
         if res.x is None:
             return np.full((N, m), np.nan), np.full((N, self.p), np.nan), res
-        self.g = res.x
-        return (self.Uf @ res.x).reshape(N, m), (self.Yf @ res.x).reshape(N, self.p), res
+        self.g = res.x[: self.ng]
+        self.slack_max = float(np.max(np.abs(res.x[self.ng:]))) if self.ns else 0.0
+        return (self.Uf @ self.g).reshape(N, m), (self.Yf @ self.g).reshape(N, self.p), res
 
     def predict(self, u_ini: np.ndarray, e_ini: np.ndarray, y_ini: np.ndarray,
                 u_f: np.ndarray, e_f: np.ndarray) -> np.ndarray:

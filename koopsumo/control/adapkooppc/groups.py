@@ -1,0 +1,106 @@
+"""adapkooppc's controlled systems and the QP calls that solve them.
+
+A *system* is one part of the chain with its own predictor and QP rows; a *group* is
+the set of systems solved in one QP call: one system, or (``batch_systems``) all of
+them as one block-diagonal QP. The systems share no variable and no constraint, so
+the optimum is each system's own; one call saves the per-call overhead.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import scipy.sparse as sp
+
+from koopsumo.predictor.mpc_problem import MpcProblem
+from koopsumo.predictor.qp import make_qp
+
+
+@dataclass
+class System:
+    """One controlled system of the current chain."""
+
+    members: np.ndarray  #: positions in the observation, leader first
+    cav_pos: np.ndarray  #: positions of its CAVs in the observation
+    cav_sel: np.ndarray  #: its CAVs' indices among the chain's CAVs
+    rows: np.ndarray  #: its rows in the chain's flat free response
+    problem: MpcProblem
+    lo: np.ndarray  #: soft state bounds (fixed per composition)
+    hi: np.ndarray
+    xs: slice = field(default_factory=lambda: slice(0))  #: its variables in its group's QP
+    ys: slice = field(default_factory=lambda: slice(0))  #: its constraint rows in its group's QP
+    prev_x: np.ndarray | None = None
+    prev_y: np.ndarray | None = None
+    age: int = 0  #: steps since prev_x was solved
+
+    def planned_jerks(self) -> np.ndarray:
+        """The previous plan shifted to now (N G,) [m/s^3]; zeros without a plan."""
+        if self.prev_x is None:
+            return np.zeros(self.problem.nu)
+        ix, _ = self.problem.shift_index(self.age)
+        return self.prev_x[ix[: self.problem.nu]]
+
+
+@dataclass
+class Group:
+    """Systems solved in one QP call."""
+
+    systems: list[System]
+    qp: Any
+    q: np.ndarray
+    l: np.ndarray
+    u: np.ndarray
+
+
+def solver_settings(cfg: dict[str, Any]) -> dict[str, Any]:
+    """Backend settings from the controller's settings (OSQP names)."""
+    if cfg["solver"] != "osqp":
+        return {}
+    out = {"eps_abs": cfg["eps_abs"], "eps_rel": cfg["eps_rel"], "max_iter": cfg["max_iter"],
+           "warm_starting": cfg["warm_start"], "check_termination": cfg["check_termination"]}
+    if cfg["time_limit"] > 0:
+        out["time_limit"] = cfg["time_limit"]
+    return out
+
+
+def make_group(systems: list[System], cfg: dict[str, Any]) -> Group:
+    """One QP (set up once per composition) over ``systems``."""
+    x0 = y0 = 0
+    for sysm in systems:
+        sysm.xs = slice(x0, x0 + sysm.problem.nx)
+        sysm.ys = slice(y0, y0 + sysm.problem.m)
+        x0, y0 = sysm.xs.stop, sysm.ys.stop
+    if len(systems) == 1:
+        P, A = systems[0].problem.P, systems[0].problem.A
+    else:
+        P = sp.block_diag([s.problem.P for s in systems], format="csc")
+        A = sp.block_diag([s.problem.A for s in systems], format="csc")
+    qp = make_qp(cfg["solver"], **solver_settings(cfg))
+    qp.setup(P, np.zeros(x0), A, np.full(y0, -np.inf), np.full(y0, np.inf))
+    return Group(systems=systems, qp=qp, q=np.zeros(x0), l=np.zeros(y0), u=np.zeros(y0))
+
+
+def load_group(grp: Group, free: np.ndarray, v_ref_all: np.ndarray, warm_start: bool,
+               lo_of: dict[int, np.ndarray] | None = None) -> None:
+    """q, l, u of a group's systems from the chain's free response; warm start.
+
+    Args:
+        free: the chain's free response. v_ref_all: (G_chain,) or (N, G_chain) CAV
+            references [m/s]. lo_of: per system (id) a tightened lower bound vector.
+    """
+    warm = warm_start and all(s.prev_x is not None for s in grp.systems)
+    x_ws = np.empty(len(grp.q)) if warm else None
+    y_ws = np.empty(len(grp.l)) if warm else None
+    for sysm in grp.systems:
+        ref = v_ref_all[..., sysm.cav_sel]
+        lo = sysm.lo if lo_of is None else lo_of.get(id(sysm), sysm.lo)
+        q, l, u = sysm.problem.vectors(free[sysm.rows], ref, lo, sysm.hi)
+        grp.q[sysm.xs], grp.l[sysm.ys], grp.u[sysm.ys] = q, l, u
+        if warm:
+            ix, iy = sysm.problem.shift_index(sysm.age)
+            x_ws[sysm.xs] = sysm.prev_x[ix]
+            y_ws[sysm.ys] = 0.0 if sysm.prev_y is None else sysm.prev_y[iy]
+    grp.qp.update(q=grp.q, l=grp.l, u=grp.u)
+    if warm:
+        grp.qp.warm_start(x=x_ws, y=y_ws if getattr(grp.qp, "last_y", None) is not None else None)
