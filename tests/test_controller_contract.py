@@ -61,9 +61,16 @@ def test_builtin_names_resolve_lazily_to_classes_with_settings() -> None:
         assert issubclass(cls.Settings, ControllerSettings), name
 
 
-@pytest.mark.parametrize("name", sorted(BUILTIN))
-def test_controller_contract(name, scenario, tmp_path_factory) -> None:
-    ctl = make_controller(name, _params(name, tmp_path_factory.mktemp(name)), scenario)
+CASES = [(n, pr) for n in sorted(BUILTIN) for pr in (("default", "paper") if "preset" in resolve(n).Settings.model_fields
+                                                     else ("default",))]
+
+
+@pytest.mark.parametrize("name, preset", CASES)
+def test_controller_contract(name, preset, scenario, tmp_path_factory) -> None:
+    params = _params(name, tmp_path_factory.mktemp(name))
+    if preset != "default":
+        params["preset"] = preset
+    ctl = make_controller(name, params, scenario)
     obs = equilibrium_observation(scenario)
     ctl.reset(obs)
     cav_ids = {obs.ids[i] for i in obs.cav_indices}
@@ -81,6 +88,8 @@ def test_controller_contract(name, scenario, tmp_path_factory) -> None:
     summ = ctl.summary()
     json.dumps(summ, default=str)
     assert summ.get("solver_failures", 0) == 0
+    if getattr(ctl, "drives_cavs", True):  # every MPC counts stalls (issue #13)
+        assert summ["stalls"] == 0 and "stall_time_s" in summ
 
 
 @pytest.mark.parametrize("name", sorted(BUILTIN))
@@ -101,6 +110,7 @@ def test_unknown_key_is_refused_naming_the_allowed_keys(name, scenario) -> None:
     ("lti_mpc", {"qp_backend": "cplex"}, "allowed: osqp, daqp"),
     ("deep_lcc", {"lambda_g": float("nan")}, "lambda_g"),
     ("adapkooppc", {"v_max": -1}, "allowed: > 0 or auto"),
+    ("adapkooppc", {"preset": "fast"}, "allowed: default, paper"),
 ])
 def test_bad_values_are_one_line_config_errors(name, params, match, scenario) -> None:
     with pytest.raises(ConfigError, match=match.replace("(", r"\(").replace(")", r"\)")) as exc:

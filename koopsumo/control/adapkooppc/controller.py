@@ -58,10 +58,10 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from koopsumo.control.adapkooppc.groups import Group, System, load_group, make_group
+from koopsumo.control.adapkooppc.groups import Group, System, empty_stats, load_group, make_group
 from koopsumo.control.adapkooppc.settings import (FALLBACK_GAIN, LINEAR_IDM, AdapKoopPCSettings, check_model,
-                                                  linear_idm_model, parse_params, resolve_model_path)
-from koopsumo.config import CAR, TRUCK
+                                                  linear_idm_model, parse_params, resolve_model_path, speed_limits,
+                                                  type_idm)
 from koopsumo.control.base import Observation
 from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
 from koopsumo.errors import ConfigError, DataError
@@ -103,10 +103,10 @@ class AdapKoopPC:
         self.weights = MpcWeights(c["q_cav_v"], c["q_hdv_dv"], c["r_u"], c["slack_weight"], q_cav_h=c["q_cav_h"])
         self.bounds = MpcBounds(c["h_min"], c["h_max"], c["v_min"], c["a_min"], c["a_max"], c["u_min"], c["u_max"])
         self.policy = policy_from(self.settings)
-        self._vtype_idm = self._type_idm(scenario)
+        self._vtype_idm = type_idm(scenario)
         self._b_safe, self._tau, self._margin = filter_params(scenario)
         self._h_stop = {t: float(self.policy.lines([p])[0, 0]) for t, p in self._vtype_idm.items()}
-        self._vmax_type = self._speed_limits(scenario)
+        self._vmax_type = speed_limits(c["v_max"], scenario)
         self._predictors: dict[tuple, tuple[CondensedPredictor, MpcProblem]] = {}
         self._chains: dict[tuple, CondensedPredictor] = {}
         self._key: tuple | None = None
@@ -122,32 +122,11 @@ class AdapKoopPC:
         self._vl_prev = np.zeros(0)
         self._plans: dict[str, tuple[np.ndarray, int]] = {}
         self._ema: dict[str, float] = {}
-        self._last: dict[str, Any] = self._empty_stats()
+        self._last: dict[str, Any] = empty_stats()
         self.stall = StallMonitor(self.dt, c["stall_s"])
         self._counts = {"steps": 0, "solver_failures": 0, "solver_failed_steps": 0, "slack_active_steps": 0,
                         "fallback_shifted_plan": 0, "fallback_track": 0, "rebuilds": 0, "qp_setups": 0,
                         "iterations_total": 0, "negative_commands_clipped": 0}
-
-    # ---- configuration helpers -----------------------------------------------------
-    def _speed_limits(self, scenario: Any) -> dict[str, float]:
-        if self.cfg["v_max"] != "auto":
-            return {"car": self.cfg["v_max"], "truck": self.cfg["v_max"]}
-        if scenario is None:
-            return {"car": 150.0, "truck": 150.0}  # Table 3's value when nothing else is known
-        limit = float(scenario.road.speed_limit)
-        return {t: min(limit, float(getattr(scenario.vtypes, t).v0)) for t in ("car", "truck")}
-
-    @staticmethod
-    def _type_idm(scenario: Any) -> dict[str, Any]:
-        """IDM of each vehicle type (the spacing policy's s0, T): the scenario's vTypes."""
-        vt = getattr(scenario, "vtypes", None)
-        return {"car": getattr(vt, "car", CAR), "truck": getattr(vt, "truck", TRUCK)}
-
-    @staticmethod
-    def _empty_stats() -> dict[str, Any]:
-        return {"encode_ms": 0.0, "assemble_ms": 0.0, "solve_ms": 0.0, "total_ms": 0.0,
-                "solver_status": "none", "iterations": 0, "slack_active": 0, "slack_max": 0.0,
-                "solver_failed": 0, "n_systems": 0}
 
     def set_hdv_blocks(self, A: np.ndarray, B: np.ndarray) -> None:
         """Adaptation hook: new HDV Koopman blocks A (d, d), B (d, 1) for the coming
@@ -329,7 +308,7 @@ class AdapKoopPC:
 
     def _solve_all(self, obs: Observation) -> tuple[dict[str, float], dict[str, Any]]:
         commands: dict[str, float] = {}
-        st = self._empty_stats()
+        st = empty_stats()
         status, solve_ms, iters, failed, slack_n, slack_max = "solved", 0.0, 0, 0, 0, 0.0
         for grp in self._groups:
             res = grp.qp.solve()

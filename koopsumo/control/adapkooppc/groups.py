@@ -53,6 +53,13 @@ class Group:
     u: np.ndarray
 
 
+def empty_stats() -> dict[str, Any]:
+    """Per-step stats before anything was solved (the Controller protocol's keys)."""
+    return {"encode_ms": 0.0, "assemble_ms": 0.0, "solve_ms": 0.0, "total_ms": 0.0,
+            "solver_status": "none", "iterations": 0, "slack_active": 0, "slack_max": 0.0,
+            "solver_failed": 0, "n_systems": 0}
+
+
 def solver_settings(cfg: dict[str, Any]) -> dict[str, Any]:
     """Backend settings from the controller's settings (OSQP names)."""
     if cfg["solver"] != "osqp":

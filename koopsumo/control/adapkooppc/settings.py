@@ -13,7 +13,7 @@ from typing import Any, ClassVar, Literal
 import numpy as np
 from pydantic import Field, field_validator
 
-from koopsumo.config import CAR
+from koopsumo.config import CAR, TRUCK
 from koopsumo.control.settings import EnvelopeSettings, parse_settings
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.predictor.linear_idm import LinearIdmKoopman
@@ -132,3 +132,20 @@ def linear_idm_model(scenario: Any) -> Any:
     v_eq = float(getattr(scenario, "initial_speed", 25.0)) if scenario is not None else 25.0
     dt = float(getattr(scenario, "dt", 0.12)) if scenario is not None else 0.12
     return LinearIdmKoopman(car.model_dump(), v_eq=v_eq, dt=dt)
+
+
+def speed_limits(v_max: Any, scenario: Any) -> dict[str, float]:
+    """Speed bound per vehicle type [m/s]: ``v_max``, or with ``auto`` min(road speed
+    limit, the type's IDM v0) (Table 3's 150 m/s when nothing is known)."""
+    if v_max != "auto":
+        return {"car": float(v_max), "truck": float(v_max)}
+    if scenario is None:
+        return {"car": 150.0, "truck": 150.0}
+    limit = float(scenario.road.speed_limit)
+    return {t: min(limit, float(getattr(scenario.vtypes, t).v0)) for t in ("car", "truck")}
+
+
+def type_idm(scenario: Any) -> dict[str, Any]:
+    """IDM of each vehicle type (the spacing policy's s0, T): the scenario's vTypes."""
+    vt = getattr(scenario, "vtypes", None)
+    return {"car": getattr(vt, "car", CAR), "truck": getattr(vt, "truck", TRUCK)}
