@@ -44,6 +44,7 @@ def run_metrics(sc: Any, source: Any, rec: Recorder, traj: pd.DataFrame, timings
     })
     if steps and "slack_active" in timings:
         m["slack_active_steps"] = int((timings["slack_active"].astype(float) > 0).sum())
+    m.update(safety.summary())  # interventions by kind
     m.update(source.summary(rec))
     return m
 
