@@ -23,6 +23,7 @@ from koopsumo.config import Scenario, resolved_dict
 from koopsumo.control.base import make_controller
 from koopsumo.control.safety import SafetyFilter
 from koopsumo.metrics import timing_summary, trajectory_metrics
+from koopsumo.netmetrics import write_network_metrics  # netm hook
 from koopsumo.sim.recorder import Recorder
 from koopsumo.sim.network import HEAD_ID
 from koopsumo.sim.session import SumoSession
@@ -236,6 +237,7 @@ def _write_outputs(sc: Scenario, stage: Path, rec: Recorder, sim: SumoSession, c
         label = f"{sc.name} — controller {sc.controller.type}"
         time_space(traj, stage / "time_space.png", label)
         evolution(traj, stage / "evolution.png", label)
+    m.update(write_network_metrics(stage, traj, 0.0, float(traj["t"].max()) if len(traj) else 0.0))  # netm hook
     atomic_write_text(stage / "metrics.json", json.dumps(m, indent=2, default=_json_default))
     return m
 

@@ -25,6 +25,7 @@ from tqdm import tqdm
 from koopsumo.api import KoopsumoController
 from koopsumo.config import Scenario, resolved_dict
 from koopsumo.metrics import timing_summary, trajectory_metrics
+from koopsumo.netmetrics import write_network_metrics  # netm hook
 from koopsumo.sim.external import ExternalSession, prepare_run_files
 
 log = logging.getLogger("koopsumo")
@@ -219,6 +220,7 @@ def _write_outputs(sc: Scenario, stage: Path, rec: ExternalRecorder, sim: Extern
     write(stage / "scenario.resolved.yaml", yaml.safe_dump(resolved, sort_keys=False))
     if sc.outputs.plots and len(sysdf):
         systems_plot(sysdf, stage / "systems.png", f"{sc.name} — controller {sc.controller.type}")
+    m.update(write_network_metrics(stage, traj, t_from, float(traj["t"].max()) if len(traj) else t_from))  # netm hook
     write(stage / "metrics.json", json.dumps(m, indent=2, default=_json_default))
     return m
 

@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 import sumolib
 
+from koopsumo import netmetrics  # netm hook
 from koopsumo.config import Scenario
 from koopsumo.errors import ConfigError, SimulationError
 from koopsumo.sim.session import LibsumoLifecycle, start_libsumo
@@ -153,6 +154,12 @@ def prepare_run_files(sc: Scenario, folder: Path) -> RunFiles:
     return RunFiles(out_cfg, float(begin), duration, inputs, warnings)
 
 
+def config_additional(cfg: Path) -> list[str]:  # netm hook
+    """The additional files a saved config names, as absolute paths (netm: the network
+    metrics' own additional file is appended to these on the command line)."""
+    return [str(p) for p in _split(read_sumocfg(cfg).get("additional-files"), cfg.parent)]
+
+
 def _redirect_outputs(cfg: Path) -> None:
     """Point every output option of the saved config into its own folder."""
     tree = ET.parse(cfg)
@@ -202,6 +209,9 @@ class ExternalSession(LibsumoLifecycle):
             cmd += ["--fcd-output", str(self.fcd_path), "--fcd-output.acceleration", "true", "--precision", "6"]
         if self.gui:
             cmd += ["--start", "true", "--quit-on-end", "true"]
+        cmd += netmetrics.sumo_output_options(  # netm hook
+            self.files.sumocfg.parent, self.files.begin + self.sc.sumo.warmup, self.files.begin + self.files.duration,
+            additional=config_additional(self.files.sumocfg))
         # the user's files are loaded once in a subprocess first: libsumo crashes the whole
         # process on some broken inputs
         start_libsumo(cmd, self.files.sumocfg, [])

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 import sumolib
 
-from koopsumo import P_HISTORY
+from koopsumo import P_HISTORY, netmetrics  # netm hook
 from koopsumo.config import Scenario
 from koopsumo.observation import Observation
 from koopsumo.errors import SimulationError
@@ -154,6 +154,7 @@ class SumoSession(LibsumoLifecycle):
                     "--precision", "6"]
         if self.gui:
             cmd += ["--start", "true", "--quit-on-end", "true"]
+        cmd += netmetrics.sumo_output_options(self.folder, 0.0, self.sc.duration + self.dt)  # netm hook
         start_libsumo(cmd, self.files.sumocfg, sumo_options(self.sc))
         self._running = True
         # insert the platoon (depart = 0) and check that every vehicle departed
