@@ -13,22 +13,41 @@ import pandas as pd  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
 
-def time_space(traj: pd.DataFrame, path: Path, title: str = "") -> None:
-    fig, ax = plt.subplots(figsize=(9, 5.5))
-    segs, cols = [], []
-    for _, g in traj.groupby("id", sort=False):
-        t, x, v = g["t"].to_numpy(), g["pos"].to_numpy(), g["speed"].to_numpy()
-        pts = np.stack([t, x], axis=1)
-        segs.append(np.stack([pts[:-1], pts[1:]], axis=1))
-        cols.append(v[:-1])
-    lc = LineCollection(np.concatenate(segs), cmap="jet_r", linewidths=1.2)
-    lc.set_array(np.concatenate(cols))
-    lc.set_clim(max(0.0, traj["speed"].min()), traj["speed"].max())
+#: colour map of speed in time-space diagrams: red = slow (stopped), green = free flow
+SPEED_CMAP = "RdYlGn"
+
+
+def draw_time_space(ax: plt.Axes, t: np.ndarray, x: np.ndarray, v: np.ndarray, ids: np.ndarray,
+                    vmin: float = 0.0, vmax: float | None = None, lw: float = 1.0) -> LineCollection:
+    """Speed-coloured trajectories (x = time [s], y = position [m], colour = speed [m/s]).
+
+    One line per vehicle, cut where the vehicle jumps (a step longer than 1.5 s or a
+    position that goes back: another lane or edge); returns the collection for a colour bar.
+    """
+    t, x, v, ids = (np.asarray(a) for a in (t, x, v, ids))
+    order = np.lexsort((t, ids))
+    t, x, v, ids = t[order], x[order], v[order], ids[order]
+    same = (ids[1:] == ids[:-1]) & (np.diff(t) < 1.5) & (np.diff(x) >= -1.0)
+    segs = np.stack([np.stack([t[:-1], x[:-1]], 1), np.stack([t[1:], x[1:]], 1)], 1)[same]
+    lc = LineCollection(segs, cmap=SPEED_CMAP, linewidths=lw)
+    lc.set_array(v[:-1][same])
+    lc.set_clim(vmin, vmax if vmax is not None else max(vmin + 1.0, float(np.nanmax(v)) if len(v) else 1.0))
     ax.add_collection(lc)
-    ax.autoscale()
-    fig.colorbar(lc, ax=ax, label="speed [m/s]")
+    if len(segs):
+        ax.set_xlim(float(t.min()), float(t.max()))
+        ax.set_ylim(float(np.nanmin(x)), float(np.nanmax(x)))
     ax.set_xlabel("time [s]")
     ax.set_ylabel("position [m]")
+    return lc
+
+
+def time_space(traj: pd.DataFrame, path: Path, title: str = "") -> None:
+    """Time-space diagram of a run on the generated road, coloured by speed (paper Fig. 11)."""
+    fig, ax = plt.subplots(figsize=(9, 5.5))
+    v = traj["speed"].to_numpy(float)
+    lo = float(np.floor(np.nanmin(v))) if len(v) else 0.0
+    lc = draw_time_space(ax, traj["t"], traj["pos"], v, traj["id"], vmin=max(0.0, lo), lw=1.2)
+    fig.colorbar(lc, ax=ax, label="speed [m/s]")
     ax.set_title(title or "time-space diagram")
     fig.tight_layout()
     fig.savefig(path, dpi=110)

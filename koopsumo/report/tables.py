@@ -1,0 +1,122 @@
+"""The report's tables: headline metrics of runs against a baseline run, and the sweep
+summary (mean, std, min, max over seeds per group and CAV share) against the baseline
+group. Both are written as CSV beside the HTML."""
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from koopsumo.report.load import Run
+
+#: (metrics.json key, label, unit) of the headline table, in order; missing keys are skipped
+HEADLINE = (
+    ("v_std", "speed std, pooled over vehicles and steps", "m/s"),
+    ("v_std_mean_per_vehicle", "speed std, mean of per-vehicle", "m/s"),
+    ("h_std", "gap std", "m"),
+    ("mean_speed", "mean speed (trajectories)", "m/s"),
+    ("net_throughput_veh_h", "throughput (vehicles leaving the network)", "veh/h"),
+    ("net_travel_time_mean_s", "travel time, finished trips", "s"),
+    ("net_delay_mean_s", "delay (SUMO timeLoss), finished trips", "s"),
+    ("net_delay_s_per_km", "delay per vehicle-km", "s/km"),
+    ("net_stops_mean", "stops per vehicle", "-"),
+    ("net_fuel_g_per_vkm", "fuel per vehicle-km", "g/km"),
+    ("net_co2_g_per_vkm", "CO2 per vehicle-km", "g/km"),
+    ("net_edge_speed_mean_m_s", "edge speed (edgeData)", "m/s"),
+    ("net_cav_control_share", "CAV control share", "-"),
+    ("max_abs_accel", "max |acceleration|", "m/s^2"),
+    ("collisions", "collisions", "-"),
+    ("safety_interventions", "safety-filter interventions", "-"),
+    ("ctrl_total_median_ms", "controller time per step, median", "ms"),
+)
+
+
+def flat_metrics(m: dict[str, Any]) -> dict[str, Any]:
+    """metrics.json with the controller's total time as ``ctrl_total_median_ms``."""
+    out = dict(m)
+    total = (m.get("controller_ms") or {}).get("total") or {}
+    out["ctrl_total_median_ms"] = total.get("median")
+    return out
+
+
+def _num(v: Any) -> float | None:
+    try:
+        f = float(v)
+    except (TypeError, ValueError):
+        return None
+    return f if math.isfinite(f) else None
+
+
+def delta_pct(value: float | None, base: float | None) -> float | None:
+    if value is None or base is None or base == 0:
+        return None
+    return (value - base) / abs(base) * 100.0
+
+
+def headline_table(runs: list[Run], baseline: Run) -> pd.DataFrame:
+    """Long table: metric, label, unit, run, controller, value, baseline, delta_pct."""
+    base = flat_metrics(baseline.metrics)
+    rows = []
+    for key, label, unit in HEADLINE:
+        if all(_num(flat_metrics(r.metrics).get(key)) is None for r in runs):
+            continue
+        for r in runs:
+            v = _num(flat_metrics(r.metrics).get(key))
+            b = _num(base.get(key))
+            rows.append({"metric": key, "label": label, "unit": unit, "run": r.name,
+                         "controller": r.metrics.get("controller"), "value": v, "baseline": b,
+                         "delta_pct": None if r is baseline else delta_pct(v, b)})
+    return pd.DataFrame(rows, columns=["metric", "label", "unit", "run", "controller", "value", "baseline",
+                                       "delta_pct"])
+
+
+#: metrics of the sweep summary and curves: (results.csv column, label with unit)
+SWEEP_METRICS = (
+    ("net_throughput_veh_h", "throughput [veh/h]"),
+    ("net_travel_time_mean_s", "travel time [s]"),
+    ("v_std", "speed std, pooled [m/s]"),
+    ("v_std_mean_per_vehicle", "speed std, per vehicle [m/s]"),
+    ("net_fuel_g_per_vkm", "fuel [g/veh-km]"),
+    ("net_co2_g_per_vkm", "CO2 [g/veh-km]"),
+    ("net_delay_s_per_km", "delay [s/veh-km]"),
+    ("net_stops_mean", "stops per vehicle [-]"),
+    ("h_std", "gap std [m]"),
+    ("net_cav_control_share", "CAV control share [-]"),
+    ("safety_interventions", "safety interventions [-]"),
+    ("ctrl_total_median_ms", "controller ms/step, median"),
+)
+
+
+def baseline_group(df: pd.DataFrame, group: str) -> str | None:
+    """The group of the baseline: one named ``none`` (or whose controller is none), else None."""
+    names = [str(g) for g in df[group].dropna().unique()]
+    if "none" in names:
+        return "none"
+    if "controller" in df:
+        ctl = df.groupby(group)["controller"].first()
+        hits = [str(g) for g, c in ctl.items() if c == "none"]
+        if hits:
+            return hits[0]
+    return None
+
+
+def sweep_table(df: pd.DataFrame, share: str | None, group: str) -> pd.DataFrame:
+    """Per (group, share): n, and mean / std / min / max of each metric over the runs
+    (seeds), with ``<metric>_delta_pct`` = mean against the baseline group's mean."""
+    keys = [group] + ([share] if share else [])
+    mets = [m for m, _ in SWEEP_METRICS if m in df]
+    num = df[keys + mets].copy()
+    for m in mets:
+        num[m] = pd.to_numeric(num[m], errors="coerce")
+    agg = num.groupby(keys, sort=False)[mets].agg(["mean", "std", "min", "max"])
+    agg.columns = [f"{m}_{s}" for m, s in agg.columns]
+    agg.insert(0, "n", num.groupby(keys, sort=False).size())
+    base = baseline_group(df, group)
+    if base is not None:
+        bmean = num[num[group].astype(str) == base][mets].mean()
+        for m in mets:
+            b = bmean[m]
+            agg[f"{m}_delta_pct"] = ((agg[f"{m}_mean"] - b) / abs(b) * 100.0) if b and np.isfinite(b) else np.nan
+    return agg.reset_index()
