@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+import sumolib
 
 from koopsumo.errors import DataError
 
@@ -100,8 +101,6 @@ def edge_lengths(path: Path, traj: pd.DataFrame) -> dict[str, float]:
     largest lane position seen on the edge."""
     net = _net_file(path)
     if net is not None:
-        import sumolib
-
         try:
             return {e.getID(): float(e.getLength()) for e in sumolib.net.readNet(str(net)).getEdges()}
         except Exception:  # an unreadable net: fall back to the trajectories
