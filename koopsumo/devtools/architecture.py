@@ -21,14 +21,15 @@ MAX_FUNCTION_LINES = 60
 
 #: layers, bottom first; a module may import only from its own layer or below
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("koopsumo", "koopsumo.errors", "koopsumo.observation", "koopsumo.idm", "koopsumo.threads"),
+    ("koopsumo", "koopsumo.errors", "koopsumo.observation", "koopsumo.idm", "koopsumo.threads",
+     "koopsumo.procs"),
+    ("koopsumo.metrics", "koopsumo.netmetrics", "koopsumo.plots"),  # pure functions of tables/files
     ("koopsumo.config",),
     ("koopsumo.data",),
     ("koopsumo.models",),
     ("koopsumo.predictor",),
     ("koopsumo.control",),
     ("koopsumo.sim",),
-    ("koopsumo.metrics", "koopsumo.plots", "koopsumo.netmetrics"),
     ("koopsumo.runtime",),
     ("koopsumo.api", "koopsumo.sweeps", "koopsumo.report"),
     ("koopsumo.run", "koopsumo.sweep", "koopsumo.train", "koopsumo.evaluate", "koopsumo.generate",

@@ -18,6 +18,7 @@ from koopsumo.config import resolved_dict
 from koopsumo.metrics import timing_summary
 from koopsumo.runtime.outputs import (FUEL_DENSITY_G_PER_L, atomic_write_text, write_extras, write_json,
                                       write_table)
+from koopsumo.netmetrics import write_network_metrics
 from koopsumo.runtime.recorder import Recorder
 
 
@@ -65,5 +66,7 @@ def write_run(stage: Path, sc: Any, source: Any, rec: Recorder, traj: pd.DataFra
     if source.resolved_duration() is not None:
         resolved["duration"] = source.resolved_duration()
     atomic_write_text(stage / "scenario.resolved.yaml", yaml.safe_dump(resolved, sort_keys=False))
+    end = float(traj["t"].max()) if len(traj) else 0.0
+    m.update(write_network_metrics(stage, traj, float(m.get("metrics_from_s") or 0.0), end))
     m.update(write_extras(stage, sc, source.sim))
     write_json(stage / "metrics.json", m)

@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 import sumolib
 
-from koopsumo import P_HISTORY
+from koopsumo import P_HISTORY, netmetrics
 from koopsumo.config import Scenario
 from koopsumo.observation import Observation
 from koopsumo.errors import SimulationError
@@ -189,6 +189,7 @@ class SumoSession(LibsumoLifecycle):
                     "--precision", "6"]
         if self.gui:
             cmd += ["--start", "true", "--quit-on-end", "true"]
+        cmd += netmetrics.sumo_output_options(self.folder, 0.0, self.sc.duration + self.dt)
         start_libsumo(cmd, self.files.sumocfg, sumo_options(self.sc))
         self._running = True
         # insert the platoon (depart = 0) and check that every vehicle departed
