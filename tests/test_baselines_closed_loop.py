@@ -30,7 +30,7 @@ import pytest
 
 from koopsumo.config import scenario_from_dict
 from koopsumo.control.base import make_controller
-from koopsumo.runner import run_scenario
+from koopsumo.runtime import run_scenario
 
 LEADER, HOLD = "trivial_controllers:LeaderSpeed", "trivial_controllers:HoldSpeed"
 TRIVIAL = ("none", LEADER, HOLD)

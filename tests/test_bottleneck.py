@@ -7,7 +7,7 @@ from pathlib import Path
 import pandas as pd
 
 from koopsumo.config import load_scenario
-from koopsumo.runner import run_scenario
+from koopsumo.runtime import run_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 

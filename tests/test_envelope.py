@@ -12,7 +12,7 @@ from koopsumo.config import CAR, TRUCK, scenario_from_dict
 from koopsumo.control.envelope import SpacingPolicy, StallMonitor, predict_leader, safe_gap
 from koopsumo.control.safety import SafetyFilter
 from koopsumo.idm import equilibrium_gap
-from koopsumo.runner import run_scenario
+from koopsumo.runtime import run_scenario
 
 
 @pytest.mark.parametrize("idm", [CAR, TRUCK])

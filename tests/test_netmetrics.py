@@ -14,7 +14,7 @@ import yaml
 
 from koopsumo.config import load_scenario
 from koopsumo.netmetrics import read_tripinfo, write_network_metrics
-from koopsumo.runner import run_scenario
+from koopsumo.runtime import run_scenario
 
 SMALL = {
     "name": "nm_small", "seed": 7, "duration": 30,

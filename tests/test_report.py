@@ -18,7 +18,7 @@ import pytest  # noqa: E402
 from koopsumo.config import load_scenario  # noqa: E402
 from koopsumo.report import main  # noqa: E402
 from koopsumo.report.html import img, page  # noqa: E402
-from koopsumo.runner import run_scenario  # noqa: E402
+from koopsumo.runtime import run_scenario  # noqa: E402
 from koopsumo.sweep import run_sweep  # noqa: E402
 from koopsumo.sweeps.spec import expand_sweep  # noqa: E402
 
