@@ -25,7 +25,7 @@ def test_every_registered_head_is_in_the_schema_and_builds_a_profile(tmp_path):
 
     members = typing.get_args(typing.get_args(HeadProfile)[0])
     assert set(members) == set(HEADS.values())
-    (tmp_path / "tr.csv").write_text("t,speed\n0,25\n10,20\n30,22\n")
+    (tmp_path / "tr.csv").write_text("t,speed\n0,20.5\n10,20\n30,22\n")
     examples = {**EXAMPLES, "trace": {"type": "trace", "file": str(tmp_path / "tr.csv")}}
     assert set(examples) == set(HEADS), "add an example for a new head type"
     for name, head in examples.items():

@@ -9,7 +9,7 @@ overrides)``.
 """
 from koopsumo.config.heads import HEADS, HeadProfile, HeadSpec, Profile
 from koopsumo.config.loading import (apply_overrides, check_scenario, load_scenario, parse_override, read_yaml,
-                                     resolved_dict, scenario_from_dict)
+                                     resolved_dict, scenario_from_dict, yaml_load)
 from koopsumo.config.scenario import ResolvedVehicle, Scenario, platoon_length, resolve_platoon
 from koopsumo.config.sections import (GENERATED_ONLY, CavRule, ControllerSpec, Outputs, Road, Safety, SumoSpec,
                                       VehicleSpec, Vehicles)
@@ -20,5 +20,5 @@ __all__ = [
     "IDMOverride", "IDMParams", "Outputs", "Profile", "ResolvedVehicle", "Road", "Safety", "Scenario", "Strict",
     "SumoSpec", "VTypes", "VehicleSpec", "Vehicles", "apply_overrides", "check_scenario", "equilibrium_gap",
     "load_scenario", "parse_override", "platoon_length", "read_yaml", "resolve_platoon", "resolved_dict",
-    "scenario_from_dict",
+    "scenario_from_dict", "yaml_load",
 ]

@@ -155,31 +155,57 @@ class Trace(Profile):
         return float(np.interp(t + self.offset, self.t, self.v))
 
 
+def _trace_error(path: Path, what: str) -> ConfigError:
+    return ConfigError(f"head.file: {str(path)!r} {what}")
+
+
+def _first_nonfinite(df: Any, t: np.ndarray, v: np.ndarray) -> str | None:
+    """'row R, column C is <value>' for the first t/speed cell that is not a finite
+    number (R counts data rows from 1, as a spreadsheet shows them after the header)."""
+    for col, arr in (("t", t), ("speed", v)):
+        bad = np.flatnonzero(~np.isfinite(arr))
+        if len(bad):
+            r = int(bad[0])
+            return f"row {r + 1}, column {col} is {str(df[col].iloc[r])!r}"
+    return None
+
+
 def load_trace(path: Path) -> tuple[np.ndarray, np.ndarray]:
     """Read a speed trace CSV with columns ``t`` [s] and ``speed`` [m/s]."""
     import pandas as pd
 
-    if not Path(path).is_file():
-        raise ConfigError(f"head.file: {str(path)!r} does not exist; allowed: a CSV with columns t, speed")
+    path = Path(path)
+    if path.is_dir():
+        raise _trace_error(path, "is a folder, expected a CSV file with columns t, speed")
+    if not path.is_file():
+        raise _trace_error(path, "does not exist; allowed: a CSV with columns t, speed")
     try:
         df = pd.read_csv(path)
     except Exception as exc:  # pandas raises many types for a broken CSV
-        raise ConfigError(f"head.file: {str(path)!r} is not a readable CSV ({type(exc).__name__}); "
-                          "allowed: a CSV with columns t, speed") from None
+        raise _trace_error(path, f"is not a readable CSV ({type(exc).__name__}); "
+                                 "allowed: a CSV with columns t, speed") from None
     missing = {"t", "speed"} - set(df.columns)
     if missing:
-        raise ConfigError(f"head.file: {str(path)!r} lacks column(s) {sorted(missing)}; "
-                          f"allowed: a CSV with columns t, speed (has {list(df.columns)[:6]})")
+        raise _trace_error(path, f"lacks column(s) {sorted(missing)}; allowed: a CSV with columns t, speed "
+                                 f"(has {list(df.columns)[:6]})")
     t = pd.to_numeric(df["t"], errors="coerce").to_numpy(float)
     v = pd.to_numeric(df["speed"], errors="coerce").to_numpy(float)
-    if len(t) < 2 or not (np.all(np.isfinite(t)) and np.all(np.isfinite(v))):
-        raise ConfigError(f"head.file: {str(path)!r} has fewer than 2 rows or non-numeric t/speed values; "
-                          "allowed: at least 2 numeric rows")
+    if len(t) < 2:
+        raise _trace_error(path, f"has {len(t)} data row(s); allowed: at least 2 rows")
+    bad = _first_nonfinite(df, t, v)
+    if bad:
+        raise _trace_error(path, f"{bad}; allowed: finite numbers in t and speed")
     if np.any(np.diff(t) <= 0):
-        raise ConfigError(f"head.file: {str(path)!r} column t is not strictly increasing; allowed: increasing times")
+        r = int(np.flatnonzero(np.diff(t) <= 0)[0]) + 2
+        raise _trace_error(path, f"column t is not strictly increasing (row {r}); allowed: increasing times")
     if np.any(v < 0) or np.any(v > 80):
-        raise ConfigError(f"head.file: {str(path)!r} has speeds outside [0, 80] m/s; allowed: 0 <= speed <= 80")
+        raise _trace_error(path, "has speeds outside [0, 80] m/s; allowed: 0 <= speed <= 80")
     return t, v
+
+
+#: largest difference between a trace's first speed and ``initial_speed`` [m/s]
+#: accepted without ``head.allow_jump``
+MAX_JUMP = 1.0
 
 
 @register
@@ -190,13 +216,23 @@ class TraceHead(HeadSpec):
     type: Literal["trace"]
     file: str
     time_offset: float = Field(0.0, description="trace time that maps to t = 0 [s]")
+    allow_jump: bool = Field(False, description="accept a first speed more than 1 m/s from initial_speed "
+                                                "(the head then jumps to it in one step)")
 
     def profile(self, sc: Any) -> Profile:
         t, v = load_trace(sc.resolve_path(self.file))
         return Trace(t, v, self.time_offset)
 
     def check(self, sc: Any) -> None:
-        load_trace(sc.resolve_path(self.file))  # raises ConfigError when malformed
+        """The file is a valid trace, and its speed at t = 0 is within :data:`MAX_JUMP`
+        of ``initial_speed`` (the platoon starts at initial_speed; a larger gap would make
+        the head jump) unless ``allow_jump``; ``initial_speed: auto`` takes that speed."""
+        v0 = self.profile(sc).speed(0.0)
+        if not self.allow_jump and abs(v0 - float(sc.initial_speed)) > MAX_JUMP:
+            raise ConfigError(
+                f"head.file: the trace starts at {v0:.2f} m/s but initial_speed is {float(sc.initial_speed):g} m/s, "
+                f"so the head would jump by {abs(v0 - float(sc.initial_speed)):.1f} m/s in one step; allowed: "
+                f"initial_speed within {MAX_JUMP:g} m/s of it, initial_speed: auto, or head.allow_jump: true")
 
 
 # ---- random accelerations ----------------------------------------------------------

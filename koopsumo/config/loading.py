@@ -7,6 +7,7 @@ and what is allowed.
 """
 from __future__ import annotations
 
+import re
 import typing
 from pathlib import Path
 from typing import Any
@@ -47,12 +48,19 @@ def _first_model(ann: Any) -> Any:
     return None
 
 
+#: pydantic's names of union members in an error location (not scenario keys)
+_MEMBER_TAG = re.compile(r"^(float|int|str|bool|none|literal\[.*\]|function-.*|constrained-.*)$")
+
+
 def _format_error(exc: ValidationError) -> str:
     err = exc.errors()[0]
-    loc = tuple(str(p) if not isinstance(p, int) else p for p in err["loc"])
+    loc = tuple(str(p) if not isinstance(p, int) else p for p in err["loc"]
+                if isinstance(p, int) or not _MEMBER_TAG.match(str(p)))
     key = ".".join(str(p) for p in loc) or "scenario"
     val = err.get("input")
     shown = repr(val) if not isinstance(val, dict) or len(repr(val)) < 80 else "{...}"
+    if err["type"] == "finite_number":
+        return f"{key}: {shown} must be a finite number"
     if err["type"] == "extra_forbidden":
         allowed = _allowed_keys(Scenario, loc)
         return f"{key}: unknown key; allowed: {', '.join(allowed)}"
@@ -106,16 +114,48 @@ def scenario_from_dict(data: Any, base_dir: str | Path = ".") -> Scenario:
         sc = Scenario.model_validate({**data, "base_dir": str(base_dir)})
     except ValidationError as exc:
         raise ConfigError(_format_error(exc)) from None
+    if sc.initial_speed == "auto":  # the head's own speed at t = 0
+        sc.initial_speed = round(float(sc.head.profile(sc).speed(0.0)), 6)
     check_scenario(sc)
     return sc
 
 
+class _DuplicateKey(yaml.YAMLError):
+    pass
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """SafeLoader that refuses a key given twice in one mapping (YAML's last-wins
+    would silently drop the first value)."""
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict:
+        seen: dict[Any, int] = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            line = key_node.start_mark.line + 1
+            if isinstance(key, (str, int, float, bool)) and key in seen:
+                raise _DuplicateKey(f"line {line}: duplicate key {key!r} (first at line {seen[key]}); "
+                                    "allowed: each key once per mapping")
+            seen.setdefault(key, line) if isinstance(key, (str, int, float, bool)) else None
+        return super().construct_mapping(node, deep=deep)
+
+
+def yaml_load(text: str) -> Any:
+    """``yaml.safe_load`` that refuses duplicate keys (yaml.YAMLError naming key and line)."""
+    return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
+
+
 def read_yaml(p: Path, what: str) -> Any:
-    """Parse a YAML file; ConfigError ``<what>: ...`` when missing or not valid YAML."""
+    """Parse a YAML file; ConfigError ``<what>: ...`` when missing, a folder, not valid
+    YAML, or with a key given twice in one mapping."""
+    if p.is_dir():
+        raise ConfigError(f"{what}: {str(p)!r} is a folder; allowed: a path to a .yaml file")
     if not p.is_file():
         raise ConfigError(f"{what}: {str(p)!r} does not exist; allowed: a path to a .yaml file")
     try:
-        return yaml.safe_load(p.read_text())
+        return yaml_load(p.read_text())
+    except _DuplicateKey as exc:
+        raise ConfigError(f"{what}: {str(p)!r} {exc}") from None
     except (yaml.YAMLError, UnicodeDecodeError) as exc:
         first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise ConfigError(f"{what}: {str(p)!r} is not valid YAML ({first})") from None

@@ -6,7 +6,7 @@ A scenario YAML has these top-level keys (all but ``vehicles`` optional)::
     seed: 7                     # SUMO --seed and every random draw
     dt: 0.12                    # step [s]
     duration: 180               # simulated time [s]
-    initial_speed: 25           # platoon starts in IDM equilibrium at this speed [m/s]
+    initial_speed: 25           # platoon starts in IDM equilibrium at this speed [m/s] (or auto)
     road: {length: auto, speed_limit: 60}
     vtypes: {car: {...IDM...}, truck: {...}}   # defaults: the paper's calibrated IDMs
     vehicles: {order: [...]}  or  {count, truck_share, penetration, placement, ...}
@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
 from pydantic import BaseModel, Field
@@ -36,7 +36,8 @@ class Scenario(Strict):
     seed: int = 42
     dt: float = Field(0.12, gt=0, le=1.0)
     duration: float = Field(180.0, gt=0, le=86400)
-    initial_speed: float = Field(25.0, ge=0)
+    initial_speed: Annotated[float, Field(ge=0)] | Literal["auto"] = Field(
+        25.0, description="[m/s]; auto: the head's speed at t = 0 (e.g. a trace's first speed)")
     road: Road = Field(default_factory=Road)
     vtypes: VTypes = Field(default_factory=VTypes)
     vehicles: Vehicles | None = None  # required unless 'sumo' is given

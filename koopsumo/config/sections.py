@@ -85,6 +85,8 @@ class CavRule(Strict):
     share: float | None = Field(None, ge=0, le=1, description="share of the vehicles of of_vtype that are CAVs [-]")
     of_vtype: list[str] | None = Field(None, description="vType id(s) the share is drawn from (default: all)")
     seed: int | None = Field(None, description="seed of the share draw (default: the scenario seed)")
+    allow_none: bool = Field(False, description="allow vtype / of_vtype ids that no vType of the network has "
+                                                "(the run may then have no CAV)")
 
     _lists = field_validator("vtype", "of_vtype", mode="before")(_as_list)
 

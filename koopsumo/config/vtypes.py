@@ -11,9 +11,10 @@ from pydantic import BaseModel, ConfigDict, Field
 
 
 class Strict(BaseModel):
-    """Base of every scenario section: unknown keys are refused, defaults validated."""
+    """Base of every scenario section: unknown keys are refused, defaults validated,
+    NaN and infinity refused for every number."""
 
-    model_config = ConfigDict(extra="forbid", validate_default=True)
+    model_config = ConfigDict(extra="forbid", validate_default=True, allow_inf_nan=False)
 
 
 class IDMParams(Strict):

@@ -86,6 +86,8 @@ def load_or_collect(spec: dict[str, Any], cache_dir: Path | None = None) -> tupl
             last = (res.stderr.strip().splitlines() or [f"exit status {res.returncode}"])[-1]
             raise SimulationError(f"deep_lcc data collection failed: {last}")
         os.replace(out, path)  # atomic: a killed collection leaves no half file
+    print(f"deep_lcc: offline data cached in {path} (folder: controller.params.cache_dir, "
+          "or $KOOPSUMO_CACHE/deep_lcc)", file=sys.stderr)
     with np.load(path) as z:
         return {k: z[k] for k in z.files}, path, False
 

@@ -175,6 +175,14 @@ def read_card(path: str | Path) -> dict[str, Any]:
     for key in ("spec", "normalization", "d", "P", "F", "dt"):
         if key not in card:
             raise DataError(f"model {Path(path)}: {CARD_FILE} lacks {key!r}")
+    for key, val in (card["normalization"] or {}).items():  # a NaN here makes every prediction NaN
+        try:
+            arr = np.asarray(val, dtype=float)
+        except (TypeError, ValueError):
+            arr = np.array([np.nan])
+        if not np.all(np.isfinite(arr)) or (key.endswith(("std", "scale")) and np.any(arr <= 0)):
+            raise DataError(f"model {Path(path)}: {CARD_FILE} normalization.{key} = {val} is not allowed; "
+                            "allowed: finite numbers (std and scale > 0)")
     return card
 
 

@@ -32,6 +32,7 @@ import sumolib
 
 from koopsumo.config import Scenario
 from koopsumo.errors import ConfigError, SimulationError
+from koopsumo.sim.network import check_network_names
 from koopsumo.sim.session import LibsumoLifecycle, start_libsumo, sumo_error
 
 #: file options of a .sumocfg that are copied into the output folder
@@ -120,6 +121,7 @@ def prepare_run_files(sc: Scenario, folder: Path) -> RunFiles:
     """Copy the inputs into ``folder`` and write ``folder/run.sumocfg`` (see module doc)."""
     folder = Path(folder)
     opts, cfg, files = input_files(sc)
+    check_network_names(sc.sumo, files)  # vType, lane and edge ids the scenario names exist
     warnings: list[str] = []
     begin = _time(opts.get("begin"), "begin", 0.0)
     end = _time(opts.get("end"), "end", None)

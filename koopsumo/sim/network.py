@@ -1,4 +1,6 @@
-"""Single-lane straight road, vTypes and the platoon's routes, written as SUMO files.
+"""Single-lane straight road, vTypes and the platoon's routes, written as SUMO files;
+and, for your own network, the check that the vType, lane and edge ids a scenario
+names exist (:func:`check_network_names`).
 
 The network is built with netconvert (resolved through ``sumolib.checkBinary``, no
 SUMO_HOME needed). vTypes use SUMO's IDM with the scenario's parameters:
@@ -9,15 +11,18 @@ initial speed, head first, with ``insertionChecks="none"``.
 """
 from __future__ import annotations
 
+import gzip
 import subprocess
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 from xml.sax.saxutils import quoteattr
 
 import sumolib
 
 from koopsumo.config import IDMParams, Scenario, equilibrium_gap, platoon_length
-from koopsumo.errors import SimulationError
+from koopsumo.errors import ConfigError, SimulationError
 
 EDGE_ID = "road"
 LANE_ID = "road_0"
@@ -138,3 +143,72 @@ def build_scenario_files(sc: Scenario, folder: Path) -> SumoFiles:
     routes = write_routes(sc, folder)
     cfg = write_sumocfg(folder, net, routes, sc)
     return SumoFiles(net=net, routes=routes, sumocfg=cfg)
+
+
+# ---- names in your own network --------------------------------------------------------
+#: vType ids SUMO defines itself (a vehicle given no type is a DEFAULT_VEHTYPE)
+SUMO_DEFAULT_VTYPES = ("DEFAULT_VEHTYPE", "DEFAULT_PEDTYPE", "DEFAULT_BIKETYPE", "DEFAULT_CONTAINERTYPE",
+                       "DEFAULT_TAXITYPE", "DEFAULT_RAILTYPE")
+
+
+def _elements(paths: list[Path], tags: tuple[str, ...]) -> list[tuple[str, dict[str, str]]] | None:
+    """(tag, attributes) of every element named in ``tags`` in the XML files (``.gz``
+    too), streamed; None when a file cannot be parsed (SUMO then reports it itself)."""
+    found = []
+    try:
+        for path in paths:
+            opener = gzip.open if str(path).endswith(".gz") else open
+            with opener(path, "rb") as fh:
+                for _, el in ET.iterparse(fh, events=("end",)):
+                    if el.tag in tags:
+                        found.append((el.tag, dict(el.attrib)))
+                    if el.tag not in ("lane",):
+                        el.clear()
+    except (ET.ParseError, OSError, EOFError):
+        return None
+    return found
+
+
+def _check_vtypes(rule: Any, files: dict[str, list[Path]]) -> None:
+    named = [("vtype", n) for n in rule.vtype or []] + [("of_vtype", n) for n in rule.of_vtype or []]
+    if not named or rule.allow_none:
+        return
+    els = _elements(files.get("routes", []) + files.get("additional", []), ("vType", "vTypeDistribution"))
+    if els is None:
+        return
+    types = sorted({a["id"] for t, a in els if t == "vType" and "id" in a})
+    dists = {a["id"] for t, a in els if t == "vTypeDistribution" and "id" in a}
+    for key, name in named:
+        if name in types or name in SUMO_DEFAULT_VTYPES:
+            continue
+        what = (f"{name!r} is a vTypeDistribution (its vehicles carry its members' vType ids)" if name in dists
+                else f"no vType {name!r} in the route or additional files")
+        raise ConfigError(f"sumo.cav.{key}: {what}; allowed: {', '.join(types[:12]) or '(none defined)'}"
+                          f"{' ...' if len(types) > 12 else ''}, or sumo.cav.allow_none: true")
+
+
+def _check_lanes(lanes: list[str], net: list[Path]) -> None:
+    els = _elements(net, ("edge", "lane"))
+    if els is None:
+        return
+    edges = [a["id"] for t, a in els if t == "edge" and a.get("function", "normal") == "normal" and "id" in a]
+    known = {a["id"] for _, a in els if "id" in a}
+    for name in lanes:
+        if name not in known:
+            raise ConfigError(f"sumo.lanes: {name!r} is no lane or edge of the network; allowed: lane or edge ids, "
+                              f"e.g. {', '.join(edges[:3] + [f'{e}_0' for e in edges[:2]])}")
+
+
+def check_network_names(spec: Any, files: dict[str, list[Path]]) -> None:
+    """ConfigError when the ``sumo`` section names a vType (``cav.vtype``,
+    ``cav.of_vtype``) that no route or additional file defines (unless
+    ``cav.allow_none``), or a lane or edge (``lanes``) the network lacks: either would
+    leave the run without CAVs or without control, silently.
+
+    Args:
+        spec: the scenario's :class:`koopsumo.config.SumoSpec`.
+        files: ``{"net": [...], "routes": [...], "additional": [...]}`` resolved paths.
+    """
+    _check_vtypes(spec.cav, files)
+    if spec.lanes:
+        _check_lanes(list(spec.lanes), files.get("net", []))

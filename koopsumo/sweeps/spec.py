@@ -45,7 +45,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from koopsumo.config import read_yaml, scenario_from_dict
@@ -233,10 +232,7 @@ def _base_mapping(spec: SweepSpec, sweep_dir: Path) -> tuple[dict[str, Any], Pat
     if not path.is_file():
         raise ConfigError(f"sweep.base: {spec.base!r} does not exist (looked at {str(path)!r}); "
                           "allowed: a scenario YAML path relative to the sweep file, or a mapping")
-    try:
-        data = yaml.safe_load(path.read_text())
-    except (yaml.YAMLError, UnicodeDecodeError) as exc:
-        raise ConfigError(f"sweep.base: {spec.base!r} is not valid YAML ({str(exc).splitlines()[0]})") from None
+    data = read_yaml(path, f"sweep.base {spec.base!r}")  # ConfigError: not YAML, a key twice
     if not isinstance(data, dict):
         raise ConfigError(f"sweep.base: {spec.base!r}: top level must be a mapping of keys")
     return data, path.resolve().parent
