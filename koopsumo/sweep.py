@@ -20,7 +20,8 @@ given as dotted paths (``vehicles.penetration``, ``controller.params.communicati
   every finished run), with every run's parameters and metrics; a failed run is a row
   with its one-line error, and the other runs go on.
 
-Exit status: 0 all runs ok, 1 some failed, 2 bad input, 130 interrupted.
+Exit status: 0 all runs ok, 1 some failed (or the table could not be written: disk full),
+2 bad input, 130 interrupted.
 """
 from __future__ import annotations
 
@@ -44,7 +45,8 @@ import pandas as pd
 from tqdm import tqdm
 
 from koopsumo.errors import ConfigError, KoopsumoError
-from koopsumo.sweeps.results import find_complete, make_row, read_metrics, results_frame, write_table
+from koopsumo.sweeps.results import (TableWriteError, find_complete, make_row, read_metrics, results_frame,
+                                     write_table)
 from koopsumo.sweeps.spec import Sweep, expand_sweep, load_sweep, load_sweep_file
 
 __all__ = ["run_sweep", "load_sweep", "expand_sweep", "main"]
@@ -195,6 +197,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"interrupted; finished runs kept, table in {sweep.out}; run the same command to resume",
               file=sys.stderr)
         return 130
+    except TableWriteError as exc:  # disk full mid-sweep: the workers were stopped
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
     except KoopsumoError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

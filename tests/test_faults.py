@@ -247,6 +247,36 @@ def test_sweep_into_an_unwritable_folder_is_a_clean_error(tmp_path):
     assert blocker.read_text() == "x"
 
 
+@pytest.fixture
+def small_disk(tmp_path) -> Path:
+    """A 160 KB tmpfs: room for the sweep's files and about one run (needs mount rights)."""
+    d = tmp_path / "disk"
+    d.mkdir()
+    res = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=160k", "tmpfs", str(d)], capture_output=True)
+    if res.returncode != 0:
+        pytest.skip("cannot mount a small tmpfs here (needs root)")
+    yield d
+    subprocess.run(["umount", "-l", str(d)], capture_output=True)
+
+
+def test_sweep_on_a_full_disk_stops_cleanly(tmp_path, small_disk):
+    """The disk fills up during the sweep: one line, exit 1, the workers stopped, the run
+    that finished is intact, nothing half-written is visible, no temporary file left."""
+    yml = sweep_file(tmp_path)
+    spec = yaml.safe_load(yml.read_text())
+    spec["workers"] = 1
+    yml.write_text(yaml.safe_dump(spec))
+    out = small_disk / "out"
+    rc, err, tag = sweep(yml, out)
+    assert none_left(tag) == []
+    lines = [ln for ln in err.splitlines() if ln.strip() and "resource_tracker" not in ln and "warnings.warn" not in ln]
+    assert rc == 1 and "Traceback" not in err and len(lines) == 1 and "No space left" in lines[0], err
+    finished = complete(out)  # every visible run folder is readable (run_folders asserts it)
+    for r in finished:
+        assert (out / "runs" / r / "trajectories.csv").stat().st_size > 0
+    assert not [p for p in out.rglob("*.tmp")]
+
+
 def test_corrupt_cache_entries_are_redone(tmp_path, reference):
     """Finished run folders whose metrics.json was damaged afterwards (truncated, not a
     mapping, binary) are not taken as complete: the resume redoes exactly those."""

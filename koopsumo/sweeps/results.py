@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from koopsumo.errors import KoopsumoError
 from koopsumo.sweeps.spec import RunTask
 
 METRIC_COLUMNS = (
@@ -65,8 +66,12 @@ def mark_partial(run_dir: Path, reason: str) -> dict[str, Any] | None:
         m["partial"] = True
         m["error"] = m.get("error") or reason
         tmp = run_dir / ".metrics.json.tmp"
-        tmp.write_text(json.dumps(m, indent=1))
-        os.replace(tmp, run_dir / "metrics.json")
+        try:
+            tmp.write_text(json.dumps(m, indent=1))
+            os.replace(tmp, run_dir / "metrics.json")
+        except OSError:  # e.g. disk full: without metrics.json the folder is not complete either
+            tmp.unlink(missing_ok=True)
+            (run_dir / "metrics.json").unlink(missing_ok=True)
     return m
 
 
@@ -148,19 +153,31 @@ def results_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
     return df
 
 
+class TableWriteError(KoopsumoError):
+    """The results table could not be written (disk full, folder gone or read-only)."""
+
+
 def write_table(df: pd.DataFrame, out: Path, stem: str = "results") -> list[Path]:
-    """Write ``<out>/<stem>.csv`` and ``.parquet`` atomically (temp name, then rename)."""
-    out.mkdir(parents=True, exist_ok=True)
+    """Write ``<out>/<stem>.csv`` and ``.parquet`` atomically (temp name, then rename).
+
+    Raises TableWriteError (one line) when the disk refuses; the previous table and no
+    temporary file are left then."""
     written = []
-    tmp_csv = out / f".{stem}.csv.tmp"
-    df.to_csv(tmp_csv, index=False)
-    os.replace(tmp_csv, out / f"{stem}.csv")
-    written.append(out / f"{stem}.csv")
+    tmp = out / f".{stem}.tmp"
     try:
-        tmp_pq = out / f".{stem}.parquet.tmp"
-        df.to_parquet(tmp_pq, index=False)
-        os.replace(tmp_pq, out / f"{stem}.parquet")
+        out.mkdir(parents=True, exist_ok=True)
+        df.to_csv(tmp, index=False)
+        os.replace(tmp, out / f"{stem}.csv")
+        written.append(out / f"{stem}.csv")
+        try:
+            df.to_parquet(tmp, index=False)
+        except ImportError:
+            return written  # no pyarrow: CSV only
+        os.replace(tmp, out / f"{stem}.parquet")
         written.append(out / f"{stem}.parquet")
-    except ImportError:
-        pass  # no pyarrow: CSV only
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise TableWriteError(f"cannot write the results table in {str(out)!r} ({exc.strerror or exc}); "
+                              "finished runs are kept in their folders: free space and run the same "
+                              "command to resume") from None
     return written
