@@ -212,7 +212,7 @@ def cases(a: argparse.Namespace) -> list[tuple[int, str, str, str, int]]:
                     if seed != a.seeds[0] and not seed_matters(size, head, drivers):
                         continue
                     for ctl in a.controllers:
-                        if ctl == "deep_lcc" and size > 10:
+                        if ctl == "deep_lcc" and (size > 10 or (a.quick and head != "brake")):
                             continue
                         out.append((size, head, drivers, ctl, seed))
     return out
@@ -221,7 +221,8 @@ def cases(a: argparse.Namespace) -> list[tuple[int, str, str, str, int]]:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0], epilog=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--quick", action="store_true", help="10 vehicles, heads paper/brake/urban, homogeneous, seed 1, 60 s")
+    p.add_argument("--quick", action="store_true",
+                   help="10 vehicles, heads paper/brake/urban, homogeneous, seed 1, 40 s; deep_lcc on the brake only")
     p.add_argument("--sizes", type=int, nargs="+", default=[10, 50])
     p.add_argument("--heads", nargs="+", default=list(HEADS), choices=HEADS)
     p.add_argument("--drivers", nargs="+", default=list(DRIVERS), choices=DRIVERS)
@@ -235,7 +236,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--table-only", action="store_true")
     a = p.parse_args(argv)
     if a.quick:
-        a.sizes, a.heads, a.drivers, a.seeds, a.duration = [10], ["paper", "brake", "urban"], ["homog"], [1], 60.0
+        a.sizes, a.heads, a.drivers, a.seeds, a.duration = [10], ["paper", "brake", "urban"], ["homog"], [1], 40.0
         a.root = a.root.parent / (a.root.name + "_quick")
     if not a.table_only:
         todo = cases(a)

@@ -1,14 +1,17 @@
 """Controller ``none``: CAV slots are driven by SUMO's car IDM (0 % control)."""
 from __future__ import annotations
 
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Literal
 
 from koopsumo.control.base import Observation, ZeroTimingMixin
 from koopsumo.control.settings import ControllerSettings, parse_settings
 
 
 class NoSettings(ControllerSettings):
-    """``none`` takes no parameters."""
+    """``none`` takes no parameters but the shared ``preset`` (so one sweep can set
+    ``controller.params.preset`` for every controller); it changes nothing here."""
+
+    preset: Literal["default", "paper"] = "default"
 
 
 class NoControl(ZeroTimingMixin):

@@ -3,7 +3,7 @@
 # penetration sweep's runs: same scenario, same run folder when runs_dir is shared).
 name: communication
 base: ../large.yaml
-set: {outputs.fcd: false, outputs.plots: false, controller.type: adapkooppc}
+set: {outputs.fcd: false, outputs.plots: false, controller.type: adapkooppc, controller.params.preset: paper}
 cases:
   - {label: full}                       # default communication: full
   - {label: follower_only, controller.params.communication: follower_only}

@@ -3,7 +3,7 @@
 # communication. The seed changes the random arrangement.
 name: penetration
 base: ../large.yaml
-set: {outputs.fcd: false, outputs.plots: false}
+set: {outputs.fcd: false, outputs.plots: false, controller.params.preset: paper}
 cases:
   - {label: p00, vehicles.penetration: 0.0, controller.type: none}
   - {label: p10, vehicles.penetration: 0.1, controller.type: adapkooppc}

@@ -6,6 +6,7 @@ base: ../large.yaml
 set:
   outputs.fcd: false
   outputs.plots: false
+  controller.params.preset: paper
   head: {type: trace, file: traces/openacc_platoon3_leader.csv}
 cases:
   - {label: p00, vehicles.penetration: 0.0, controller.type: none}

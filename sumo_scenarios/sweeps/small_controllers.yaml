@@ -4,7 +4,7 @@
 #   python -m koopsumo.sweep sumo_scenarios/sweeps/small_controllers.yaml
 name: small_controllers
 base: ../small.yaml
-set: {outputs.fcd: false, outputs.plots: false}
+set: {outputs.fcd: false, outputs.plots: false, controller.params.preset: paper}
 cases:
   - {label: none, controller.type: none}
   - {label: basic_mpc, controller.type: basic_mpc}

@@ -3,7 +3,7 @@
 # so waves grow along the uncontrolled platoon instead of being carried.
 name: unstable_band
 base: ../large.yaml
-set: {outputs.fcd: false, outputs.plots: false, head.omega: 0.1}
+set: {outputs.fcd: false, outputs.plots: false, head.omega: 0.1, controller.params.preset: paper}
 cases:
   - {label: p00, vehicles.penetration: 0.0, controller.type: none}
   - {label: p10, vehicles.penetration: 0.1, controller.type: adapkooppc}

@@ -17,11 +17,18 @@ Spacing policy: the reference updates s* with a nominal OVM spacing policy (a mo
 what the CAV wants, not of the HDVs). Here the CAV's policy is the IDM equilibrium gap
 of the scenario's vType for the CAV's own type (car), bumper to bumper: at 25 m/s 41.6 m.
 
+Operating envelope (:mod:`koopsumo.control.envelope`): soft spacing bounds by speed
+(``s - T_lo v >= s0_lo``, ``s - T_hi v <= s0_hi`` from the CAV type's IDM, one slack per
+row), the future head error ``Ef g`` from the head's decaying-acceleration prediction
+(the reference: 0), the safety filter's gap condition at the speeds of the previous
+prediction, stalls counted. ``preset: paper`` restores the reference's hard [20, 150] m
+rows and ``Ef g = 0`` exactly.
+
 Defaults: reference weights (1, 0.5, 0.1), lambda_g = 100, lambda_y = 1e4, u in [-5, 2];
 horizons kept in seconds at dt = 0.12 s: Tini = 8 (0.96 s), N = 21 (2.52 s); T = 1200
 samples (144 s, Distributed-DeeP-LCC's T): g has T - L + 1 = 1172 entries against
-(m + 1 + p) L = 435 Hankel rows in the small scenario. Spacing bounds: the paper's CAV
-gap bounds [20, 150] m (the reference's [5, 40] m belong to its OVM at 15 m/s).
+(m + 1 + p) L = 435 Hankel rows in the small scenario. Spacing bounds of the paper preset: the
+paper's CAV gap bounds [20, 150] m (the reference's [5, 40] m belong to its OVM at 15 m/s).
 Measured on the small scenario (seed 7): the input Hankel ``[U; E]`` has full row rank
 87/87 (persistently exciting); the full ``[U; E; Y]`` has numerical rank 324/435 (an
 LTI platoon of order 20 would give 87 + 20 = 107; IDM's nonlinearity adds the rest).
