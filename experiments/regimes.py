@@ -170,8 +170,8 @@ def collect(root: Path) -> pd.DataFrame:
 
 def table(df: pd.DataFrame) -> pd.DataFrame:
     key = ["size", "head", "drivers", "seed"]
-    base = df[df["controller"] == "none"].set_index(key)[["v_std", "h_std", "fuel_l"]]
-    d = df.join(base, on=key, rsuffix="_none")
+    base = df[df["controller"] == "none"][key + ["v_std", "h_std", "fuel_l"]]
+    d = df.merge(base, on=key, how="left", suffixes=("", "_none"))
     for q in ("v_std", "h_std", "fuel_l"):
         d[f"d_{q}"] = 100.0 * (d[q] / d[f"{q}_none"] - 1.0)
     g = d.groupby(["size", "head", "drivers", "controller"], sort=False)

@@ -35,8 +35,12 @@ def build_parser() -> argparse.ArgumentParser:
 def summary_line(m: dict) -> str:
     ctrl = m.get("controller_ms", {}).get("total", {})
     rtf = m.get("real_time_factor")
+    kinds = ", ".join(f"{k} {m[f'safety_{k}']}" for k in ("gap_cap", "braking_cap", "emergency", "standstill_clip")
+                      if m.get(f"safety_{k}"))
     return (f"v_std {m['v_std']:.3f} m/s | h_std {m['h_std']:.3f} m | collisions {m['collisions']} | "
-            f"safety interventions {m['safety_interventions']} | solver failures {m.get('solver_failures', 0)} | "
+            f"safety interventions {m['safety_interventions']}{f' ({kinds})' if kinds else ''} | "
+            f"{'STALLS ' + str(m['stalls']) + ' | ' if m.get('stalls') else ''}"
+            f"solver failures {m.get('solver_failures', 0)} | "
             f"controller {ctrl.get('median', 0):.2f} ms median, {ctrl.get('p99', 0):.2f} ms p99 | "
             f"wall {m['wall_s']:.1f} s | real-time factor {rtf:.0f}x")
 
@@ -69,6 +73,9 @@ def main(argv: list[str] | None = None) -> int:
               f"{m.get('nonfinite_observations', 0)} non-finite observations, "
               f"{m.get('nonfinite_commands', 0)} non-finite commands (first: {m.get('controller_first_error')})",
               file=sys.stderr)
+    if m.get("stalls"):
+        print(f"warning: {m['stalls']} stall(s): a controlled vehicle stood still for {m.get('stall_time_s', 0):.1f} s "
+              "in all while its leader drove away; the controller failed this run", file=sys.stderr)
     if m.get("partial"):
         print(f"warning: run ended early ({m.get('error')}); outputs are marked partial", file=sys.stderr)
         return 1
