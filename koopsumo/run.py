@@ -46,8 +46,12 @@ def _num(x: object, fmt: str) -> str:
 
 def summary_line(m: dict) -> str:
     ctrl = m.get("controller_ms", {}).get("total", {})
+    kinds = ", ".join(f"{k} {m[f'safety_{k}']}" for k in ("gap_cap", "braking_cap", "emergency", "standstill_clip")
+                      if m.get(f"safety_{k}"))
     return (f"v_std {_num(m.get('v_std'), '.3f')} m/s | h_std {_num(m.get('h_std'), '.3f')} m | "
-            f"collisions {m['collisions']} | safety interventions {m['safety_interventions']} | "
+            f"collisions {m['collisions']} | "
+            f"safety interventions {m['safety_interventions']}{f' ({kinds})' if kinds else ''} | "
+            f"{'STALLS ' + str(m['stalls']) + ' | ' if m.get('stalls') else ''}"
             f"solver failures {m.get('solver_failures', 0)} | "
             f"controller {ctrl.get('median', 0):.2f} ms median, {ctrl.get('p99', 0):.2f} ms p99 | "
             f"wall {m['wall_s']:.1f} s | real-time factor {_num(m.get('real_time_factor'), '.0f')}x")
@@ -61,6 +65,9 @@ def _warn(m: dict) -> None:
               f"{m.get('nonfinite_observations', 0)} non-finite observations, "
               f"{m.get('nonfinite_commands', 0)} non-finite commands (first: {m.get('controller_first_error')})",
               file=sys.stderr)
+    if m.get("stalls"):
+        print(f"warning: {m['stalls']} stall(s): a controlled vehicle stood still for {m.get('stall_time_s', 0):.1f} s "
+              "in all while its leader drove away; the controller failed this run", file=sys.stderr)
 
 
 def main(argv: list[str] | None = None) -> int:
