@@ -24,7 +24,8 @@ import torch
 
 from koopsumo.data.windows import Normalizer
 from koopsumo.models.export import load_model, save_model
-from koopsumo.models.koopnet import VARIANTS, build_model
+from koopsumo.models.koopnet import build_model
+from koopsumo.models.spec import VARIANTS
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -27,7 +27,8 @@ def _histories(n: int, seed: int = 0) -> np.ndarray:
 def export_dir(request, tmp_path_factory):
     from koopsumo.data.windows import Normalizer
     from koopsumo.models.export import save_model
-    from koopsumo.models.koopnet import VARIANTS, build_model
+    from koopsumo.models.koopnet import build_model
+    from koopsumo.models.spec import VARIANTS
 
     torch.manual_seed(1)
     norm = Normalizer(np.array([20.0, 30.0, 0.1, 0.0, 4.6]), np.array([8.0, 15.0, 1.0, 0.5, 1.0]),
@@ -147,7 +148,8 @@ def test_controller_fast_backend_same_commands(tmp_path):
     torch encoder, on a hand-made observation."""
     from koopsumo.data.windows import Normalizer
     from koopsumo.models.export import load_model, save_model
-    from koopsumo.models.koopnet import VARIANTS, build_model
+    from koopsumo.models.koopnet import build_model
+    from koopsumo.models.spec import VARIANTS
     from test_adapkooppc import make_obs
 
     torch.manual_seed(2)

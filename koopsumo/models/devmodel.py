@@ -13,7 +13,8 @@ import torch
 
 from koopsumo.data.windows import Normalizer
 from koopsumo.models.export import save_model
-from koopsumo.models.koopnet import VARIANTS, build_model
+from koopsumo.models.koopnet import build_model
+from koopsumo.models.spec import VARIANTS
 
 
 def main(argv: list[str] | None = None) -> None:

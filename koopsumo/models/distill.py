@@ -16,7 +16,7 @@ window (scaled units, as in training):
 - L_P: mean_f |Phi_f s_student + Gamma_f vl - es_true(T+f)|^2_W, the data itself;
 
 with W (per step and output) = 1 / the teacher's mean squared error there, mean 1
-(:func:`horizon_weights`; ``--uniform`` for W = 1).
+(:func:`horizon_weights`; ``--uniform`` for W = 1); loss ``ld_weight L_D + L_P``.
 
 Same data, normalisation and 7:1:2 split (seed) as the teacher's training config, so
 the test windows are the teacher's; training windows may be more (the teacher labels
@@ -112,7 +112,7 @@ def _val(student, w, norm) -> float:
 
 
 def fit(student, teacher, parts, norm, epochs: int, lr: float, decay: float, batch: int, seed: int,
-        log: list, relative: bool = True) -> None:
+        log: list, relative: bool = True, ld_weight: float = 1.0) -> None:
     """Train the student's encoder; keeps the best validation epoch's weights."""
     torch.manual_seed(seed)
     xw, es_t, vl = to_tensors(parts["train"], norm)
@@ -135,7 +135,7 @@ def fit(student, teacher, parts, norm, epochs: int, lr: float, decay: float, bat
             idx = perm[i:i + batch]
             l_d, l_p = _losses(student, xh[idx], s_t[idx], es_t[idx], vl[idx], phi, gam, w)
             opt.zero_grad(set_to_none=True)
-            (l_d + l_p).backward()
+            (ld_weight * l_d + l_p).backward()
             opt.step()
             sums[0] += float(l_d.detach()) * len(idx)
             sums[1] += float(l_p.detach()) * len(idx)
@@ -152,7 +152,7 @@ def fit(student, teacher, parts, norm, epochs: int, lr: float, decay: float, bat
 
 def distill(teacher_dir: str, config: str, out: str, train_windows: int, epochs: int, lr: float = 2e-3,
             decay: float = 0.9, batch: int = 256, seed: int = 0, width: int = 128, layers: int = 2,
-            relative: bool = True) -> Path:
+            relative: bool = True, ld_weight: float = 1.0) -> Path:
     """Distil ``teacher_dir`` on the data of its training ``config``; export to ``out``."""
     teacher, tcard = load_torch_model(teacher_dir)
     if not teacher.spec.kinematic_rows:
@@ -163,7 +163,7 @@ def distill(teacher_dir: str, config: str, out: str, train_windows: int, epochs:
     student = make_student(teacher, {"d_model": width, "mlp_layers": layers})
     log: list = []
     t0 = time.perf_counter()
-    fit(student, teacher, parts, norm, epochs, lr, decay, batch, seed, log, relative)
+    fit(student, teacher, parts, norm, epochs, lr, decay, batch, seed, log, relative, ld_weight)
     student = student.eval()
     test = parts["test"]
     truth = true_future(test)
@@ -178,6 +178,7 @@ def distill(teacher_dir: str, config: str, out: str, train_windows: int, epochs:
         "training_data": desc,
         "training": {"method": "distillation: L_D (teacher's F-step predictions) + L_P (true F-step "
                                "es), A, B, C frozen", "horizon_weights": "relative" if relative else "uniform",
+                     "loss": f"{ld_weight:g} L_D + L_P",
                      "train_windows": len(parts["train"]), "epochs": epochs,
                      "lr": lr, "lr_decay": decay, "batch_size": batch, "seed": seed, "threads": torch.get_num_threads(),
                      "seconds": time.perf_counter() - t0, "log": log},
@@ -202,11 +203,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--layers", type=int, default=2)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--uniform", action="store_true", help="uniform horizon weights (default: relative)")
+    ap.add_argument("--ld-weight", type=float, default=1.0, help="weight of L_D (teacher) against L_P (data)")
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
     try:
         distill(args.teacher, args.config, args.out, args.train_windows, args.epochs, args.lr,
-                width=args.width, layers=args.layers, relative=not args.uniform)
+                width=args.width, layers=args.layers, relative=not args.uniform, ld_weight=args.ld_weight)
     except KoopsumoError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -50,8 +50,7 @@ from koopsumo.models.baselines import LstmEncDec, MlpPredictor
 from koopsumo.models.blocks import (AttentionLayer, CharacteristicExtraction, ExplicitStateEncoder,
                                     GluFusion, InputTemporalEmbedding, ScenarioRecognition, WindowMlp)
 from koopsumo.models.layout import encoder_layout
-from koopsumo.models.spec import (ES_INDEX, KINEMATIC_NOTE, STATE_INCLUSIVE_NOTE, VARIANTS,  # noqa: F401
-                                  ModelSpec, kinematic_rows)
+from koopsumo.models.spec import ES_INDEX, ModelSpec, kinematic_rows
 
 
 class RowFixedLinear(nn.Module):

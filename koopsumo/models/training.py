@@ -28,7 +28,8 @@ from koopsumo.data.windows import Normalizer, Windows, build_windows, cap_window
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.models.config import RunConfig
 from koopsumo.models.export import load_torch_model, save_model
-from koopsumo.models.koopnet import KINEMATIC_NOTE, STATE_INCLUSIVE_NOTE, VARIANTS, build_model
+from koopsumo.models.koopnet import build_model
+from koopsumo.models.spec import KINEMATIC_NOTE, STATE_INCLUSIVE_NOTE, VARIANTS
 from koopsumo.models.metrics import predict_physical, table_row, to_tensors, true_future
 
 
