@@ -75,7 +75,14 @@ def test_report_is_self_contained_and_has_every_section(folders, tmp_path):
     sw = pd.read_csv(tmp_path / "r" / "report_sweep_sweep.csv")
     assert set(sw["label"]) == {"none", "lti"} and (sw["n"] == 2).all()
     assert {"v_std_mean", "v_std_std", "v_std_delta_pct", "net_fuel_g_per_vkm_mean"} <= set(sw.columns)
-    assert sw.loc[sw["label"] == "none", "v_std_delta_pct"].abs().max() < 100  # none vs its own mean
+    # paired by seed: each lti run against the mean of the none runs of its own seed
+    res = pd.read_csv(folders["sweep"] / "results.csv")
+    ref = res[res["label"] == "none"].groupby("seed")["v_std"].mean()
+    lti = res[(res["label"] == "lti") & (res["vehicles.penetration"] == 0.25)]
+    want = ((lti["v_std"].to_numpy() - ref[lti["seed"]].to_numpy()) / ref[lti["seed"]].to_numpy() * 100)
+    got = sw[(sw["label"] == "lti") & (sw["vehicles.penetration"] == 0.25)].iloc[0]
+    assert got["v_std_delta_pct"] == pytest.approx(want.mean(), abs=1e-3)
+    assert got["v_std_delta_pct_std"] == pytest.approx(want.std(ddof=1), abs=1e-3)
 
 
 @pytest.mark.skipif(CHROMIUM is None, reason=NO_BROWSER)

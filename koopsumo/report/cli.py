@@ -84,8 +84,9 @@ def sweep_section(sweep_dir: Path, csv_path: Path) -> str:
     _write(csv_path, tab.to_csv(index=False, float_format="%.6g"))
     keys = [group] + ([share] if share else [])
     parts = [f"<h2>Sweep {esc(name)}</h2><p class=\"note\">{len(df)} finished runs; mean ± std over the runs "
-             f"of each {esc(group)}{' and ' + esc(share) if share else ''} (seeds); change of the mean against "
-             f"the baseline case <b>none</b> where present. Table as CSV: {esc(csv_path.name)}.</p>",
+             f"of each {esc(group)}{' and ' + esc(share) if share else ''} (seeds); below it, the change against "
+             f"the baseline case <b>none</b> where present (paired: each run against the baseline run of its own "
+             f"seed; mean ± std over the seeds). Table as CSV: {esc(csv_path.name)}.</p>",
              sweep_html(tab, keys, list(SWEEP_METRICS))]
     if share is not None:
         parts += ["<h3>Metrics against CAV share (mean, band: min-max over seeds)</h3>",

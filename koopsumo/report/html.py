@@ -102,7 +102,9 @@ def sweep_html(tab: pd.DataFrame, keys: list[str], metrics: list[tuple[str, str]
         for m, _ in mets:
             d = r.get(f"{m}_delta_pct")
             d = float(d) if d is not None and pd.notna(d) else None
-            extra = f'<br><span class="{_delta_class(m, d)}">{d:+.1f} %</span>' if d is not None else ""
+            dsd = r.get(f"{m}_delta_pct_std")
+            spread = f" ± {float(dsd):.1f}" if dsd is not None and pd.notna(dsd) else ""
+            extra = f'<br><span class="{_delta_class(m, d)}">{d:+.1f}{spread} %</span>' if d is not None else ""
             sd = r[f"{m}_std"]
             cells.append(f"<td>{fmt(r[f'{m}_mean'])}{' ± ' + fmt(sd) if pd.notna(sd) else ''}{extra}</td>")
         key_cells = "".join(f'<td class="l">{fmt(r[k])}</td>' for k in keys)

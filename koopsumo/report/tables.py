@@ -104,19 +104,34 @@ def baseline_group(df: pd.DataFrame, group: str) -> str | None:
 
 def sweep_table(df: pd.DataFrame, share: str | None, group: str) -> pd.DataFrame:
     """Per (group, share): n, and mean / std / min / max of each metric over the runs
-    (seeds), with ``<metric>_delta_pct`` = mean against the baseline group's mean."""
+    (seeds). ``<metric>_delta_pct`` (and ``_delta_pct_std``): the change against the
+    baseline group, paired by seed where the table has a ``seed`` column (each run
+    against the baseline runs of its own seed, then mean and std over the runs), else
+    the group mean against the baseline mean."""
     keys = [group] + ([share] if share else [])
     mets = [m for m, _ in SWEEP_METRICS if m in df]
-    num = df[keys + mets].copy()
+    extra = ["seed"] if "seed" in df and "seed" not in keys else []
+    num = df[keys + extra + mets].copy()
     for m in mets:
         num[m] = pd.to_numeric(num[m], errors="coerce")
     agg = num.groupby(keys, sort=False)[mets].agg(["mean", "std", "min", "max"])
     agg.columns = [f"{m}_{s}" for m, s in agg.columns]
     agg.insert(0, "n", num.groupby(keys, sort=False).size())
     base = baseline_group(df, group)
-    if base is not None:
-        bmean = num[num[group].astype(str) == base][mets].mean()
-        for m in mets:
-            b = bmean[m]
-            agg[f"{m}_delta_pct"] = ((agg[f"{m}_mean"] - b) / abs(b) * 100.0) if b and np.isfinite(b) else np.nan
+    if base is None:
+        return agg.reset_index()
+    is_base = num[group].astype(str) == base
+    if extra:
+        ref = num[is_base].groupby("seed")[mets].mean().reindex(num["seed"]).to_numpy()
+    else:
+        ref = np.tile(num.loc[is_base, mets].mean().to_numpy(), (len(num), 1))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rel = pd.DataFrame((num[mets].to_numpy(float) - ref) / np.abs(ref) * 100.0, columns=mets, index=num.index)
+    rel = rel.replace([np.inf, -np.inf], np.nan)
+    for k in keys:
+        rel[k] = num[k]
+    d = rel.groupby(keys, sort=False)[mets].agg(["mean", "std"])
+    for m in mets:
+        agg[f"{m}_delta_pct"] = d[(m, "mean")]
+        agg[f"{m}_delta_pct_std"] = d[(m, "std")]
     return agg.reset_index()
