@@ -21,7 +21,11 @@ SRC[metrics]=koopsumo/metrics.py;                 TESTS[metrics]="tests/test_met
 SRC[safety]=koopsumo/control/safety.py;           TESTS[safety]="tests/test_safety_filter.py"
 SRC[mpc]=koopsumo/predictor/mpc_problem.py;       TESTS[mpc]="tests/test_predictor_qp.py"
 SRC[condensed]=koopsumo/predictor/condensed.py;   TESTS[condensed]="tests/test_predictor.py"
-ORDER=(metrics safety mpc condensed)
+SRC[config]="koopsumo/config/vtypes.py koopsumo/config/sections.py"
+TESTS[config]="tests/test_config_bounds.py tests/test_config.py"
+SRC[baselines]="koopsumo/control/deep_lcc/core.py koopsumo/predictor/lcc.py"
+TESTS[baselines]="tests/test_baselines_deep_lcc.py tests/test_baselines_models.py"
+ORDER=(metrics safety mpc condensed config baselines)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${ORDER[@]}")
 min=${MUTATION_MIN_SCORE:-0}
@@ -29,16 +33,20 @@ status=0
 for t in "${targets[@]}"; do
   src=${SRC[$t]:-}; tests=${TESTS[$t]:-}
   if [ -z "$src" ]; then echo "error: unknown target '$t'; allowed: ${ORDER[*]}" >&2; exit 2; fi
-  if [ ! -f "$src" ]; then echo "$t: skipped ($src does not exist)"; continue; fi
+  missing=""; for f in $src; do [ -f "$f" ] || missing="$missing $f"; done
+  if [ -n "$missing" ]; then echo "$t: skipped (missing:$missing)"; continue; fi
   work=$(mktemp -d /tmp/koopsumo-mutation-XXXXXX)
   cp -r koopsumo tests pyproject.toml "$work"/
   [ -d sumo_scenarios ] && cp -r sumo_scenarios "$work"/
   [ -d trained_models ] && cp -r trained_models "$work"/
   tests_toml=$(printf '"%s", ' $tests)
+  src_toml=$(printf '"%s", ' $src)
   cat >> "$work/pyproject.toml" <<TOML
 
 [tool.mutmut]
-source_paths = ["$src"]
+source_paths = [${src_toml%, }]
+# the rest of the package (and the data the tests read) beside the mutated files
+also_copy = ["koopsumo", "sumo_scenarios", "trained_models"]
 pytest_add_cli_args_test_selection = [${tests_toml%, }]
 pytest_add_cli_args = ["-p", "no:cacheprovider", "-q"]
 TOML

@@ -59,7 +59,9 @@ def test_sumocfg_with_late_begin_runs_as_under_sumo(tmp_path):
     assert res.returncode == 0, res.stderr
     m = json.loads((tmp_path / "out" / "metrics.json").read_text())
     assert m["partial"] is False
-    assert m.get("t_begin", 25200.0) == pytest.approx(25200.0)
+    # the run simulated the config's own time window, 07:00 to 07:01 (begin 25200 s)
+    t = [float(line.split(",", 1)[0]) for line in (tmp_path / "out" / "trajectories.csv").read_text().splitlines()[1:]]
+    assert t and 25200.0 < min(t) and max(t) <= 25260.0 + 1e-6, (min(t, default=None), max(t, default=None))
 
 
 def test_clock_time_begin_runs(tmp_path):
