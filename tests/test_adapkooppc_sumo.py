@@ -69,14 +69,34 @@ def run_loop(params: dict, duration: float = 20.0) -> tuple[AdapKoopPC, np.ndarr
         return c, np.array(speeds), sim.collisions
 
 
+def uncontrolled_speeds(duration: float) -> np.ndarray:
+    """Speeds after 4.8 s of the same scenario with every vehicle on SUMO's IDM."""
+    import tempfile
+
+    from koopsumo.sim.session import SumoSession
+
+    sc = load_scenario(SMALL, [f"duration={duration}"])
+    speeds = []
+    with tempfile.TemporaryDirectory() as tmp, SumoSession(sc, Path(tmp)) as sim:
+        for _ in range(sim.n_steps):
+            obs = sim.observe()
+            sim.step()
+            if obs.t >= 4.8:
+                speeds.append(obs.speed.copy())
+    return np.array(speeds)
+
+
 @pytest.mark.slow
 def test_linear_idm_closed_loop_damps_the_wave():
     c, v, collisions = run_loop({}, duration=40.0)
     assert collisions == 0
     assert c.summary()["solver_failures"] == 0
-    # the first CAV (index 1) and the tail oscillate clearly less than the head
-    assert v[:, 1].std() < 0.9 * v[:, 0].std()
-    assert v[:, -1].std() < 0.7 * v[:, 0].std()
+    # against the same platoon without control (in which the first CAV's slot swings
+    # 0.90 and the tail 0.51 of the head's std): the first CAV (index 1) and the tail
+    # oscillate clearly less than they do there
+    v_none = uncontrolled_speeds(duration=40.0)
+    assert v[:, 1].std() < 0.85 * v_none[:, 1].std()
+    assert v[:, -1].std() < 0.75 * v_none[:, -1].std()
 
 
 @pytest.mark.slow
