@@ -19,7 +19,7 @@ PY=${PYTHON:-$ROOT/.venv/bin/python}
 declare -A SRC TESTS
 SRC[metrics]=koopsumo/metrics.py;                 TESTS[metrics]="tests/test_metrics_known.py"
 SRC[safety]=koopsumo/control/safety.py;           TESTS[safety]="tests/test_safety_filter.py"
-SRC[mpc]=koopsumo/predictor/mpc_problem.py;       TESTS[mpc]="tests/test_predictor_qp.py"
+SRC[mpc]=koopsumo/predictor/mpc_problem.py;       TESTS[mpc]="tests/test_predictor_qp.py tests/test_mpc_problem_layout.py"
 SRC[condensed]=koopsumo/predictor/condensed.py;   TESTS[condensed]="tests/test_predictor.py"
 SRC[config]="koopsumo/config/vtypes.py koopsumo/config/sections.py"
 TESTS[config]="tests/test_config_bounds.py tests/test_config.py"

@@ -3,6 +3,7 @@ their parameter checks and DeeP-LCC's SUMO data collection."""
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from koopsumo.config import load_scenario
@@ -42,6 +43,13 @@ def test_baseline_runs_small_scenario_without_collisions(name, small_yaml, tmp_p
     assert m["max_abs_accel"] < 3.0
     assert 0.0 < m["v_std"] < 3.0
     assert m["controller_ms"]["total"]["median"] > 0.0
+    # the controller drove the CAVs (``none``, which passes every threshold above, does
+    # not): a command on every CAV step, applied as given apart from safety-filter steps.
+    # What tells each controller apart from none and from trivial policies in closed
+    # loop: tests/test_baselines_closed_loop.py.
+    cav = pd.read_csv(tmp_path / name / "trajectories.csv").query("role == 'cav'")
+    assert cav.command.notna().all()
+    assert np.isclose(cav.command, cav.applied).mean() > 0.95
     if name == "deep_lcc":
         r = m["hankel_rank"]
         assert r["inputs"] == r["inputs_rows"]  # persistently exciting data
