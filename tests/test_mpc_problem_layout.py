@@ -102,3 +102,32 @@ def test_jerks_are_time_major() -> None:
     assert U.shape == (N, prob.pred.G)
     assert U[2, 1] == 2 * prob.pred.G + 1 and U[0, 0] == 0
     np.testing.assert_array_equal(prob.slacks(x), x[prob.nu:])
+
+
+def _first_jerk(weights: MpcWeights) -> tuple[float, float]:
+    """One CAV 21 m behind a leader at 20 m/s, itself at 25 m/s, reference 26 m/s:
+    tracking asks to speed up, the gap bound (20 m, reached after 2 steps if nothing is
+    done: 21 - 2 x 0.12 x 5 = 19.8 m) asks to brake. Returns (first jerk, largest slack)."""
+    from koopsumo.predictor.qp import make_qp
+
+    z = np.zeros((1, 1))
+    pred = CondensedPredictor(("cav",), z, z, np.zeros((3, 1)), DT, N)
+    prob = MpcProblem(pred, weights, MpcBounds(h_min=20.0, h_max=150.0, a_min=-6.0, a_max=6.0,
+                                               u_min=-6.0, u_max=6.0))
+    free = pred.free_response(np.array([[21.0, 25.0, 0.0]]), np.zeros((0, 1)), 20.0)
+    q, l, u = prob.vectors(free, np.array([26.0]), *prob.state_bounds(np.array([150.0])))
+    qp = make_qp("osqp")
+    qp.setup(prob.P, q, prob.A, l, u)
+    res = qp.solve()
+    assert res.ok, res.status
+    return float(prob.jerks(res.x)[0, 0]), float(np.abs(prob.slacks(res.x)).max())
+
+
+def test_default_slack_penalty_makes_the_gap_bound_win_over_tracking() -> None:
+    """Issue #19: the slack weight times 1e-8 (soft constraints effectively off) went
+    unnoticed. With the default penalty the CAV brakes at once (jerk at its bound);
+    with a negligible one it follows the reference and speeds up into the gap."""
+    jerk, slack = _first_jerk(MpcWeights())
+    assert jerk < -5.0, jerk
+    off_jerk, off_slack = _first_jerk(MpcWeights(slack=MpcWeights().slack * 1e-8))
+    assert off_jerk > 0.0 and off_slack > slack, (off_jerk, off_slack, slack)
