@@ -127,7 +127,12 @@ def test_default_slack_penalty_makes_the_gap_bound_win_over_tracking() -> None:
     """Issue #19: the slack weight times 1e-8 (soft constraints effectively off) went
     unnoticed. With the default penalty the CAV brakes at once (jerk at its bound);
     with a negligible one it follows the reference and speeds up into the gap."""
+    from koopsumo.control.adapkooppc.settings import AdapKoopPCSettings
+    from koopsumo.control.basic_mpc import BasicMpcSettings
+
     jerk, slack = _first_jerk(MpcWeights())
     assert jerk < -5.0, jerk
+    for default in (BasicMpcSettings().slack, AdapKoopPCSettings().slack_weight):  # the controllers' defaults
+        assert _first_jerk(MpcWeights(slack=default))[0] < -5.0, default
     off_jerk, off_slack = _first_jerk(MpcWeights(slack=MpcWeights().slack * 1e-8))
     assert off_jerk > 0.0 and off_slack > slack, (off_jerk, off_slack, slack)
