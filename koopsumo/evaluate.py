@@ -3,7 +3,10 @@
 Paper Table 2 (velocity and gap RMSE at 0.6 / 1.2 / 1.8 s and the 15-step average)
 for every model on the same windows, plus constant-speed and calibrated-IDM rows.
 TYPE is sumo / events (events parquet), highd (folder) or field (CSV, folder; several
-paths separated by commas). Errors: one line, exit status 2.
+paths separated by commas). Prints how many rows, pieces and windows were kept and
+dropped and why. Defaults: stride 2 (as the project's field evaluation), every window
+of the split (``--max-windows N`` takes a seeded random subset and says so). Errors:
+one line, exit status 2.
 """
 from __future__ import annotations
 
@@ -21,33 +24,45 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--models-dir", default="trained_models")
     ap.add_argument("--split", default="test", choices=["test", "val", "all"])
     ap.add_argument("--split-seed", type=int, default=0)
-    ap.add_argument("--stride", type=int, default=6, help="steps between window starts")
-    ap.add_argument("--max-windows", type=int, default=8000)
+    ap.add_argument("--stride", type=int, default=2, help="steps between window starts (default 2)")
+    ap.add_argument("--max-windows", type=int, default=None,
+                    help="evaluate a seeded random subset of at most this many windows (default: all)")
     ap.add_argument("--calib-windows", type=int, default=4000, help="training windows for the IDM fit")
+    ap.add_argument("--calibrate-on", default=None, metavar="TYPE:PATH",
+                    help="also an IDM calibrated on this other data set's training split (transfer row)")
     ap.add_argument("--out", required=True, help="output folder (table2.csv, per_step.csv, plots)")
     ap.add_argument("--no-plots", action="store_true")
     args = ap.parse_args(argv)
     try:
         import torch
 
-        from koopsumo.models.evaluation import evaluate, find_models, format_table
+        from koopsumo.models.evaluation import check_eval_args, evaluate, find_models, format_table
 
+        check_eval_args(args.split, args.split_seed, args.stride, args.max_windows, args.calib_windows)
         torch.set_num_threads(1)  # see TrainConfig.threads
-        if ":" not in args.data:
-            raise KoopsumoError(f"--data {args.data!r}: expected TYPE:PATH with TYPE sumo, events, highd or field")
-        kind, raw = args.data.split(":", 1)
-        paths = raw.split(",")
-        path = paths[0] if len(paths) == 1 else paths
+        kind, path = _data_arg("--data", args.data)
+        calib = _data_arg("--calibrate-on", args.calibrate_on) if args.calibrate_on else None
         models = [Path(m) for m in args.models] if args.models else find_models(args.models_dir)
         table = evaluate(models, kind, path, args.out, split=args.split, split_seed=args.split_seed,
                          stride=args.stride, max_windows=args.max_windows,
-                         calib_windows=args.calib_windows, plots=not args.no_plots)
+                         calib_windows=args.calib_windows, plots=not args.no_plots,
+                         calibrate_on=calib, echo=print)
         print(format_table(table))
         print(f"wrote {args.out}/table2.csv")
     except KoopsumoError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     return 0
+
+
+def _data_arg(flag: str, value: str) -> tuple[str, str | list[str]]:
+    from koopsumo.data.sources import SOURCES
+
+    kind, sep, raw = value.partition(":")
+    if not sep or kind not in SOURCES or not raw:
+        raise KoopsumoError(f"{flag} {value!r}: expected TYPE:PATH with TYPE one of {', '.join(SOURCES)}")
+    paths = raw.split(",")
+    return kind, paths[0] if len(paths) == 1 else paths
 
 
 if __name__ == "__main__":

@@ -15,6 +15,11 @@ Cleaning, in this order (choices stated so that results can be reproduced):
 4. Contiguous valid runs of at least ``min_duration_s`` (10 s) are resampled from
    10 Hz to ``dt`` = 0.12 s by linear interpolation (speeds, gap, acceleration).
 5. Missing lengths are filled with 4.6 m (a car; OpenACC gives none), class "car".
+
+What was kept and dropped (rows per reason, pieces) goes to ``events.attrs["report"]``;
+which pieces belong together (one pair, or pairs that share a vehicle) goes to
+``events.attrs["groups"]`` (:mod:`koopsumo.data.groups`), so that splits keep them in
+one split.
 """
 from __future__ import annotations
 
@@ -25,10 +30,13 @@ import pandas as pd
 
 from koopsumo import DT
 from koopsumo.data.events import DEFAULT_CAR_LENGTH_M, contiguous_runs, resample_series, validate_events
+from koopsumo.data.groups import field_groups
 from koopsumo.errors import DataError
 
 FIELD_COLUMNS = ("pair_id", "t", "follower_speed", "follower_accel", "gap", "leader_speed",
                  "follower_length", "leader_length")
+#: why a source row is dropped (keys of the report), checked in this order
+DROP_REASONS = ("pair_has_negative_gap", "missing_value", "gap_le_0.5m", "not_following", "run_too_short")
 
 
 def _csv_files(path: Path) -> list[Path]:
@@ -57,9 +65,11 @@ def read_field_csv(path: str | Path | list[str | Path], dt: float = DT, max_gap_
         events DataFrame (see :mod:`koopsumo.data.events`), event_id ``field:<pair>:<k>``.
     """
     paths = path if isinstance(path, list) else [path]
-    frames = []
+    frames, index_files = [], []
     for p in paths:
-        for f in _csv_files(Path(p)):
+        files = _csv_files(Path(p))
+        index_files += [f.parent / "pairs_index.csv" for f in files if (f.parent / "pairs_index.csv").is_file()]
+        for f in files:
             try:
                 df = pd.read_csv(f, nrows=max_rows, dtype={"pair_id": str})
             except (OSError, ValueError, pd.errors.ParserError) as exc:
@@ -69,41 +79,55 @@ def read_field_csv(path: str | Path | list[str | Path], dt: float = DT, max_gap_
                 raise DataError(f"field data: {f} lacks columns {missing}; required: {list(FIELD_COLUMNS)}")
             frames.append(df)
     raw = pd.concat(frames, ignore_index=True)
-    out = [ev for pid, g in raw.groupby("pair_id", sort=False)
-           for ev in _pair_events(str(pid), g, dt, max_gap_m, max_time_gap_s, min_duration_s, default_length_m)]
+    report = {"rows_read": int(len(raw)), "pairs_read": int(raw["pair_id"].nunique()),
+              "rows_dropped": {r: 0 for r in DROP_REASONS}, "rows_kept": 0, "pieces_kept": 0}
+    out = []
+    for pid, g in raw.groupby("pair_id", sort=False):
+        out += _pair_events(str(pid), g, dt, max_gap_m, max_time_gap_s, min_duration_s, default_length_m, report)
+    report["pairs_kept"] = len({e["event_id"].iloc[0].rsplit(":", 1)[0] for e in out})
     if not out:
         cols = ["event_id", "t", "v", "a", "h", "v_leader", "length", "leader_length", "vtype", "leader_vtype"]
-        return pd.DataFrame({c: pd.Series(dtype=object if c in ("event_id", "vtype", "leader_vtype") else float)
-                             for c in cols})
-    return validate_events(pd.concat(out, ignore_index=True), where="field data")
+        ev = pd.DataFrame({c: pd.Series(dtype=object if c in ("event_id", "vtype", "leader_vtype") else float)
+                           for c in cols})
+    else:
+        ev = validate_events(pd.concat(out, ignore_index=True), where="field data")
+    ev.attrs["report"] = report
+    ev.attrs["groups"] = field_groups(list(pd.unique(ev["event_id"])), index_files)
+    return ev
 
 
 def _pair_events(pid: str, g: pd.DataFrame, dt: float, max_gap_m: float, max_time_gap_s: float,
-                 min_duration_s: float, default_length_m: float) -> list[pd.DataFrame]:
+                 min_duration_s: float, default_length_m: float, report: dict) -> list[pd.DataFrame]:
     g = g.sort_values("t")
     num = {c: pd.to_numeric(g[c], errors="coerce").to_numpy(np.float64)
            for c in FIELD_COLUMNS if c != "pair_id"}
-    if np.any(num["gap"] < 0):
-        return []
+    drop = report["rows_dropped"]
     t = num["t"]
-    if len(t) < 3:
+    if np.any(num["gap"] < 0) or len(t) < 3:
+        drop["pair_has_negative_gap" if np.any(num["gap"] < 0) else "run_too_short"] += len(t)
         return []
-    step = float(np.median(np.diff(t)))
+    step = float(np.nanmedian(np.diff(t)))
     ok = np.all(np.isfinite(np.stack([num[c] for c in ("t", "follower_speed", "follower_accel",
                                                         "gap", "leader_speed")])), axis=0)
+    drop["missing_value"] += int((~ok).sum())
     v, h = num["follower_speed"], num["gap"]
     with np.errstate(invalid="ignore"):
-        ok &= (h > 0.5) & (h < max_gap_m) & (h / np.maximum(v, 2.5) < max_time_gap_s)
+        close = ok & ~(h > 0.5)
+        far = ok & ~close & ~((h < max_gap_m) & (h / np.maximum(v, 2.5) < max_time_gap_s))
+    drop["gap_le_0.5m"] += int(close.sum())
+    drop["not_following"] += int(far.sum())
+    ok &= ~close & ~far
     # a time jump splits the series: mark the sample after the jump as a run start
     jump = np.concatenate([[False], np.diff(t) > 1.5 * step])
     seg_id = np.cumsum(jump)
     lengths = {c: num[c] for c in ("follower_length", "leader_length")}
     events = []
-    k = 0
+    k = kept = 0
     for sid in np.unique(seg_id):
         idx = np.flatnonzero(seg_id == sid)
         for i, j in contiguous_runs(ok[idx], max(2, int(np.ceil(min_duration_s / step)))):
             sel = idx[i:j]
+            kept += len(sel)
             tt, vals = resample_series(t[sel], {"v": v[sel], "a": num["follower_accel"][sel], "h": h[sel],
                                                 "v_leader": num["leader_speed"][sel]}, dt)
             lf = _fill_length(lengths["follower_length"][sel], default_length_m)
@@ -113,6 +137,9 @@ def _pair_events(pid: str, g: pd.DataFrame, dt: float, max_gap_m: float, max_tim
                                         "length": np.full(n, lf), "leader_length": np.full(n, ll),
                                         "vtype": "car", "leader_vtype": "car"}))
             k += 1
+    drop["run_too_short"] += int(ok.sum()) - kept
+    report["rows_kept"] += kept
+    report["pieces_kept"] += len(events)
     return events
 
 

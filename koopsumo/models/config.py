@@ -29,9 +29,10 @@ class _Strict(BaseModel):
 class DataConfig(_Strict):
     """Where the events come from and how they are windowed."""
 
-    type: Literal["sumo", "events", "highd", "field"]
+    type: Literal["sumo", "events", "highd", "field", "mix"]
     """sumo/events: an events parquet/csv (koopsumo.data.events); highd: a HighD data
-    folder; field: a realdata-format CSV, a folder of them, or a list."""
+    folder; field: a realdata-format CSV, a folder of them, or a list; mix: a list of
+    ``TYPE:PATH`` items (koopsumo.data.sources), each data set split on its own."""
     path: str | list[str]
     stride: int = Field(1, ge=1)
     """step between window starts inside an event [steps]."""
@@ -97,6 +98,12 @@ def _resolve(base: Path, p: str) -> str:
     return str(q if q.is_absolute() else (base / q).resolve())
 
 
+def _resolve_item(base: Path, item: str) -> str:
+    """A mix item ``TYPE:PATH[,PATH...]``: resolve each path, keep the type."""
+    kind, sep, raw = item.partition(":")
+    return f"{kind}:" + ",".join(_resolve(base, p) for p in raw.split(",")) if sep else item
+
+
 def load_run_config(path: str | Path, overrides: dict[str, Any] | None = None) -> RunConfig:
     """Read and validate a training YAML; resolve paths against its folder."""
     path = Path(path)
@@ -122,7 +129,8 @@ def load_run_config(path: str | Path, overrides: dict[str, Any] | None = None) -
         raise ConfigError(f"training config {path}: {loc}: {err['msg']}") from exc
     base = path.parent.resolve()
     d = cfg.data
-    d.path = [_resolve(base, p) for p in d.path] if isinstance(d.path, list) else _resolve(base, d.path)
+    res = _resolve_item if d.type == "mix" else _resolve
+    d.path = [res(base, p) for p in d.path] if isinstance(d.path, list) else res(base, d.path)
     cfg.out_dir = _resolve(base, cfg.out_dir)
     cfg.work_dir = _resolve(base, cfg.work_dir) if cfg.work_dir else str(Path(cfg.out_dir).parent / "runs" / "train" / cfg.name)
     if cfg.training.init_from:

@@ -1,9 +1,11 @@
 """Prediction evaluation in the layout of paper Table 2, on one common set of windows.
 
-Every model is evaluated on the SAME windows (P = 31, F = 15): the test split (by
-event, same seed as training) of a data source, or all windows of a field CSV. Two
-reference rows need no network: constant speed, and an IDM calibrated by least
-squares on the 15-step rollout of the TRAINING split of the same source.
+Every model is evaluated on the SAME windows (P = 31, F = 15): the test split of a
+data source (by group, :mod:`koopsumo.data.groups`: a pair's pieces and pairs that
+share a vehicle stay in one split; same seed and path as training), or all windows.
+Reference rows need no network: constant speed, an IDM calibrated by least squares on
+the 15-step rollout of the TRAINING split of the same source, and optionally an IDM
+calibrated on another data set's training split (the transfer row, ``calibrate_on``).
 """
 from __future__ import annotations
 
@@ -15,11 +17,18 @@ import numpy as np
 import pandas as pd
 
 from koopsumo.data.sources import load_events
-from koopsumo.data.windows import Normalizer, Windows, build_windows, cap_windows, split_event_ids, split_windows
+from koopsumo.data.splits import windows_by_split
+from koopsumo.data.windows import Normalizer, Windows, cap_windows
 from koopsumo.errors import DataError
 from koopsumo.models.export import load_torch_model, read_card
 from koopsumo.models.metrics import TABLE_STEPS, predict_physical, rmse_per_step, table_row, true_future
 from koopsumo.models.reference import calibrate_idm, constant_speed, idm_rollout
+
+#: what the avg columns are (printed under the table and stored in eval.json)
+AVG_NOTE = ("avg = RMSE pooled over all 15 prediction steps (0.12 ... 1.8 s): sqrt of the mean over "
+            "steps and windows of the squared error")
+IN_SAMPLE_NOTE = ("split=all: the models' and the IDM's training split are part of the evaluated windows "
+                  "(in-sample advantage for any model trained or calibrated on these data)")
 
 #: row order of paper Table 2
 PAPER_ORDER = ("MLP", "LSTM", "Koopnet", "N-AdapKoopnet", "N-Koopnet", "S-AdapKoopnet", "AdapKoopnet")
@@ -35,26 +44,53 @@ def find_models(models_dir: str | Path) -> list[Path]:
     return sorted(found, key=lambda p: (order.get(p.name, len(order)), p.name))
 
 
-def eval_windows(data_type: str, path: str | list[str], split: str, split_seed: int, stride: int,
-                 max_windows: int | None, seed: int = 0) -> tuple[Windows, Windows]:
-    """(evaluation windows, training-split windows for IDM calibration)."""
+def check_eval_args(split: str, split_seed: int, stride: int, max_windows: int | None,
+                    calib_windows: int) -> None:
+    """Reject impossible settings with one line naming the value and what is allowed."""
     if split not in ("test", "val", "all"):
         raise DataError(f"split {split!r}; allowed: test, val, all")
-    w = build_windows(load_events(data_type, path), stride=stride)
+    for name, val, lo in (("stride", stride, 1), ("calib-windows", calib_windows, 1), ("split-seed", split_seed, 0)):
+        if not isinstance(val, (int, np.integer)) or val < lo:
+            raise DataError(f"--{name} {val}; allowed: an integer >= {lo}")
+    if max_windows is not None and (not isinstance(max_windows, (int, np.integer)) or max_windows < 1):
+        raise DataError(f"--max-windows {max_windows}; allowed: an integer >= 1 (leave it out for all windows)")
+
+
+def eval_windows(data_type: str, path: str | list[str], split: str, split_seed: int, stride: int,
+                 max_windows: int | None, seed: int = 0) -> tuple[Windows, Windows, dict]:
+    """(evaluation windows, training-split windows for IDM calibration, report)."""
+    w, parts, report = windows_by_split(load_events(data_type, path), split_seed, stride)
     if len(w) == 0:
-        raise DataError(f"data {path}: no event long enough for a window of 46 steps")
-    parts = split_windows(w, split_event_ids(w.event_ids, split_seed))
+        raise DataError(f"data {path}: no piece long enough for a window of {report['min_steps']} steps")
     ev = w if split == "all" else parts[split]
-    return cap_windows(ev, max_windows, seed), parts["train"]
+    if len(ev) == 0:
+        raise DataError(f"data {path}: the {split} split has no windows ({report['split'][split]['groups']} "
+                        f"groups); use --split all or more data")
+    out = cap_windows(ev, max_windows, seed)
+    report["evaluated"] = {"split": split, "available": len(ev), "windows": len(out), "max_windows": max_windows}
+    return out, parts["train"], report
 
 
 def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_dir: str | Path,
-             split: str = "test", split_seed: int = 0, stride: int = 6, max_windows: int | None = 8000,
-             calib_windows: int = 4000, plots: bool = True, seed: int = 0) -> pd.DataFrame:
-    """Table 2 for all models + references; writes table2.csv, per_step.csv, eval.json, plots."""
+             split: str = "test", split_seed: int = 0, stride: int = 2, max_windows: int | None = None,
+             calib_windows: int = 4000, plots: bool = True, seed: int = 0,
+             calibrate_on: tuple[str, str | list[str]] | None = None,
+             echo: Any = None) -> pd.DataFrame:
+    """Table 2 for all models + references; writes table2.csv, per_step.csv, eval.json, plots.
+
+    ``calibrate_on`` = (type, path): an extra IDM row calibrated on that data set's
+    training split (transfer). ``echo``: called with each report line (e.g. print).
+    """
+    check_eval_args(split, split_seed, stride, max_windows, calib_windows)
+    w, train, report = eval_windows(data_type, path, split, split_seed, stride, max_windows, seed)
+    transfer = None
+    if calibrate_on is not None:
+        _, transfer, t_report = eval_windows(calibrate_on[0], calibrate_on[1], "all", split_seed, stride, None, seed)
+        report["calibrate_on"] = {"type": calibrate_on[0], "path": calibrate_on[1],
+                                  "train_windows": len(transfer), "split": t_report["split"]}
+    _echo_report(report, split, echo)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    w, train = eval_windows(data_type, path, split, split_seed, stride, max_windows, seed)
     true = true_future(w)
     preds: dict[str, np.ndarray] = {}
     loaded: dict[str, tuple[Any, Normalizer, dict]] = {}
@@ -67,6 +103,11 @@ def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_
     preds["Constant speed"] = constant_speed(w)
     idm_params, idm_report = calibrate_idm(train, max_windows=calib_windows, seed=seed)
     preds["IDM (calibrated)"] = idm_rollout(idm_params, w)
+    reports = {"IDM (calibrated)": idm_report}
+    if transfer is not None:
+        label = f"IDM (calibrated on {_label(calibrate_on[1])})"
+        t_params, reports[label] = calibrate_idm(transfer, max_windows=calib_windows, seed=seed)
+        preds[label] = idm_rollout(t_params, w)
     rows = [{"model": k, **table_row(p, true)} for k, p in preds.items()]
     table = pd.DataFrame(rows).set_index("model")
     per_step = pd.DataFrame({f"{k}:{q}": r for k, p in preds.items() for q, r in rmse_per_step(p, true).items()})
@@ -76,24 +117,49 @@ def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_
     meta = {"data": {"type": data_type, "path": path, "split": split, "split_seed": split_seed,
                      "stride": stride, "windows": len(w), "events": int(len(np.unique(w.event))),
                      "train_windows_for_idm": len(train)},
-            "idm": idm_report, "models": {k: {"variant": v[2].get("variant"), "training_data": _data_path(v[2])}
-                                          for k, v in loaded.items()},
+            "report": report, "columns": {"avg": AVG_NOTE},
+            "idm": reports, "models": {k: {"variant": v[2].get("variant"), "training_data": _data_path(v[2])}
+                                       for k, v in loaded.items()},
             "table": table.reset_index().to_dict(orient="records")}
     if split == "all":
-        meta["note"] = "split=all: the IDM was calibrated on the 70% training split of these same data (in-sample advantage)"
+        meta["note"] = IN_SAMPLE_NOTE
     (out / "eval.json").write_text(json.dumps(meta, indent=2, default=str))
     if plots:
-        from koopsumo.models import plots as P
-
-        P.plot_rmse_per_step(per_step, out / "fig5a_rmse_per_step.png")
-        main = _main_model(loaded, data_type)
-        if main is not None:
-            P.plot_pred_vs_true(preds[main], true, out / f"fig5b_pred_vs_true_{main}.png", main, step=w.F)
-            model, norm, card = loaded[main]
-            if card["spec"].get("adaptive") and card["spec"].get("kind") == "koopman":
-                P.plot_scenarios(model, norm, w, out / f"fig6_scenarios_{main}.png", main)
-                P.plot_override(model, norm, w, out / f"fig8_override_{main}.png", main)
+        _plots(preds, true, per_step, loaded, w, out, data_type)
     return table
+
+
+def _echo_report(report: dict, split: str, echo: Any) -> None:
+    from koopsumo.data.splits import report_lines
+
+    if echo is None:
+        return
+    for line in report_lines(report):
+        echo(line)
+    if "calibrate_on" in report:
+        c = report["calibrate_on"]
+        echo(f"transfer IDM: calibrated on all {c['train_windows']} training-split windows of {c['path']}")
+    if split == "all":
+        echo("warning: " + IN_SAMPLE_NOTE)
+
+
+def _label(path: str | list[str]) -> str:
+    first = path[0] if isinstance(path, list) else str(path).split(",")[0]
+    return Path(first).stem or str(first)
+
+
+def _plots(preds: dict, true: np.ndarray, per_step: pd.DataFrame, loaded: dict, w: Windows, out: Path,
+           data_type: str) -> None:
+    from koopsumo.models import plots as P
+
+    P.plot_rmse_per_step(per_step, out / "fig5a_rmse_per_step.png")
+    main = _main_model(loaded, data_type)
+    if main is not None:
+        P.plot_pred_vs_true(preds[main], true, out / f"fig5b_pred_vs_true_{main}.png", main, step=w.F)
+        model, norm, card = loaded[main]
+        if card["spec"].get("adaptive") and card["spec"].get("kind") == "koopman":
+            P.plot_scenarios(model, norm, w, out / f"fig6_scenarios_{main}.png", main)
+            P.plot_override(model, norm, w, out / f"fig8_override_{main}.png", main)
 
 
 def _data_path(card: dict) -> Any:
@@ -113,8 +179,10 @@ def _main_model(loaded: dict, data_type: str) -> str | None:
 def format_table(table: pd.DataFrame) -> str:
     """Plain-text Table 2 (velocity RMSE m/s | gap RMSE m)."""
     cols = [c for q in ("v", "h") for c in [f"{q}_{k * 0.12:.1f}s" for k in TABLE_STEPS] + [f"{q}_avg"]]
-    head = f"{'model':<22}" + "".join(f"{c:>9}" for c in cols)
+    wid = max([22] + [len(str(n)) + 1 for n in table.index])
+    head = f"{'model':<{wid}}" + "".join(f"{c:>9}" for c in cols)
     lines = [head, "-" * len(head)]
     for name, r in table.iterrows():
-        lines.append(f"{name:<22}" + "".join(f"{r[c]:9.3f}" for c in cols))
+        lines.append(f"{name:<{wid}}" + "".join(f"{r[c]:9.3f}" for c in cols))
+    lines.append(AVG_NOTE)
     return "\n".join(lines)

@@ -24,7 +24,8 @@ from tqdm import tqdm
 
 from koopsumo.data.events import summarize_events
 from koopsumo.data.sources import load_events
-from koopsumo.data.windows import Normalizer, Windows, build_windows, cap_windows, split_event_ids, split_windows
+from koopsumo.data.splits import windows_by_split
+from koopsumo.data.windows import Normalizer, Windows, cap_windows
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.models.config import RunConfig
 from koopsumo.models.export import load_torch_model, save_model
@@ -33,12 +34,12 @@ from koopsumo.models.metrics import predict_physical, table_row, to_tensors, tru
 
 
 def prepare_data(cfg: RunConfig, norm: Normalizer | None = None) -> tuple[dict[str, Windows], Normalizer, dict]:
-    """Events -> windows -> 7:1:2 split by event -> caps -> normaliser (train only)."""
+    """Events -> windows -> 7:1:2 split by group (koopsumo.data.groups: a pair's pieces
+    and pairs sharing a vehicle stay together; each source of a mix split on its own,
+    as in evaluation) -> caps -> normaliser (train only)."""
     ev = load_events(cfg.data.type, cfg.data.path)
     spec = VARIANTS[cfg.variant]
-    w = build_windows(ev, spec.P, spec.F, cfg.data.stride)
-    split = split_event_ids(w.event_ids, cfg.data.split_seed)
-    parts = split_windows(w, split)
+    _, parts, report = windows_by_split(ev, cfg.data.split_seed, cfg.data.stride, spec.P, spec.F)
     seed = cfg.training.seed
     parts["train"] = cap_windows(parts["train"], cfg.data.max_train_windows, seed)
     parts["val"] = cap_windows(parts["val"], cfg.data.max_eval_windows, seed + 1)
@@ -49,8 +50,21 @@ def prepare_data(cfg: RunConfig, norm: Normalizer | None = None) -> tuple[dict[s
     desc = {"type": cfg.data.type, "path": cfg.data.path, "split_seed": cfg.data.split_seed,
             "stride": cfg.data.stride, "events": summarize_events(ev),
             "windows": {k: len(v) for k, v in parts.items()},
-            "events_per_split": {k: len(v) for k, v in split.items()}}
+            "events_per_split": {k: v["events"] for k, v in report["split"].items()},
+            "groups_per_split": {k: v["groups"] for k, v in report["split"].items()},
+            "split_by": "group (koopsumo.data.groups), 7:1:2 of the steps per source",
+            "sources": _per_source(parts), "reader": report["reader"]}
     return parts, norm, desc
+
+
+def _per_source(parts: dict[str, Windows]) -> dict[str, dict[str, int]]:
+    """Windows per split and source (the text before the first ':' of the event id)."""
+    out: dict[str, dict[str, int]] = {}
+    for name, w in parts.items():
+        src = np.array([w.event_ids[e].split(":", 1)[0] for e in w.event]) if len(w) else np.zeros(0, str)
+        for s_, n in zip(*np.unique(src, return_counts=True)):
+            out.setdefault(str(s_), {})[name] = int(n)
+    return out
 
 
 def _device(name: str) -> str:
