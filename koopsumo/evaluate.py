@@ -30,6 +30,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--calib-windows", type=int, default=4000, help="training windows for the IDM fit")
     ap.add_argument("--calibrate-on", default=None, metavar="TYPE:PATH",
                     help="also an IDM calibrated on this other data set's training split (transfer row)")
+    ap.add_argument("--online", action="store_true",
+                    help="also each physics-structured model adapted online per driver (RLS on its data before each window)")
     ap.add_argument("--out", required=True, help="output folder (table2.csv, per_step.csv, plots)")
     ap.add_argument("--no-plots", action="store_true")
     args = ap.parse_args(argv)
@@ -46,13 +48,29 @@ def main(argv: list[str] | None = None) -> int:
         table = evaluate(models, kind, path, args.out, split=args.split, split_seed=args.split_seed,
                          stride=args.stride, max_windows=args.max_windows,
                          calib_windows=args.calib_windows, plots=not args.no_plots,
-                         calibrate_on=calib, echo=print)
+                         calibrate_on=calib, echo=print, online=_online if args.online else None)
         print(format_table(table))
         print(f"wrote {args.out}/table2.csv")
     except KoopsumoError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     return 0
+
+
+def _online(model_dir: Path, w, events):
+    """The online protocol for one model (None unless it is physics-structured)."""
+    from koopsumo.data.windows import build_windows
+    from koopsumo.models.export import load_model, read_card
+    from koopsumo.predictor.adaptation import is_physics_structured, online_predictions
+
+    if not read_card(model_dir).get("linear_koopman", False):
+        return None
+    model = load_model(model_dir, backend="torch")
+    if not is_physics_structured(model.A, model.B, model.dt):
+        return None
+    used = sorted({w.event_ids[e] for e in w.event})
+    steps = build_windows(events[events["event_id"].isin(used)], w.P, w.F, stride=1)
+    return online_predictions(model, w, steps)
 
 
 def _data_arg(flag: str, value: str) -> tuple[str, str | list[str]]:

@@ -55,6 +55,7 @@ from koopsumo.control.adapkooppc_params import (FALLBACK_GAIN, LINEAR_IDM, PARAM
 from koopsumo.control.base import Observation, register
 from koopsumo.control.qp import make_qp
 from koopsumo.errors import ConfigError, DataError
+from koopsumo.predictor.adaptation import DriverAdapter
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.kinematics import command_speed
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
@@ -123,6 +124,7 @@ class AdapKoopPC:
         c = self.cfg
         self.bounds = MpcBounds(c["h_min"], c["h_max"], c["v_min"], c["a_min"], c["a_max"], c["u_min"], c["u_max"])
         self._vmax_type = self._speed_limits(scenario)
+        self._adapter = DriverAdapter.for_controller(self.A, self.B, self.dt, self.cfg)
         self._predictors: dict[tuple[str, ...], tuple[CondensedPredictor, MpcProblem]] = {}
         self._chains: dict[tuple, CondensedPredictor] = {}
         self._key: tuple | None = None
@@ -157,9 +159,12 @@ class AdapKoopPC:
                 "solver_status": "none", "iterations": 0, "slack_active": 0, "slack_max": 0.0,
                 "solver_failed": 0, "n_systems": 0}
 
-    def _problem(self, kinds: tuple[str, ...]) -> tuple[CondensedPredictor, MpcProblem]:
-        if kinds not in self._predictors:
-            pred = CondensedPredictor(kinds, self.A, self.B, self.C, self.dt, self.N)
+    def _blocks(self, hdv_ids: list[str]) -> tuple[np.ndarray, np.ndarray]:
+        return (self.A, self.B) if self._adapter is None else self._adapter.blocks(hdv_ids)
+
+    def _problem(self, kinds: tuple[str, ...], hdv_ids: list[str]) -> tuple[CondensedPredictor, MpcProblem]:
+        if kinds not in self._predictors or self._adapter is not None:  # adapted: per driver, not cached
+            pred = CondensedPredictor(kinds, *self._blocks(hdv_ids), self.C, self.dt, self.N)
             self._predictors[kinds] = (pred, MpcProblem(pred, self.weights, self.bounds))
         return self._predictors[kinds]
 
@@ -172,14 +177,17 @@ class AdapKoopPC:
         kinds) gives its Gamma and QP matrices.
         """
         self._counts["rebuilds"] += 1
+        if self._adapter is not None:
+            self._adapter.forget(obs.ids)
         split = split_systems(obs.is_cav, self.cfg["communication"], self.cfg["partition"])
         systems: list[_System] = []
         chain = np.concatenate([m for m, _ in split]) if split else np.zeros(0, dtype=int)
         starts = np.cumsum([0] + [len(m) for m, _ in split])[:-1]
         kinds = tuple("cav" if obs.is_cav[i] else "hdv" for i in chain)
         ny = 3 * len(chain)
+        hdv_of = lambda ms: [obs.ids[i] for i in ms if not obs.is_cav[i]]  # noqa: E731
         for (members, _), start in zip(split, starts):
-            _, prob = self._problem(kinds[start:start + len(members)])
+            _, prob = self._problem(kinds[start:start + len(members)], hdv_of(members))
             vmax = np.array([self._vmax_type.get(obs.vtype[i], 150.0) for i in members])
             local = (3 * start + np.arange(3 * len(members)))[None, :] + ny * np.arange(self.N)[:, None]
             lo, hi = prob.state_bounds(vmax)
@@ -194,9 +202,9 @@ class AdapKoopPC:
         self._chain = None
         if split:
             ckey = (kinds, tuple(starts.tolist()))
-            if ckey not in self._chains:
-                self._chains[ckey] = CondensedPredictor(kinds, self.A, self.B, self.C, self.dt, self.N,
-                                                        held=starts.tolist())
+            if ckey not in self._chains or self._adapter is not None:
+                self._chains[ckey] = CondensedPredictor(kinds, *self._blocks(hdv_of(chain)), self.C, self.dt,
+                                                        self.N, held=starts.tolist())
             self._chain = self._chains[ckey]
         self._hdv_pos = chain[~obs.is_cav[chain]] if split else np.zeros(0, dtype=int)
         self._cav_pos = chain[obs.is_cav[chain]] if split else np.zeros(0, dtype=int)
@@ -242,15 +250,20 @@ class AdapKoopPC:
         self._key = None
         self._plans = {}
         self._counts.update({k: 0 for k in self._counts})
+        if self._adapter is not None:
+            self._adapter.forget([])
 
     def act(self, obs: Observation) -> dict[str, float]:
         t0 = time.perf_counter()
         key = (tuple(obs.ids), obs.is_cav.tobytes())
-        if key != self._key:
+        refresh = self._adapter is not None and self._counts["steps"] % self.cfg["adapt_every"] == 0
+        if key != self._key or refresh:
             self._rebuild(obs)
             self._key = key
         t1 = time.perf_counter()
         s_all = self._encode(obs)
+        if self._adapter is not None:  # each HDV's measured transition refits its acceleration row
+            self._adapter.observe_many([obs.ids[i] for i in self._hdv_pos], s_all, self._counts["steps"])
         t2 = time.perf_counter()
         if self._chain is not None:
             c = self._cav_pos
@@ -397,4 +410,6 @@ class AdapKoopPC:
                     "adapkooppc_communication": self.cfg["communication"],
                     "adapkooppc_partition": self.cfg["partition"], "adapkooppc_horizon": self.N,
                     "adapkooppc_solver": self.cfg["solver"]})
+        if self._adapter is not None:
+            out.update({f"adapt_{k}": v for k, v in self._adapter.stats().items()})
         return out

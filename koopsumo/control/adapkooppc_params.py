@@ -51,6 +51,8 @@ PARAMS: dict[str, tuple[Any, Any]] = {
     "warm_start": (True, "bool"),  # shifted previous primal and dual solution
     "slack_tol": (1e-2, "pos"),  # a slack above this counts as active [m, m/s, m/s^2]
     "reencode_every": (1, "int"),  # 1: encode every HDV every step (paper); k: round robin
+    "adapt": (False, "bool"),  # online RLS of each HDV's acceleration row (koopsumo.predictor.adaptation)
+    "adapt_every": (25, "int"),  # adapt: the predictors take the adapted rows every k steps
 }
 #: gain of the tracking fallback [1/s]
 FALLBACK_GAIN = 0.5

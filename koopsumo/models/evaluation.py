@@ -57,9 +57,10 @@ def check_eval_args(split: str, split_seed: int, stride: int, max_windows: int |
 
 
 def eval_windows(data_type: str, path: str | list[str], split: str, split_seed: int, stride: int,
-                 max_windows: int | None, seed: int = 0) -> tuple[Windows, Windows, dict]:
-    """(evaluation windows, training-split windows for IDM calibration, report)."""
-    w, parts, report = windows_by_split(load_events(data_type, path), split_seed, stride)
+                 max_windows: int | None, seed: int = 0) -> tuple[Windows, Windows, dict, pd.DataFrame]:
+    """(evaluation windows, training-split windows for IDM calibration, report, events)."""
+    events = load_events(data_type, path)
+    w, parts, report = windows_by_split(events, split_seed, stride)
     if len(w) == 0:
         raise DataError(f"data {path}: no piece long enough for a window of {report['min_steps']} steps")
     ev = w if split == "all" else parts[split]
@@ -68,24 +69,27 @@ def eval_windows(data_type: str, path: str | list[str], split: str, split_seed: 
                         f"groups); use --split all or more data")
     out = cap_windows(ev, max_windows, seed)
     report["evaluated"] = {"split": split, "available": len(ev), "windows": len(out), "max_windows": max_windows}
-    return out, parts["train"], report
+    return out, parts["train"], report, events
 
 
 def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_dir: str | Path,
              split: str = "test", split_seed: int = 0, stride: int = 2, max_windows: int | None = None,
              calib_windows: int = 4000, plots: bool = True, seed: int = 0,
              calibrate_on: tuple[str, str | list[str]] | None = None,
-             echo: Any = None) -> pd.DataFrame:
+             echo: Any = None, online: Any = None) -> pd.DataFrame:
     """Table 2 for all models + references; writes table2.csv, per_step.csv, eval.json, plots.
 
     ``calibrate_on`` = (type, path): an extra IDM row calibrated on that data set's
     training split (transfer). ``echo``: called with each report line (e.g. print).
+    ``online``: ``online(model_dir, windows, events) -> (predictions, report) | None``,
+    an extra "<model> (online)" row per model it serves (the online protocol of
+    :func:`koopsumo.predictor.adaptation.online_predictions`, given by the CLI).
     """
     check_eval_args(split, split_seed, stride, max_windows, calib_windows)
-    w, train, report = eval_windows(data_type, path, split, split_seed, stride, max_windows, seed)
+    w, train, report, events = eval_windows(data_type, path, split, split_seed, stride, max_windows, seed)
     transfer = None
     if calibrate_on is not None:
-        _, transfer, t_report = eval_windows(calibrate_on[0], calibrate_on[1], "all", split_seed, stride, None, seed)
+        _, transfer, t_report, _ = eval_windows(calibrate_on[0], calibrate_on[1], "all", split_seed, stride, None, seed)
         report["calibrate_on"] = {"type": calibrate_on[0], "path": calibrate_on[1],
                                   "train_windows": len(transfer), "split": t_report["split"]}
     _echo_report(report, split, echo)
@@ -100,6 +104,11 @@ def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_
         name = str(card.get("name", md.name))
         preds[name] = predict_physical(model, norm, w)
         loaded[name] = (model, norm, card)
+        got = online(md, w, events) if online is not None else None
+        if got is not None:
+            preds[f"{name} (online)"], report.setdefault("online", {})[name] = got
+            if echo is not None:
+                echo(f"online {name}: {got[1]}")
     preds["Constant speed"] = constant_speed(w)
     idm_params, idm_report = calibrate_idm(train, max_windows=calib_windows, seed=seed)
     preds["IDM (calibrated)"] = idm_rollout(idm_params, w)

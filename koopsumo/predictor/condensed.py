@@ -54,7 +54,9 @@ class CondensedPredictor:
     Args:
         kinds: per vehicle, leader first: "cav" or "hdv". Vehicle 0 follows the held
             leader.
-        A: (d, d), B: (d, 1), C: (3, d) Koopman blocks in physical units (C rows h, v, dv).
+        A: (d, d), B: (d, 1), C: (3, d) Koopman blocks in physical units (C rows h, v, dv);
+            or per HDV (in composition order) A (nh, d, d), B (nh, d, 1) with C shared
+            (online adaptation per driver, :mod:`koopsumo.predictor.adaptation`).
         dt: step [s]. horizon: N_P [steps].
         held: positions whose leader speed is held (an external input); must include 0.
     Attributes:
@@ -71,14 +73,17 @@ class CondensedPredictor:
         if bad or not self.kinds:
             raise DataError(f"composition {self.kinds!r}: kinds must be a non-empty sequence of 'cav'/'hdv'")
         A, B, C = (np.asarray(m, np.float64) for m in (A, B, C))
-        d = A.shape[0]
-        if A.shape != (d, d) or B.shape != (d, 1) or C.shape != (3, d):
+        d = A.shape[-1]
+        nh = sum(k == "hdv" for k in self.kinds)
+        self.per_vehicle = A.ndim == 3
+        lead = (nh,) if self.per_vehicle else ()
+        if A.shape != lead + (d, d) or B.shape != lead + (d, 1) or C.shape != (3, d):
             raise DataError(f"Koopman blocks: A {A.shape}, B {B.shape}, C {C.shape}; "
-                            f"expected (d, d), (d, 1), (3, d)")
+                            f"expected (d, d), (d, 1), (3, d), or per HDV ({nh}, d, d), ({nh}, d, 1), (3, d)")
         if horizon < 1:
             raise DataError(f"horizon: {horizon}; allowed: >= 1")
         self.A, self.B, self.C, self.d = A, B, C, d
-        self._Bv = B[:, 0]
+        self._Bv = B[..., 0]
         self._Cv = C[1]
         self.dt, self.N = float(dt), int(horizon)
         self.n = len(self.kinds)
@@ -127,7 +132,9 @@ class CondensedPredictor:
             cav_n[1] = cav[1] + dt * cav[2]
             cav_n[2] = cav[2]
         hdv_n = hdv
-        if self.nh:
+        if self.nh and self.per_vehicle:
+            hdv_n = np.einsum("jab,bjm->ajm", self.A, hdv) + self._Bv.T[:, :, None] * vl[self.hdv_idx][None]
+        elif self.nh:
             m = hdv.shape[2]
             hdv_n = (self.A @ hdv.reshape(self.d, -1)).reshape(self.d, self.nh, m)
             hdv_n += self._Bv[:, None, None] * vl[self.hdv_idx][None]
@@ -208,6 +215,10 @@ class CondensedPredictor:
         es = self.free_response(cav_x, hdv_s, v0) + self.gamma @ np.asarray(U, float)
         return es.reshape(self.N, self.n, 3)
 
+    def hdv_blocks(self, slot: int) -> tuple[np.ndarray, np.ndarray]:
+        """(A, B) of the HDV with index ``slot`` among the HDVs (shared or its own)."""
+        return (self.A[slot], self.B[slot]) if self.per_vehicle else (self.A, self.B)
+
     def row(self, step: int, vehicle: int, quantity: int) -> int:
         """Flat ES row for step ``step`` in 1..N, vehicle position, quantity 0/1/2."""
         return (step - 1) * self.ny + 3 * vehicle + quantity
@@ -247,9 +258,10 @@ class CondensedPredictor:
         held = {int(h): j for j, h in enumerate(self.held)}
         for i in range(self.n):
             cav = self.is_cav[i]
-            rows[i][i] = Acav if cav else self.A
+            A_i, B_i = (Acav, Ecav) if cav else self.hdv_blocks(int(self._slot[i]))
+            rows[i][i] = A_i
             cblk[i][i] = np.eye(3) if cav else self.C
-            into = Ecav if cav else self.B  # how the leader speed enters vehicle i
+            into = B_i  # how the leader speed enters vehicle i
             if i in held:
                 o = self.offsets[i]
                 w[o:o + into.shape[0], held[i]] = into[:, 0]

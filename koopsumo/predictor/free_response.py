@@ -54,10 +54,13 @@ class FreeResponseMap:
         N, n, d = pred.N, pred.n, pred.d
         self.N, self.n, self.nh, self.G = N, n, pred.nh, pred.G
         Acav, _, Ecav = cav_matrices(pred.dt)
-        # own responses: O (N+1, 3, .) and impulse responses H (N, 3)
-        self.O_hdv = _powers(pred.A, pred.C, N + 1).reshape(3 * (N + 1), d)  # rows (k, channel)
+        # own responses: O (N+1, 3, .) and impulse responses H (N, 3); per HDV when the
+        # predictor has per-vehicle blocks (online adaptation), else one for all
+        blocks_of = [pred.hdv_blocks(j) for j in range(pred.nh if pred.per_vehicle else 1)]
+        O_hdv = [_powers(A, pred.C, N + 1).reshape(3 * (N + 1), d) for A, _ in blocks_of]  # rows (k, channel)
+        self.O_hdv = np.stack(O_hdv) if pred.per_vehicle else O_hdv[0]
         self.O_cav = _powers(Acav, np.eye(3), N + 1).reshape(3 * (N + 1), 3)
-        H_hdv = (_powers(pred.A, pred.C, N) @ pred.B)[:, :, 0]  # (N, 3)
+        H_hdv = [(_powers(A, pred.C, N) @ B)[:, :, 0] for A, B in blocks_of]  # (N, 3) each
         H_cav = (_powers(Acav, np.eye(3), N) @ Ecav)[:, :, 0]
         nY = n * (N + 1) * 3
         n_held = len(pred.held)
@@ -71,7 +74,7 @@ class FreeResponseMap:
                 T[k, :k] = h[k - 1::-1][:k]
             return T
 
-        T_hdv = [toeplitz(H_hdv[:, c], N + 1) for c in range(3)]
+        T_hdv = [[toeplitz(H[:, c], N + 1) for c in range(3)] for H in H_hdv]
         T_cav = [toeplitz(H_cav[:, c], N + 1) for c in range(3)]
 
         def sel(i: int, c: int, ks: np.ndarray) -> sp.csr_matrix:
@@ -82,7 +85,7 @@ class FreeResponseMap:
         blocks: list[sp.csr_matrix] = []  # per vehicle: (N, 3) outputs as 3 channel maps
         v_prev: sp.csr_matrix | None = None  # speed sequence map of vehicle i-1 (N+1, nz)
         for i in range(n):
-            T = T_cav if pred.is_cav[i] else T_hdv
+            T = T_cav if pred.is_cav[i] else T_hdv[pred._slot[i] if pred.per_vehicle else 0]
             if i in held:
                 vl = sp.csr_matrix((np.ones(N + 1), (np.arange(N + 1), np.full(N + 1, nY + held[i]))),
                                    shape=(N + 1, nz))
@@ -118,7 +121,9 @@ class FreeResponseMap:
         """Free response (N ny,) from cav_x (G, 3), hdv_s (nh, d), v0 (n_held,)."""
         N = self.N
         Y = self._Y
-        if self.nh:
+        if self.nh and self.O_hdv.ndim == 3:
+            Y[~self._is_cav] = np.einsum("jd,jkd->jk", hdv_s, self.O_hdv).reshape(self.nh, N + 1, 3)
+        elif self.nh:
             Y[~self._is_cav] = (hdv_s @ self.O_hdv.T).reshape(self.nh, N + 1, 3)
         if self.G:
             Y[self._is_cav] = (cav_x @ self.O_cav.T).reshape(self.G, N + 1, 3)
