@@ -6,16 +6,20 @@
 
 - an explicit vehicle list of ``vehicles_per_scenario`` HDVs behind the head,
   trucks with probability ``truck_share``;
-- heterogeneous drivers: every vehicle gets its own IDM (per-vehicle override), each of
-  a, b, s0, T, v0 the DESIGN.md car/truck value times exp(N(0, idm_spread)), v0 kept
-  >= initial speed + 3 m/s so that the start equilibrium exists;
+- heterogeneous drivers (:mod:`koopsumo.data.drivers`): every vehicle its own
+  parameters, either DESIGN.md value x exp(N(0, idm_spread)) or (``wide_drivers``)
+  log-uniform over wide ranges, v0 kept >= initial speed + 3 m/s; and its own SUMO
+  car-following model drawn by ``cf_mix`` (IDM, EIDM, Krauss, W99, ACC) with its
+  model-specific attributes, so that the data are not IDM only;
 - varied head profiles, drawn by ``head_mix``: sinusoids of several periods (12-125 s)
-  and amplitudes, brake-and-recover, and random piecewise-constant accelerations
-  (the ``random`` head type of koopsumo.sim.profiles).
+  and amplitudes, brake-and-recover (a full stop with probability ``full_stop_share``),
+  random piecewise-constant accelerations (down to ``speed_range[0]``), and ``stopgo``:
+  repeated full stops, standing and restarts (a speed trace);
+- base speeds from ``speed_range`` (0-35 m/s covers urban stop-and-go to highway).
 
 Every follower of every scenario is one event (same leader, one lane, whole run).
-IDM in SUMO is deterministic (``sigma`` has no effect), so variety comes from the
-drivers and the head, not from noise. Output: an events parquet
+IDM in SUMO is deterministic (``sigma`` has no effect); Krauss, EIDM add their own
+seeded noise. Output: an events parquet
 (:mod:`koopsumo.data.events`) plus ``<out>.json`` with the config and a summary.
 Seeded: the same YAML gives the same file.
 """
@@ -48,7 +52,12 @@ class GeneratorConfig(BaseModel):
     vehicles_per_scenario: int = Field(12, ge=1, le=200)
     truck_share: float = Field(0.2, ge=0, le=1)
     idm_spread: float = Field(0.15, ge=0, le=1, description="log-normal std of per-driver IDM factors")
+    wide_drivers: bool = False
+    """draw each driver's parameters log-uniformly over koopsumo.data.drivers.WIDE_RANGES."""
+    cf_mix: dict[str, float] = Field(default_factory=lambda: {"IDM": 1.0})
+    """share of each SUMO car-following model (IDM, EIDM, Krauss, W99, ACC)."""
     head_mix: dict[str, float] = Field(default_factory=lambda: {"sinusoid": 0.4, "brake": 0.3, "random": 0.3})
+    full_stop_share: float = Field(0.0, ge=0, le=1, description="brake heads that brake to a standstill")
     speed_range: tuple[float, float] = (10.0, 30.0)
     """range of the head's base speed [m/s]."""
     dt: float = 0.12
@@ -61,52 +70,97 @@ def _head(rng: np.random.Generator, kind: str, cfg: GeneratorConfig, seed: int) 
     lo, hi = cfg.speed_range
     v0 = float(rng.uniform(lo, hi))
     if kind == "sinusoid":
+        v0 = max(v0, 4.0)
         period = float(np.exp(rng.uniform(np.log(12.0), np.log(125.0))))
-        return {"type": "sinusoid", "v0": v0, "amplitude": float(rng.uniform(0.5, min(6.0, v0 - 3.0))),
+        return {"type": "sinusoid", "v0": v0, "amplitude": float(rng.uniform(0.5, max(0.6, min(6.0, v0 - 0.5)))),
                 "omega": 2 * math.pi / period, "t_start": float(rng.uniform(2.0, 10.0))}
     if kind == "brake":
-        return {"type": "brake", "v0": v0, "depth": float(rng.uniform(3.0, v0 - 1.0)),
+        v0 = max(v0, 4.0)
+        full = rng.random() < cfg.full_stop_share
+        return {"type": "brake", "v0": v0, "depth": v0 if full else float(rng.uniform(3.0, v0 - 1.0)),
                 "t_start": float(rng.uniform(5.0, 25.0)), "decel": float(rng.uniform(1.0, 4.0)),
                 "duration": float(rng.uniform(0.0, 10.0)), "accel": float(rng.uniform(0.5, 2.0))}
     if kind == "random":
         return {"type": "random", "v0": v0, "amax": float(rng.uniform(0.3, 1.5)),
-                "hold": float(rng.uniform(1.0, 6.0)), "vmin": 3.0, "vmax": 33.0, "seed": seed}
-    raise ConfigError(f"head_mix: unknown head type {kind!r}; allowed: sinusoid, brake, random")
+                "hold": float(rng.uniform(1.0, 6.0)), "vmin": min(3.0, lo), "vmax": max(33.0, hi), "seed": seed}
+    if kind == "stopgo":
+        return {"type": "trace", "file": "stopgo_head.csv", "seed": seed}
+    raise ConfigError(f"head_mix: unknown head type {kind!r}; allowed: sinusoid, brake, random, stopgo")
 
 
-def scenario_dict(cfg: GeneratorConfig, k: int) -> dict[str, Any]:
-    """The k-th scenario as a koopsumo scenario mapping (seeded by cfg.seed and k)."""
+def scenario_parts(cfg: GeneratorConfig, k: int) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The k-th scenario (seeded by cfg.seed and k) as a koopsumo scenario mapping, and
+    what SUMO needs beyond it: the stop-and-go trace and each vehicle's car-following model."""
     from koopsumo.config import CAR, TRUCK
+    from koopsumo.data.drivers import CF_MODELS, model_attributes, sample_idm, stopgo_trace
 
     rng = np.random.default_rng([cfg.seed, k])
     kinds = sorted(cfg.head_mix)
     p = np.array([cfg.head_mix[x] for x in kinds], float)
     if np.any(p < 0) or p.sum() <= 0:
         raise ConfigError(f"head_mix: weights {cfg.head_mix} must be >= 0 with a positive sum")
+    models = sorted(cfg.cf_mix)
+    q = np.array([cfg.cf_mix[m] for m in models], float)
+    if any(m not in CF_MODELS for m in models) or np.any(q < 0) or q.sum() <= 0:
+        raise ConfigError(f"cf_mix: {cfg.cf_mix}; allowed: models {', '.join(CF_MODELS)} with weights >= 0")
     head = _head(rng, kinds[int(rng.choice(len(kinds), p=p / p.sum()))], cfg, seed=int(rng.integers(1 << 30)))
-    v_init = head["v0"]
+    extras: dict[str, Any] = {"trace": None, "cf": {}}
+    if head["type"] == "trace":
+        t, v = stopgo_trace(np.random.default_rng(head.pop("seed")), cfg.duration, cfg.speed_range[1])
+        extras["trace"] = (t, v)
+        head["v0"] = float(v[0])
+    v_init = head.pop("v0") if head["type"] == "trace" else head["v0"]
     order = []
-    for _ in range(cfg.vehicles_per_scenario):
+    for i in range(cfg.vehicles_per_scenario):
         typ = "truck" if rng.random() < cfg.truck_share else "car"
         base = (TRUCK if typ == "truck" else CAR).model_dump()
-        idm = {key: float(base[key] * np.exp(rng.normal(0.0, cfg.idm_spread))) for key in ("a", "b", "s0", "T", "v0")}
-        idm["v0"] = max(idm["v0"], v_init + 3.0)
+        idm = sample_idm(rng, base, typ, cfg.idm_spread, cfg.wide_drivers, v_init)
+        model = models[int(rng.choice(len(models), p=q / q.sum()))]
+        extras["cf"][f"{typ}_{i + 1}"] = (model, model_attributes(rng, model, idm))
         order.append({"type": typ, "role": "hdv", "idm": idm})
-    return {"name": f"gen{k:04d}", "seed": int(cfg.seed * 100003 + k), "dt": cfg.dt,
+    data = {"name": f"gen{k:04d}", "seed": int(cfg.seed * 100003 + k), "dt": cfg.dt,
             "duration": cfg.duration, "initial_speed": v_init, "vehicles": {"order": order},
             "head": head, "controller": {"type": "none"},
             "outputs": {"fcd": False, "parquet": False, "plots": False}}
+    return data, extras
 
 
-def run_scenario(data: dict[str, Any], folder: Path) -> pd.DataFrame:
-    """Simulate one scenario; one event per follower (rows of the events format)."""
-    from koopsumo.config import scenario_from_dict
+def scenario_dict(cfg: GeneratorConfig, k: int) -> dict[str, Any]:
+    """The k-th scenario as a koopsumo scenario mapping (seeded by cfg.seed and k)."""
+    return scenario_parts(cfg, k)[0]
+
+
+def _session(sc: Any, folder: Path, cf: dict[str, tuple[str, dict]]) -> Any:
+    """A SumoSession whose vehicles drive the car-following models in ``cf``."""
+    from koopsumo.data.drivers import vtype_line
     from koopsumo.sim.session import SumoSession
 
+    class _Session(SumoSession):
+        def build_files(self) -> Any:
+            files = super().build_files()
+            lines = files.routes.read_text().splitlines(keepends=True)
+            for j, line in enumerate(lines):
+                for vid, (model, attrs) in cf.items():
+                    if f'<vType id="vt_{vid}"' in line and model != "IDM":
+                        lines[j] = vtype_line(line, model, attrs)
+            files.routes.write_text("".join(lines))
+            return files
+
+    return _Session(sc, folder)
+
+
+def run_scenario(data: dict[str, Any], folder: Path, extras: dict[str, Any] | None = None) -> pd.DataFrame:
+    """Simulate one scenario; one event per follower (rows of the events format)."""
+    from koopsumo.config import scenario_from_dict
+
+    extras = extras or {"trace": None, "cf": {}}
+    if extras["trace"] is not None:
+        t, v = extras["trace"]
+        pd.DataFrame({"t": t, "speed": v}).to_csv(folder / data["head"]["file"], index=False)
     sc = scenario_from_dict(data, base_dir=folder)
     n_veh = len(sc.platoon()) + 1
     rows: dict[str, list[np.ndarray]] = {k: [] for k in ("t", "v", "a", "h", "vl", "slot")}
-    with SumoSession(sc, folder) as sim:
+    with _session(sc, folder, extras["cf"]) as sim:
         slot_len = sim.length_all
         for _ in range(sim.n_steps):
             obs = sim.observe()
@@ -120,6 +174,9 @@ def run_scenario(data: dict[str, Any], folder: Path) -> pd.DataFrame:
                 rows["slot"].append(slots[1:] * 1000 + slots[:-1])
             sim.step()
         vtypes = sim.vtype_all
+    if not rows["t"]:
+        return pd.DataFrame(columns=["event_id", "t", "v", "a", "h", "v_leader", "length", "leader_length",
+                                     "vtype", "leader_vtype"])
     cat = {k: np.concatenate(v) for k, v in rows.items()}
     follower, leader = cat["slot"] // 1000, cat["slot"] % 1000
     df = pd.DataFrame({
@@ -143,7 +200,8 @@ def generate(cfg: GeneratorConfig, base: Path = Path(".")) -> Path:
         for k in tqdm(range(cfg.n_scenarios), desc="SUMO scenarios", unit="scenario"):
             folder = work / f"gen{k:04d}"
             folder.mkdir(parents=True, exist_ok=True)
-            frames.append(run_scenario(scenario_dict(cfg, k), folder))
+            data, extras = scenario_parts(cfg, k)
+            frames.append(run_scenario(data, folder, extras))
     ev = pd.concat(frames, ignore_index=True)
     write_events(ev, out)
     meta = {"config": cfg.model_dump(), "summary": summarize_events(ev, cfg.dt),

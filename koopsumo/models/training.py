@@ -41,9 +41,10 @@ def prepare_data(cfg: RunConfig, norm: Normalizer | None = None) -> tuple[dict[s
     spec = VARIANTS[cfg.variant]
     _, parts, report = windows_by_split(ev, cfg.data.split_seed, cfg.data.stride, spec.P, spec.F)
     seed = cfg.training.seed
-    parts["train"] = cap_windows(parts["train"], cfg.data.max_train_windows, seed)
-    parts["val"] = cap_windows(parts["val"], cfg.data.max_eval_windows, seed + 1)
-    parts["test"] = cap_windows(parts["test"], cfg.data.max_eval_windows, seed + 2)
+    cap = _cap_per_source if cfg.data.type == "mix" else cap_windows
+    parts["train"] = cap(parts["train"], cfg.data.max_train_windows, seed)
+    parts["val"] = cap(parts["val"], cfg.data.max_eval_windows, seed + 1)
+    parts["test"] = cap(parts["test"], cfg.data.max_eval_windows, seed + 2)
     if len(parts["train"]) == 0 or len(parts["val"]) == 0:
         raise DataError(f"data {cfg.data.path}: too few events of >= {spec.P + spec.F} steps for a 7:1:2 split")
     norm = norm or Normalizer.fit(parts["train"])
@@ -57,11 +58,30 @@ def prepare_data(cfg: RunConfig, norm: Normalizer | None = None) -> tuple[dict[s
     return parts, norm, desc
 
 
+def _source_of(w: Windows) -> np.ndarray:
+    return np.array([w.event_ids[e].split(":", 1)[0] for e in w.event]) if len(w) else np.zeros(0, str)
+
+
+def _cap_per_source(w: Windows, max_n: int | None, seed: int) -> Windows:
+    """A mix: each source (sumo, field, ...) capped at ``max_n`` on its own, so that a
+    small real data set is not drowned by a large generated one."""
+    if max_n is None or len(w) == 0:
+        return w
+    src = _source_of(w)
+    keep = []
+    for k, name in enumerate(sorted(set(src))):
+        idx = np.flatnonzero(src == name)
+        if len(idx) > max_n:
+            idx = np.sort(np.random.default_rng([seed, k]).choice(idx, size=max_n, replace=False))
+        keep.append(idx)
+    return w.subset(np.sort(np.concatenate(keep)))
+
+
 def _per_source(parts: dict[str, Windows]) -> dict[str, dict[str, int]]:
     """Windows per split and source (the text before the first ':' of the event id)."""
     out: dict[str, dict[str, int]] = {}
     for name, w in parts.items():
-        src = np.array([w.event_ids[e].split(":", 1)[0] for e in w.event]) if len(w) else np.zeros(0, str)
+        src = _source_of(w)
         for s_, n in zip(*np.unique(src, return_counts=True)):
             out.setdefault(str(s_), {})[name] = int(n)
     return out

@@ -145,7 +145,7 @@ class SumoSession(LibsumoLifecycle):
         import libsumo
 
         self.traci = libsumo
-        self.files = build_scenario_files(self.sc, self.folder)
+        self.files = self.build_files()
         binary = sumolib.checkBinary("sumo-gui" if self.gui else "sumo")
         cmd = [binary, "-c", str(self.files.sumocfg), "--no-step-log", "true",
                "--duration-log.disable", "true", "--no-warnings", "true", *sumo_options(self.sc)]
@@ -167,6 +167,10 @@ class SumoSession(LibsumoLifecycle):
         libsumo.vehicle.setSpeedMode(HEAD_ID, SPEED_MODE_EXACT)
         self._set_head_speed(self.profile.speed(self.time))
         return self
+
+    def build_files(self) -> SumoFiles:
+        """Write the network, routes and .sumocfg (a subclass may edit them before the start)."""
+        return build_scenario_files(self.sc, self.folder)
 
     # ---- per step --------------------------------------------------------------------
     def _set_head_speed(self, v: float) -> None:
