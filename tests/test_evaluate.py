@@ -165,3 +165,25 @@ def test_cap_is_reported_split_all_warns_and_transfer_row(field_csv: Path, tmp_p
     table = pd.read_csv(tmp_path / "o" / "table2.csv", index_col=0)
     assert "IDM (calibrated on other)" in table.index and "IDM (calibrated)" in table.index
     assert not np.allclose(table.loc["IDM (calibrated on other)"], table.loc["IDM (calibrated)"])
+
+
+def test_mix_source_split_per_source_and_capped_per_source(field_csv: Path, tmp_path: Path) -> None:
+    from koopsumo.data.events import write_events
+    from koopsumo.data.synthetic import synthetic_events
+    from koopsumo.models.config import load_run_config
+    from koopsumo.models.training import prepare_data
+
+    syn = synthetic_events(n_events=30, n_steps=120, seed=1)
+    syn["event_id"] = [f"sumo:gen{int(e.split(':')[1]) // 3:04d}:{e.split(':')[1]}-0" for e in syn.event_id]
+    write_events(syn, tmp_path / "gen.parquet")
+    cfg_file = tmp_path / "mix.yaml"
+    cfg_file.write_text("name: t\nvariant: MLP\ndata:\n  type: mix\n  path: [sumo:gen.parquet, "
+                        f"'field:{field_csv}']\n  stride: 2\n  max_train_windows: 150\n"
+                        "training: {epochs: 1}\nout_dir: out\n")
+    cfg = load_run_config(cfg_file)
+    assert cfg.data.path[0] == f"sumo:{tmp_path / 'gen.parquet'}"  # resolved after the type
+    parts, _, desc = prepare_data(cfg)
+    assert desc["sources"]["sumo"]["train"] == 150 and desc["sources"]["field"]["train"] == 150
+    alone = windows_by_split(read_field_csv(field_csv), seed=0, stride=2)[1]
+    field_test = {p.event_ids[e] for p in [parts["test"]] for e in np.unique(p.event) if p.event_ids[e].startswith("field:")}
+    assert field_test == {alone["test"].event_ids[e] for e in np.unique(alone["test"].event)}
