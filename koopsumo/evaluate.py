@@ -32,6 +32,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="also an IDM calibrated on this other data set's training split (transfer row)")
     ap.add_argument("--online", action="store_true",
                     help="also each physics-structured model adapted online per driver (RLS on its data before each window)")
+    ap.add_argument("--online-persistence", default="trained", metavar="trained|P",
+                    help="online: A[3,3] of an adapted row, the trained value or a number (0: the IDM's structure)")
     ap.add_argument("--out", required=True, help="output folder (table2.csv, per_step.csv, plots)")
     ap.add_argument("--no-plots", action="store_true")
     args = ap.parse_args(argv)
@@ -44,11 +46,12 @@ def main(argv: list[str] | None = None) -> int:
         torch.set_num_threads(1)  # see TrainConfig.threads
         kind, path = _data_arg("--data", args.data)
         calib = _data_arg("--calibrate-on", args.calibrate_on) if args.calibrate_on else None
+        persistence = _persistence(args.online_persistence)
         models = [Path(m) for m in args.models] if args.models else find_models(args.models_dir)
         table = evaluate(models, kind, path, args.out, split=args.split, split_seed=args.split_seed,
                          stride=args.stride, max_windows=args.max_windows,
                          calib_windows=args.calib_windows, plots=not args.no_plots,
-                         calibrate_on=calib, echo=print, online=_online if args.online else None)
+                         calibrate_on=calib, echo=print, online=(lambda md, w, ev: _online(md, w, ev, persistence)) if args.online else None)
         print(format_table(table))
         print(f"wrote {args.out}/table2.csv")
     except KoopsumoError as exc:
@@ -57,11 +60,23 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def _online(model_dir: Path, w, events):
+def _persistence(value: str) -> float | None:
+    if value == "trained":
+        return None
+    try:
+        p = float(value)
+    except ValueError:
+        p = float("nan")
+    if not -1.0 <= p <= 1.0:
+        raise KoopsumoError(f"--online-persistence {value!r}; allowed: trained or a number in [-1, 1]")
+    return p
+
+
+def _online(model_dir: Path, w, events, persistence: float | None = None):
     """The online protocol for one model (None unless it is physics-structured)."""
     from koopsumo.data.windows import build_windows
     from koopsumo.models.export import load_model, read_card
-    from koopsumo.predictor.adaptation import is_physics_structured, online_predictions
+    from koopsumo.predictor.adaptation import AdaptConfig, is_physics_structured, online_predictions
 
     if not read_card(model_dir).get("linear_koopman", False):
         return None
@@ -70,7 +85,7 @@ def _online(model_dir: Path, w, events):
         return None
     used = sorted({w.event_ids[e] for e in w.event})
     steps = build_windows(events[events["event_id"].isin(used)], w.P, w.F, stride=1)
-    return online_predictions(model, w, steps)
+    return online_predictions(model, w, steps, AdaptConfig(persistence=persistence))
 
 
 def _data_arg(flag: str, value: str) -> tuple[str, str | list[str]]:

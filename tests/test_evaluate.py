@@ -187,3 +187,20 @@ def test_mix_source_split_per_source_and_capped_per_source(field_csv: Path, tmp_
     alone = windows_by_split(read_field_csv(field_csv), seed=0, stride=2)[1]
     field_test = {p.event_ids[e] for p in [parts["test"]] for e in np.unique(p.event) if p.event_ids[e].startswith("field:")}
     assert field_test == {alone["test"].event_ids[e] for e in np.unique(alone["test"].event)}
+
+
+def test_online_row_and_bad_persistence(field_csv: Path, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    model = ROOT / "trained_models" / "AdapKoopnet-K"
+    if not (model / "card.json").is_file():
+        pytest.skip("AdapKoopnet-K not shipped")
+    args = ["--data", f"field:{field_csv}", "--models", str(model), "--no-plots", "--online"]
+    rc, _, err = _run(capsys, args + ["--out", str(tmp_path / "bad"), "--online-persistence", "x"])
+    assert rc == 2 and "--online-persistence" in err
+    rc, stdout, err = _run(capsys, args + ["--out", str(tmp_path / "o"), "--online-persistence", "0"])
+    assert rc == 0, err
+    table = pd.read_csv(tmp_path / "o" / "table2.csv", index_col=0)
+    assert "AdapKoopnet-K (online)" in table.index
+    meta = json.loads((tmp_path / "o" / "eval.json").read_text())
+    info = meta["report"]["online"]["AdapKoopnet-K"]
+    assert info["windows_adapted"] > 0 and info["samples"] > 0
+    assert not np.allclose(table.loc["AdapKoopnet-K (online)"], table.loc["AdapKoopnet-K"])
