@@ -27,6 +27,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--stride", type=int, default=2, help="steps between window starts (default 2)")
     ap.add_argument("--max-windows", type=int, default=None,
                     help="evaluate a seeded random subset of at most this many windows (default: all)")
+    ap.add_argument("--max-events", type=int, default=None,
+                    help="evaluate only a seeded random subset of this many pieces of the split (default: all)")
     ap.add_argument("--calib-windows", type=int, default=4000, help="training windows for the IDM fit")
     ap.add_argument("--calibrate-on", default=None, metavar="TYPE:PATH",
                     help="also an IDM calibrated on this other data set's training split (transfer row)")
@@ -42,7 +44,8 @@ def main(argv: list[str] | None = None) -> int:
 
         from koopsumo.models.evaluation import check_eval_args, evaluate, find_models, format_table
 
-        check_eval_args(args.split, args.split_seed, args.stride, args.max_windows, args.calib_windows)
+        check_eval_args(args.split, args.split_seed, args.stride, args.max_windows, args.calib_windows,
+                        args.max_events)
         torch.set_num_threads(1)  # see TrainConfig.threads
         kind, path = _data_arg("--data", args.data)
         calib = _data_arg("--calibrate-on", args.calibrate_on) if args.calibrate_on else None
@@ -51,7 +54,8 @@ def main(argv: list[str] | None = None) -> int:
         table = evaluate(models, kind, path, args.out, split=args.split, split_seed=args.split_seed,
                          stride=args.stride, max_windows=args.max_windows,
                          calib_windows=args.calib_windows, plots=not args.no_plots,
-                         calibrate_on=calib, echo=print, online=(lambda md, w, ev: _online(md, w, ev, persistence)) if args.online else None)
+                         calibrate_on=calib, echo=print, online=(lambda md, w, ev: _online(md, w, ev, persistence)) if args.online else None,
+                         max_events=args.max_events)
         print(format_table(table))
         print(f"wrote {args.out}/table2.csv")
     except KoopsumoError as exc:

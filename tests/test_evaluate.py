@@ -122,7 +122,7 @@ def _run(capsys: pytest.CaptureFixture, args: list[str]) -> tuple[int, str, str]
 
 
 @pytest.mark.parametrize("bad", [["--max-windows", "0"], ["--max-windows", "-5"], ["--stride", "0"],
-                                 ["--calib-windows", "0"], ["--split-seed", "-1"],
+                                 ["--calib-windows", "0"], ["--split-seed", "-1"], ["--max-events", "0"],
                                  ["--calibrate-on", "nonsense"]])
 def test_impossible_values_one_line_exit_2(bad: list[str], field_csv: Path, tmp_path: Path,
                                            capsys: pytest.CaptureFixture) -> None:
@@ -158,10 +158,10 @@ def test_cap_is_reported_split_all_warns_and_transfer_row(field_csv: Path, tmp_p
     (tmp_path / "m").mkdir()
     rc, stdout, err = _run(capsys, ["--data", f"field:{field_csv}", "--models-dir", str(tmp_path / "m"),
                                     "--out", str(tmp_path / "o"), "--no-plots", "--split", "all",
-                                    "--max-windows", "50", "--calibrate-on", f"field:{other}"])
+                                    "--max-windows", "50", "--calibrate-on", f"field:{other}", "--max-events", "20"])
     assert rc == 0, err
     assert "warning: split=all" in stdout
-    assert "dropped by --max-windows 50" in stdout
+    assert "dropped by --max-windows 50" in stdout and "subset of 20 of the split's" in stdout
     table = pd.read_csv(tmp_path / "o" / "table2.csv", index_col=0)
     assert "IDM (calibrated on other)" in table.index and "IDM (calibrated)" in table.index
     assert not np.allclose(table.loc["IDM (calibrated on other)"], table.loc["IDM (calibrated)"])

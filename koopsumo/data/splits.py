@@ -55,5 +55,7 @@ def report_lines(report: dict[str, Any]) -> list[str]:
         e = report["evaluated"]
         cap = (f"; {e['available'] - e['windows']} dropped by --max-windows {e['max_windows']} (seeded random subset)"
                if e["windows"] < e["available"] else "")
-        lines.append(f"evaluated: {e['windows']} of {e['available']} {e['split']} windows{cap}")
+        sub = (f" from a seeded subset of {e['pieces']} of the split's {e['pieces_in_split']} pieces (--max-events)"
+               if e.get("max_events") and e["pieces"] < e["pieces_in_split"] else "")
+        lines.append(f"evaluated: {e['windows']} of {e['available']} {e['split']} windows{cap}{sub}")
     return lines

@@ -45,8 +45,10 @@ def find_models(models_dir: str | Path) -> list[Path]:
 
 
 def check_eval_args(split: str, split_seed: int, stride: int, max_windows: int | None,
-                    calib_windows: int) -> None:
+                    calib_windows: int, max_events: int | None = None) -> None:
     """Reject impossible settings with one line naming the value and what is allowed."""
+    if max_events is not None and (not isinstance(max_events, (int, np.integer)) or max_events < 1):
+        raise DataError(f"--max-events {max_events}; allowed: an integer >= 1 (leave it out for all pieces)")
     if split not in ("test", "val", "all"):
         raise DataError(f"split {split!r}; allowed: test, val, all")
     for name, val, lo in (("stride", stride, 1), ("calib-windows", calib_windows, 1), ("split-seed", split_seed, 0)):
@@ -57,7 +59,8 @@ def check_eval_args(split: str, split_seed: int, stride: int, max_windows: int |
 
 
 def eval_windows(data_type: str, path: str | list[str], split: str, split_seed: int, stride: int,
-                 max_windows: int | None, seed: int = 0) -> tuple[Windows, Windows, dict, pd.DataFrame]:
+                 max_windows: int | None, seed: int = 0, max_events: int | None = None
+                 ) -> tuple[Windows, Windows, dict, pd.DataFrame]:
     """(evaluation windows, training-split windows for IDM calibration, report, events)."""
     events = load_events(data_type, path)
     w, parts, report = windows_by_split(events, split_seed, stride)
@@ -67,8 +70,14 @@ def eval_windows(data_type: str, path: str | list[str], split: str, split_seed: 
     if len(ev) == 0:
         raise DataError(f"data {path}: the {split} split has no windows ({report['split'][split]['groups']} "
                         f"groups); use --split all or more data")
+    n_pieces = int(len(np.unique(ev.event)))
+    if max_events is not None and n_pieces > max_events:  # a seeded subset of whole pieces
+        keep = np.random.default_rng(seed).choice(np.unique(ev.event), size=max_events, replace=False)
+        ev = ev.subset(np.flatnonzero(np.isin(ev.event, keep)))
     out = cap_windows(ev, max_windows, seed)
-    report["evaluated"] = {"split": split, "available": len(ev), "windows": len(out), "max_windows": max_windows}
+    report["evaluated"] = {"split": split, "available": len(ev), "windows": len(out), "max_windows": max_windows,
+                           "pieces": int(len(np.unique(ev.event))), "pieces_in_split": n_pieces,
+                           "max_events": max_events}
     return out, parts["train"], report, events
 
 
@@ -76,7 +85,7 @@ def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_
              split: str = "test", split_seed: int = 0, stride: int = 2, max_windows: int | None = None,
              calib_windows: int = 4000, plots: bool = True, seed: int = 0,
              calibrate_on: tuple[str, str | list[str]] | None = None,
-             echo: Any = None, online: Any = None) -> pd.DataFrame:
+             echo: Any = None, online: Any = None, max_events: int | None = None) -> pd.DataFrame:
     """Table 2 for all models + references; writes table2.csv, per_step.csv, eval.json, plots.
 
     ``calibrate_on`` = (type, path): an extra IDM row calibrated on that data set's
@@ -85,8 +94,9 @@ def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_
     an extra "<model> (online)" row per model it serves (the online protocol of
     :func:`koopsumo.predictor.adaptation.online_predictions`, given by the CLI).
     """
-    check_eval_args(split, split_seed, stride, max_windows, calib_windows)
-    w, train, report, events = eval_windows(data_type, path, split, split_seed, stride, max_windows, seed)
+    check_eval_args(split, split_seed, stride, max_windows, calib_windows, max_events)
+    w, train, report, events = eval_windows(data_type, path, split, split_seed, stride, max_windows, seed,
+                                            max_events)
     transfer = None
     if calibrate_on is not None:
         _, transfer, t_report, _ = eval_windows(calibrate_on[0], calibrate_on[1], "all", split_seed, stride, None, seed)
