@@ -66,6 +66,7 @@ from koopsumo.control.base import Observation
 from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.models.loader import load_model
+from koopsumo.predictor.adaptation import DriverAdapter
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.kinematics import command_speed
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
@@ -107,6 +108,7 @@ class AdapKoopPC:
         self._b_safe, self._tau, self._margin = filter_params(scenario)
         self._h_stop = {t: float(self.policy.lines([p])[0, 0]) for t, p in self._vtype_idm.items()}
         self._vmax_type = speed_limits(c["v_max"], scenario)
+        self._adapter = DriverAdapter.for_controller(self.A, self.B, self.dt, self.cfg)
         self._predictors: dict[tuple, tuple[CondensedPredictor, MpcProblem]] = {}
         self._chains: dict[tuple, CondensedPredictor] = {}
         self._key: tuple | None = None
@@ -139,10 +141,15 @@ class AdapKoopPC:
         self._chains.clear()
         self._key = None
 
-    def _problem(self, kinds: tuple[str, ...], types: tuple[str, ...]) -> tuple[CondensedPredictor, MpcProblem]:
+    def _blocks(self, hdv_ids: list[str]) -> tuple[np.ndarray, np.ndarray]:
+        """HDV Koopman blocks: the model's, or each driver's adapted ones (online adaptation)."""
+        return (self.A, self.B) if self._adapter is None else self._adapter.blocks(hdv_ids)
+
+    def _problem(self, kinds: tuple[str, ...], types: tuple[str, ...],
+                 hdv_ids: list[str]) -> tuple[CondensedPredictor, MpcProblem]:
         key = (kinds, types if not self.policy.fixed or self.weights.q_cav_h > 0 else ())
-        if key not in self._predictors:
-            pred = CondensedPredictor(kinds, self.A, self.B, self.C, self.dt, self.N)
+        if key not in self._predictors or self._adapter is not None:  # adapted: per driver, not cached
+            pred = CondensedPredictor(kinds, *self._blocks(hdv_ids), self.C, self.dt, self.N)
             idm = [self._vtype_idm.get(t, self._vtype_idm["car"]) for t in types]
             lines = None if self.policy.fixed else self.policy.lines(idm)
             des = np.array([[float(p.s0), float(p.T)] for p in idm])
@@ -158,14 +165,18 @@ class AdapKoopPC:
         kinds) gives its Gamma and QP matrices.
         """
         self._counts["rebuilds"] += 1
+        if self._adapter is not None:
+            self._adapter.forget(obs.ids)
         split = split_systems(obs.is_cav, self.cfg["communication"], self.cfg["partition"])
         systems: list[System] = []
         chain = np.concatenate([m for m, _ in split]) if split else np.zeros(0, dtype=int)
         starts = np.cumsum([0] + [len(m) for m, _ in split])[:-1]
         kinds = tuple("cav" if obs.is_cav[i] else "hdv" for i in chain)
         ny = 3 * len(chain)
+        hdv_of = lambda ms: [obs.ids[i] for i in ms if not obs.is_cav[i]]  # noqa: E731
         for (members, _), start in zip(split, starts):
-            _, prob = self._problem(kinds[start:start + len(members)], tuple(obs.vtype[i] for i in members))
+            _, prob = self._problem(kinds[start:start + len(members)], tuple(obs.vtype[i] for i in members),
+                                    hdv_of(members))
             vmax = np.array([self._vmax_type.get(obs.vtype[i], 150.0) for i in members])
             local = (3 * start + np.arange(3 * len(members)))[None, :] + ny * np.arange(self.N)[:, None]
             lo, hi = prob.state_bounds(vmax)
@@ -181,9 +192,9 @@ class AdapKoopPC:
         self._chain = None
         if split:
             ckey = (kinds, tuple(starts.tolist()))
-            if ckey not in self._chains:
-                self._chains[ckey] = CondensedPredictor(kinds, self.A, self.B, self.C, self.dt, self.N,
-                                                        held=starts.tolist())
+            if ckey not in self._chains or self._adapter is not None:
+                self._chains[ckey] = CondensedPredictor(kinds, *self._blocks(hdv_of(chain)), self.C, self.dt,
+                                                        self.N, held=starts.tolist())
             self._chain = self._chains[ckey]
         self._hdv_pos = chain[~obs.is_cav[chain]] if split else np.zeros(0, dtype=int)
         self._cav_pos = chain[obs.is_cav[chain]] if split else np.zeros(0, dtype=int)
@@ -205,15 +216,20 @@ class AdapKoopPC:
         self._ema = {}
         self.stall.reset()
         self._counts.update({k: 0 for k in self._counts})
+        if self._adapter is not None:
+            self._adapter.forget([])
 
     def act(self, obs: Observation) -> dict[str, float]:
         t0 = time.perf_counter()
         key = (tuple(obs.ids), obs.is_cav.tobytes())
-        if key != self._key:
+        refresh = self._adapter is not None and self._counts["steps"] % self.cfg["adapt_every"] == 0
+        if key != self._key or refresh:
             self._rebuild(obs)
             self._key = key
         t1 = time.perf_counter()
         s_all = self._encode(obs)
+        if self._adapter is not None:  # each HDV's measured transition refits its acceleration row
+            self._adapter.observe_many([obs.ids[i] for i in self._hdv_pos], s_all, self._counts["steps"])
         t2 = time.perf_counter()
         if self._chain is not None:
             c = self._cav_pos
@@ -389,4 +405,6 @@ class AdapKoopPC:
                     "adapkooppc_partition": self.cfg["partition"], "adapkooppc_horizon": self.N,
                     "adapkooppc_solver": self.cfg["solver"], "adapkooppc_preset": self.cfg["preset"]})
         out.update(self.stall.summary())
+        if self._adapter is not None:
+            out.update({f"adapt_{k}": v for k, v in self._adapter.stats().items()})
         return out

@@ -68,6 +68,8 @@ class AdapKoopPCSettings(EnvelopeSettings):
     warm_start: bool = Field(True, description="shifted previous primal and dual solution")
     slack_tol: float = Field(1e-2, gt=0, description="a slack above this counts as active")
     reencode_every: int = Field(1, ge=1, description="1: encode every HDV every step (paper); k: round robin")
+    adapt: bool = Field(False, description="online RLS of each HDV's acceleration row (koopsumo.predictor.adaptation)")
+    adapt_every: int = Field(25, ge=1, description="adapt: the predictors take the adapted rows every k steps")
 
     @field_validator("v_max")
     @classmethod
