@@ -155,10 +155,7 @@ def resume_and_check(yml: Path, out: Path, before: dict[str, tuple[int, dict]], 
 RUN_ARGS = [str(LARGE), "--quiet"] + [a for k, v in TINY.items() for a in ("--set", f"{k}={v}")]
 
 
-@pytest.mark.parametrize("sig", [
-    pytest.param("SIGTERM", marks=pytest.mark.xfail(
-        reason="fixed by loop branch: a signal inside the controller is swallowed by the guard", strict=False)),
-    "SIGINT"])
+@pytest.mark.parametrize("sig", ["SIGTERM", "SIGINT"])
 def test_run_signal_at_a_step_ends_partial(tmp_path, sig):
     out = tmp_path / "run"
     rc, err, tag = cli("koopsumo.run", RUN_ARGS + ["--out", str(out)], f"step=15,signal={sig},target=self")
@@ -169,7 +166,6 @@ def test_run_signal_at_a_step_ends_partial(tmp_path, sig):
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # no staging left
 
 
-@pytest.mark.xfail(reason="fixed by loop branch: --out under a file is a traceback", strict=False)
 def test_run_into_an_unwritable_folder_is_a_clean_error(tmp_path):
     blocker = tmp_path / "a_file"
     blocker.write_text("not a folder\n")

@@ -11,6 +11,7 @@ resumed sweep redoes it instead of caching it.
 from __future__ import annotations
 
 import copy
+import shutil
 import os
 import signal
 import threading
@@ -18,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from koopsumo.procs import die_with_parent, watch_parent
+from koopsumo.runtime.outputs import is_run_folder
 from koopsumo.sweeps.results import make_row, mark_partial, one_line
 from koopsumo.sweeps.spec import RunTask, scenario_hash
 
@@ -35,6 +37,14 @@ def _stopped() -> bool:
     return _STOP is not None and _STOP.is_set()
 
 
+def _clear_damaged(out: Path) -> None:
+    """A run folder of this sweep (``runs/<hash>``) whose metrics.json was damaged is no
+    earlier run any more, and the run-folder rule would refuse to replace it: the sweep
+    owns its runs/ folder, so the damaged entry is removed before the run is redone."""
+    if out.is_dir() and not is_run_folder(out):
+        shutil.rmtree(out)
+
+
 def execute_task(task: RunTask) -> dict[str, Any]:
     """Run one task and return its table row; every failure becomes a ``failed`` row."""
     from koopsumo.config import scenario_from_dict
@@ -49,6 +59,7 @@ def execute_task(task: RunTask) -> dict[str, Any]:
             sc = scenario_from_dict(copy.deepcopy(task.data), base_dir=task.base_dir)
             if scenario_hash(sc, task.base_dir) != task.run_hash:
                 return make_row(task, "failed", error=FILES_CHANGED)
+            _clear_damaged(Path(task.out_dir))
             metrics = run_scenario(sc, Path(task.out_dir), progress=False)
             changed = scenario_hash(sc, task.base_dir) != task.run_hash
         except Exception as exc:  # any failure of one run is recorded, the sweep goes on
