@@ -63,7 +63,7 @@ def main(argv: list[str] | None = None) -> int:
                 sim.step()
     print(f"model {Path(args.model).name}, {args.duration:g} s of SUMO; v after a +1 m/s leader step at steps 1, 5, 10")
     print(f"  {'trained row':28s}", np.round(response(m.A, m.B, m.C)[[0, 4, 9]], 3))
-    for (vid, v), d in zip(speeds.items(), drivers):
+    for (vid, v), d in zip(speeds.items(), drivers, strict=False):
         ref = LinearIdmKoopman({**CAR.model_dump(), **d}, v_eq=float(np.mean(v)), dt=m.dt)
         print(f"  {vid}: linearised IDM at {np.mean(v):.1f} m/s", np.round(response(ref.A, ref.B, ref.C)[[0, 4, 9]], 3))
         for name, ad in adapters.items():

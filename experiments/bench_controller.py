@@ -70,7 +70,8 @@ def main(argv: list[str] | None = None) -> int:
     label = "linearised IDM (d=4)" if args.linear_idm else Path(args.model).name
     if args.overrides:
         label += " [" + ", ".join(args.overrides) + "]"
-    print(f"adapkooppc timings [ms], model {label}, {args.duration:g} s per case, BLAS threads {args.threads or 'default'}")
+    print(f"adapkooppc timings [ms], model {label}, {args.duration:g} s per case, "
+          f"BLAS threads {args.threads or 'default'}")
     print(f"{'case':28s} {'mode':8s} {'sys':>3s} " + " ".join(f"{ph[:-3]:>15s}" for ph in PHASES)
           + f" {'iters':>5s} {'setup':>7s} {'fail':>4s} {'coll':>4s}")
     import yaml

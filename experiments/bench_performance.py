@@ -179,7 +179,7 @@ def compare_encoders(encoders: list[str], x, repeats: int) -> dict:
     from koopsumo.models.loader import load_model
     from koopsumo.models.lookup import resolve_model
 
-    fns, refs, dev, first = {}, {}, {}, {}
+    fns, _refs, dev, first = {}, {}, {}, {}
     for model in dict.fromkeys(e.split(":")[0] for e in encoders):
         path = resolve_model(model)
         ref = load_model(path, backend="torch").encode(x)
@@ -195,7 +195,7 @@ def compare_encoders(encoders: list[str], x, repeats: int) -> dict:
         x2 = np.concatenate([x, x[:3]])
         t = time.perf_counter(); f(x2); t1 = time.perf_counter(); f(x2); t2 = time.perf_counter()
         first[k] = {"first_ms": (t1 - t) * 1e3, "second_ms": (t2 - t1) * 1e3}
-    return {"n_hdv": int(len(x)), "ms": _interleaved(fns, x, repeats), "rel_dev": dev, "new_batch_size": first}
+    return {"n_hdv": len(x), "ms": _interleaved(fns, x, repeats), "rel_dev": dev, "new_batch_size": first}
 
 
 def _ort_encoder(path: Path):
@@ -276,7 +276,7 @@ def run_case(spec: dict) -> dict:
     out = {**{k: spec[k] for k in ("label", "n", "pen", "model")}, "params": spec["params"],
            "steps": len(rows), "wall_s": wall, "cpu_s": cpu, "rtf": len(rows) * sc.dt / wall, "collisions": collisions,
            "first_total_ms": rows[0]["total_ms"], "n_systems": rows[-1]["n_systems"],
-           "n_cav": int(sum(obs.is_cav)), "n_hdv_encoded": int(len(ctrl._hdv_pos)),
+           "n_cav": int(sum(obs.is_cav)), "n_hdv_encoded": len(ctrl._hdv_pos),
            "solver_failures": ctrl.summary()["solver_failures"],
            "iterations_median": float(np.median([r["iterations"] for r in rows[1:]]))}
     for ph in PHASES:

@@ -65,7 +65,7 @@ def main(argv: list[str] | None = None) -> int:
 
     simulate(sc, controller=ctrl, on_step=on_step)  # the runtime's step loop
     obs = last[0]
-    cav_ids = {v for v, c in zip(obs.ids, obs.is_cav) if c}
+    cav_ids = {v for v, c in zip(obs.ids, obs.is_cav, strict=False) if c}
     err = {"cav": [[] for _ in range(N)], "hdv": [[] for _ in range(N)]}
     for t, pr in enumerate(preds):
         for vid, es in pr.items():

@@ -17,7 +17,6 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
-
 import paperlib as pl
 
 EXP = "fig09_10_small"
@@ -43,7 +42,7 @@ def _panels(runs: list[tuple[str, pd.DataFrame]], col: str, ylabel: str, path, t
     fig, axes = plt.subplots(nrows, ncols, figsize=(5 * ncols, 3.4 * nrows), sharey=True, squeeze=False)
     for ax in list(axes.flat)[len(runs):]:
         ax.axis("off")
-    for ax, (label, tr) in zip(axes.flat, runs):
+    for ax, (label, tr) in zip(axes.flat, runs, strict=False):
         cav_colors = iter(["tab:blue", "tab:orange", "tab:green", "tab:purple"])
         for vid, g in tr.groupby("id", sort=False):
             role = g["role"].iloc[0]

@@ -15,7 +15,6 @@ only still damps the wave clearly (vs 0 %), slightly worse than full communicati
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
-
 import paperlib as pl
 from fig11_penetration import COLS, metric_rows
 
@@ -42,7 +41,7 @@ def main() -> None:
         x = 100 * g[KEY].to_numpy(float)
         pl.errorbar_plot(axes[0], x, g, "v_std", mode)
         pl.errorbar_plot(axes[1], x, g, "h_std", mode)
-    for ax, lab in zip(axes, ("v_std [m/s]", "h_std [m]")):
+    for ax, lab in zip(axes, ("v_std [m/s]", "h_std [m]"), strict=False):
         ax.set_xlabel("CAV penetration [%]")
         ax.set_ylabel(lab)
         ax.grid(alpha=0.3)

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
-
 import paperlib as pl
 from fig11_penetration import COLS, metric_rows
 
@@ -34,7 +33,7 @@ def main() -> None:
     pl.time_space_panels(runs, d / "fig13_time_space.png", "Fig. 13: CAV placement, 10 % (seed 1)")
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
     x = np.arange(len(agg))
-    for ax, m, lab in zip(axes, ("v_std", "h_std"), ("v_std [m/s]", "h_std [m]")):
+    for ax, m, lab in zip(axes, ("v_std", "h_std"), ("v_std [m/s]", "h_std [m]"), strict=False):
         mean, lo, hi = (agg[f"{m}_{s}"].to_numpy(float) for s in ("mean", "min", "max"))
         ax.bar(x, mean, alpha=0.7)
         ax.errorbar(x, mean, yerr=[mean - lo, hi - mean], fmt="none", ecolor="k", capsize=4)

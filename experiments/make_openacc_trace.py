@@ -50,7 +50,8 @@ def main() -> None:
     args.out.parent.mkdir(parents=True, exist_ok=True)
     with open(args.out, "w") as f:
         df.to_csv(f, index=False)
-    print(f"{args.out}: {len(df)} rows, {df['t'].iloc[-1]:.1f} s, speed {df['speed'].min():.2f}..{df['speed'].max():.2f} m/s, "
+    print(f"{args.out}: {len(df)} rows, {df['t'].iloc[-1]:.1f} s, "
+          f"speed {df['speed'].min():.2f}..{df['speed'].max():.2f} m/s, "
           f"offset {offset:+.4f} m/s (OpenACC az_platoon3 leader, t0 = {args.t0} s)")
 
 

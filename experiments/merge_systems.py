@@ -18,7 +18,6 @@ from pathlib import Path
 
 import pandas as pd
 import yaml
-
 from own_loop_example import build_network  # same folder
 
 KEYS = ("v_std", "h_std", "v_std_mean_per_vehicle", "accel_std", "max_abs_accel", "min_gap", "min_ttc",

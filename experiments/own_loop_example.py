@@ -13,7 +13,8 @@ acceleration lane, cars, trucks and CAVs of vType ``cav``), starts plain ``libsu
     traci.simulationStep()
 
 Prints the number of local systems over time and the run summary; exits 1 on a
-collision or a controller error (the safety filter's fallback then drove the CAV). ``--controller adapkooppc`` needs ``--model`` (a trained_models/<name>
+collision or a controller error (the safety filter's fallback then drove the CAV).
+``--controller adapkooppc`` needs ``--model`` (a trained_models/<name>
 folder; trained_models/_dev_random is an untrained development model).
 """
 from __future__ import annotations
@@ -57,8 +58,10 @@ ROUTES = f"""<routes>
   <vTypeDistribution id="mix" vTypes="car truck cav" probabilities="0.6 0.15 0.25"/>
   <route id="r_main" edges="main_in merge main_out"/>
   <route id="r_ramp" edges="ramp merge main_out"/>
-  <flow id="m" type="mix" route="r_main" begin="0" end="3600" vehsPerHour="2600" departLane="best" departSpeed="desired"/>
-  <flow id="r" type="mix" route="r_ramp" begin="0" end="3600" vehsPerHour="700" departLane="best" departSpeed="desired"/>
+  <flow id="m" type="mix" route="r_main" begin="0" end="3600" vehsPerHour="2600"
+        departLane="best" departSpeed="desired"/>
+  <flow id="r" type="mix" route="r_ramp" begin="0" end="3600" vehsPerHour="700"
+        departLane="best" departSpeed="desired"/>
 </routes>
 """
 

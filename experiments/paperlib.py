@@ -20,19 +20,20 @@ import copy
 import shlex
 import sys
 import time
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib.collections import LineCollection
 
-from koopsumo.sweep import run_sweep  # noqa: E402
-from koopsumo.sweeps.spec import expand_sweep, load_sweep_file  # noqa: E402
+from koopsumo.sweep import run_sweep
+from koopsumo.sweeps.spec import expand_sweep, load_sweep_file
 
 ROOT = Path(__file__).resolve().parents[1]
 SWEEPS = ROOT / "sumo_scenarios" / "sweeps"
@@ -220,7 +221,7 @@ def time_space_panels(runs: list[tuple[str, str]], path: Path, suptitle: str, nc
     fig, axes = plt.subplots(nrows, ncols, figsize=(4.2 * ncols, 3.6 * nrows), squeeze=False, sharey=True,
                              layout="constrained")
     lc = None
-    for ax, (title, tr) in zip(axes.flat, trajs):
+    for ax, (title, tr) in zip(axes.flat, trajs, strict=False):
         lc = time_space(ax, tr, vmin, vmax, title)
     for ax in list(axes.flat)[len(trajs):]:
         ax.axis("off")

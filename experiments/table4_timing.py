@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
-
 import paperlib as pl
 
 EXP = "table4_timing"
@@ -37,7 +36,8 @@ def main() -> None:
             "controller": r["label"],
             "time per step, mean [ms]": pl.fmt(r["act_mean_ms_mean"], r["act_mean_ms_min"], r["act_mean_ms_max"], 3),
             "p99 [ms]": pl.fmt(r["act_p99_ms_mean"], r["act_p99_ms_min"], r["act_p99_ms_max"], 2),
-            "controller total median / p99 [ms]": f"{r['ctrl_total_median_ms_mean']:.3f} / {r['ctrl_total_p99_ms_mean']:.2f}",
+            "controller total median / p99 [ms]": (
+                f"{r['ctrl_total_median_ms_mean']:.3f} / {r['ctrl_total_p99_ms_mean']:.2f}"),
             "paper [ms]": f"{paper * 1e3:g}" if paper else "—",
             "v_std [m/s]": pl.fmt(r["v_std_mean"], r["v_std_min"], r["v_std_max"], 3),
             "h_std [m]": pl.fmt(r["h_std_mean"], r["h_std_min"], r["h_std_max"], 3),

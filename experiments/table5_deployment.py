@@ -13,7 +13,6 @@ converged from about 15.
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
-
 import paperlib as pl
 from fig11_penetration import COLS
 
@@ -59,7 +58,7 @@ def main() -> None:
                     notes + ["change vs 0: relative to this table's 0-controller mean (paper: to its 0 row)"], df)
     fig, axes = plt.subplots(1, 2, figsize=(11, 3.8))
     x = agg[KEY].to_numpy(float)
-    for ax, m, k, lab in zip(axes, ("v_std", "h_std"), (0, 1), ("v_std [m/s]", "h_std [m]")):
+    for ax, m, k, lab in zip(axes, ("v_std", "h_std"), (0, 1), ("v_std [m/s]", "h_std [m]"), strict=False):
         ax.plot(x, agg[f"{m}_mean"], marker="o", label="measured (mean)")
         ax.fill_between(x, agg[f"{m}_min"], agg[f"{m}_max"], alpha=0.25, label="measured min-max over seeds")
         ax.plot(list(PAPER), [v[k] for v in PAPER.values()], "k--", marker="x", label="paper Table 5")

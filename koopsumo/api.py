@@ -43,7 +43,7 @@ from koopsumo.errors import ConfigError
 from koopsumo.runtime.network import DEFAULT_SPEED_MODE, NetworkControl
 from koopsumo.runtime.recorder import TIMING_KEYS
 
-__all__ = ["KoopsumoController", "DEFAULT_SPEED_MODE", "TIMING_KEYS"]
+__all__ = ["DEFAULT_SPEED_MODE", "TIMING_KEYS", "KoopsumoController"]
 
 
 def _scenario(obj: Scenario | str | Path | dict | None) -> Scenario:

@@ -18,10 +18,11 @@ Linearised at the equilibrium ``(s*, sdot = 0, v*)`` with ``sdot = v_l - v``
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, fields
-from typing import Any, Mapping
+from typing import Any
 
-__all__ = ["IdmParams", "as_idm", "accel", "equilibrium_gap", "linearization"]
+__all__ = ["IdmParams", "accel", "as_idm", "equilibrium_gap", "linearization"]
 
 
 @dataclass(frozen=True)

@@ -204,7 +204,7 @@ def group_summary(v: pd.DataFrame) -> dict[str, Any]:
     hours = float(np.nansum(v["travel_time_s"])) / 3600.0
     fuel_g = float(np.nansum(v["fuel_mg"])) / 1e3
     return {
-        "vehicles": int(len(v)), "finished": int(len(fin)),
+        "vehicles": len(v), "finished": len(fin),
         "travel_time_mean_s": _mean(fin["travel_time_s"]), "delay_mean_s": _mean(fin["time_loss_s"]),
         "stops_mean": _mean(v["stops"]), "vkt_km": km,
         "delay_s_per_km": _ratio(float(np.nansum(v["time_loss_s"])), km),
@@ -295,7 +295,7 @@ def summarise(folder: Path, traj: pd.DataFrame, since: float, end: float) -> dic
         "totals": totals,
         "by_role": _groups(counted, "role"), "by_class": _groups(counted, "class"),
         "by_vtype": _groups(counted, "vtype"),
-        "edges": {"n": int(len(edges)), "speed_mean_m_s": _wmean(edges, "speed_m_s"),
+        "edges": {"n": len(edges), "speed_mean_m_s": _wmean(edges, "speed_m_s"),
                   "density_mean_veh_km": _wmean(edges, "density_veh_km"),
                   "flow_mean_veh_h": _wmean(edges, "flow_veh_h")},
         "notes": notes,

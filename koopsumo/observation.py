@@ -67,7 +67,7 @@ class Observation:
     def composition(self) -> tuple[str, ...]:
         """Hashable composition key, head excluded: 'cav' or 'hdv:<type>' per vehicle."""
         return tuple(
-            "cav" if c else f"hdv:{t}" for c, t in zip(self.is_cav[1:], self.vtype[1:])
+            "cav" if c else f"hdv:{t}" for c, t in zip(self.is_cav[1:], self.vtype[1:], strict=False)
         )
 
 

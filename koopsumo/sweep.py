@@ -38,18 +38,16 @@ import json
 import signal
 import sys
 import time
-from pathlib import Path
 from typing import Any
 
 import pandas as pd
 from tqdm import tqdm
 
 from koopsumo.errors import ConfigError, KoopsumoError
-from koopsumo.sweeps.results import (TableWriteError, find_complete, make_row, read_metrics, results_frame,
-                                     write_table)
+from koopsumo.sweeps.results import TableWriteError, find_complete, make_row, read_metrics, results_frame, write_table
 from koopsumo.sweeps.spec import Sweep, expand_sweep, load_sweep, load_sweep_file
 
-__all__ = ["run_sweep", "load_sweep", "expand_sweep", "main"]
+__all__ = ["expand_sweep", "load_sweep", "main", "run_sweep"]
 
 
 class SweepInterrupted(KeyboardInterrupt):

@@ -7,10 +7,10 @@ import pytest
 from koopsumo.config import CAR
 from koopsumo.control.adapkooppc import AdapKoopPC, parse_params
 from koopsumo.control.base import Observation, make_controller
-from koopsumo.predictor.qp import QPResult
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.predictor import command_speed
 from koopsumo.predictor.linear_idm import LinearIdmKoopman
+from koopsumo.predictor.qp import QPResult
 
 DT = 0.12
 H_EQ = 41.58  # car IDM equilibrium gap at 25 m/s [m]
@@ -71,7 +71,7 @@ def test_bad_params_raise_config_error(params, match):
 
 
 def test_bad_model_path_is_a_config_error():
-    with pytest.raises(ConfigError, match="controller.params.model: 'no/such/model' not found"):
+    with pytest.raises(ConfigError, match=r"controller\.params\.model: 'no/such/model' not found"):
         make_controller("adapkooppc", {"model": "no/such/model"}, None)
 
 

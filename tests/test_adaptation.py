@@ -100,7 +100,7 @@ def test_new_vehicle_starts_from_trained_row_and_forget_resets() -> None:
         ad.observe("old", s, k)
     assert not np.allclose(ad.theta("old"), ad.trained)
     np.testing.assert_array_equal(ad.theta("new"), ad.trained)
-    A_new, B_new = ad.matrices("new")
+    A_new, _B_new = ad.matrices("new")
     np.testing.assert_array_equal(A_new, A)
     ad.forget(["new"])
     np.testing.assert_array_equal(ad.theta("old"), ad.trained)  # left and came back: reset
@@ -128,7 +128,7 @@ def test_per_vehicle_predictor_matches_rollout_and_shared() -> None:
     hdv = rng.normal(size=(3, 5))
     v0 = np.array([20.0, 18.0])
     np.testing.assert_allclose(per.free_response(cav, hdv, v0), per.free_response_rollout(cav, hdv, v0), atol=1e-9)
-    A_S, B_S, C_S, w = per.stacked()
+    A_S, _B_S, C_S, w = per.stacked()
     S = per.pack_state(cav, hdv)
     np.testing.assert_allclose(C_S @ (A_S @ S + w @ v0), per.free_response_rollout(cav, hdv, v0)[:15], atol=1e-9)
     same = CondensedPredictor(kinds, np.stack([A0] * 3), np.stack([B0] * 3), C, DT, horizon=8, held=(0, 3))
@@ -222,7 +222,7 @@ class ToyExported:
         return np.stack([last[:, 1], last[:, 0], last[:, 2], last[:, 3], np.ones(len(x))], axis=1)
 
 
-def _linear_driver_events(n: int = 400) -> "object":
+def _linear_driver_events(n: int = 400) -> object:
     from koopsumo.data.synthetic import synthetic_events
 
     return synthetic_events(n_events=2, n_steps=n, seed=4)

@@ -9,13 +9,12 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
 import yaml
+from test_sumo_start import cli, make_city, write_run_yaml
 
 from koopsumo.config import load_scenario, scenario_from_dict
 from koopsumo.errors import ConfigError, DataError
-from test_sumo_start import cli, make_city, write_run_yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 BASE = {"duration": 20, "vehicles": {"count": 3}}
@@ -161,7 +160,7 @@ def test_deep_lcc_says_where_it_caches(tmp_path, monkeypatch, capfd):
 
     monkeypatch.setenv("KOOPSUMO_CACHE", str(tmp_path / "cache"))
     sc = scenario_from_dict({"duration": 10, "vehicles": {"order": [{"role": "cav"}, {"role": "hdv"}]}})
-    arrays, path, cached = load_or_collect(data_spec(sc, T=40, v_star=15.0, seed=1, k_s=0.1, k_v=0.2))
+    _arrays, path, cached = load_or_collect(data_spec(sc, T=40, v_star=15.0, seed=1, k_s=0.1, k_v=0.2))
     assert not cached and path.parent == tmp_path / "cache" / "deep_lcc" and path.is_file()
     err = capfd.readouterr().err
     assert f"deep_lcc: offline data cached in {path}" in err and "KOOPSUMO_CACHE" in err

@@ -20,13 +20,12 @@ Properties (thresholds are properties, not golden numbers; each is argued below)
 """
 from __future__ import annotations
 
-from functools import lru_cache
-from pathlib import Path
 import tempfile
+from functools import cache
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import pytest
 
 from koopsumo.config import scenario_from_dict
 from koopsumo.control.base import make_controller
@@ -52,7 +51,7 @@ def _scenario(head: str, controller: str):
         "outputs": {"plots": False, "fcd": False, "parquet": False}})
 
 
-@lru_cache(maxsize=None)
+@cache
 def run(head: str, controller: str) -> tuple[dict, dict[str, np.ndarray]]:
     """metrics.json and (steps, vehicles) arrays head first: speed, accel, filtered."""
     out = Path(tempfile.mkdtemp(prefix="koopsumo_cl_")) / "run"

@@ -25,7 +25,7 @@ def test_hankel_is_time_major() -> None:
 
 def _linear_platoon(dt: float = 0.12):
     al = []
-    for c, p in zip(IS_CAV, [CAR, CAR, TRUCK, CAR, CAR]):
+    for _c, p in zip(IS_CAV, [CAR, CAR, TRUCK, CAR, CAR], strict=False):
         al.append(idm_linearization(p.model_dump(), 25.0)[1:])
     Ad, Bd, Hd = euler(*lcc_continuous(IS_CAV, np.array(al)), dt)
     return Ad, Bd, Hd, output_matrix(IS_CAV)
@@ -66,7 +66,7 @@ def test_qp_plan_is_a_trajectory_of_the_platoon_and_respects_bounds() -> None:
     yd = _simulate(Ad, Bd, Hd, C, np.zeros(Ad.shape[0]), ud, ed)
     s = DeepLccSettings(t_ini=8, horizon=15)  # reference weights, lambdas, OSQP settings
     core = DeepLccCore(ud, ed, yd, s)
-    Ti, N = s.t_ini, s.horizon
+    Ti, _N = s.t_ini, s.horizon
     x0 = np.zeros(Ad.shape[0])
     x0[0] = -8.0  # CAV 1 is 8 m closer than s*: it has to drop back
     u_past, e_past = rng.uniform(-0.3, 0.3, (Ti, 2)), np.zeros(Ti)

@@ -43,7 +43,7 @@ def test_alphas_match_design_numbers_for_cars_at_25() -> None:
 
 def test_general_delta_matches_finite_differences() -> None:
     p = {**PARAMS["car"], "delta": 2.5}
-    s, a1, a2, a3 = idm_linearization(p, 20.0)
+    s, _a1, a2, a3 = idm_linearization(p, 20.0)
     h = 1e-5
     dFdv = (idm_accel(s, 20 + h, 20 + h, p) - idm_accel(s, 20 - h, 20 - h, p)) / (2 * h)
     # dv of both speeds together is dF/dv with sdot held at 0: -alpha2 + alpha3

@@ -55,7 +55,7 @@ def test_bad_values(patch, needle):
     if needle is None:  # unknown controller: caught when the run builds it
         sc = scenario_from_dict(data)
         from koopsumo.control.base import make_controller
-        with pytest.raises(ConfigError, match="controller.type: unknown controller 'nonexistent'; allowed:"):
+        with pytest.raises(ConfigError, match=r"controller\.type: unknown controller 'nonexistent'; allowed:"):
             make_controller(sc.controller.type, {}, sc)
         return
     assert needle in _err(data)

@@ -89,7 +89,7 @@ def test_vehicles_take_exactly_one_form() -> None:
         with pytest.raises(ConfigError, match="vehicles"):
             scenario_from_dict({**BASE, "vehicles": veh})
     assert len(scenario_from_dict({**BASE, "vehicles": {"order": [{"role": "cav"}]}}).platoon()) == 1
-    with pytest.raises(ConfigError, match="unknown key; allowed: .*b_safe"):
+    with pytest.raises(ConfigError, match=r"unknown key; allowed: .*b_safe"):
         scenario_from_dict({**BASE, "safety": {"bsafe": 4}})
 
 

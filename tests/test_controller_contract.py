@@ -121,9 +121,9 @@ def test_bad_values_are_one_line_config_errors(name, params, match, scenario) ->
 def test_a_user_class_is_named_by_module_and_class(scenario) -> None:
     ctl = make_controller("koopsumo.control.none:NoControl", {}, scenario)
     assert ctl.name == "none"
-    with pytest.raises(ConfigError, match="cannot import 'no_such_pkg.mod'"):
+    with pytest.raises(ConfigError, match=r"cannot import 'no_such_pkg\.mod'"):
         make_controller("no_such_pkg.mod:Thing", {}, scenario)
     with pytest.raises(ConfigError, match="has no class 'Nope'"):
         make_controller("koopsumo.control.none:Nope", {}, scenario)
-    with pytest.raises(ConfigError, match="unknown controller 'nonesuch'; allowed: .*adapkooppc"):
+    with pytest.raises(ConfigError, match=r"unknown controller 'nonesuch'; allowed: .*adapkooppc"):
         make_controller("nonesuch", {}, scenario)

@@ -72,7 +72,7 @@ def test_normalizer_scale_only_for_es_and_fit_on_train() -> None:
 def _write_highd(folder: Path, rec: str = "01", dhw_mode: str = "front_to_front") -> dict:
     """Two lanes, both directions; returns the true events {(follower, leader): (frames, gap)}."""
     fps, n = 25, 600  # 24 s
-    rows, meta, truth = [], [], {}
+    rows, meta, _truth = [], [], {}
     frames = np.arange(n)
     # direction 2 (x increasing), lane 5: leader 1, follower 2 (gap 20 m -> 25 m), follower 3
     # changes lane after 10 s (so only 10 s < 15 s with the same leader -> no event)

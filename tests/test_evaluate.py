@@ -127,7 +127,7 @@ def _run(capsys: pytest.CaptureFixture, args: list[str]) -> tuple[int, str, str]
 def test_impossible_values_one_line_exit_2(bad: list[str], field_csv: Path, tmp_path: Path,
                                            capsys: pytest.CaptureFixture) -> None:
     out = tmp_path / "o"
-    rc, stdout, err = _run(capsys, ["--data", f"field:{field_csv}", "--models-dir", str(tmp_path),
+    rc, _stdout, err = _run(capsys, ["--data", f"field:{field_csv}", "--models-dir", str(tmp_path),
                                     "--out", str(out), "--no-plots", *bad])
     assert rc == 2
     assert err.startswith("error: ") and len(err.strip().splitlines()) == 1
@@ -154,7 +154,7 @@ def test_report_defaults_and_avg_definition(field_csv: Path, tmp_path: Path, cap
 def test_cap_is_reported_split_all_warns_and_transfer_row(field_csv: Path, tmp_path: Path,
                                                           capsys: pytest.CaptureFixture) -> None:
     other = tmp_path / "other.csv"
-    pd.DataFrame(sum((_pair_rows(f"o{r}_v1-v2", 30.0, 50 + r, gap0=12.0) for r in range(6)), [])).to_csv(other)
+    pd.DataFrame([row for r in range(6) for row in _pair_rows(f"o{r}_v1-v2", 30.0, 50 + r, gap0=12.0)]).to_csv(other)
     (tmp_path / "m").mkdir()
     rc, stdout, err = _run(capsys, ["--data", f"field:{field_csv}", "--models-dir", str(tmp_path / "m"),
                                     "--out", str(tmp_path / "o"), "--no-plots", "--split", "all",
@@ -196,7 +196,7 @@ def test_online_row_and_bad_persistence(field_csv: Path, tmp_path: Path, capsys:
     args = ["--data", f"field:{field_csv}", "--models", str(model), "--no-plots", "--online"]
     rc, _, err = _run(capsys, args + ["--out", str(tmp_path / "bad"), "--online-persistence", "x"])
     assert rc == 2 and "--online-persistence" in err
-    rc, stdout, err = _run(capsys, args + ["--out", str(tmp_path / "o"), "--online-persistence", "0"])
+    rc, _stdout, err = _run(capsys, args + ["--out", str(tmp_path / "o"), "--online-persistence", "0"])
     assert rc == 0, err
     table = pd.read_csv(tmp_path / "o" / "table2.csv", index_col=0)
     assert "AdapKoopnet-K (online)" in table.index

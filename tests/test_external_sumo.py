@@ -6,6 +6,7 @@ import json
 import subprocess
 import sys
 from pathlib import Path
+from typing import ClassVar
 
 import numpy as np
 import pandas as pd
@@ -87,7 +88,7 @@ class Track(ZeroTimingMixin):
     def act(self, obs):
         i = obs.cav_indices
         a = np.clip(0.5 * (obs.speed[i - 1] - obs.speed[i]) + 0.1 * (obs.gap[i] - 40.0), -3, 1.5)
-        return {obs.ids[k]: float(obs.speed[k] + obs.dt * ak) for k, ak in zip(i, a)}
+        return {obs.ids[k]: float(obs.speed[k] + obs.dt * ak) for k, ak in zip(i, a, strict=False)}
 
 
 @pytest.fixture(scope="module", params=["none", "_track", MPC])
@@ -117,7 +118,7 @@ def test_outputs_complete_and_sumocfg_opens_unchanged(run, merge_net):
 
 
 def test_systems_form_and_dissolve_without_collisions(run):
-    name, out, m = run
+    _name, out, m = run
     assert m["collisions"] == 0 and m["teleports"] == 0
     assert m["controller_errors"] == 0 and m["nonfinite_commands"] == 0, m["controller_first_error"]
     assert m["systems_formed"] >= 3 and m["systems_dissolved"] >= 1 and m["n_systems_max"] >= 2
@@ -170,7 +171,7 @@ class RecordObs(ZeroTimingMixin):
 
     name = "_record_obs"
     drives_cavs = True
-    seen: list = []
+    seen: ClassVar[list] = []  # shared on purpose: the test reads what the instances saw
 
     def __init__(self, params, scenario=None):
         pass

@@ -144,7 +144,7 @@ def resume_and_check(yml: Path, out: Path, before: dict[str, tuple[int, dict]], 
     df = table(out)
     assert set(df["status"]) <= {"ok", "cached"}
     assert sorted(df.index[df["status"] == "cached"]) == sorted(before)
-    for r, (mtime, m) in before.items():
+    for r, (mtime, _m) in before.items():
         assert (out / "runs" / r / "metrics.json").stat().st_mtime_ns == mtime
     same_results(df, ref)
     assert not [p for p in (out / "runs").iterdir() if p.name.startswith(".")]
@@ -214,7 +214,7 @@ def test_sweep_parent_killed_leaves_no_worker(tmp_path):
     df = table(out)
     assert sorted(df.index[df["status"] == "cached"]) == sorted(before)
     assert (df.loc[[r for r in df.index if r not in before], "status"] == "ok").all()
-    for r, (mtime, m) in before.items():
+    for r, (mtime, _m) in before.items():
         assert (out / "runs" / r / "metrics.json").stat().st_mtime_ns == mtime
     assert not [p for p in (out / "runs").iterdir() if p.name.startswith(".")]
     assert none_left(tag) == []
@@ -281,7 +281,7 @@ def test_corrupt_cache_entries_are_redone(tmp_path, reference):
     shutil.copytree(ref_out / "runs", out / "runs")
     folders = sorted(p for p in (out / "runs").iterdir() if not p.name.startswith("."))
     text = (folders[0] / "metrics.json").read_text()
-    for folder, bad in zip(folders, [text[: len(text) // 2].encode(), b"[1, 2]", b"\x00\xff\xfe garbage"]):
+    for folder, bad in zip(folders, [text[: len(text) // 2].encode(), b"[1, 2]", b"\x00\xff\xfe garbage"], strict=False):
         (folder / "metrics.json").write_bytes(bad)
     rc, err, tag = sweep(yml, out)
     assert rc == 0, err

@@ -12,7 +12,7 @@ from koopsumo.data.sumo_generator import GeneratorConfig, run_scenario, scenario
 
 
 def test_stopgo_trace_stops_and_restarts() -> None:
-    t, v = stopgo_trace(np.random.default_rng(0), 120.0, 35.0)
+    _t, v = stopgo_trace(np.random.default_rng(0), 120.0, 35.0)
     assert v.min() == 0.0 and v.max() <= 35.0
     stopped = v == 0.0
     restarts = np.flatnonzero(stopped[:-1] & ~stopped[1:])
@@ -44,7 +44,7 @@ def test_wide_generator_runs_every_model_and_full_stops(tmp_path: Path) -> None:
         folder = tmp_path / str(k)
         folder.mkdir()
         ev = run_scenario(data, folder, extras)
-        assert ev.event_id.nunique() == 5 and len(ev) == 5 * int(round(40.0 / 0.12))
+        assert ev.event_id.nunique() == 5 and len(ev) == 5 * round(40.0 / 0.12)
         routes = (folder / "routes.rou.xml").read_text()
         for vid, (model, _) in extras["cf"].items():
             assert f'<vType id="vt_{vid}" carFollowModel="{model}"' in routes

@@ -14,8 +14,8 @@ from koopsumo.data.windows import Normalizer, build_windows
 from koopsumo.errors import DataError
 from koopsumo.models.export import load_model, load_torch_model, save_model
 from koopsumo.models.koopnet import KoopmanNet, build_model
-from koopsumo.models.spec import VARIANTS
 from koopsumo.models.metrics import predict_physical, table_row, true_future
+from koopsumo.models.spec import VARIANTS
 from koopsumo.models.training import dwa_weights
 
 torch.set_num_threads(1)  # robust on a shared, oversubscribed CPU

@@ -154,7 +154,7 @@ def test_lookup_error_lists_shipped_names(tmp_path, monkeypatch):
 
 def test_shipped_cards_carry_no_machine_paths():
     for card in sorted((ROOT / "trained_models").glob("*/card.json")):
-        def walk(o, where):
+        def walk(o, where, card=card):
             if isinstance(o, dict):
                 for k, v in o.items():
                     walk(v, f"{where}.{k}")

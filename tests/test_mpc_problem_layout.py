@@ -9,11 +9,10 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.sparse as sp
+from test_predictor import DT, N, random_blocks
 
 from koopsumo.predictor import CondensedPredictor
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
-
-from test_predictor import DT, N, random_blocks
 
 KINDS = ("cav", "hdv", "cav", "hdv")
 W = MpcWeights(q_cav_v=10.0, q_hdv_dv=20.0, r_u=2.0, slack=1e4)
@@ -56,7 +55,7 @@ def test_soft_rows_and_their_bounds() -> None:
             want[pred.row(k, i, 1)] = (BOUNDS.v_min, v_max[i])
             if KINDS[i] == "cav":
                 want[pred.row(k, i, 2)] = (BOUNDS.a_min, BOUNDS.a_max)
-    got = {int(r): (a, b) for r, a, b in zip(prob.con_rows, lo, hi)}
+    got = {int(r): (a, b) for r, a, b in zip(prob.con_rows, lo, hi, strict=False)}
     assert got == want
     assert prob.ns == N * (2 * pred.n + pred.G) and prob.n_groups == 2 * pred.n + pred.G
 

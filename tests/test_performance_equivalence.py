@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 from koopsumo.control.adapkooppc import AdapKoopPC
-from koopsumo.predictor.qp import make_qp
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
+from koopsumo.predictor.qp import make_qp
 
 torch = pytest.importorskip("torch")
 torch.set_num_threads(1)
@@ -94,9 +94,10 @@ def test_free_response_map_equals_rollout(kinds, held):
 
 def _mpc_qp():
     """The AdapKoopPC QP of a small perturbed platoon on the linearised car IDM."""
+    from test_adapkooppc import make_obs
+
     from koopsumo.config import CAR
     from koopsumo.predictor.linear_idm import LinearIdmKoopman
-    from test_adapkooppc import make_obs
 
     m = LinearIdmKoopman(CAR.model_dump(), v_eq=25.0, dt=0.12)
     obs = make_obs("chhchh", gap=38.0)
@@ -146,11 +147,12 @@ def test_slsqp_reference_agrees_with_osqp():
 def test_controller_fast_backend_same_commands(tmp_path):
     """The controller with the fast encoder commands what it commands with the eager
     torch encoder, on a hand-made observation."""
+    from test_adapkooppc import make_obs
+
     from koopsumo.data.windows import Normalizer
     from koopsumo.models.export import load_model, save_model
     from koopsumo.models.koopnet import build_model
     from koopsumo.models.spec import VARIANTS
-    from test_adapkooppc import make_obs
 
     torch.manual_seed(2)
     norm = Normalizer(np.array([20.0, 30.0, 0.0, 0.0, 4.6]), np.array([8.0, 15.0, 1.0, 0.5, 1.0]),

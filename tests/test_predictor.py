@@ -33,16 +33,16 @@ def reference_rollout(kinds, A, B, C, cav_x, hdv_s, v0, U):
     out = np.zeros((N, len(kinds), 3))
     Uk = np.asarray(U).reshape(N, G)
     for t in range(N):
-        speeds = [s[1] if k == "cav" else float(C[1] @ s) for k, s in zip(kinds, states)]
+        speeds = [s[1] if k == "cav" else float(C[1] @ s) for k, s in zip(kinds, states, strict=False)]
         new, g = [], 0
-        for i, (k, s) in enumerate(zip(kinds, states)):
+        for i, (k, s) in enumerate(zip(kinds, states, strict=False)):
             vl = v0 if i == 0 else speeds[i - 1]
             if k == "cav":
                 new.append(Ac @ s + Bc[:, 0] * Uk[t, g] + Ec[:, 0] * vl); g += 1
             else:
                 new.append(A @ s + B[:, 0] * vl)
         states = new
-        for i, (k, s) in enumerate(zip(kinds, states)):
+        for i, (k, s) in enumerate(zip(kinds, states, strict=False)):
             out[t, i] = s if k == "cav" else C @ s
     return out
 
@@ -142,7 +142,7 @@ def test_cut_chain_is_the_union_of_its_subsystems():
     U = rng.standard_normal(N * 3)
     es = whole.predict(cav_x, hdv_s, v0, U).reshape(N, -1, 3)
     hi = 0
-    for g, (part, start) in enumerate(zip(parts, held)):
+    for g, (part, start) in enumerate(zip(parts, held, strict=False)):
         sub = CondensedPredictor(part, A, B, C, DT, N)
         nh = sub.nh
         e = sub.predict(cav_x[g:g + 1], hdv_s[hi:hi + nh], v0[g], U.reshape(N, 3)[:, g])

@@ -4,14 +4,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from scipy.optimize import lsq_linear
+from test_predictor import DT, N, random_blocks, reference_rollout
 
 from koopsumo.config import CAR
-from koopsumo.predictor.qp import make_qp
-from koopsumo.predictor.linear_idm import LinearIdmKoopman
 from koopsumo.predictor import CondensedPredictor
+from koopsumo.predictor.linear_idm import LinearIdmKoopman
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
-
-from test_predictor import DT, N, random_blocks, reference_rollout
+from koopsumo.predictor.qp import make_qp
 
 KINDS = ("cav", "hdv", "cav", "hdv")
 #: state bounds far away: the random blocks' HDV outputs are not physical gaps/speeds
@@ -118,8 +117,8 @@ def test_soft_state_constraint_gives_solution_and_active_slack():
 
 
 def _unpack(pred, S):
-    cav = np.array([S[o:o + 3] for o, c in zip(pred.offsets, pred.is_cav) if c])
-    hdv = np.array([S[o:o + pred.d] for o, c in zip(pred.offsets, pred.is_cav) if not c])
+    cav = np.array([S[o:o + 3] for o, c in zip(pred.offsets, pred.is_cav, strict=False) if c])
+    hdv = np.array([S[o:o + pred.d] for o, c in zip(pred.offsets, pred.is_cav, strict=False) if not c])
     return cav, hdv
 
 

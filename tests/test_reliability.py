@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import signal
 import subprocess
 import sys
@@ -43,7 +42,7 @@ class Faulty(ZeroTimingMixin):
 
     def act(self, obs):
         self.k += 1
-        cavs = [v for v, c in zip(obs.ids, obs.is_cav) if c]
+        cavs = [v for v, c in zip(obs.ids, obs.is_cav, strict=False) if c]
         if self.k % 7 == 0:
             raise RuntimeError("solver exploded")
         if self.k % 5 == 0:

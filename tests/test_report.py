@@ -11,16 +11,16 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import pandas as pd  # noqa: E402
-import pytest  # noqa: E402
+import matplotlib.pyplot as plt
+import pandas as pd
+import pytest
 
-from koopsumo.config import load_scenario  # noqa: E402
-from koopsumo.report import main  # noqa: E402
-from koopsumo.report.html import img, page  # noqa: E402
-from koopsumo.runtime import run_scenario  # noqa: E402
-from koopsumo.sweep import run_sweep  # noqa: E402
-from koopsumo.sweeps.spec import expand_sweep  # noqa: E402
+from koopsumo.config import load_scenario
+from koopsumo.report import main
+from koopsumo.report.html import img, page
+from koopsumo.runtime import run_scenario
+from koopsumo.sweep import run_sweep
+from koopsumo.sweeps.spec import expand_sweep
 
 ROOT = Path(__file__).resolve().parents[1]
 CHROMIUM = next((shutil.which(b) for b in ("chromium", "chromium-browser", "google-chrome") if shutil.which(b)), None)

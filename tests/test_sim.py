@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from koopsumo.config import CAR, load_scenario, scenario_from_dict
+from koopsumo.config import load_scenario, scenario_from_dict
 from koopsumo.runtime import run_scenario
 
 
@@ -42,7 +42,7 @@ def test_hdvs_follow_the_idm_formula(small_run):
     sc, out, _ = small_run
     t = pd.read_parquet(out / "trajectories.parquet")
     checked = 0
-    for vid, g in t[t["role"] == "hdv"].groupby("id"):
+    for _vid, g in t[t["role"] == "hdv"].groupby("id"):
         g = g.sort_values("t")
         p = sc.vtypes.car if g["type"].iloc[0] == "car" else sc.vtypes.truck
         v, s = g["speed"].to_numpy(), g["gap"].to_numpy()

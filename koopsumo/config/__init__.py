@@ -8,11 +8,28 @@ overrides)``.
 - :mod:`koopsumo.config.loading` — YAML, overrides, cross-field checks, resolved dict.
 """
 from koopsumo.config.heads import HEADS, HeadProfile, HeadSpec, Profile
-from koopsumo.config.loading import (apply_overrides, check_scenario, load_scenario, parse_override, read_yaml,
-                                     resolved_dict, scenario_from_dict, yaml_load)
+from koopsumo.config.loading import (
+                                     apply_overrides,
+                                     check_scenario,
+                                     load_scenario,
+                                     parse_override,
+                                     read_yaml,
+                                     resolved_dict,
+                                     scenario_from_dict,
+                                     yaml_load,
+)
 from koopsumo.config.scenario import ResolvedVehicle, Scenario, platoon_length, resolve_platoon
-from koopsumo.config.sections import (GENERATED_ONLY, CavRule, ControllerSpec, Outputs, Road, Safety, SumoSpec,
-                                      VehicleSpec, Vehicles)
+from koopsumo.config.sections import (
+                                     GENERATED_ONLY,
+                                     CavRule,
+                                     ControllerSpec,
+                                     Outputs,
+                                     Road,
+                                     Safety,
+                                     SumoSpec,
+                                     Vehicles,
+                                     VehicleSpec,
+)
 from koopsumo.config.vtypes import CAR, TRUCK, IDMOverride, IDMParams, Strict, VTypes, equilibrium_gap
 
 __all__ = [

@@ -135,7 +135,7 @@ class BrakeHead(HeadSpec):
     accel: float = Field(1.0, gt=0, description="[m/s^2]")
 
     @model_validator(mode="after")
-    def _depth(self) -> "BrakeHead":
+    def _depth(self) -> BrakeHead:
         if self.depth > self.v0:
             raise ValueError(f"depth {self.depth} exceeds v0 {self.v0}; allowed: depth <= v0")
         return self
@@ -282,4 +282,5 @@ class RandomHead(HeadSpec):
 
 
 #: the ``head`` section: one of the registered head types, chosen by ``type``
-HeadProfile = Annotated[Union[tuple(HEADS.values())], Field(discriminator="type")]
+# UP007 is silenced: the members come from the registry at runtime; ``X | Y`` needs them spelled out
+HeadProfile = Annotated[Union[tuple(HEADS.values())], Field(discriminator="type")]  # noqa: UP007

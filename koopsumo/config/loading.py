@@ -143,7 +143,7 @@ class _UniqueKeyLoader(yaml.SafeLoader):
 
 def yaml_load(text: str) -> Any:
     """``yaml.safe_load`` that refuses duplicate keys (yaml.YAMLError naming key and line)."""
-    return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
+    return yaml.load(text, Loader=_UniqueKeyLoader)
 
 
 def read_yaml(p: Path, what: str) -> Any:

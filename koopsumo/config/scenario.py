@@ -54,7 +54,7 @@ class Scenario(Strict):
         path = Path(p).expanduser()
         return path if path.is_absolute() else (Path(self.base_dir) / path)
 
-    def platoon(self) -> list["ResolvedVehicle"]:
+    def platoon(self) -> list[ResolvedVehicle]:
         """The vehicles behind the head, resolved (role, type, full IDM)."""
         if self.vehicles is None:
             raise ConfigError("vehicles: a scenario with a 'sumo' section has no generated platoon")
@@ -114,7 +114,7 @@ def resolve_platoon(sc: Scenario) -> list[ResolvedVehicle]:
         specs = [(s.role, s.type, s.idm) for s in v.order]
     else:
         roles, types = _arrangement(v, sc.seed)
-        specs = [(r, t, None) for r, t in zip(roles, types)]
+        specs = [(r, t, None) for r, t in zip(roles, types, strict=False)]
     if v.deployed is not None:
         cav_idx = [i for i, s in enumerate(specs) if s[0] == "cav"]
         rng = np.random.default_rng((sc.seed if v.seed is None else v.seed) + 1)

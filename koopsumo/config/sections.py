@@ -34,7 +34,7 @@ class Vehicles(Strict):
     deployed: int | None = Field(None, ge=0, description="run the controller on only this many CAVs, drawn at random; the others drive as car HDVs")
 
     @model_validator(mode="after")
-    def _one_form(self) -> "Vehicles":
+    def _one_form(self) -> Vehicles:
         if (self.order is None) == (self.count is None):
             raise ValueError("give exactly one of 'order' (explicit list) or 'count' (generated)")
         if self.order is not None and len(self.order) == 0:
@@ -91,7 +91,7 @@ class CavRule(Strict):
     _lists = field_validator("vtype", "of_vtype", mode="before")(_as_list)
 
     @model_validator(mode="after")
-    def _one_rule(self) -> "CavRule":
+    def _one_rule(self) -> CavRule:
         if (self.vtype is None) == (self.share is None):
             raise ValueError("give exactly one of 'vtype' (vType ids) or 'share' (with optional of_vtype, seed)")
         if self.vtype is not None and (self.of_vtype is not None or self.seed is not None):

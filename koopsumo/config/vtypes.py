@@ -5,10 +5,10 @@ Gap ``s`` is bumper to bumper [m]; speeds [m/s]; accelerations [m/s^2].
 """
 from __future__ import annotations
 
-
 from pydantic import BaseModel, ConfigDict, Field
 
-from koopsumo.idm import equilibrium_gap  # the one IDM; re-exported for the schema's users
+# the one IDM; re-exported (``as``: an explicit re-export) for the schema's users
+from koopsumo.idm import equilibrium_gap as equilibrium_gap
 
 
 class Strict(BaseModel):

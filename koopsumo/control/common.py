@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from koopsumo.observation import Observation
 from koopsumo.errors import ConfigError
+from koopsumo.observation import Observation
 
 
 def past_window(obs: Observation, t_ini: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:

@@ -30,7 +30,7 @@ class ControllerGuard:
 
     def act(self, obs: Any) -> tuple[dict[str, float], dict[str, Any]]:
         """(commands per CAV id [m/s], the controller's stats) for one observation."""
-        cavs = [vid for vid, c in zip(obs.ids, obs.is_cav) if c]
+        cavs = [vid for vid, c in zip(obs.ids, obs.is_cav, strict=False) if c]
         fallback = {vid: float("nan") for vid in cavs}
         finite = (np.all(np.isfinite(obs.speed)) and np.all(np.isfinite(obs.gap[1:]))
                   and np.all(np.isfinite(obs.accel)) and np.all(np.isfinite(obs.history[1:])))

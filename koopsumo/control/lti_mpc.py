@@ -213,7 +213,7 @@ class LtiMpc:
         if key != self._key:
             self._build(is_cav, [obs.idm[1 + c] for c in np.flatnonzero(is_cav)])
             self._key = key
-        n, m, cav = self.n, self.m, self.cav
+        m, cav = self.m, self.cav
         v_star = float(np.mean(obs.speed_history[0, -Tini:]))
         s_star, Ad, Bd, Hd = self._model(obs, is_cav, v_star)
         t1 = time.perf_counter()
@@ -263,7 +263,7 @@ class LtiMpc:
         self.clipped += int(np.sum(v_cmd < 0))
         ids = [obs.ids[1 + c] for c in cav]
         self.stall.update(ids, obs.speed[1 + cav], obs.speed[cav], obs.gap[1 + cav], self.lines[:, 0])
-        return {vid: float(max(0.0, v)) for vid, v in zip(ids, v_cmd)}
+        return {vid: float(max(0.0, v)) for vid, v in zip(ids, v_cmd, strict=False)}
 
     def stats(self) -> dict[str, Any]:
         return dict(self._last)

@@ -12,7 +12,8 @@ every name in :func:`available`.
 from __future__ import annotations
 
 import importlib
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 from koopsumo.errors import ConfigError
 

@@ -7,7 +7,8 @@ and what is allowed; an unknown key names every allowed key.
 """
 from __future__ import annotations
 
-from typing import Any, ClassVar, Literal, Mapping, TypeVar
+from collections.abc import Mapping
+from typing import Any, ClassVar, Literal, TypeVar
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 

@@ -82,7 +82,7 @@ def vtype_line(line: str, model: str, attrs: dict[str, float]) -> str:
     for k, v in attrs.items():
         pat = re.compile(rf'(\s){re.escape(k)}="[^"]*"')
         if pat.search(line):  # already there (e.g. sigma="0"): replace the value
-            line = pat.sub(lambda m: f'{m.group(1)}{k}="{v:.6g}"', line, count=1)
+            line = pat.sub(lambda m, k=k, v=v: f'{m.group(1)}{k}="{v:.6g}"', line, count=1)
         else:
             extra += f' {k}="{v:.6g}"'
     return line.replace('carFollowModel="IDM"', f'carFollowModel="{model}"{extra}', 1)

@@ -95,7 +95,7 @@ def contiguous_runs(mask: np.ndarray, min_len: int) -> list[tuple[int, int]]:
     runs: list[tuple[int, int]] = []
     m = np.concatenate([[False], np.asarray(mask, bool), [False]])
     edges = np.flatnonzero(np.diff(m.astype(np.int8)))
-    for i, j in zip(edges[::2], edges[1::2]):
+    for i, j in zip(edges[::2], edges[1::2], strict=False):
         if j - i >= min_len:
             runs.append((int(i), int(j)))
     return runs
@@ -138,7 +138,7 @@ def summarize_events(df: pd.DataFrame, dt: float = DT) -> dict[str, float]:
     n_ev = int(df["event_id"].nunique())
     return {
         "events": n_ev,
-        "steps": int(len(df)),
+        "steps": len(df),
         "hours": float(len(df) * dt / 3600.0),
         "v_mean": float(df["v"].mean()) if len(df) else float("nan"),
         "h_mean": float(df["h"].mean()) if len(df) else float("nan"),

@@ -79,7 +79,7 @@ def read_field_csv(path: str | Path | list[str | Path], dt: float = DT, max_gap_
                 raise DataError(f"field data: {f} lacks columns {missing}; required: {list(FIELD_COLUMNS)}")
             frames.append(df)
     raw = pd.concat(frames, ignore_index=True)
-    report = {"rows_read": int(len(raw)), "pairs_read": int(raw["pair_id"].nunique()),
+    report = {"rows_read": len(raw), "pairs_read": int(raw["pair_id"].nunique()),
               "rows_dropped": {r: 0 for r in DROP_REASONS}, "rows_kept": 0, "pieces_kept": 0}
     out = []
     for pid, g in raw.groupby("pair_id", sort=False):

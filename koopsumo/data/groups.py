@@ -43,7 +43,7 @@ def _index_vehicles(index_files: list[Path]) -> dict[str, tuple[str, str]]:
         if not {"pair_id", "leader", "follower"} <= set(idx.columns):
             continue
         rec = idx["source_file"] if "source_file" in idx.columns else pd.Series([str(f)] * len(idx))
-        for pid, src, lead, fol in zip(idx["pair_id"], rec, idx["leader"], idx["follower"]):
+        for pid, src, lead, fol in zip(idx["pair_id"], rec, idx["leader"], idx["follower"], strict=False):
             if isinstance(lead, str) and isinstance(fol, str):
                 out[str(pid)] = (f"{src}|{lead}", f"{src}|{fol}")
     return out
@@ -136,7 +136,7 @@ def split_groups(groups: dict[str, str], seed: int, weights: dict[str, float] | 
     for src in sorted({g.split(":", 1)[0] for g in gw}):
         names = sorted(g for g in gw if g.split(":", 1)[0] == src)
         w = np.array([max(gw[g], 1e-9) for g in names])
-        label.update(zip(names, _assign(names, w, seed, fractions)))
+        label.update(zip(names, _assign(names, w, seed, fractions), strict=False))
     out: dict[str, set[str]] = {s: set() for s in SPLITS}
     for e, g in groups.items():
         out[SPLITS[label[g]]].add(e)

@@ -1,7 +1,7 @@
 """Load events from a configured source (registry, not an if/elif chain)."""
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import pandas as pd
 

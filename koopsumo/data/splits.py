@@ -27,8 +27,8 @@ def windows_by_split(events: pd.DataFrame, seed: int, stride: int = 1, P: int = 
     per = split_report(split, groups)
     for name, part in parts.items():
         per[name]["windows"] = len(part)
-    report = {"reader": events.attrs.get("report"), "pieces": int(len(lens)),
-              "pieces_too_short": int(len(short)), "steps_in_too_short": int(short.sum()),
+    report = {"reader": events.attrs.get("report"), "pieces": len(lens),
+              "pieces_too_short": len(short), "steps_in_too_short": int(short.sum()),
               "min_steps": P + F, "stride": stride, "windows": len(w), "split_seed": seed, "split": per}
     return w, parts, report
 

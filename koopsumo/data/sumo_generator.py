@@ -180,7 +180,7 @@ def run_scenario(data: dict[str, Any], folder: Path, extras: dict[str, Any] | No
     cat = {k: np.concatenate(v) for k, v in rows.items()}
     follower, leader = cat["slot"] // 1000, cat["slot"] % 1000
     df = pd.DataFrame({
-        "event_id": [f"sumo:{sc.name}:{f}-{l}" for f, l in zip(follower, leader)],
+        "event_id": [f"sumo:{sc.name}:{f}-{l}" for f, l in zip(follower, leader, strict=False)],
         "t": cat["t"], "v": cat["v"], "a": cat["a"], "h": cat["h"], "v_leader": cat["vl"],
         "length": slot_len[follower], "leader_length": slot_len[leader],
         "vtype": [vtypes[f] for f in follower], "leader_vtype": [vtypes[l] for l in leader]})

@@ -54,7 +54,7 @@ class Windows:
     def __len__(self) -> int:
         return int(self.seq.shape[0])
 
-    def subset(self, idx: np.ndarray) -> "Windows":
+    def subset(self, idx: np.ndarray) -> Windows:
         return Windows(self.seq[idx], self.event[idx], self.start[idx], self.event_ids, self.P, self.F)
 
     def history(self) -> np.ndarray:
@@ -127,7 +127,7 @@ def split_event_ids(event_ids: list[str], seed: int,
         n_tr = min(max(n_tr, 1), n - 2)
         n_va = min(max(n_va, 1), n - n_tr - 1)
     parts = (perm[:n_tr], perm[n_tr:n_tr + n_va], perm[n_tr + n_va:])
-    return {name: {ids[i] for i in p} for name, p in zip(SPLITS, parts)}
+    return {name: {ids[i] for i in p} for name, p in zip(SPLITS, parts, strict=False)}
 
 
 def split_windows(w: Windows, split: dict[str, set[str]]) -> dict[str, Windows]:
@@ -164,7 +164,7 @@ class Normalizer:
     vl_scale: float
 
     @classmethod
-    def fit(cls, w: Windows) -> "Normalizer":
+    def fit(cls, w: Windows) -> Normalizer:
         if len(w) == 0:
             raise DataError("normalisation: the training split has no windows; need longer or more events")
         x = w.seq.reshape(-1, 5).astype(np.float64)
@@ -180,7 +180,7 @@ class Normalizer:
                 "es_scale": [float(v) for v in self.es_scale], "vl_scale": float(self.vl_scale)}
 
     @classmethod
-    def from_dict(cls, d: dict) -> "Normalizer":
+    def from_dict(cls, d: dict) -> Normalizer:
         try:
             n = cls(np.asarray(d["x_mean"], np.float64), np.asarray(d["x_std"], np.float64),
                     np.asarray(d["es_scale"], np.float64), float(d["vl_scale"]))

@@ -20,7 +20,7 @@ from koopsumo.data.sources import load_events
 from koopsumo.data.splits import windows_by_split
 from koopsumo.data.windows import Normalizer, Windows, cap_windows
 from koopsumo.errors import DataError
-from koopsumo.models.export import load_torch_model, read_card
+from koopsumo.models.export import load_torch_model
 from koopsumo.models.metrics import TABLE_STEPS, predict_physical, rmse_per_step, table_row, true_future
 from koopsumo.models.reference import calibrate_idm, constant_speed, idm_rollout
 
@@ -70,13 +70,13 @@ def eval_windows(data_type: str, path: str | list[str], split: str, split_seed: 
     if len(ev) == 0:
         raise DataError(f"data {path}: the {split} split has no windows ({report['split'][split]['groups']} "
                         f"groups); use --split all or more data")
-    n_pieces = int(len(np.unique(ev.event)))
+    n_pieces = len(np.unique(ev.event))
     if max_events is not None and n_pieces > max_events:  # a seeded subset of whole pieces
         keep = np.random.default_rng(seed).choice(np.unique(ev.event), size=max_events, replace=False)
         ev = ev.subset(np.flatnonzero(np.isin(ev.event, keep)))
     out = cap_windows(ev, max_windows, seed)
     report["evaluated"] = {"split": split, "available": len(ev), "windows": len(out), "max_windows": max_windows,
-                           "pieces": int(len(np.unique(ev.event))), "pieces_in_split": n_pieces,
+                           "pieces": len(np.unique(ev.event)), "pieces_in_split": n_pieces,
                            "max_events": max_events}
     return out, parts["train"], report, events
 
@@ -134,7 +134,7 @@ def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_
     table.to_csv(out / "table2.csv", float_format="%.4f")
     per_step.to_csv(out / "per_step.csv", float_format="%.5f")
     meta = {"data": {"type": data_type, "path": path, "split": split, "split_seed": split_seed,
-                     "stride": stride, "windows": len(w), "events": int(len(np.unique(w.event))),
+                     "stride": stride, "windows": len(w), "events": len(np.unique(w.event)),
                      "train_windows_for_idm": len(train)},
             "report": report, "columns": {"avg": AVG_NOTE},
             "idm": reports, "models": {k: {"variant": v[2].get("variant"), "training_data": _data_path(v[2])}

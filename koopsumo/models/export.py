@@ -28,8 +28,15 @@ import numpy as np
 from safetensors.numpy import save_file
 
 from koopsumo.errors import DataError
-from koopsumo.models.loader import (CARD_FILE, FORMAT_VERSION, WEIGHTS_FILE, ExportedModel,  # noqa: F401
-                                    load_model, read_card, read_weights)
+from koopsumo.models.loader import (  # noqa: F401
+    CARD_FILE,
+    FORMAT_VERSION,
+    WEIGHTS_FILE,
+    ExportedModel,
+    load_model,
+    read_card,
+    read_weights,
+)
 from koopsumo.models.spec import kinematic_rows
 
 

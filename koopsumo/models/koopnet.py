@@ -47,8 +47,15 @@ from torch import nn
 
 from koopsumo import DT
 from koopsumo.models.baselines import LstmEncDec, MlpPredictor
-from koopsumo.models.blocks import (AttentionLayer, CharacteristicExtraction, ExplicitStateEncoder,
-                                    GluFusion, InputTemporalEmbedding, ScenarioRecognition, WindowMlp)
+from koopsumo.models.blocks import (
+    AttentionLayer,
+    CharacteristicExtraction,
+    ExplicitStateEncoder,
+    GluFusion,
+    InputTemporalEmbedding,
+    ScenarioRecognition,
+    WindowMlp,
+)
 from koopsumo.models.layout import encoder_layout
 from koopsumo.models.spec import ES_INDEX, ModelSpec, kinematic_rows
 

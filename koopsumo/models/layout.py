@@ -20,8 +20,9 @@ k state entries copied from the input, d Koopman dimension):
 """
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
-from typing import Any, Iterator
+from typing import Any
 
 import numpy as np
 

@@ -17,9 +17,9 @@ Errors are one-line :class:`~koopsumo.errors.ConfigError` messages listing the s
 """
 from __future__ import annotations
 
+from collections.abc import Iterable
 from importlib import resources
 from pathlib import Path
-from typing import Iterable
 
 from koopsumo.errors import ConfigError
 from koopsumo.models.spec import ALIASES

@@ -7,13 +7,13 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-import torch  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+import torch
 
-from koopsumo.data.windows import Normalizer, Windows  # noqa: E402
-from koopsumo.models.metrics import predict_physical, to_tensors, true_future  # noqa: E402
+from koopsumo.data.windows import Normalizer, Windows
+from koopsumo.models.metrics import predict_physical, to_tensors, true_future
 
 
 def plot_rmse_per_step(per_step: pd.DataFrame, path: Path) -> None:

@@ -69,5 +69,5 @@ def calibrate_idm(w: Windows, max_windows: int = 4000, seed: int = 0, dt: float 
                                ((pred[:, :, 0] - true[:, :, 1]) / sh).ravel()])
 
     res = least_squares(resid, IDM_X0, bounds=(IDM_LO, IDM_HI), x_scale=IDM_X0, max_nfev=200)
-    return res.x, {"params": dict(zip(IDM_NAMES, map(float, res.x))), "windows": len(w),
+    return res.x, {"params": dict(zip(IDM_NAMES, map(float, res.x), strict=False)), "windows": len(w),
                    "cost": float(res.cost), "success": bool(res.success), "delta": 4.0}

@@ -78,14 +78,14 @@ class ModelSpec:
     P: int = P_HISTORY
     F: int = F_HORIZON
 
-    def resolved(self) -> "ModelSpec":
+    def resolved(self) -> ModelSpec:
         d = asdict(self)
         d["d_koop"] = self.d_koop or self.d_model
         d["d_ffn"] = self.d_ffn or 2 * self.d_model
         return ModelSpec(**d)
 
     @classmethod
-    def from_card(cls, spec: dict[str, Any]) -> "ModelSpec":
+    def from_card(cls, spec: dict[str, Any]) -> ModelSpec:
         """The spec of a card (older cards lack newer fields: their defaults apply)."""
         known = {f.name for f in fields(cls)}
         unknown = sorted(set(spec) - known)

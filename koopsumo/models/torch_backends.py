@@ -3,7 +3,8 @@ module rebuilt from card + weights. Imported only when one of them is asked for.
 from __future__ import annotations
 
 import warnings
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import torch

@@ -30,8 +30,8 @@ from koopsumo.errors import ConfigError, DataError
 from koopsumo.models.config import RunConfig
 from koopsumo.models.export import load_torch_model, save_model
 from koopsumo.models.koopnet import build_model
-from koopsumo.models.spec import KINEMATIC_NOTE, STATE_INCLUSIVE_NOTE, VARIANTS
 from koopsumo.models.metrics import predict_physical, table_row, to_tensors, true_future
+from koopsumo.models.spec import KINEMATIC_NOTE, STATE_INCLUSIVE_NOTE, VARIANTS
 
 
 def prepare_data(cfg: RunConfig, norm: Normalizer | None = None) -> tuple[dict[str, Windows], Normalizer, dict]:
@@ -83,7 +83,7 @@ def _per_source(parts: dict[str, Windows]) -> dict[str, dict[str, int]]:
     out: dict[str, dict[str, int]] = {}
     for name, w in parts.items():
         src = _source_of(w)
-        for s_, n in zip(*np.unique(src, return_counts=True)):
+        for s_, n in zip(*np.unique(src, return_counts=True), strict=False):
             out.setdefault(str(s_), {})[name] = int(n)
     return out
 
@@ -102,7 +102,7 @@ def dwa_weights(history: list[dict[str, float]], names: list[str], temperature: 
         return {k: 1.0 for k in names}
     r = np.array([history[-1][k] / max(history[-2][k], 1e-12) for k in names])
     e = np.exp(r / temperature)
-    return {k: float(len(names) * v / e.sum()) for k, v in zip(names, e)}
+    return {k: float(len(names) * v / e.sum()) for k, v in zip(names, e, strict=False)}
 
 
 def _val_mse(model: torch.nn.Module, norm: Normalizer, w: Windows, device: str) -> float:

@@ -18,7 +18,8 @@ driver's first features) is ~1 along a run because the learned features have a l
 nearly constant mean (AdapKoopnet-K: std of u . g about 4 % of its mean), so ``c`` is
 the driver's intercept (his operating point) while the row stays linear and bias-free
 in s: A[3,4:] = k_g A[3,4:] + c u. The dv coefficient stays the trained one because
-dv = v_l - v makes it collinear with theta_v and theta_l. The fit is exponentially weighted least squares in information form, regularised towards a
+dv = v_l - v makes it collinear with theta_v and theta_l. The fit is exponentially weighted
+least squares in information form, regularised towards a
 prior ``theta0`` = the trained coefficients (k_g = 1, c = 0)::
 
     theta = argmin sum_k lambda^(t-k) (y_k - phi_k theta)^2 + (theta - theta0)' L0 (theta - theta0)
@@ -42,8 +43,9 @@ back to the trained row where the data carry no information. Bounds:
 - a sample is rejected if anything is non-finite, if |a| exceeds ``a_limit``, if the
   previous sample is not from the previous step, or (after ``warmup`` samples) if its
   residual exceeds ``outlier_sigma`` times the running residual scale;
-- theta stays inside a box around the trained row (``max_change``) and the adapted A keeps every eigenvalue at |lambda| <= max(rho(A), 1 +
-  ``rho_margin``): otherwise the change is shrunk towards theta0 (bisection);
+- theta stays inside a box around the trained row (``max_change``) and the adapted A keeps
+  every eigenvalue at |lambda| <= max(rho(A), 1 + ``rho_margin``): otherwise the change is
+  shrunk towards theta0 (bisection);
 - a new vehicle id starts from the trained row; :meth:`DriverAdapter.forget` drops ids no longer
   seen.
 
@@ -157,7 +159,7 @@ class DriverAdapter:
         self.drivers: dict[str, _Driver] = {}
 
     @classmethod
-    def for_controller(cls, A: np.ndarray, B: np.ndarray, dt: float, params: dict) -> "DriverAdapter | None":
+    def for_controller(cls, A: np.ndarray, B: np.ndarray, dt: float, params: dict) -> DriverAdapter | None:
         """The adapter of controller params (``adapt``, ``reencode_every``), or None when off."""
         if not params.get("adapt", False):
             return None
@@ -320,10 +322,11 @@ def online_predictions(model: Any, w: Any, steps: Any, cfg: AdaptConfig | None =
     """
     ad = DriverAdapter(model.A, model.B, model.dt, cfg)
     at: dict[tuple[str, int], tuple[int, np.ndarray]] = {}  # window key -> (refresh id, s(T))
-    need = {(w.event_ids[e], int(st)) for e, st in zip(w.event, w.start)}
+    need = {(w.event_ids[e], int(st)) for e, st in zip(w.event, w.start, strict=False)}
     order = sorted(range(len(steps.event_ids)), key=lambda k: (driver_key(steps.event_ids[k]), steps.event_ids[k]))
     refreshes: list[tuple[np.ndarray, np.ndarray] | None] = [None]
     clock, seen = 0, 0
+    prev: int | None = None  # the piece before k in ``order``
     for k in order:
         idx = np.flatnonzero(steps.event == k)
         idx = idx[np.argsort(steps.start[idx])]
@@ -333,7 +336,7 @@ def online_predictions(model: Any, w: Any, steps: Any, cfg: AdaptConfig | None =
             s_all = np.concatenate([model.encode(steps.history()[idx[i:i + batch]])
                                     for i in range(0, len(idx), batch)]) if len(idx) else np.zeros((0, model.A.shape[0]))
         drv = driver_key(steps.event_ids[k])
-        if k == order[0] or drv != driver_key(steps.event_ids[prev]):
+        if prev is None or drv != driver_key(steps.event_ids[prev]):
             refreshes.append(None)  # a new driver: the trained row until his first refresh
             seen = 0
         prev = k
@@ -356,7 +359,7 @@ def _rollout_adapted(ad: DriverAdapter, w: Any, at: dict, refreshes: list, C: np
     vl = w.v_leader().astype(np.float64)
     out = np.empty((len(w), w.F, 3))
     used = 0
-    for n, (e, st) in enumerate(zip(w.event, w.start)):
+    for n, (e, st) in enumerate(zip(w.event, w.start, strict=False)):
         ref, s = at[(w.event_ids[e], int(st))]
         A, B = refreshes[ref] if refreshes[ref] is not None else (ad.A, ad.B)
         used += refreshes[ref] is not None

@@ -37,7 +37,7 @@ and ``[h, v, dv]`` for an HDV (units m, m/s, m/s^2 or m/s); flattened row
 """
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 import scipy.sparse as sp

@@ -23,7 +23,7 @@ error enters vehicle 1's rows (1 in s~_1, alpha3 in v~_1 for an HDV).
 """
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 

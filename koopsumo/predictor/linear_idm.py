@@ -15,8 +15,6 @@ decoder reads ``[h, v, v_l_prev - v]`` (dv one step late). Units SI.
 """
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 
 from koopsumo.idm import IdmParams, accel, equilibrium_gap

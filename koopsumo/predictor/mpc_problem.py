@@ -127,8 +127,8 @@ class MpcProblem:
             des = np.asarray(desired, float).reshape(n, 2)
             ks = np.repeat(np.arange(1, N + 1), pred.G)
             cs = np.tile(pred.cav_idx, N)
-            self._gap_h = np.array([pred.row(k, i, 0) for k, i in zip(ks, cs)], dtype=int)
-            self._gap_v = np.array([pred.row(k, i, 1) for k, i in zip(ks, cs)], dtype=int)
+            self._gap_h = np.array([pred.row(k, i, 0) for k, i in zip(ks, cs, strict=False)], dtype=int)
+            self._gap_v = np.array([pred.row(k, i, 1) for k, i in zip(ks, cs, strict=False)], dtype=int)
             self._gap_T, self._gap_s0 = des[cs, 1], des[cs, 0]
             cost_w += [w.q_cav_h] * len(cs)
         self.cost_w = np.array(cost_w)

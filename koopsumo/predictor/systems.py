@@ -35,5 +35,5 @@ def split_systems(is_cav: np.ndarray, communication: str = "full", partition: st
                 for c in cavs]
     if partition == "per_cav":
         ends = cavs[1:] + [n + 1]
-        return [(np.arange(c, e), c - 1) for c, e in zip(cavs, ends)]
+        return [(np.arange(c, e), c - 1) for c, e in zip(cavs, ends, strict=False)]
     return [(np.arange(cavs[0], n + 1), cavs[0] - 1)]

@@ -10,12 +10,12 @@ import io
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-from koopsumo.plots import SPEED_CMAP, draw_time_space  # noqa: E402
-from koopsumo.report.load import Run  # noqa: E402
+from koopsumo.plots import SPEED_CMAP, draw_time_space
+from koopsumo.report.load import Run
 
 #: most edges shown in an edge speed heat map (the corridor first, then the busiest)
 MAX_HEAT_EDGES = 40
@@ -55,7 +55,7 @@ def time_space(runs: list[Run]) -> bytes:
     vmax = float(np.ceil(np.nanmax(v_all))) if len(v_all) else 1.0
     fig, axes = _grid(len(runs), w=6.0, h=4.3, ncols=min(3, len(runs)))
     lc = None
-    for ax, run, (d, title) in zip(axes.flat, runs, data):
+    for ax, run, (d, title) in zip(axes.flat, runs, data, strict=False):
         lc = draw_time_space(ax, d["t"], d["x"], d["speed"], d["id"], vmin=vmin, vmax=vmax,
                              lw=0.6 if run.own_network else 1.1)
         ax.set_title(title, fontsize=9)
@@ -104,7 +104,7 @@ def evolution(runs: list[Run]) -> bytes:
             if col not in tr:
                 continue
             if tr["id"].nunique() <= 60:
-                for vid, g in tr.groupby("id", sort=False):
+                for _vid, g in tr.groupby("id", sort=False):
                     role = g["role"].iloc[0]
                     style = {"head": dict(color="goldenrod", lw=1.6, ls="--"),
                              "cav": dict(color="tab:blue", lw=1.5)}.get(role, dict(color="0.6", lw=0.7))
@@ -152,7 +152,7 @@ def sweep_curves(df: pd.DataFrame, share: str, group: str, metrics: list[tuple[s
     a group run at a single share (the baseline) is drawn as a horizontal line."""
     mets = [(m, lab) for m, lab in metrics if m in df and pd.to_numeric(df[m], errors="coerce").notna().any()]
     fig, axes = _grid(len(mets), w=4.6, h=3.4, ncols=3)
-    for ax, (m, lab) in zip(axes.flat, mets):
+    for ax, (m, lab) in zip(axes.flat, mets, strict=False):
         xs = pd.to_numeric(df[share], errors="coerce")
         lo_x, hi_x = float(np.nanmin(xs)), float(np.nanmax(xs))
         for name, g in df.groupby(group, sort=False):

@@ -16,16 +16,16 @@ from __future__ import annotations
 
 import tempfile
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import pandas as pd
 from tqdm import tqdm
 
 from koopsumo.errors import KoopsumoError, SimulationError
-from koopsumo.runtime.outputs import (check_out_dir, create_stage, default_out_dir, discard_stage,
-                                      move_into_place)
+from koopsumo.runtime.outputs import check_out_dir, create_stage, default_out_dir, discard_stage, move_into_place
 from koopsumo.runtime.recorder import Recorder
 from koopsumo.runtime.signals import RunInterrupted, SignalState, catch_signals
 from koopsumo.runtime.sources import EndedEarly, make_source

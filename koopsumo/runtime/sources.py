@@ -44,7 +44,7 @@ class EndedEarly(Exception):
     """The simulation cannot go on (the head left, no vehicle is left)."""
 
 
-def make_source(sc: Any, controller: Any = None) -> "PlatoonSource | NetworkSource":
+def make_source(sc: Any, controller: Any = None) -> PlatoonSource | NetworkSource:
     """The scenario's traffic source; its controller is built now (ConfigError early)."""
     return NetworkSource(sc, controller) if sc.sumo is not None else PlatoonSource(sc, controller)
 
@@ -84,8 +84,8 @@ class PlatoonSource(_Source):
         self.sim = SumoSession(self.sc, folder, fcd_path=fcd_path, gui=gui)
         self.n_steps = self.sim.n_steps
         roles = ["head"] + [rv.role for rv in self.sim.platoon]
-        self.role = dict(zip(self.sim.all_ids, roles))
-        self.vtype = dict(zip(self.sim.all_ids, self.sim.vtype_all))
+        self.role = dict(zip(self.sim.all_ids, roles, strict=False))
+        self.vtype = dict(zip(self.sim.all_ids, self.sim.vtype_all, strict=False))
 
     def started(self) -> None:
         if self.pool.drives:

@@ -16,9 +16,8 @@ import yaml
 
 from koopsumo.config import resolved_dict
 from koopsumo.metrics import timing_summary
-from koopsumo.runtime.outputs import (FUEL_DENSITY_G_PER_L, atomic_write_text, write_extras, write_json,
-                                      write_table)
 from koopsumo.netmetrics import write_network_metrics
+from koopsumo.runtime.outputs import FUEL_DENSITY_G_PER_L, atomic_write_text, write_extras, write_json, write_table
 from koopsumo.runtime.recorder import Recorder
 
 

@@ -78,7 +78,7 @@ def _time(value: str | None, key: str, default: float | None) -> float | None:
         parts = [float(x) for x in value.split(":")]
     except ValueError:
         raise ConfigError(f"sumo.config: {key} {value!r} is not a time; allowed: seconds") from None
-    return float(sum(x * f for x, f in zip(reversed(parts), (1, 60, 3600, 86400))))
+    return float(sum(x * f for x, f in zip(reversed(parts), (1, 60, 3600, 86400), strict=False)))
 
 
 def _copy(paths: list[Path], dest: Path, used: set[str]) -> list[Path]:
@@ -185,7 +185,7 @@ def _redirect_outputs(cfg: Path) -> None:
     for section in tree.getroot().iter("output"):
         for el in section:
             val = el.attrib.get("value", "")
-            if val and el.tag not in ("precision", "human-readable-time") and not val.lower() in ("true", "false"):
+            if val and el.tag not in ("precision", "human-readable-time") and val.lower() not in ("true", "false"):
                 el.set("value", ",".join(Path(v.strip()).name for v in val.split(",")))
                 changed = True
     if changed:
@@ -216,7 +216,7 @@ class ExternalSession(LibsumoLifecycle):
         self._running = False
         self.traci: Any = None
 
-    def __enter__(self) -> "ExternalSession":
+    def __enter__(self) -> ExternalSession:
         import libsumo
 
         self.traci = libsumo

@@ -92,7 +92,7 @@ def write_routes(sc: Scenario, folder: Path) -> Path:
     v0 = sc.initial_speed
     lines.append(f'    <vehicle id="{HEAD_ID}" type="head" route="r0" depart="0" departLane="0" '
                  f'departPos="{head_pos:.4f}" departSpeed="{v0}" insertionChecks="none"/>\n')
-    for rv, p in zip(platoon, pos):
+    for rv, p in zip(platoon, pos, strict=False):
         if rv.custom:
             tid = f"vt_{rv.vid}"
         elif rv.role == "cav":
@@ -118,7 +118,7 @@ def sumo_options(sc: Scenario) -> list[str]:
 def write_sumocfg(folder: Path, net: Path, routes: Path, sc: Scenario) -> Path:
     """A .sumocfg that opens in sumo-gui unchanged (paths relative to the folder)."""
     opts = sumo_options(sc)
-    pairs = dict(zip(opts[0::2], opts[1::2]))
+    pairs = dict(zip(opts[0::2], opts[1::2], strict=False))
     end = sc.duration + sc.dt
     body = [
         "<configuration>\n  <input>\n",

@@ -6,8 +6,7 @@ head types); this module builds the one a scenario names.
 from __future__ import annotations
 
 from koopsumo.config import Scenario
-from koopsumo.config.heads import (Brake, Constant, Profile, RandomAccel, Sinusoid, Trace,  # noqa: F401
-                                   load_trace)
+from koopsumo.config.heads import Brake, Constant, Profile, RandomAccel, Sinusoid, Trace, load_trace  # noqa: F401
 
 
 def make_profile(sc: Scenario) -> Profile:

@@ -11,8 +11,7 @@ libsumo runs one simulation per process (DESIGN.md); parallel runs use processes
 """
 from __future__ import annotations
 
-import math
-import os
+import itertools
 import subprocess
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -23,8 +22,8 @@ import sumolib
 
 from koopsumo import P_HISTORY, netmetrics
 from koopsumo.config import Scenario
-from koopsumo.observation import Observation
 from koopsumo.errors import SimulationError
+from koopsumo.observation import Observation
 from koopsumo.sim.history import HistoryBank
 from koopsumo.sim.network import HEAD_ID, LANE_ID, SumoFiles, build_scenario_files, sumo_options
 from koopsumo.sim.profiles import make_profile
@@ -54,7 +53,7 @@ def _config_begin(sumocfg: Path, options: list[str]) -> str:
     """The begin time SUMO will use, as written (seconds or h:m:s): the last ``--begin`` /
     ``-b`` in ``options``, else the config's ``<begin value=...>``, else ``"0"``."""
     begin = None
-    for flag, value in zip(options, options[1:]):
+    for flag, value in itertools.pairwise(options):
         if flag in ("--begin", "-b"):
             begin = value
     if begin is not None:
@@ -176,7 +175,7 @@ class SumoSession(LibsumoLifecycle):
         self._missing_reported: set[str] = set()
 
     # ---- lifecycle -------------------------------------------------------------------
-    def __enter__(self) -> "SumoSession":
+    def __enter__(self) -> SumoSession:
         import libsumo
 
         self.traci = libsumo
@@ -214,7 +213,7 @@ class SumoSession(LibsumoLifecycle):
 
     def take_control(self, vids: list[str] | None = None) -> None:
         """Put CAVs (default: all) in the exact speed mode; commands are then obeyed."""
-        for vid in vids if vids is not None else [v for v, c in zip(self.all_ids, self.is_cav_all) if c]:
+        for vid in vids if vids is not None else [v for v, c in zip(self.all_ids, self.is_cav_all, strict=False) if c]:
             self.traci.vehicle.setSpeedMode(vid, SPEED_MODE_EXACT)
             self._controlled.add(vid)
 

@@ -91,7 +91,7 @@ class LocalSystem:
 
     @property
     def cav_ids(self) -> list[str]:
-        return [v for v, c in zip(self.obs.ids, self.obs.is_cav) if c]
+        return [v for v, c in zip(self.obs.ids, self.obs.is_cav, strict=False) if c]
 
 
 def find_systems(leader: np.ndarray, gap: np.ndarray, length: np.ndarray, lane: list[str],
@@ -275,7 +275,7 @@ class TrafficReader:
 
     def _lane_changes(self, st: TrafficState) -> None:
         """Count lane changes (same edge, other lane); a CAV that changed is held back."""
-        for i, (vid, lane) in enumerate(zip(st.ids, st.lane)):
+        for i, (vid, lane) in enumerate(zip(st.ids, st.lane, strict=False)):
             prev = self._lane.get(vid)
             self._lane[vid] = lane
             if prev is not None and prev != lane and not lane.startswith(":") \

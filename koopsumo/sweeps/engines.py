@@ -22,11 +22,12 @@ import os
 import signal
 import threading
 import time
+from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from multiprocessing.connection import wait as wait_sentinels
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 from koopsumo.errors import KoopsumoError
 from koopsumo.sweeps.results import make_row, mark_partial, one_line
@@ -180,7 +181,7 @@ def run_dask(tasks: list[RunTask], workers: int, on_row: RowCallback, scheduler:
     try:
         futures = [client.submit(execute_task, t, key=f"koopsumo-{t.run_hash}-{t.index}", pure=False)
                    for t in tasks]
-        by_key = {f.key: t for f, t in zip(futures, tasks)}
+        by_key = {f.key: t for f, t in zip(futures, tasks, strict=False)}
         for fut in as_completed(futures):
             task = by_key[fut.key]
             try:

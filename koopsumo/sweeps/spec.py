@@ -47,8 +47,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from koopsumo.config.shipped import resolve_scenario
 from koopsumo.config import read_yaml, scenario_from_dict
+from koopsumo.config.shipped import resolve_scenario
 from koopsumo.errors import ConfigError
 
 _KEY = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$")
@@ -289,7 +289,7 @@ def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str |
     param_keys = case_keys + list(spec.grid)
     out_dir = Path(out or spec.out or Path("results") / "sweeps" / name).expanduser().resolve()
     runs_dir_p = Path(runs_dir or spec.runs_dir or out_dir / "runs").expanduser().resolve()
-    grid_points = [dict(zip(spec.grid, combo)) for combo in itertools.product(*spec.grid.values())]
+    grid_points = [dict(zip(spec.grid, combo, strict=False)) for combo in itertools.product(*spec.grid.values())]
     tasks: list[RunTask] = []
     seen: dict[str, int] = {}
     for case, point in itertools.product(spec.cases or [{}], grid_points):

@@ -11,8 +11,8 @@ resumed sweep redoes it instead of caching it.
 from __future__ import annotations
 
 import copy
-import shutil
 import os
+import shutil
 import signal
 import threading
 from pathlib import Path

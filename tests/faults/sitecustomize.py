@@ -92,7 +92,7 @@ def _register() -> None:
                     _inject(spec)
             i = obs.cav_indices
             a = np.clip(self.gain * (obs.speed[i - 1] - obs.speed[i]) + 0.1 * (obs.gap[i] - 30.0), -3, 1.5)
-            return {obs.ids[k]: float(obs.speed[k] + obs.dt * ak) for k, ak in zip(i, a)}
+            return {obs.ids[k]: float(obs.speed[k] + obs.dt * ak) for k, ak in zip(i, a, strict=False)}
 
 
 _register()

@@ -6,8 +6,12 @@ and checks).
 from __future__ import annotations
 
 from koopsumo.control.adapkooppc.controller import AdapKoopPC
-from koopsumo.control.adapkooppc.settings import (DEFAULT_MODEL, AdapKoopPCSettings, parse_params,
-                                                  resolve_model_path)
+from koopsumo.control.adapkooppc.settings import DEFAULT_MODEL, AdapKoopPCSettings, parse_params, resolve_model_path
 
-__all__ = ["AdapKoopPC", "AdapKoopPCSettings", "DEFAULT_MODEL", "parse_params",
-           "resolve_model_path"]
+__all__ = [
+                                                  "DEFAULT_MODEL",
+                                                  "AdapKoopPC",
+                                                  "AdapKoopPCSettings",
+                                                  "parse_params",
+                                                  "resolve_model_path",
+]

@@ -59,9 +59,17 @@ from typing import Any, ClassVar
 import numpy as np
 
 from koopsumo.control.adapkooppc.groups import Group, System, empty_stats, load_group, make_group
-from koopsumo.control.adapkooppc.settings import (FALLBACK_GAIN, LINEAR_IDM, AdapKoopPCSettings, check_model,
-                                                  linear_idm_model, parse_params, resolve_model_path, speed_limits,
-                                                  type_idm)
+from koopsumo.control.adapkooppc.settings import (
+    FALLBACK_GAIN,
+    LINEAR_IDM,
+    AdapKoopPCSettings,
+    check_model,
+    linear_idm_model,
+    parse_params,
+    resolve_model_path,
+    speed_limits,
+    type_idm,
+)
 from koopsumo.control.base import Observation
 from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
 from koopsumo.errors import ConfigError, DataError
@@ -174,7 +182,7 @@ class AdapKoopPC:
         kinds = tuple("cav" if obs.is_cav[i] else "hdv" for i in chain)
         ny = 3 * len(chain)
         hdv_of = lambda ms: [obs.ids[i] for i in ms if not obs.is_cav[i]]  # noqa: E731
-        for (members, _), start in zip(split, starts):
+        for (members, _), start in zip(split, starts, strict=False):
             _, prob = self._problem(kinds[start:start + len(members)], tuple(obs.vtype[i] for i in members),
                                     hdv_of(members))
             vmax = np.array([self._vmax_type.get(obs.vtype[i], 150.0) for i in members])

@@ -88,7 +88,7 @@ class DeepLccParams(EnvelopeSettings):
 class DeepLcc:
     name = "deep_lcc"
     drives_cavs = True
-    Settings: ClassVar[type[ControllerSettings]] = DeepLccParams
+    Settings: ClassVar[type[DeepLccParams]] = DeepLccParams
 
     def __init__(self, params: dict[str, Any] | None, scenario: Any) -> None:
         cfg = parse_settings(self.Settings, self.name, params)
@@ -118,7 +118,7 @@ class DeepLcc:
         cav = np.flatnonzero(self.is_cav)
         self.cav = cav
         self.composition = tuple(("cav" if c else f"hdv:{rv.type}")
-                                 for c, rv in zip(self.is_cav[1:], scenario.platoon()))
+                                 for c, rv in zip(self.is_cav[1:], scenario.platoon(), strict=False))
         s_data = np.array([self._s_star(scenario.platoon()[i - 1].type, v_data) for i in cav])
         yd = np.hstack([raw["v"][:, 1:] - v_data, raw["h"][:, cav] - s_data])
         settings = DeepLccSettings(

@@ -8,4 +8,4 @@ from __future__ import annotations
 from koopsumo.predictor.qp.backends import BACKENDS, OSQP_DEFAULTS, QPResult, make_qp
 from koopsumo.predictor.qp.dense import DenseQP
 
-__all__ = ["BACKENDS", "DenseQP", "OSQP_DEFAULTS", "QPResult", "make_qp"]
+__all__ = ["BACKENDS", "OSQP_DEFAULTS", "DenseQP", "QPResult", "make_qp"]

@@ -143,8 +143,9 @@ class DaqpQP:
         pass  # DAQP starts from its own active set
 
     def solve(self) -> QPResult:
-        import daqp
         from ctypes import c_int
+
+        import daqp
 
         t0 = time.perf_counter()
         bl = np.clip(self._l, -1e30, 1e30)
@@ -152,7 +153,7 @@ class DaqpQP:
         sense = np.zeros(self.m, dtype=c_int)
         eq = np.abs(bu - bl) < 1e-12
         sense[eq] = 5  # daqp: equality constraint
-        x, fval, exitflag, info = daqp.solve(self._P, self._q, self._A, bu, bl, sense)
+        x, _fval, exitflag, info = daqp.solve(self._P, self._q, self._A, bu, bl, sense)
         ms = (time.perf_counter() - t0) * 1e3
         ok = exitflag >= 1 and np.all(np.isfinite(x))
         return QPResult(x=np.asarray(x, float) if ok else None, ok=bool(ok),
