@@ -80,7 +80,7 @@ class BasicMpc:
         self._probs: dict[str, tuple[MpcProblem, np.ndarray, np.ndarray]] = {}
         self._qps: dict[str, Any] = {}
         self._plans: dict[str, np.ndarray] = {}
-        self._last = timings(0.0, 0.0, 0.0, 0.0)
+        self._last: dict[str, Any] = timings(0.0, 0.0, 0.0, 0.0)
         self.stall = StallMonitor(self.dt, cfg.stall_s)
         self.failures = self.slack_steps = self.steps = self.clipped = 0
 

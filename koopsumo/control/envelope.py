@@ -78,7 +78,8 @@ def safe_gap(v: np.ndarray, v_leader: np.ndarray, b: float, tau: float, margin: 
     a leader at ``v_leader`` [m/s]: ``margin + tau v + (v^2 - v_l^2) / (2 b)``."""
     v = np.maximum(np.asarray(v, float), 0.0)
     vl = np.maximum(np.asarray(v_leader, float), 0.0)
-    return margin + tau * v + (v * v - vl * vl) / (2.0 * b)
+    gap: np.ndarray = margin + tau * v + (v * v - vl * vl) / (2.0 * b)
+    return gap
 
 
 def predict_leader(v: np.ndarray, a: np.ndarray, steps: int, dt: float, tau_a: float) -> np.ndarray:
@@ -89,7 +90,8 @@ def predict_leader(v: np.ndarray, a: np.ndarray, steps: int, dt: float, tau_a: f
     if tau_a <= 0:
         return np.repeat(v, steps, axis=1)
     t = dt * np.arange(steps)[None, :]
-    return np.maximum(v + a * tau_a * (1.0 - np.exp(-t / tau_a)), 0.0)
+    speeds: np.ndarray = np.maximum(v + a * tau_a * (1.0 - np.exp(-t / tau_a)), 0.0)
+    return speeds
 
 
 class StallMonitor:

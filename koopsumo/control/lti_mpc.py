@@ -93,7 +93,7 @@ class LtiMpc:
         self.stall = StallMonitor(self.dt, cfg.stall_s)
         self._key: tuple | None = None
         self._plan: np.ndarray | None = None
-        self._last = timings(0.0, 0.0, 0.0, 0.0)
+        self._last: dict[str, Any] = timings(0.0, 0.0, 0.0, 0.0)
         self.failures = self.steps = self.clipped = self.slack_steps = 0
         self.last_prediction: np.ndarray | None = None
         self.last_state: np.ndarray | None = None
@@ -113,7 +113,7 @@ class LtiMpc:
         Ad, Bd, _ = euler(A, B, H, self.dt)
         _, T = lifted(Ad, Bd, self.C, N)
         kinds = [("h", 0.0)] if self.policy.fixed else [("lo", 1), ("hi", 3)]
-        spec = [(k, j, (0.0 if c == 0.0 else self.lines[j, c]), kd)
+        spec = [(k, j, (0.0 if c == 0.0 else self.lines[j, int(c)]), kd)
                 for k in range(N) for kd, c in kinds for j in range(m)]
         s_rows = np.array([k * (n + m) + n + j for k, j, _, _ in spec], dtype=int)
         v_rows = np.array([k * (n + m) + self.cav[j] for k, j, _, _ in spec], dtype=int)
@@ -180,7 +180,8 @@ class LtiMpc:
         x = np.linalg.lstsq(O, rhs, rcond=None)[0]
         for j in range(Tini):
             x = Ad @ x + W @ w[:, j]
-        return x
+        state: np.ndarray = x
+        return state
 
     def _bounds(self, free: np.ndarray, y_bar: np.ndarray, eps: np.ndarray, v_star: float,
                 s_star_cav: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -60,7 +60,7 @@ def resolve(name: str) -> Callable[..., Any]:
     except ImportError as exc:
         raise ConfigError(f"controller.type: {name!r}: cannot import {mod_name!r} ({exc}); "
                           "allowed: an importable package.module:ClassName") from None
-    obj = getattr(mod, attr, None)
+    obj: object = getattr(mod, attr, None)
     if obj is None or not callable(obj):
         raise ConfigError(f"controller.type: {name!r}: {mod_name!r} has no class {attr!r}; "
                           "allowed: an importable package.module:ClassName")

@@ -7,7 +7,7 @@ and what is allowed; an unknown key names every allowed key.
 """
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any, ClassVar, Literal, TypeVar
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
@@ -33,7 +33,7 @@ _BOUND_WORDS = {"greater_than": ("gt", ">"), "greater_than_equal": ("ge", ">="),
                 "less_than": ("lt", "<"), "less_than_equal": ("le", "<=")}
 
 
-def _allowed(errors: list[Mapping[str, Any]]) -> str:
+def _allowed(errors: Sequence[Mapping[str, Any]]) -> str:
     """'allowed: ...' text from the pydantic errors of one field."""
     words: list[str] = []
     for err in errors:

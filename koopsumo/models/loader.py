@@ -44,7 +44,7 @@ def read_card(path: str | Path) -> dict[str, Any]:
     if not p.is_file():
         raise DataError(f"model {Path(path)}: {CARD_FILE} not found (is this a trained_models/<name> folder?)")
     try:
-        card = json.loads(p.read_text())
+        card: dict[str, Any] = json.loads(p.read_text())
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise DataError(f"model {Path(path)}: {CARD_FILE} is not valid JSON ({exc})") from exc
     for key in ("spec", "normalization", "d", "P", "F", "dt"):

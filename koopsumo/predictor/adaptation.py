@@ -243,6 +243,7 @@ class DriverAdapter:
         if drv is None or drv.n < self.cfg.warmup:
             return self.A, self.B
         if drv.matrices is None:
+            assert drv.u is not None, "u is set with a driver's first accepted sample"
             drv.theta, A, B = self.bounded(drv.theta, drv.u)
             drv.matrices = (A, B)
         return drv.matrices

@@ -37,7 +37,7 @@ and ``[h, v, dv]`` for an HDV (units m, m/s, m/s^2 or m/s); flattened row
 """
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 import scipy.sparse as sp
@@ -105,7 +105,7 @@ class CondensedPredictor:
         self.nS = int(sizes.sum())
         self.gamma = self._build_gamma()
         self.psi_unit = self._build_psi()
-        self._free_map = None  # FreeResponseMap, see free_response()
+        self._free_map: Callable[..., np.ndarray] | None = None  # FreeResponseMap, see free_response()
 
     # ---- one batched step of the chain ---------------------------------------------
     def _speeds(self, cav: np.ndarray, hdv: np.ndarray) -> np.ndarray:
@@ -221,7 +221,8 @@ class CondensedPredictor:
     def leader_correction(self, dv: np.ndarray) -> np.ndarray:
         """ES change (N ny,) when the held leaders' speeds over the horizon differ from
         the held values by ``dv`` (n_held, N) [m/s] (a predicted leader, not a held one)."""
-        return self.leader_response() @ np.asarray(dv, float).reshape(-1)
+        es: np.ndarray = self.leader_response() @ np.asarray(dv, float).reshape(-1)
+        return es
 
     def free_response_rollout(self, cav_x: np.ndarray, hdv_s: np.ndarray, v0: float | np.ndarray) -> np.ndarray:
         """:meth:`free_response` by the step-by-step batched rollout of the chain (the
@@ -233,7 +234,7 @@ class CondensedPredictor:
 
     def predict(self, cav_x: np.ndarray, hdv_s: np.ndarray, v0: float | np.ndarray, U: np.ndarray) -> np.ndarray:
         """Condensed prediction ES (N, n, 3) for the input sequence U (N G,) [m/s^3]."""
-        es = self.free_response(cav_x, hdv_s, v0) + self.gamma @ np.asarray(U, float)
+        es: np.ndarray = self.free_response(cav_x, hdv_s, v0) + self.gamma @ np.asarray(U, float)
         return es.reshape(self.N, self.n, 3)
 
     def hdv_blocks(self, slot: int) -> tuple[np.ndarray, np.ndarray]:

@@ -130,4 +130,5 @@ class FreeResponseMap:
         z = self._z
         z[: self._nY] = Y.reshape(-1)
         z[self._nY:] = v0
-        return self.M @ z
+        es: np.ndarray = self.M @ z
+        return es

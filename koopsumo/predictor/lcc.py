@@ -28,7 +28,7 @@ from collections.abc import Sequence
 import numpy as np
 
 
-def lcc_continuous(is_cav: Sequence[bool], alphas: np.ndarray
+def lcc_continuous(is_cav: Sequence[bool] | np.ndarray, alphas: np.ndarray
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Continuous-time LCC matrices ``dx/dt = A x + B u + H eps``.
 
@@ -66,7 +66,7 @@ def euler(A: np.ndarray, B: np.ndarray, H: np.ndarray, dt: float
     return np.eye(A.shape[0]) + dt * A, dt * B, dt * H
 
 
-def output_matrix(is_cav: Sequence[bool]) -> np.ndarray:
+def output_matrix(is_cav: Sequence[bool] | np.ndarray) -> np.ndarray:
     """C (n + m, 2n): ``y = [v~_1 .. v~_n, s~ of each CAV]`` (reference measure_type 3)."""
     cav = np.asarray(is_cav, bool)
     n = len(cav)

@@ -127,15 +127,15 @@ class MpcProblem:
             des = np.asarray(desired, float).reshape(n, 2)
             ks = np.repeat(np.arange(1, N + 1), pred.G)
             cs = np.tile(pred.cav_idx, N)
-            self._gap_h = np.array([pred.row(k, i, 0) for k, i in zip(ks, cs, strict=False)], dtype=int)
-            self._gap_v = np.array([pred.row(k, i, 1) for k, i in zip(ks, cs, strict=False)], dtype=int)
+            self._gap_h = np.array([pred.row(int(k), int(i), 0) for k, i in zip(ks, cs, strict=False)], dtype=int)
+            self._gap_v = np.array([pred.row(int(k), int(i), 1) for k, i in zip(ks, cs, strict=False)], dtype=int)
             self._gap_T, self._gap_s0 = des[cs, 1], des[cs, 0]
             cost_w += [w.q_cav_h] * len(cs)
         self.cost_w = np.array(cost_w)
 
     def _cost_gamma(self) -> np.ndarray:
         g = self.pred.gamma
-        Gq = g[self.cost_rows]
+        Gq: np.ndarray = g[self.cost_rows]
         if len(self._gap_h):
             Gq = np.vstack([Gq, g[self._gap_h] - self._gap_T[:, None] * g[self._gap_v]])
         return Gq
@@ -199,11 +199,12 @@ class MpcProblem:
 
     def coef_of(self, rows: np.ndarray) -> np.ndarray:
         """The speed coefficient of constraint rows (``h - coef v``; 0 for other rows)."""
-        return self._con_coef[rows]
+        coef: np.ndarray = self._con_coef[rows]
+        return coef
 
     def constrained(self, free: np.ndarray) -> np.ndarray:
         """The free response of the constraint rows (ns,) (``h - coef v`` for gap rows)."""
-        f = free[self.con_rows]
+        f: np.ndarray = free[self.con_rows]
         if self._has_coef:
             f = f - self._con_coef * free[self._con_vrows]
         return f

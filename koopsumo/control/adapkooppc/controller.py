@@ -277,7 +277,8 @@ class AdapKoopPC:
         tau = self.cfg["v_ref_tau"]
         if tau <= 0:
             win = self.cfg["v_ref_window"] or self.N
-            return obs.speed_history[c - 1, -win:].mean(axis=1)
+            ref: np.ndarray = obs.speed_history[c - 1, -win:].mean(axis=1)
+            return ref
         out = np.empty(len(c))
         g = min(1.0, self.dt / tau)
         for j, i in enumerate(c):

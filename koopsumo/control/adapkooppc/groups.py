@@ -39,7 +39,8 @@ class System:
         if self.prev_x is None:
             return np.zeros(self.problem.nu)
         ix, _ = self.problem.shift_index(self.age)
-        return self.prev_x[ix[: self.problem.nu]]
+        jerks: np.ndarray = self.prev_x[ix[: self.problem.nu]]
+        return jerks
 
 
 @dataclass
@@ -104,7 +105,7 @@ def load_group(grp: Group, free: np.ndarray, v_ref_all: np.ndarray, warm_start: 
         lo = sysm.lo if lo_of is None else lo_of.get(id(sysm), sysm.lo)
         q, l, u = sysm.problem.vectors(free[sysm.rows], ref, lo, sysm.hi)
         grp.q[sysm.xs], grp.l[sysm.ys], grp.u[sysm.ys] = q, l, u
-        if warm:
+        if x_ws is not None and y_ws is not None and sysm.prev_x is not None:  # warm: every system has a plan
             ix, iy = sysm.problem.shift_index(sysm.age)
             x_ws[sysm.xs] = sysm.prev_x[ix]
             y_ws[sysm.ys] = 0.0 if sysm.prev_y is None else sysm.prev_y[iy]

@@ -83,7 +83,7 @@ class AdapKoopPCSettings(EnvelopeSettings):
 FALLBACK_GAIN = 0.5
 
 
-def parse_params(params: dict[str, Any] | None) -> AdapKoopPCSettings:
+def parse_params(params: dict[str, Any] | AdapKoopPCSettings | None) -> AdapKoopPCSettings:
     """Validated settings; ConfigError names key, value and what is allowed."""
     cfg = parse_settings(AdapKoopPCSettings, "adapkooppc", params)
     for lo, hi in (("h_min", "h_max"), ("v_min", "v_max"), ("a_min", "a_max"), ("u_min", "u_max")):

@@ -138,7 +138,7 @@ class DeepLcc:
         self.rank = self.core.rank
         self._plan: np.ndarray | None = None
         self._y_prev: np.ndarray | None = None
-        self._last = timings(0.0, 0.0, 0.0, 0.0)
+        self._last: dict[str, Any] = timings(0.0, 0.0, 0.0, 0.0)
         self.stall = StallMonitor(self.dt, cfg.stall_s)
         self.failures = self.steps = self.mismatch = self.slack_steps = 0
 

@@ -197,4 +197,5 @@ class DeepLccCore:
         M = np.vstack([self.Up, self.Ep, self.Yp, self.Uf, self.Ef])
         b = np.concatenate([np.ravel(u_ini), np.ravel(e_ini), np.ravel(y_ini), np.ravel(u_f), np.ravel(e_f)])
         g = np.linalg.lstsq(M, b, rcond=None)[0]
-        return (self.Yf @ g).reshape(self.s.horizon, self.p)
+        yf: np.ndarray = (self.Yf @ g).reshape(self.s.horizon, self.p)
+        return yf

@@ -55,7 +55,7 @@ class OsqpQP:
 
         self._osqp = osqp
         self.settings = {**OSQP_DEFAULTS, **settings}
-        self._solver = None
+        self._solver: Any = None  # an osqp.OSQP once set up (osqp ships no type hints)
         self.n = 0
         self.m = 0
 
@@ -119,17 +119,19 @@ class DaqpQP:
         except ImportError as exc:  # pragma: no cover - depends on the extra
             raise ConfigError("qp backend 'daqp': not installed; allowed: osqp, or pip install daqp") from exc
         self.settings = settings
-        self._P = self._A = None
+        self._P: np.ndarray | None = None
+        self._A: np.ndarray | None = None
 
     def setup(self, P: Any, q: np.ndarray, A: Any, l: np.ndarray, u: np.ndarray) -> None:
         P = P.toarray() if sp.issparse(P) else np.asarray(P, float)
         # symmetric full matrix from an upper triangle or a full one
-        self._P = np.triu(P) + np.triu(P, 1).T
-        self._A = A.toarray() if sp.issparse(A) else np.asarray(A, float)
+        self._P = P_full = np.triu(P) + np.triu(P, 1).T
+        self._A = A_dense = A.toarray() if sp.issparse(A) else np.asarray(A, float)
         self._q, self._l, self._u = (np.asarray(v, float).copy() for v in (q, l, u))
-        self.n, self.m = self._P.shape[0], self._A.shape[0]
+        self.n, self.m = P_full.shape[0], A_dense.shape[0]
 
-    def update(self, q=None, l=None, u=None, Px=None, Ax=None) -> None:
+    def update(self, q: np.ndarray | None = None, l: np.ndarray | None = None, u: np.ndarray | None = None,
+               Px: np.ndarray | None = None, Ax: np.ndarray | None = None) -> None:
         if q is not None:
             self._q = np.asarray(q, float).copy()
         if l is not None:
@@ -139,7 +141,7 @@ class DaqpQP:
         if Px is not None or Ax is not None:
             raise NotImplementedError("daqp backend: matrix updates need a new setup()")
 
-    def warm_start(self, x=None, y=None) -> None:
+    def warm_start(self, x: np.ndarray | None = None, y: np.ndarray | None = None) -> None:
         pass  # DAQP starts from its own active set
 
     def solve(self) -> QPResult:
@@ -161,10 +163,10 @@ class DaqpQP:
                         solve_ms=ms)
 
 
-BACKENDS = {"osqp": OsqpQP, "daqp": DaqpQP}
+BACKENDS: dict[str, type[OsqpQP] | type[DaqpQP]] = {"osqp": OsqpQP, "daqp": DaqpQP}
 
 
-def make_qp(backend: str = "osqp", **settings: Any):
+def make_qp(backend: str = "osqp", **settings: Any) -> OsqpQP | DaqpQP:
     """Return a QP backend by name (``osqp`` or ``daqp``)."""
     if backend not in BACKENDS:
         raise ConfigError(f"qp backend: unknown {backend!r}; allowed: {', '.join(BACKENDS)}")

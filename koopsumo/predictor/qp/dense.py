@@ -65,6 +65,7 @@ class DenseQP:
         for i, v in enumerate((q, l, u)):
             if v is not None:
                 self._vec[i] = np.asarray(v, float)
+        assert self._pp is not None and self._pa is not None, "DenseQP.update before setup"
         if (P is not None or A is not None) and self.qp.name != "osqp":
             # dense backends take matrices only at setup
             if P is not None:
