@@ -102,10 +102,10 @@ class SafetyFilter:
                 out, kind = v_brake, "braking_cap"
         if out < 0.0:
             out, kind = 0.0, kind or "standstill_clip"
-        if abs(out - v_cmd) <= 1e-6:
+        if kind is None or abs(out - v_cmd) <= 1e-6:  # every change above names its kind
             return out, None
-        self.counts[kind or "standstill_clip"] += 1
-        return out, kind or "standstill_clip"
+        self.counts[kind] += 1
+        return out, kind
 
     def filter_many(self, commands: dict[str, float], idx: dict[str, int], speed: np.ndarray,
                     gap: np.ndarray, dt: float) -> dict[str, float]:
