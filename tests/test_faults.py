@@ -155,13 +155,13 @@ def resume_and_check(yml: Path, out: Path, before: dict[str, tuple[int, dict]], 
 RUN_ARGS = [str(LARGE), "--quiet"] + [a for k, v in TINY.items() for a in ("--set", f"{k}={v}")]
 
 
-@pytest.mark.parametrize("sig", [
-    pytest.param("SIGTERM", marks=pytest.mark.xfail(
+@pytest.mark.parametrize("sig,step", [
+    pytest.param("SIGTERM", 15, marks=pytest.mark.xfail(
         reason="fixed by loop branch: a signal inside the controller is swallowed by the guard", strict=False)),
-    "SIGINT"])
-def test_run_signal_at_a_step_ends_partial(tmp_path, sig):
+    ("SIGINT", 1), ("SIGINT", 15), ("SIGINT", 33)])  # the first, a middle and the last of 33 steps
+def test_run_signal_at_a_step_ends_partial(tmp_path, sig, step):
     out = tmp_path / "run"
-    rc, err, tag = cli("koopsumo.run", RUN_ARGS + ["--out", str(out)], f"step=15,signal={sig},target=self")
+    rc, err, tag = cli("koopsumo.run", RUN_ARGS + ["--out", str(out)], f"step={step},signal={sig},target=self")
     assert none_left(tag) == []
     assert rc != 0, err
     m = json.loads((out / "metrics.json").read_text())
