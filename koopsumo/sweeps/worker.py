@@ -12,13 +12,14 @@ from __future__ import annotations
 
 import copy
 import os
+import shutil
 import signal
 import threading
 from pathlib import Path
 from typing import Any
 
 from koopsumo.procs import die_with_parent, watch_parent
-from koopsumo.sweeps.results import make_row, mark_partial, one_line
+from koopsumo.sweeps.results import make_row, mark_partial, one_line, read_metrics
 from koopsumo.sweeps.spec import RunTask, scenario_hash
 
 _SUMO_LOCK = threading.Lock()
@@ -49,6 +50,7 @@ def execute_task(task: RunTask) -> dict[str, Any]:
             sc = scenario_from_dict(copy.deepcopy(task.data), base_dir=task.base_dir)
             if scenario_hash(sc, task.base_dir) != task.run_hash:
                 return make_row(task, "failed", error=FILES_CHANGED)
+            clear_incomplete(Path(task.out_dir))
             metrics = run_scenario(sc, Path(task.out_dir), progress=False)
             changed = scenario_hash(sc, task.base_dir) != task.run_hash
         except Exception as exc:  # any failure of one run is recorded, the sweep goes on
@@ -59,6 +61,20 @@ def execute_task(task: RunTask) -> dict[str, Any]:
         if _stopped():  # the sweep was stopped while this ran: never a complete run
             metrics = mark_partial(Path(task.out_dir), INTERRUPTED) or metrics
     return make_row(task, "ok", metrics, Path(task.out_dir))
+
+
+def clear_incomplete(run_dir: Path) -> None:
+    """Remove this task's own run folder when it holds no complete run (partial, or a
+    metrics.json that is missing or damaged), so the run can write there again; a
+    complete run is left for the run to replace atomically (``--rerun``)."""
+    if not run_dir.is_dir():
+        return
+    m = read_metrics(run_dir)
+    if m is not None and m.get("partial") is False:
+        return
+    trash = run_dir.with_name(f".{run_dir.name}.stale-{os.getpid()}")
+    os.replace(run_dir, trash)  # one rename: never a half-removed run folder
+    shutil.rmtree(trash, ignore_errors=True)
 
 
 #: thread-pool variables set to 1 in each worker unless already set: one run per core,
