@@ -17,6 +17,8 @@ window (scaled units, as in training):
 
 with W (per step and output) = 1 / the teacher's mean squared error there, mean 1
 (:func:`horizon_weights`; ``--uniform`` for W = 1); loss ``ld_weight L_D + L_P``.
+``--noise`` adds a copy of every training window with white noise on its history
+(targets clean; teacher labels on the noisy history), for robustness to measured data.
 
 Same data, normalisation and 7:1:2 split (seed) as the teacher's training config, so
 the test windows are the teacher's; training windows may be more (the teacher labels
@@ -112,12 +114,16 @@ def _val(student, w, norm) -> float:
 
 
 def fit(student, teacher, parts, norm, epochs: int, lr: float, decay: float, batch: int, seed: int,
-        log: list, relative: bool = True, ld_weight: float = 1.0) -> None:
+        log: list, relative: bool = True, ld_weight: float = 1.0, noise: np.ndarray | None = None) -> None:
     """Train the student's encoder; keeps the best validation epoch's weights."""
     torch.manual_seed(seed)
     xw, es_t, vl = to_tensors(parts["train"], norm)
     P, F = student.spec.P, student.spec.F
     xh = xw[:, :P].contiguous()
+    if noise is not None:  # a noisy copy of every window (input only; targets stay clean)
+        sd = torch.as_tensor(noise / norm.x_std, dtype=torch.float32)
+        xh = torch.cat([xh, xh + torch.randn_like(xh) * sd])
+        es_t, vl = torch.cat([es_t, es_t]), torch.cat([vl, vl])
     t0 = time.perf_counter()
     s_t = teacher_states(teacher, xh)
     log.append({"teacher_label_seconds": time.perf_counter() - t0, "windows": len(xh)})
@@ -152,7 +158,7 @@ def fit(student, teacher, parts, norm, epochs: int, lr: float, decay: float, bat
 
 def distill(teacher_dir: str, config: str, out: str, train_windows: int, epochs: int, lr: float = 2e-3,
             decay: float = 0.9, batch: int = 256, seed: int = 0, width: int = 128, layers: int = 2,
-            relative: bool = True, ld_weight: float = 1.0) -> Path:
+            relative: bool = True, ld_weight: float = 1.0, noise: np.ndarray | None = None) -> Path:
     """Distil ``teacher_dir`` on the data of its training ``config``; export to ``out``."""
     teacher, tcard = load_torch_model(teacher_dir)
     if not teacher.spec.kinematic_rows:
@@ -163,7 +169,7 @@ def distill(teacher_dir: str, config: str, out: str, train_windows: int, epochs:
     student = make_student(teacher, {"d_model": width, "mlp_layers": layers})
     log: list = []
     t0 = time.perf_counter()
-    fit(student, teacher, parts, norm, epochs, lr, decay, batch, seed, log, relative, ld_weight)
+    fit(student, teacher, parts, norm, epochs, lr, decay, batch, seed, log, relative, ld_weight, noise)
     student = student.eval()
     test = parts["test"]
     truth = true_future(test)
@@ -179,6 +185,7 @@ def distill(teacher_dir: str, config: str, out: str, train_windows: int, epochs:
         "training": {"method": "distillation: L_D (teacher's F-step predictions) + L_P (true F-step "
                                "es), A, B, C frozen", "horizon_weights": "relative" if relative else "uniform",
                      "loss": f"{ld_weight:g} L_D + L_P",
+                     "input_noise_std": None if noise is None else dict(zip("v h dv a l".split(), map(float, noise))),
                      "train_windows": len(parts["train"]), "epochs": epochs,
                      "lr": lr, "lr_decay": decay, "batch_size": batch, "seed": seed, "threads": torch.get_num_threads(),
                      "seconds": time.perf_counter() - t0, "log": log},
@@ -204,11 +211,19 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--uniform", action="store_true", help="uniform horizon weights (default: relative)")
     ap.add_argument("--ld-weight", type=float, default=1.0, help="weight of L_D (teacher) against L_P (data)")
+    ap.add_argument("--noise", help="v,h,dv,a,l: std of white noise on a noisy copy of each training "
+                                    "window's history (physical units), e.g. 0.005,0.01,0.005,0.03,0")
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
     try:
+        noise = None
+        if args.noise:
+            noise = np.array([float(v) for v in args.noise.split(",")])
+            if noise.shape != (5,) or (noise < 0).any():
+                raise KoopsumoError(f"--noise {args.noise!r}: expected five stds >= 0 (v, h, dv, a, l)")
         distill(args.teacher, args.config, args.out, args.train_windows, args.epochs, args.lr,
-                width=args.width, layers=args.layers, relative=not args.uniform, ld_weight=args.ld_weight)
+                width=args.width, layers=args.layers, relative=not args.uniform, ld_weight=args.ld_weight,
+                noise=noise)
     except KoopsumoError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
