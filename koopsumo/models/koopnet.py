@@ -36,6 +36,14 @@ Flags of :class:`ModelSpec` pick the variant:
   the fixed rows exactly in float64). Loss L_P + L_E; L_E divides the four physical
   entries by their scales (es_scale, std of a) so that no unit dominates.
 
+- ``encoder="window_mlp"``: the encoder is a ReLU MLP on the flattened window
+  (:class:`~koopsumo.models.blocks.WindowMlp`) feeding the GLU fusion; variant
+  ``AdapKoopnet-KD``, AdapKoopnet-K's state and A, B, C with this encoder, distilled by
+  :mod:`koopsumo.models.distill`.
+
+Module sizes and names come from :func:`koopsumo.models.layout.encoder_layout`; the
+specs live in :mod:`koopsumo.models.spec` (no torch).
+
 All tensors here are normalised (see :mod:`koopsumo.data.windows`): encoder input x by
 mean/std, explicit state es = [h, v, dv] and leader speed by scale only. The Koopman
 evolution s(t+1) = A s(t) + B v_leader(t) and the decoder es = C s are bias-free.
