@@ -174,7 +174,8 @@ def main(argv: list[str] | None = None) -> int:
             raise KoopsumoError(f"--workers: {args.workers} is not allowed; allowed: 1 or more")
         raw, folder = load_sweep_file(args.sweep)
         if args.overrides:
-            fixed = raw.get("set") if isinstance(raw.get("set"), dict) else {}
+            given = raw.get("set")
+            fixed: dict[str, Any] = given if isinstance(given, dict) else {}
             for item in args.overrides:
                 parts, value = parse_override(item)
                 fixed[".".join(parts)] = value

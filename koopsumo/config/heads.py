@@ -282,5 +282,8 @@ class RandomHead(HeadSpec):
 
 
 #: the ``head`` section: one of the registered head types, chosen by ``type``
-# UP007 is silenced: the members come from the registry at runtime; ``X | Y`` needs them spelled out
-HeadProfile = Annotated[Union[tuple(HEADS.values())], Field(discriminator="type")]  # noqa: UP007
+if typing.TYPE_CHECKING:  # a type checker sees the common base (the union is built at runtime)
+    HeadProfile = HeadSpec
+else:
+    # UP007 is silenced: the members come from the registry at runtime; ``X | Y`` needs them spelled out
+    HeadProfile = Annotated[Union[tuple(HEADS.values())], Field(discriminator="type")]  # noqa: UP007

@@ -211,6 +211,7 @@ def _check_sumo(sc: Scenario) -> None:
         raise ConfigError(f"{clash[0]}: not allowed together with 'sumo' (your own network); "
                           f"allowed: remove {clash[0]!r} or the sumo section")
     s = sc.sumo
+    assert s is not None, "_check_sumo runs for a scenario with a 'sumo' section"
     if s.config is not None and s.net is not None:
         raise ConfigError("sumo.net: not allowed together with sumo.config; allowed: config, or net + routes")
     for key, paths in (("config", [s.config] if s.config else []), ("net", [s.net] if s.net else []),

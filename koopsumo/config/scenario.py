@@ -27,7 +27,7 @@ from pydantic import BaseModel, Field
 
 from koopsumo.config.heads import HeadProfile, SinusoidHead
 from koopsumo.config.sections import ControllerSpec, Outputs, Road, Safety, SumoSpec, Vehicles
-from koopsumo.config.vtypes import IDMParams, Strict, VTypes, equilibrium_gap
+from koopsumo.config.vtypes import IDMOverride, IDMParams, Strict, VTypes, equilibrium_gap
 from koopsumo.errors import ConfigError
 
 
@@ -93,6 +93,7 @@ def _cav_slots(v: Vehicles, n: int, m: int, rng: np.random.Generator) -> list[in
 
 
 def _arrangement(v: Vehicles, seed: int) -> tuple[list[str], list[str]]:
+    assert v.count is not None, "a generated platoon has a count (Vehicles' own check)"
     n = int(v.count)
     rng = np.random.default_rng(seed if v.seed is None else v.seed)
     m = int(round(v.penetration * n))
@@ -110,6 +111,8 @@ def _arrangement(v: Vehicles, seed: int) -> tuple[list[str], list[str]]:
 
 def resolve_platoon(sc: Scenario) -> list[ResolvedVehicle]:
     v = sc.vehicles
+    assert v is not None, "platoon() refuses a scenario without vehicles"
+    specs: list[tuple[str, str, IDMOverride | None]]
     if v.order is not None:
         specs = [(s.role, s.type, s.idm) for s in v.order]
     else:
@@ -135,7 +138,7 @@ def platoon_length(sc: Scenario) -> float:
     """Length the platoon occupies at the start, head included [m]."""
     total = sc.vtypes.car.length
     for rv in sc.platoon():
-        g = equilibrium_gap(rv.idm, sc.initial_speed)
+        g = equilibrium_gap(rv.idm, float(sc.initial_speed))  # 'auto' is resolved at load
         if not math.isfinite(g):
             raise ConfigError(
                 f"initial_speed: {sc.initial_speed} has no IDM equilibrium for vehicle {rv.index} "

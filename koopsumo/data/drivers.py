@@ -76,13 +76,18 @@ def model_attributes(rng: np.random.Generator, model: str, idm: dict[str, float]
     raise ValueError(f"car-following model {model!r}; allowed: {', '.join(CF_MODELS)}")
 
 
+def _replace_value(line: str, pat: re.Pattern[str], text: str) -> str:
+    """``line`` with the first match of ``pat`` replaced by its group 1 and ``text``."""
+    return pat.sub(lambda m: m.group(1) + text, line, count=1)
+
+
 def vtype_line(line: str, model: str, attrs: dict[str, float]) -> str:
     """A routes-file ``<vType .. carFollowModel="IDM" ..>`` line switched to ``model``."""
     extra = ""
     for k, v in attrs.items():
         pat = re.compile(rf'(\s){re.escape(k)}="[^"]*"')
         if pat.search(line):  # already there (e.g. sigma="0"): replace the value
-            line = pat.sub(lambda m, k=k, v=v: f'{m.group(1)}{k}="{v:.6g}"', line, count=1)
+            line = _replace_value(line, pat, f'{k}="{v:.6g}"')
         else:
             extra += f' {k}="{v:.6g}"'
     return line.replace('carFollowModel="IDM"', f'carFollowModel="{model}"{extra}', 1)

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import pandas as pd
 
@@ -33,7 +34,9 @@ def _mix(path: str | list[str]) -> pd.DataFrame:
     """Several sources in one table: each item ``TYPE:PATH`` (PATH as for that TYPE, a
     field list separated by commas). Readers' reports and groups are kept per item."""
     items = path if isinstance(path, list) else [path]
-    frames, groups, reports = [], {}, {}
+    frames: list[pd.DataFrame] = []
+    groups: dict[str, Any] = {}
+    reports: dict[str, Any] = {}
     for item in items:
         kind, sep, raw = str(item).partition(":")
         if not sep or kind == "mix" or kind not in SOURCES:

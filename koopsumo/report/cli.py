@@ -120,6 +120,7 @@ def build(inputs: list[Path], out: Path, baseline: Path | None = None) -> Path:
     out.parent.mkdir(parents=True, exist_ok=True)
     sections = []
     if runs:
+        assert base is not None  # set above whenever there are runs
         sections.append(runs_section(runs, base, out.with_name(f"{out.stem}_headline.csv")))
     for s in sweeps:
         sections.append(sweep_section(Path(s), out.with_name(f"{out.stem}_sweep_{Path(s).name}.csv")))

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import inspect
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -81,7 +82,8 @@ class ControllerPool:
     def _new_controller(self) -> Controller:
         """Another instance of the controller, sharing an already loaded model."""
         if self._model is not None and "model" in inspect.signature(self._cls).parameters:
-            return self._cls(self.params, self.sc, model=self._model)
+            ctor: Callable[..., Controller] = self._cls  # its signature takes ``model`` (checked above)
+            return ctor(self.params, self.sc, model=self._model)
         return make_controller(self.sc.controller.type, self.params, self.sc)
 
     def retire(self, keys: list[str]) -> None:

@@ -85,5 +85,5 @@ def catch_signals() -> Iterator[SignalState]:
     try:
         yield state
     finally:
-        for sig, handler in old.items():
-            signal.signal(sig, handler if handler is not None else signal.SIG_DFL)
+        for signum, handler in old.items():
+            signal.signal(signum, handler if handler is not None else signal.SIG_DFL)

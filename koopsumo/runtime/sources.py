@@ -33,6 +33,7 @@ from koopsumo.runtime.recorder import TIMING_KEYS, Recorder
 from koopsumo.sim.external import ExternalSession, prepare_run_files, run_window
 from koopsumo.sim.network import HEAD_ID
 from koopsumo.sim.session import SumoSession
+from koopsumo.sim.systems import TrafficState
 
 log = logging.getLogger("koopsumo")
 PLATOON_COLUMNS = ["t", "id", "role", "type", "pos", "speed", "accel", "gap", "leader", "leader_speed",
@@ -195,7 +196,13 @@ class NetworkSource(_Source):
 
     def extras(self, systems: list[Any]) -> dict[str, np.ndarray]:
         """x, y [m], fuel [mg/s], CO2 [mg/s] per vehicle present, read after apply."""
-        return self.sim.extras(self.control.state.ids)
+        return self.sim.extras(self._state().ids)
+
+    def _state(self) -> TrafficState:
+        """The network control's traffic state (set by its first ``observe``)."""
+        st = self.control.state
+        assert st is not None, "the traffic state is read after the first observe()"
+        return st
 
     def step(self) -> None:
         self.sim.step()
@@ -205,7 +212,7 @@ class NetworkSource(_Source):
 
     def record(self, rec: Recorder, systems: list[Any], applied: dict[str, float],
                extras: dict[str, np.ndarray], act_ms: float, sumo_ms: float) -> None:
-        kc, st = self.control, self.control.state
+        kc, st = self.control, self._state()
         n = len(st.ids)
         sys_key = np.full(n, "", dtype=object)
         sys_role = np.full(n, "", dtype=object)
@@ -242,7 +249,7 @@ class NetworkSource(_Source):
         rec.add(cols, timing, systems=self._systems_row(systems))
 
     def _systems_row(self, systems: list[Any]) -> dict[str, Any]:
-        kc, st = self.control, self.control.state
+        kc, st = self.control, self._state()
         sizes = [len(s.members) - 1 for s in systems]
         return {
             "t": st.t, "n_vehicles": len(st.ids), "n_cav": int(st.is_cav.sum()),

@@ -17,13 +17,13 @@ from typing import Any
 
 import numpy as np
 
-from koopsumo.config import scenario_from_dict
+from koopsumo.config import Profile, scenario_from_dict
 from koopsumo.errors import SimulationError
 from koopsumo.idm import equilibrium_gap
 from koopsumo.sim.session import SumoSession
 
 
-class _Sequence:
+class _Sequence(Profile):
     """Head profile ``v_0(t0 + k dt) = v* + eps(k-1)``; ``v*`` up to ``t0`` (the first
     sample's time, set once the session has started)."""
 
@@ -59,9 +59,9 @@ def collect(spec: dict[str, Any], folder: Path) -> dict[str, np.ndarray]:
     h = np.zeros((T + 1, n1))
     a_real = np.zeros((T + 1, n1))
     sim = SumoSession(sc, folder, fcd_path=None, history=2)
-    sim.profile = _Sequence(v_star, eps, dt)
+    sim.profile = seq = _Sequence(v_star, eps, dt)
     with sim:
-        sim.profile.t0 = sim.time
+        seq.t0 = sim.time
         sim.take_control([sim.all_ids[i] for i in cav])
         for k in range(T + 1):
             obs = sim.observe()
@@ -90,7 +90,7 @@ def main(argv: list[str] | None = None) -> int:
     spec = json.loads(Path(args[0]).read_text())
     out = Path(args[1])
     with tempfile.TemporaryDirectory(prefix="sumo_", dir=out.parent) as tmp:
-        arrays = collect(spec, Path(tmp))
+        arrays: dict[str, Any] = collect(spec, Path(tmp))  # Any: savez's stub types ** as its own bool flag
     np.savez(out, **arrays)
     return 0
 

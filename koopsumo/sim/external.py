@@ -31,7 +31,7 @@ import numpy as np
 import sumolib
 
 from koopsumo import netmetrics
-from koopsumo.config import Scenario
+from koopsumo.config import Scenario, SumoSpec
 from koopsumo.errors import ConfigError, SimulationError
 from koopsumo.sim.network import check_network_names
 from koopsumo.sim.session import LibsumoLifecycle, start_libsumo, sumo_error
@@ -95,9 +95,15 @@ def _copy(paths: list[Path], dest: Path, used: set[str]) -> list[Path]:
     return out
 
 
+def sumo_spec(sc: Scenario) -> SumoSpec:
+    """The scenario's ``sumo`` section (this module runs only scenarios that have one)."""
+    assert sc.sumo is not None, "an external-network run needs a 'sumo' section"
+    return sc.sumo
+
+
 def input_files(sc: Scenario) -> tuple[dict[str, str], Path | None, dict[str, list[Path]]]:
     """(config options, config path, {net, routes, additional} resolved paths)."""
-    spec = sc.sumo
+    spec = sumo_spec(sc)
     if spec.config is None and spec.net is None:
         raise ConfigError("sumo: names no network; allowed: sumo.config (a .sumocfg) or sumo.net + sumo.routes")
     cfg = sc.resolve_path(spec.config).resolve() if spec.config else None
@@ -127,14 +133,14 @@ def run_window(sc: Scenario, opts: dict[str, str] | None = None) -> tuple[float,
     """
     if opts is None:
         opts = input_files(sc)[0]
-    begin = float(_time(opts.get("begin"), "begin", 0.0))
+    begin = float(_time(opts.get("begin"), "begin", 0.0) or 0.0)  # the default: never None
     end = _time(opts.get("end"), "end", None)
     if "duration" in sc.model_fields_set or end is None or end < 0 or end <= begin:
         duration = float(sc.duration)
     else:
         duration = float(end - begin)
-    if sc.sumo.warmup >= duration:
-        raise ConfigError(f"sumo.warmup: {sc.sumo.warmup:g} s is not shorter than the run's duration "
+    if sumo_spec(sc).warmup >= duration:
+        raise ConfigError(f"sumo.warmup: {sumo_spec(sc).warmup:g} s is not shorter than the run's duration "
                           f"{duration:g} s, so no step would count for the metrics; allowed: warmup < duration "
                           f"(set duration, or the config's end)")
     return begin, duration
@@ -144,14 +150,14 @@ def prepare_run_files(sc: Scenario, folder: Path) -> RunFiles:
     """Copy the inputs into ``folder`` and write ``folder/run.sumocfg`` (see module doc)."""
     folder = Path(folder)
     opts, cfg, files = input_files(sc)
-    check_network_names(sc.sumo, files)  # vType, lane and edge ids the scenario names exist
+    check_network_names(sumo_spec(sc), files)  # vType, lane and edge ids the scenario names exist
     warnings: list[str] = []
     begin, duration = run_window(sc, opts)
     step = _time(opts.get("step-length"), "step-length", None)
     if step is not None and abs(step - sc.dt) > 1e-9:
         warnings.append(f"sumo: the config's step-length {step} s is replaced by dt {sc.dt} s (the model's step)")
     used: set[str] = set()
-    if sc.sumo.copy_inputs:
+    if sumo_spec(sc).copy_inputs:
         files = {k: _copy(v, folder / "inputs", used) for k, v in files.items()}
     out_cfg = folder / "run.sumocfg"
     argv = [sumolib.checkBinary("sumo")] + (["-c", str(cfg)] if cfg else [])
@@ -163,7 +169,7 @@ def prepare_run_files(sc: Scenario, folder: Path) -> RunFiles:
     argv += ["--step-length", f"{sc.dt}", "--seed", str(sc.seed), "--begin", f"{begin}",
              "--end", f"{begin + duration + sc.dt:.3f}", "--collision.action", sc.outputs.collision_action,
              "--collision.mingap-factor", "0", "--default.action-step-length", f"{sc.dt}",
-             *sc.sumo.options, "--save-configuration", str(out_cfg), "--save-configuration.relative", "true"]
+             *sumo_spec(sc).options, "--save-configuration", str(out_cfg), "--save-configuration.relative", "true"]
     res = subprocess.run(argv, capture_output=True, text=True, cwd=str(folder))
     if res.returncode != 0 or not out_cfg.is_file():
         raise SimulationError(f"SUMO rejected the configuration: {sumo_error(res.stderr, res.stdout, res.returncode)}")
@@ -228,7 +234,7 @@ class ExternalSession(LibsumoLifecycle):
         if self.gui:
             cmd += ["--start", "true", "--quit-on-end", "true"]
         cmd += netmetrics.sumo_output_options(
-            self.files.sumocfg.parent, self.files.begin + self.sc.sumo.warmup, self.files.begin + self.files.duration,
+            self.files.sumocfg.parent, self.files.begin + sumo_spec(self.sc).warmup, self.files.begin + self.files.duration,
             additional=config_additional(self.files.sumocfg))
         # the user's files are loaded once in a subprocess first: libsumo crashes the whole
         # process on some broken inputs

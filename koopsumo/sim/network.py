@@ -69,7 +69,7 @@ def initial_positions(sc: Scenario) -> tuple[float, list[float]]:
     pos = []
     lead_pos, lead_len = head_pos, sc.vtypes.car.length
     for rv in platoon:
-        p = lead_pos - lead_len - equilibrium_gap(rv.idm, sc.initial_speed)
+        p = lead_pos - lead_len - equilibrium_gap(rv.idm, float(sc.initial_speed))
         pos.append(p)
         lead_pos, lead_len = p, rv.idm.length
     return head_pos, pos

@@ -103,6 +103,11 @@ class LibsumoLifecycle:
 
     traci: Any
     _running: bool
+    # the step-event counters of the session class (see _count_step_events)
+    collisions: int
+    collided_ids: set[str]
+    teleports: int
+    events: list[dict[str, Any]]
 
     def __exit__(self, *exc: Any) -> None:
         self.close()

@@ -121,8 +121,8 @@ def find_systems(leader: np.ndarray, gap: np.ndarray, length: np.ndarray, lane: 
 
     systems: list[list[int]] = []
     taken: set[int] = set()
-    for c in np.flatnonzero(eligible):
-        c = int(c)
+    for c_np in np.flatnonzero(eligible):
+        c = int(c_np)
         if c in taken or _covered(c, leader, follower, gap, length, eligible, comm_range):
             continue
         members, cur, d = [int(leader[c]), c], c, 0.0
