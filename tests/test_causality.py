@@ -21,8 +21,8 @@ import torch
 from koopsumo.data.synthetic import synthetic_events
 from koopsumo.data.windows import Normalizer, build_windows
 from koopsumo.models.koopnet import build_model
-from koopsumo.models.spec import VARIANTS
 from koopsumo.models.metrics import predict_physical, to_tensors, true_future
+from koopsumo.models.spec import VARIANTS
 
 torch.set_num_threads(1)
 P, F = 31, 15

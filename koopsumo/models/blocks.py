@@ -24,6 +24,7 @@ class InputTemporalEmbedding(nn.Module):
     def __init__(self, n_in: int, d_model: int, n_pos: int) -> None:
         super().__init__()
         self.lin = nn.Linear(n_in, d_model)
+        self.te: torch.Tensor  # a buffer
         self.register_buffer("te", sinusoidal_encoding(n_pos + 1, d_model), persistent=False)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
@@ -66,6 +67,7 @@ class ScenarioRecognition(nn.Module):
     def __init__(self, d_model: int, n_heads: int, d_att: int, d_ffn: int, dropout: float,
                  n_pos: int, n_scenarios: int) -> None:
         super().__init__()
+        self.se_fixed: torch.Tensor  # a buffer
         self.register_buffer("se_fixed", sinusoidal_encoding(n_pos + 1, d_model)[n_pos], persistent=False)
         self.se = nn.Parameter(torch.zeros(d_model))
         self.layer = AttentionLayer(d_model, n_heads, d_att, d_ffn, dropout)

@@ -42,7 +42,7 @@ from koopsumo.data.windows import Normalizer
 from koopsumo.errors import KoopsumoError
 from koopsumo.models.config import load_run_config
 from koopsumo.models.export import load_torch_model, save_model
-from koopsumo.models.koopnet import build_model
+from koopsumo.models.koopnet import KoopmanNet, build_model
 from koopsumo.models.metrics import predict_physical, table_row, to_tensors, true_future
 from koopsumo.models.spec import KINEMATIC_NOTE, VARIANTS
 from koopsumo.models.training import prepare_data
@@ -51,7 +51,7 @@ from koopsumo.models.training import prepare_data
 SHARED = ("A.fixed", "A.free", "B.fixed", "B.free", "C.weight", "es_in_w", "es_in_b", "le_w")
 
 
-def response_maps(model: torch.nn.Module, F: int) -> tuple[torch.Tensor, torch.Tensor]:
+def response_maps(model: KoopmanNet, F: int) -> tuple[torch.Tensor, torch.Tensor]:
     """Phi (F, 3, d) and Gamma (F, 3, F) of the frozen (normalised) A, B, C."""
     A = model.A.weight.detach().double()
     B = model.B.weight.detach().double()
@@ -70,11 +70,12 @@ def response_maps(model: torch.nn.Module, F: int) -> tuple[torch.Tensor, torch.T
     return phi.float(), gam.float()
 
 
-def make_student(teacher: torch.nn.Module, overrides: dict[str, Any]) -> torch.nn.Module:
+def make_student(teacher: KoopmanNet, overrides: dict[str, Any]) -> KoopmanNet:
     """A KD student with the teacher's Koopman tensors copied and frozen."""
     spec = replace(VARIANTS["AdapKoopnet-KD"], d_koop=teacher.spec.d_koop, P=teacher.spec.P,
                    F=teacher.spec.F, **overrides)
     student = build_model(spec)
+    assert isinstance(student, KoopmanNet)  # a KD spec builds a Koopman net
     t_state = teacher.state_dict()
     s_state = student.state_dict()
     for k in SHARED:
@@ -87,7 +88,7 @@ def make_student(teacher: torch.nn.Module, overrides: dict[str, Any]) -> torch.n
 
 
 @torch.inference_mode()
-def teacher_states(teacher: torch.nn.Module, xh: torch.Tensor, batch: int = 512) -> torch.Tensor:
+def teacher_states(teacher: KoopmanNet, xh: torch.Tensor, batch: int = 512) -> torch.Tensor:
     return torch.cat([teacher.encode(xh[i:i + batch])[0] for i in range(0, len(xh), batch)])
 
 
@@ -185,7 +186,7 @@ def distill(teacher_dir: str, config: str, out: str, train_windows: int, epochs:
         "training": {"method": "distillation: L_D (teacher's F-step predictions) + L_P (true F-step "
                                "es), A, B, C frozen", "horizon_weights": "relative" if relative else "uniform",
                      "loss": f"{ld_weight:g} L_D + L_P",
-                     "input_noise_std": None if noise is None else dict(zip("v h dv a l".split(), map(float, noise))),
+                     "input_noise_std": None if noise is None else dict(zip("v h dv a l".split(), map(float, noise), strict=False)),
                      "train_windows": len(parts["train"]), "epochs": epochs,
                      "lr": lr, "lr_decay": decay, "batch_size": batch, "seed": seed, "threads": torch.get_num_threads(),
                      "seconds": time.perf_counter() - t0, "log": log},

@@ -123,7 +123,7 @@ def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_
     idm_params, idm_report = calibrate_idm(train, max_windows=calib_windows, seed=seed)
     preds["IDM (calibrated)"] = idm_rollout(idm_params, w)
     reports = {"IDM (calibrated)": idm_report}
-    if transfer is not None:
+    if transfer is not None and calibrate_on is not None:  # transfer is read from calibrate_on
         label = f"IDM (calibrated on {_label(calibrate_on[1])})"
         t_params, reports[label] = calibrate_idm(transfer, max_windows=calib_windows, seed=seed)
         preds[label] = idm_rollout(t_params, w)

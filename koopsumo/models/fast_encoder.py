@@ -51,18 +51,19 @@ class FastEncoder:
                 w[blk.name] = self._dense(blk, (mean[list(ES_INDEX)], std[list(ES_INDEX)]) if i == 0 else None)
         w[lay.fuse.name] = self._dense(lay.fuse)
         if lay.adaptive:
-            w[lay.ite.name] = self._dense(lay.ite, (mean, std))
+            ite, dsr_se, dsr_head, dcse_wfc = lay.adaptive_blocks()
+            w[ite.name] = self._dense(ite, (mean, std))
             for att in lay.attention:
                 for part in att.parts():
                     w[part.name] = self._dense(part) if isinstance(part, Dense) else tuple(
                         self._t(a) for a in self._read(part))
             te = sinusoidal_encoding(lay.P + 1, lay.d_model)
             w["te"] = self._t(te[: lay.P])
-            se = te[lay.P] + self._read(lay.dsr_se)[0]  # special token (D,)
+            se = te[lay.P] + self._read(dsr_se)[0]  # special token (D,)
             qkv_w, qkv_b = (np.asarray(a, np.float32) for a in self._read(lay.attention[1].qkv))
             w["se"], w["se.qkv"] = self._t(se), self._t(se @ qkv_w.T + qkv_b)
-            w[lay.dsr_head.name] = self._dense(lay.dsr_head)
-            w[lay.dcse_wfc.name] = self._t(self._read(lay.dcse_wfc)[0])
+            w[dsr_head.name] = self._dense(dsr_head)
+            w[dcse_wfc.name] = self._t(self._read(dcse_wfc)[0])
         if lay.es_in:
             # s[:k] = ((x - mean) / std)[idx] * es_in_w + es_in_b = x[idx] * ws + bs (raw input)
             ew, eb = (np.asarray(self._read(t)[0], np.float64) for t in lay.es_in)
@@ -106,17 +107,18 @@ class FastEncoder:
 
     def _characteristics(self, x: Any) -> tuple[Any, Any]:
         torch, w, lay = self._torch, self.w, self.layout
+        ite, _, dsr_head, dcse_wfc = lay.adaptive_blocks()
         n, L, _ = x.shape
         D = self.D
         dti, dsr = lay.attention
-        h = self._lin(x.reshape(n * L, 5), lay.ite).view(n, L, D).add_(w["te"][:L])
+        h = self._lin(x.reshape(n * L, 5), ite).view(n, L, D).add_(w["te"][:L])
         h = self._attention(h, self._lin(h.view(n * L, D), dti.qkv).view(n, L, -1), dti)
         # DSR: the constant special token first; its Q, K, V rows were computed at load
         qkv = torch.cat([w["se.qkv"].expand(n, 1, -1), self._lin(h.reshape(n * L, D), dsr.qkv).view(n, L, -1)], dim=1)
         zz = self._attention(torch.cat([w["se"].expand(n, 1, D), h], dim=1), qkv, dsr)
-        probs = torch.softmax(self._lin(zz[:, 0], lay.dsr_head), dim=-1)
+        probs = torch.softmax(self._lin(zz[:, 0], dsr_head), dim=-1)
         h_tc = zz[:, 1:]
-        score = torch.bmm(h_tc, (w[lay.dcse_wfc.name] @ probs.T).T.unsqueeze(-1)).squeeze(-1)  # (n, L)
+        score = torch.bmm(h_tc, (w[dcse_wfc.name] @ probs.T).T.unsqueeze(-1)).squeeze(-1)  # (n, L)
         dc = torch.bmm(torch.softmax(score, dim=-1).unsqueeze(1), h_tc).squeeze(1)
         return dc, probs
 

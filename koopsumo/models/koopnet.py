@@ -73,6 +73,7 @@ class RowFixedLinear(nn.Module):
     a parameter ``free``; ``weight`` is their concatenation (as nn.Linear's)."""
 
     bias = None
+    fixed: torch.Tensor  # a buffer (register_buffer)
 
     def __init__(self, d_in: int, d_out: int, n_fixed: int) -> None:
         super().__init__()
@@ -89,6 +90,8 @@ class RowFixedLinear(nn.Module):
 
 class FixedSelector(nn.Module):
     """The fixed decoder C = [I_3, 0] (a persistent buffer ``weight`` (3, d), not trained)."""
+
+    weight: torch.Tensor  # a buffer (register_buffer)
 
     def __init__(self, d: int) -> None:
         super().__init__()
@@ -109,6 +112,14 @@ class ScaledSelector(FixedSelector):
 class KoopmanNet(nn.Module):
     """Encoder -> Koopman evolution (A, B) -> decoder (C or MLP)."""
 
+    # the buffers (register_buffer) and the variant-dependent layers, as a type checker sees them
+    es_in_w: torch.Tensor
+    es_in_b: torch.Tensor
+    le_w: torch.Tensor
+    A: RowFixedLinear | nn.Linear
+    B: RowFixedLinear | nn.Linear
+    C: FixedSelector | nn.Linear
+
     def __init__(self, spec: ModelSpec) -> None:
         super().__init__()
         self.spec = spec = spec.resolved()
@@ -121,13 +132,13 @@ class KoopmanNet(nn.Module):
         self._build_encoder(encoder_layout(spec), spec.dropout)
         d = spec.d_koop
         if self.kinematic:
-            self.A = RowFixedLinear(d, d, 3)
-            self.B = RowFixedLinear(1, d, 3)
+            self.A = a_lin = RowFixedLinear(d, d, 3)
+            self.B = b_lin = RowFixedLinear(1, d, 3)
             a_fix, b_fix = kinematic_rows(d, DT)
             with torch.no_grad():
-                self.A.fixed.copy_(torch.from_numpy(a_fix).float())
-                self.B.fixed.copy_(torch.from_numpy(b_fix).float())  # x vl_scale in set_normalization
-                self.A.free.copy_(0.98 * torch.eye(d)[3:] + 0.01 * torch.randn(d - 3, d) / d ** 0.5)
+                a_lin.fixed.copy_(torch.from_numpy(a_fix).float())
+                b_lin.fixed.copy_(torch.from_numpy(b_fix).float())  # x vl_scale in set_normalization
+                a_lin.free.copy_(0.98 * torch.eye(d)[3:] + 0.01 * torch.randn(d - 3, d) / d ** 0.5)
             # L_E weights: 1 / [es_scale, std(a)] on the physical entries, 1 on g
             self.register_buffer("le_w", torch.ones(d))
         else:
@@ -189,6 +200,7 @@ class KoopmanNet(nn.Module):
             self.C.weight.zero_()
             self.C.weight[:, :3].copy_(torch.diag(1.0 / scale).float())
             _, b_fix = kinematic_rows(self.spec.d_koop, DT)
+            assert isinstance(self.B, RowFixedLinear)  # the kinematic variant's B
             self.B.fixed.copy_((torch.from_numpy(b_fix) * float(vl_scale)).float())
             self.le_w.fill_(1.0)
             self.le_w[:3].copy_((1.0 / scale).float())
@@ -275,7 +287,12 @@ class KoopmanNet(nn.Module):
         return {"L_C": l_c, "L_P": l_p, "L_E": l_e}
 
 
-def build_model(spec: ModelSpec) -> nn.Module:
+#: the torch modules a spec builds (each has ``predict`` and ``loss_terms``)
+TorchPredictor = KoopmanNet | MlpPredictor | LstmEncDec
+
+
+def build_model(spec: ModelSpec) -> TorchPredictor:
     """The torch module for a spec (Koopman family or a baseline)."""
-    kinds = {"koopman": KoopmanNet, "mlp": MlpPredictor, "lstm": LstmEncDec}
+    kinds: dict[str, type[KoopmanNet] | type[MlpPredictor] | type[LstmEncDec]] = {
+        "koopman": KoopmanNet, "mlp": MlpPredictor, "lstm": LstmEncDec}
     return kinds[spec.kind](spec)

@@ -132,6 +132,12 @@ class EncoderLayout:
     def adaptive(self) -> bool:
         return self.encoder == "attention" and self.ite is not None
 
+    def adaptive_blocks(self) -> tuple[Dense, Tensor, Dense, Tensor]:
+        """(ite, dsr_se, dsr_head, dcse_wfc) of an adaptive encoder, where all are set."""
+        ite, se, head, wfc = self.ite, self.dsr_se, self.dsr_head, self.dcse_wfc
+        assert ite is not None and se is not None and head is not None and wfc is not None, "not adaptive"
+        return ite, se, head, wfc
+
     def blocks(self) -> Iterator[Any]:
         yield from self.ese
         for b in (self.ite, *self.attention, self.dsr_se, self.dsr_head, self.dcse_wfc):

@@ -5,6 +5,7 @@ import numpy as np
 import torch
 
 from koopsumo.data.windows import ES_INDEX, Normalizer, Windows
+from koopsumo.models.koopnet import TorchPredictor
 
 #: Table 2 columns: prediction steps of 0.6, 1.2, 1.8 s at dt = 0.12 s
 TABLE_STEPS: tuple[int, ...] = (5, 10, 15)
@@ -23,7 +24,7 @@ def to_tensors(w: Windows, norm: Normalizer) -> tuple[torch.Tensor, torch.Tensor
     return torch.from_numpy(xw), torch.from_numpy(es_t), torch.from_numpy(vl)
 
 
-def predict_physical(model: torch.nn.Module, norm: Normalizer, w: Windows, batch_size: int = 1024,
+def predict_physical(model: TorchPredictor, norm: Normalizer, w: Windows, batch_size: int = 1024,
                      scenario_probs: np.ndarray | None = None, device: str = "cpu") -> np.ndarray:
     """es predictions (n, F, 3) = [h m, v m/s, dv m/s] at T+1..T+F for every window."""
     model.eval()

@@ -48,9 +48,10 @@ class NumpyEncoder:
             for part in (block.parts() if isinstance(block, Attention) else (block,)):
                 self._p[part.name] = self._take(part)
         if lay.adaptive:
+            _, dsr_se, _, _ = lay.adaptive_blocks()
             te = sinusoidal_encoding(lay.P + 1, lay.d_model)
             self.te = te[: lay.P]
-            self.se = (te[lay.P] + self._p[lay.dsr_se.name])[None, None, :]
+            self.se = (te[lay.P] + self._p[dsr_se.name])[None, None, :]
         del self._w
 
     def _take(self, part: Any) -> Any:
@@ -86,17 +87,18 @@ class NumpyEncoder:
                          ) -> tuple[np.ndarray, np.ndarray]:
         """ITE -> DTI -> DSR -> DCSE (Eq. 9-14): (dc (n, D), probs (n, K))."""
         lay = self.layout
+        ite, _, dsr_head, dcse_wfc = lay.adaptive_blocks()
         n, L, _ = xn.shape
-        h = self._dense(xn.reshape(n * L, 5), lay.ite).reshape(n, L, -1) + self.te[:L]
+        h = self._dense(xn.reshape(n * L, 5), ite).reshape(n, L, -1) + self.te[:L]
         h = self._attn(h, lay.attention[0])
         tok = np.broadcast_to(self.se, (n, 1, h.shape[2]))
         zz = self._attn(np.concatenate([tok, h], axis=1), lay.attention[1])
-        W, b = self._p[lay.dsr_head.name]
+        W, b = self._p[dsr_head.name]
         probs = _softmax(zz[:, 0] @ W + b, axis=-1)
         if scenario_probs is not None:
             probs = np.broadcast_to(np.asarray(scenario_probs, np.float32), probs.shape)
         h_tc = zz[:, 1:]
-        wfc = self._p[lay.dcse_wfc.name]
+        wfc = self._p[dcse_wfc.name]
         score = ((h_tc.reshape(n * L, -1) @ wfc).reshape(n, L, -1) @ probs[:, :, None])[..., 0]
         a = _softmax(score, axis=-1)
         return (a[:, None, :] @ h_tc)[:, 0], probs

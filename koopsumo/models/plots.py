@@ -13,6 +13,7 @@ import pandas as pd
 import torch
 
 from koopsumo.data.windows import Normalizer, Windows
+from koopsumo.models.koopnet import KoopmanNet
 from koopsumo.models.metrics import predict_physical, to_tensors, true_future
 
 
@@ -46,18 +47,20 @@ def plot_pred_vs_true(pred: np.ndarray, true: np.ndarray, path: Path, name: str,
     plt.close(fig)
 
 
-def scenario_probs(model: torch.nn.Module, norm: Normalizer, w: Windows, batch: int = 1024) -> np.ndarray:
+def scenario_probs(model: KoopmanNet, norm: Normalizer, w: Windows, batch: int = 1024) -> np.ndarray:
     """(n, K) DSR scenario probabilities of each window's history."""
     xw, _, _ = to_tensors(w, norm)
     out = []
     model.eval()
     with torch.inference_mode():
         for i in range(0, len(w), batch):
-            out.append(model.encode(xw[i:i + batch, : w.P])[1].numpy())
+            probs = model.encode(xw[i:i + batch, : w.P])[1]
+            assert probs is not None, "scenario probabilities need an adaptive (DSR) model"
+            out.append(probs.numpy())
     return np.concatenate(out)
 
 
-def plot_scenarios(model: torch.nn.Module, norm: Normalizer, w: Windows, path: Path, name: str) -> None:
+def plot_scenarios(model: KoopmanNet, norm: Normalizer, w: Windows, path: Path, name: str) -> None:
     p = scenario_probs(model, norm, w)
     k = p.argmax(axis=1)
     K = p.shape[1]
@@ -81,7 +84,7 @@ def plot_scenarios(model: torch.nn.Module, norm: Normalizer, w: Windows, path: P
     plt.close(fig)
 
 
-def plot_override(model: torch.nn.Module, norm: Normalizer, w: Windows, path: Path, name: str) -> None:
+def plot_override(model: KoopmanNet, norm: Normalizer, w: Windows, path: Path, name: str) -> None:
     """Fig. 8: predictions of two windows with adaptive and forced scenario probabilities."""
     p = scenario_probs(model, norm, w)
     K = p.shape[1]

@@ -16,7 +16,7 @@ import sys
 import time
 from dataclasses import replace
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 import torch
@@ -29,7 +29,7 @@ from koopsumo.data.windows import Normalizer, Windows, cap_windows
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.models.config import RunConfig
 from koopsumo.models.export import load_torch_model, save_model
-from koopsumo.models.koopnet import build_model
+from koopsumo.models.koopnet import KoopmanNet, TorchPredictor, build_model
 from koopsumo.models.metrics import predict_physical, table_row, to_tensors, true_future
 from koopsumo.models.spec import KINEMATIC_NOTE, STATE_INCLUSIVE_NOTE, VARIANTS
 
@@ -105,7 +105,7 @@ def dwa_weights(history: list[dict[str, float]], names: list[str], temperature: 
     return {k: float(len(names) * v / e.sum()) for k, v in zip(names, e, strict=False)}
 
 
-def _val_mse(model: torch.nn.Module, norm: Normalizer, w: Windows, device: str) -> float:
+def _val_mse(model: TorchPredictor, norm: Normalizer, w: Windows, device: str) -> float:
     """Validation criterion: mean squared prediction error of scaled v and h over the horizon."""
     pred = predict_physical(model, norm, w, device=device) / norm.es_scale
     true = true_future(w) / norm.es_scale
@@ -124,7 +124,7 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
     parts, norm, data_desc = prepare_data(cfg, init_norm)
     spec = replace(VARIANTS[cfg.variant], **cfg.model) if cfg.model else VARIANTS[cfg.variant]
     model = build_model(spec)
-    if hasattr(model, "set_normalization"):  # state-inclusive variant: es -> es / es_scale
+    if isinstance(model, KoopmanNet):  # the Koopman family (state-inclusive: es -> es / es_scale)
         model.set_normalization(norm.x_mean, norm.x_std, norm.es_scale, norm.vl_scale)
     model = model.to(device)
     if init_model is not None:
@@ -161,7 +161,7 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
         for i in bar:
             idx = perm[i:i + tc.batch_size]
             terms = model.loss_terms(xw[idx].to(device), es_t[idx].to(device), vl[idx].to(device), tc.lc_windows)
-            loss = sum(weights[k] * v for k, v in terms.items())
+            loss = cast(torch.Tensor, sum(weights[k] * v for k, v in terms.items()))  # terms: never empty
             opt.zero_grad(set_to_none=True)
             loss.backward()
             if tc.grad_clip:
