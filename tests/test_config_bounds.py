@@ -122,3 +122,119 @@ def test_cav_rule_forms() -> None:
             CavRule(**kw)
     r = CavRule(share=0.3, of_vtype="car", seed=4)
     assert r.of_vtype == ["car"] and r.seed == 4
+
+
+# ---- loading: overrides, files, messages, sumo checks, resolved scenario ----------------
+from koopsumo.config import load_scenario  # noqa: E402
+from koopsumo.config.loading import apply_overrides, parse_override, resolved_dict  # noqa: E402
+
+
+def test_overrides_parse_and_reset_a_polymorphic_block() -> None:
+    assert parse_override("a.b.c=3") == (["a", "b", "c"], 3)
+    assert parse_override(" duration = 60") == (["duration"], 60)
+    assert parse_override("name=") == (["name"], "")
+    assert parse_override("name=[unclosed") == (["name"], "[unclosed")  # not YAML: the raw text
+    for bad, match in (("duration", "expected key=value"), ("=3", "empty key"), ("..=3", "empty key")):
+        with pytest.raises(ConfigError, match=match):
+            parse_override(bad)
+    d = apply_overrides({"head": {"type": "sinusoid", "omega": 0.2}, "x": 1},
+                        ["head.type=brake", "head.depth=20", "a.b=2", "x.y=3"])
+    assert d == {"head": {"type": "brake", "depth": 20}, "x": {"y": 3}, "a": {"b": 2}}
+    assert apply_overrides({"head": {"type": "brake", "depth": 3}}, ["head.type=brake"]) == \
+        {"head": {"type": "brake", "depth": 3}}  # same type: keys kept
+
+
+def test_scenario_files(tmp_path) -> None:
+    with pytest.raises(ConfigError, match="does not exist; allowed: a path to a .yaml file or a shipped"):
+        load_scenario(tmp_path / "missing.yaml")
+    (tmp_path / "bad.yaml").write_text("a: [1, 2\n")
+    with pytest.raises(ConfigError, match=r"scenario file: .*bad.yaml' is not valid YAML \("):
+        load_scenario(tmp_path / "bad.yaml")
+    (tmp_path / "list.yaml").write_text("- 1\n- 2\n")
+    with pytest.raises(ConfigError, match="top level must be a mapping of keys, got list"):
+        load_scenario(tmp_path / "list.yaml")
+    (tmp_path / "empty.yaml").write_text("")
+    with pytest.raises(ConfigError, match="vehicles: required key is missing"):
+        load_scenario(tmp_path / "empty.yaml")
+    (tmp_path / "ok.yaml").write_text("duration: 30\nvehicles: {count: 3}\n")
+    sc = load_scenario(tmp_path / "ok.yaml", ["duration=40"])
+    assert sc.duration == 40 and sc.base_dir == str(tmp_path.resolve())
+    with pytest.raises(ConfigError, match="top level must be a mapping of keys, got str"):
+        scenario_from_dict("duration: 3")
+
+
+@pytest.mark.parametrize("loc,allowed", [
+    ({"safety": {"bogus": 1}}, "a_max, a_min, b_safe, enabled, min_gap, reaction"),
+    ({"head": {"type": "brake", "bogus": 1}}, "accel, decel, depth, duration, t_start, type, v0"),
+    ({"vehicles": {"order": [{"role": "cav", "bogus": 1}]}}, "idm, role, type"),
+    ({"bogus": 1}, "controller, dt, duration, head, initial_speed, name, outputs, road, safety, seed, sumo, "
+                   "vehicles, vtypes"),
+])
+def test_unknown_key_names_the_allowed_keys(loc, allowed) -> None:
+    d = {**BASE, **loc}
+    if "vehicles" in loc:
+        d["vehicles"] = loc["vehicles"]
+    with pytest.raises(ConfigError) as exc:
+        scenario_from_dict(d)
+    assert str(exc.value).endswith(f"unknown key; allowed: {allowed}"), str(exc.value)
+
+
+def test_cross_field_checks() -> None:
+    with pytest.raises(ConfigError, match=r"dt: 0.5 is longer than duration 0.4"):
+        scenario_from_dict({**BASE, "dt": 0.5, "duration": 0.4})
+    with pytest.raises(ConfigError, match=r"road.length: 100.0 is shorter than the platoon"):
+        scenario_from_dict({**BASE, "road": {"length": 100}})
+    with pytest.raises(ConfigError, match="initial_speed: 40.0 has no IDM equilibrium"):
+        scenario_from_dict({**BASE, "initial_speed": 40})
+    with pytest.raises(ConfigError, match="unknown type 'zigzag'; allowed: "):
+        scenario_from_dict({**BASE, "head": {"type": "zigzag"}})
+    with pytest.raises(ConfigError, match="vehicles.count: required key is missing|vehicles"):
+        scenario_from_dict({"vehicles": {"count": None}})
+
+
+def _sumo_files(d):
+    for name in ("a.sumocfg", "n.net.xml", "r.rou.xml", "x.add.xml"):
+        (d / name).write_text("<x/>")
+
+
+def test_sumo_section_checks(tmp_path) -> None:
+    _sumo_files(tmp_path)
+    ok = {"duration": 10, "sumo": {"config": "a.sumocfg", "routes": "r.rou.xml", "additional": ["x.add.xml"],
+                                   "cav": {"share": 0.2}}}
+    sc = scenario_from_dict(ok, base_dir=tmp_path)
+    assert sc.sumo.routes == ["r.rou.xml"]
+    cases = [
+        ({"vehicles": {"count": 3}}, "vehicles: not allowed together with 'sumo'"),
+        ({"initial_speed": 20}, "initial_speed: not allowed together with 'sumo'"),
+        ({"sumo": {**ok["sumo"], "net": "n.net.xml"}}, "sumo.net: not allowed together with sumo.config"),
+        ({"sumo": {**ok["sumo"], "config": "gone.sumocfg"}}, "sumo.config: 'gone.sumocfg' does not exist"),
+        ({"sumo": {"net": "n.net.xml", "routes": ["r.rou.xml", "no.rou.xml"], "cav": {"share": 0.2}}},
+         "sumo.routes: 'no.rou.xml' does not exist"),
+        ({"sumo": {**ok["sumo"], "additional": "no.add.xml"}}, "sumo.additional: 'no.add.xml' does not exist"),
+        ({"dt": 0.5, "duration": 0.4}, "dt: 0.5 is longer than duration 0.4"),
+    ]
+    for extra, match in cases:
+        with pytest.raises(ConfigError, match=match):
+            scenario_from_dict({**ok, **extra}, base_dir=tmp_path)
+    d = resolved_dict(sc)
+    assert not set(d) & {"vehicles", "road", "head", "initial_speed"}
+    assert d["sumo"]["config"] == str((tmp_path / "a.sumocfg").resolve()) and d["sumo"]["net"] is None
+    assert d["sumo"]["routes"] == [str((tmp_path / "r.rou.xml").resolve())]
+    assert d["sumo"]["additional"] == [str((tmp_path / "x.add.xml").resolve())]
+    net = scenario_from_dict({"duration": 10, "sumo": {"net": "n.net.xml", "routes": "r.rou.xml",
+                                                       "cav": {"vtype": "cav"}}}, base_dir=tmp_path)
+    assert resolved_dict(net)["sumo"]["net"] == str((tmp_path / "n.net.xml").resolve())
+
+
+def test_resolved_scenario_reruns_the_same_platoon() -> None:
+    sc = scenario_from_dict({**BASE, "vehicles": {"count": 6, "penetration": 0.34, "truck_share": 0.34,
+                                                  "placement": "random"}, "seed": 3})
+    d = resolved_dict(sc)
+    assert "sumo" not in d and set(d["vehicles"]) == {"order"}
+    assert d["road"]["length"] == round(sc.road_length(), 1) and isinstance(d["road"]["length"], float)
+    again = scenario_from_dict(d)
+    assert [(r.role, r.type) for r in again.platoon()] == [(r.role, r.type) for r in sc.platoon()]
+    custom = scenario_from_dict({**BASE, "vehicles": {"order": [{"role": "hdv", "idm": {"T": 2.0}}, {"role": "cav"}]}})
+    order = resolved_dict(custom)["vehicles"]["order"]
+    assert order[0]["idm"]["T"] == 2.0 and order[0]["idm"]["a"] == CAR.a and "idm" not in order[1]
+    assert order[1] == {"type": "car", "role": "cav"}
