@@ -21,7 +21,7 @@ SRC[metrics]=koopsumo/metrics.py;                 TESTS[metrics]="tests/test_met
 SRC[safety]=koopsumo/control/safety.py;           TESTS[safety]="tests/test_safety_filter.py"
 SRC[mpc]=koopsumo/predictor/mpc_problem.py;       TESTS[mpc]="tests/test_predictor_qp.py tests/test_mpc_problem_layout.py"
 SRC[condensed]=koopsumo/predictor/condensed.py;   TESTS[condensed]="tests/test_predictor.py"
-SRC[config]="koopsumo/config/loading.py koopsumo/config/scenario.py koopsumo/config/sections.py koopsumo/config/vtypes.py"
+SRC[config]="koopsumo/config/loading.py koopsumo/config/sections.py koopsumo/config/vtypes.py"
 TESTS[config]="tests/test_config_bounds.py tests/test_config.py tests/test_config_heads.py"
 SRC[baselines]="koopsumo/control/deep_lcc/core.py koopsumo/predictor/lcc.py"
 TESTS[baselines]="tests/test_baselines_deep_lcc.py tests/test_baselines_models.py"
