@@ -24,7 +24,7 @@ SRC[condensed]=koopsumo/predictor/condensed.py;   TESTS[condensed]="tests/test_p
 SRC[config]="koopsumo/config/loading.py koopsumo/config/sections.py koopsumo/config/vtypes.py"
 TESTS[config]="tests/test_config_bounds.py tests/test_config.py tests/test_config_heads.py"
 SRC[baselines]="koopsumo/control/deep_lcc/core.py koopsumo/predictor/lcc.py"
-TESTS[baselines]="tests/test_baselines_deep_lcc.py tests/test_baselines_models.py"
+TESTS[baselines]="tests/test_baselines_deep_lcc.py tests/test_baselines_models.py tests/test_deep_lcc_core_edges.py"
 ORDER=(metrics safety mpc condensed config baselines)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${ORDER[@]}")
