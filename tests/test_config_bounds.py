@@ -180,6 +180,7 @@ def test_unknown_key_names_the_allowed_keys(loc, allowed) -> None:
 
 
 def test_cross_field_checks() -> None:
+    assert scenario_from_dict({**BASE, "dt": 0.5, "duration": 0.5}).dt == 0.5  # dt == duration: one step
     with pytest.raises(ConfigError, match=r"dt: 0.5 is longer than duration 0.4"):
         scenario_from_dict({**BASE, "dt": 0.5, "duration": 0.4})
     with pytest.raises(ConfigError, match=r"road.length: 100.0 is shorter than the platoon"):
@@ -216,6 +217,7 @@ def test_sumo_section_checks(tmp_path) -> None:
     for extra, match in cases:
         with pytest.raises(ConfigError, match=match):
             scenario_from_dict({**ok, **extra}, base_dir=tmp_path)
+    assert scenario_from_dict({**ok, "dt": 0.5, "duration": 0.5}, base_dir=tmp_path).duration == 0.5
     d = resolved_dict(sc)
     assert not set(d) & {"vehicles", "road", "head", "initial_speed"}
     assert d["sumo"]["config"] == str((tmp_path / "a.sumocfg").resolve()) and d["sumo"]["net"] is None
