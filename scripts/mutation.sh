@@ -20,7 +20,7 @@ declare -A SRC TESTS
 SRC[metrics]=koopsumo/metrics.py;                 TESTS[metrics]="tests/test_metrics_known.py"
 SRC[safety]=koopsumo/control/safety.py;           TESTS[safety]="tests/test_safety_filter.py"
 SRC[mpc]=koopsumo/predictor/mpc_problem.py;       TESTS[mpc]="tests/test_predictor_qp.py tests/test_mpc_problem_layout.py"
-SRC[condensed]=koopsumo/predictor/condensed.py;   TESTS[condensed]="tests/test_predictor.py"
+SRC[condensed]=koopsumo/predictor/condensed.py;   TESTS[condensed]="tests/test_predictor.py tests/test_condensed_checks.py"
 SRC[config]="koopsumo/config/loading.py koopsumo/config/sections.py koopsumo/config/vtypes.py"
 TESTS[config]="tests/test_config_bounds.py tests/test_config.py tests/test_config_heads.py"
 SRC[baselines]="koopsumo/control/deep_lcc/core.py koopsumo/predictor/lcc.py"
