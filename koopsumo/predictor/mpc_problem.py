@@ -208,8 +208,8 @@ class MpcProblem:
             f = f - self._con_coef * free[self._con_vrows]
         return f
 
-    def vectors(self, free: np.ndarray, v_ref: np.ndarray, lo: np.ndarray, hi: np.ndarray
-                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def vectors(self, free: np.ndarray, v_ref: np.ndarray, lo: np.ndarray, hi: np.ndarray,
+                gap_target: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """q, l, u for this step.
 
         Args:
@@ -217,12 +217,15 @@ class MpcProblem:
             v_ref: (G,) reference speed per CAV held over the horizon, or (N, G) one
                 per step [m/s].
             lo, hi: from :meth:`state_bounds` (possibly tightened per step).
+            gap_target: (G,) desired gap per CAV for this step [m], replacing the
+                ``s0`` of ``desired`` (with q_cav_h > 0).
         """
         err = free[self.cost_rows]
         ref = np.asarray(v_ref, float)
         err[self._ref_rows] -= ref[self._ref_cav] if ref.ndim == 1 else ref[self._ref_k, self._ref_cav]
         if len(self._gap_h):
-            err = np.concatenate([err, free[self._gap_h] - self._gap_T * free[self._gap_v] - self._gap_s0])
+            s0 = self._gap_s0 if gap_target is None else np.tile(np.asarray(gap_target, float), self.pred.N)
+            err = np.concatenate([err, free[self._gap_h] - self._gap_T * free[self._gap_v] - s0])
         f_con = self.constrained(free)
         return (np.concatenate([self._M @ err, self._zeros_s]),
                 np.concatenate([lo - f_con, self._u_lo]), np.concatenate([hi - f_con, self._u_hi]))

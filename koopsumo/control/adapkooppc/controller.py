@@ -65,6 +65,7 @@ from koopsumo.control.adapkooppc.settings import (FALLBACK_GAIN, LINEAR_IDM, Ada
 from koopsumo.control.base import Observation
 from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
 from koopsumo.errors import ConfigError, DataError
+from koopsumo.idm import equilibrium_gap
 from koopsumo.models.export import load_model
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.kinematics import command_speed
@@ -145,7 +146,7 @@ class AdapKoopPC:
             pred = CondensedPredictor(kinds, self.A, self.B, self.C, self.dt, self.N)
             idm = [self._vtype_idm.get(t, self._vtype_idm["car"]) for t in types]
             lines = None if self.policy.fixed else self.policy.lines(idm)
-            des = np.array([[float(p.s0), float(p.T)] for p in idm])
+            des = np.array([[float(p.s0), float(p.T) if self.cfg["gap_ref"] == "speed" else 0.0] for p in idm])
             self._predictors[key] = (pred, MpcProblem(pred, self.weights, self.bounds, lines, des))
         return self._predictors[key]
 
@@ -226,8 +227,9 @@ class AdapKoopPC:
             self._last_free, self._last_ids = free, obs.ids
             v_ref = self._reference(obs)
             lo_of = self._safety_bounds(obs, free) if self.cfg["safety_row"] else None
+            gap = self._gap_targets(obs, v_ref) if self.weights.q_cav_h > 0 and self.cfg["gap_ref"] == "equilibrium" else None
             for grp in self._groups:
-                load_group(grp, free, v_ref, self.cfg["warm_start"], lo_of)
+                load_group(grp, free, v_ref, self.cfg["warm_start"], lo_of, gap)
         t3 = time.perf_counter()
         commands, st = self._solve_all(obs)
         self._count_step(obs, st)
@@ -260,6 +262,15 @@ class AdapKoopPC:
             vid, vl = obs.ids[i], float(obs.speed[i - 1])
             prev = self._ema.get(vid, vl)
             out[j] = self._ema[vid] = prev + g * (vl - prev)
+        return out
+
+    def _gap_targets(self, obs: Observation, v_ref: np.ndarray) -> np.ndarray:
+        """Desired gap of each chain CAV [m]: its type's IDM equilibrium gap at its
+        reference speed (what lti_mpc and deep_lcc steer the spacing error to)."""
+        out = np.empty(len(self._cav_pos))
+        for j, i in enumerate(self._cav_pos):
+            p = self._vtype_idm.get(obs.vtype[i], self._vtype_idm["car"])
+            out[j] = equilibrium_gap(p, min(float(v_ref[j]), 0.999 * float(p.v0)))
         return out
 
     def _safety_bounds(self, obs: Observation, free: np.ndarray) -> dict[int, np.ndarray]:

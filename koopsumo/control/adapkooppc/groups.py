@@ -89,12 +89,13 @@ def make_group(systems: list[System], cfg: dict[str, Any]) -> Group:
 
 
 def load_group(grp: Group, free: np.ndarray, v_ref_all: np.ndarray, warm_start: bool,
-               lo_of: dict[int, np.ndarray] | None = None) -> None:
+               lo_of: dict[int, np.ndarray] | None = None, gap_all: np.ndarray | None = None) -> None:
     """q, l, u of a group's systems from the chain's free response; warm start.
 
     Args:
         free: the chain's free response. v_ref_all: (G_chain,) or (N, G_chain) CAV
             references [m/s]. lo_of: per system (id) a tightened lower bound vector.
+            gap_all: (G_chain,) desired CAV gaps [m] (the gap term), or None.
     """
     warm = warm_start and all(s.prev_x is not None for s in grp.systems)
     x_ws = np.empty(len(grp.q)) if warm else None
@@ -102,7 +103,8 @@ def load_group(grp: Group, free: np.ndarray, v_ref_all: np.ndarray, warm_start: 
     for sysm in grp.systems:
         ref = v_ref_all[..., sysm.cav_sel]
         lo = sysm.lo if lo_of is None else lo_of.get(id(sysm), sysm.lo)
-        q, l, u = sysm.problem.vectors(free[sysm.rows], ref, lo, sysm.hi)
+        gap = None if gap_all is None else gap_all[sysm.cav_sel]
+        q, l, u = sysm.problem.vectors(free[sysm.rows], ref, lo, sysm.hi, gap)
         grp.q[sysm.xs], grp.l[sysm.ys], grp.u[sysm.ys] = q, l, u
         if warm:
             ix, iy = sysm.problem.shift_index(sysm.age)

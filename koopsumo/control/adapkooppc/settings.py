@@ -45,7 +45,9 @@ class AdapKoopPCSettings(EnvelopeSettings):
     q_hdv_dv: float = Field(20.0, ge=0, description="HDV speed-difference weight")
     r_u: float = Field(2.0, gt=0, description="jerk weight")
     slack_weight: float = Field(1e4, gt=0, description="quadratic penalty per soft-constraint slack")
-    q_cav_h: float = Field(0.0, ge=0, description="CAV gap error weight (desired gap s0 + T v of its type)")
+    q_cav_h: float = Field(0.0, ge=0, description="CAV gap error weight (0: no gap term, the paper)")
+    gap_ref: Literal["equilibrium", "speed"] = Field(
+        "equilibrium", description="desired gap: the type's IDM equilibrium gap at the reference speed, or s0 + T v")
     v_ref_window: int = Field(0, ge=0, description="CAV reference: mean leader speed over this many steps; 0: N_P")
     v_ref_tau: float = Field(0.0, ge=0, description="> 0: reference = the leader speed smoothed with this time constant [s]")
     h_min: float = Field(20.0, description="gap bounds with gap_bounds: paper [m]")
