@@ -6,11 +6,11 @@
       h_lo(v) = max(floor, lo_s0 * s0) + lo_T * T * v      (soft, slack reported)
       h_hi(v) = hi_s0 * s0 + hi_T * T * v
 
-  Defaults ``lo = 0.5``, ``hi = 4``, floor 2.5 m: for the paper's car 6.6 + 0.57 v
-  (20.7 m at 25 m/s; 4.1 m at standstill) to 32.6 + 4.5 v (146 m at 25 m/s), so the
-  band contains the IDM equilibrium gap at every speed below v0 and stays within the
-  paper's 20-150 m at its operating point. ``preset: paper`` uses the paper's fixed
-  20-150 m (Table 3) instead, as the paper-reproduction runs do.
+  Defaults ``lo = 0.5``, ``hi = 4``, floor 2.5 m: for the paper's car 4.1 + 0.57 v
+  (18.2 m at 25 m/s) to 32.6 + 4.5 v (146 m at 25 m/s), truck 4.8 + 0.86 v to
+  38.6 + 6.9 v, so the band contains the IDM equilibrium gap at every speed below v0
+  and is close to the paper's 20-150 m at its operating point. ``preset: paper`` uses
+  the paper's fixed 20-150 m (Table 3) instead, as the paper-reproduction runs do.
 * **A safety row consistent with the safety filter** (:func:`safe_gap`): the filter
   (docs/DESIGN.md; :mod:`koopsumo.control.safety`) lets a vehicle keep speed ``v`` only
   if ``h - margin >= tau v + (v^2 - v_l^2) / (2 b)``. The MPCs put this on each CAV's
