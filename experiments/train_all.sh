@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Regenerate the SUMO training data and every shipped model (about 20 min on an idle 2-core CPU with threads: 1; data 2 min).
+# Regenerate the SUMO training data and every shipped model (about 20 min on an idle 2-core CPU with threads: 1; data 2 min;
+# the issue-14 wide data about 4 min and AdapKoopnet-K2 about 25 min more under load).
 # Usage: bash experiments/train_all.sh [--skip-data]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,3 +12,9 @@ fi
 for name in AdapKoopnet AdapKoopnet-OpenACC S-AdapKoopnet Koopnet N-Koopnet MLP LSTM N-AdapKoopnet; do
   "$PY" -m koopsumo.train "experiments/train_configs/${name}.yaml" --resume
 done
+# issue 14: the wider SUMO data (0-35 m/s, stop-and-go, five SUMO car-following models) and AdapKoopnet-K2
+# (fine-tuned from AdapKoopnet-K on it plus the OpenACC training split; ../shared/realdata beside the checkout)
+if [[ "${1:-}" != "--skip-data" ]]; then
+  "$PY" -m koopsumo.data.sumo_generator experiments/data/sumo_generator_wide.yaml
+fi
+"$PY" -m koopsumo.train experiments/train_configs/AdapKoopnet-K2.yaml --resume

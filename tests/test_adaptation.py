@@ -85,7 +85,7 @@ def test_eigenvalues_stay_bounded_on_adversarial_data() -> None:
         s = nxt
     A_ad, _ = ad.matrices("bad")
     assert not np.allclose(A_ad[3], A[3])  # it did adapt
-    assert np.max(np.abs(np.linalg.eigvals(A_ad))) <= max(1.0 + cfg.rho_margin, 1.0) + 1e-9
+    assert np.max(np.abs(np.linalg.eigvals(A_ad))) <= 1.0 + cfg.rho_margin + 1e-9
     assert np.all(np.abs(ad.theta("bad") - ad.trained) <= np.array(cfg.max_change) + 1e-12)
 
 

@@ -54,8 +54,23 @@ def prepare_data(cfg: RunConfig, norm: Normalizer | None = None) -> tuple[dict[s
             "events_per_split": {k: v["events"] for k, v in report["split"].items()},
             "groups_per_split": {k: v["groups"] for k, v in report["split"].items()},
             "split_by": "group (koopsumo.data.groups), 7:1:2 of the steps per source",
-            "sources": _per_source(parts), "reader": report["reader"]}
+            "sources": _per_source(parts), "reader": report["reader"], "generators": _generators(cfg.data)}
     return parts, norm, desc
+
+
+def _generators(data: Any) -> dict[str, Any]:
+    """The generator config beside each generated events file (``<file>.json``), if any."""
+    items = data.path if isinstance(data.path, list) else [data.path]
+    out = {}
+    for item in items:
+        kind, _, raw = str(item).partition(":") if data.type == "mix" else (data.type, "", str(item))
+        meta = Path(raw).with_suffix(".json") if kind in ("sumo", "events") else None
+        if meta is not None and meta.is_file():
+            try:
+                out[raw] = json.loads(meta.read_text()).get("config")
+            except (OSError, ValueError):
+                continue
+    return out
 
 
 def _source_of(w: Windows) -> np.ndarray:

@@ -18,8 +18,9 @@ driver's first features) is ~1 along a run because the learned features have a l
 nearly constant mean (AdapKoopnet-K: std of u . g about 4 % of its mean), so ``c`` is
 the driver's intercept (his operating point) while the row stays linear and bias-free
 in s: A[3,4:] = k_g A[3,4:] + c u. The dv coefficient stays the trained one because
-dv = v_l - v makes it collinear with theta_v and theta_l. The fit is exponentially weighted least squares in information form, regularised towards a
-prior ``theta0`` = the trained coefficients (k_g = 1, c = 0)::
+dv = v_l - v makes it collinear with theta_v and theta_l. The fit is exponentially
+weighted least squares in information form, regularised towards a prior ``theta0`` =
+the trained coefficients (k_g = 1, c = 0)::
 
     theta = argmin sum_k lambda^(t-k) (y_k - phi_k theta)^2 + (theta - theta0)' L0 (theta - theta0)
 
@@ -36,16 +37,17 @@ trained row, 2000 windows) and the trained p about neutral (0.31), hence the def
 Until ``warmup`` samples are in, the trained row is used unchanged.
 
 ``R = sum lambda^(t-k) phi phi'`` and ``r = sum lambda^(t-k) phi y`` are updated each
-step (5 x 5); the prior ``L0`` does not decay, so the estimate never winds up and falls
+step (5 x 5, the regressors of ``theta``); the prior ``L0`` does not decay, so the estimate never winds up and falls
 back to the trained row where the data carry no information. Bounds:
 
 - a sample is rejected if anything is non-finite, if |a| exceeds ``a_limit``, if the
   previous sample is not from the previous step, or (after ``warmup`` samples) if its
   residual exceeds ``outlier_sigma`` times the running residual scale;
-- theta stays inside a box around the trained row (``max_change``) and the adapted A keeps every eigenvalue at |lambda| <= max(rho(A), 1 +
-  ``rho_margin``): otherwise the change is shrunk towards theta0 (bisection);
-- a new vehicle id starts from the trained row; :meth:`DriverAdapter.forget` drops ids no longer
-  seen.
+- theta stays inside a box around the trained row (``max_change``) and the adapted A
+  keeps every eigenvalue at |lambda| <= max(rho(A), 1) + ``rho_margin``: otherwise the
+  change is shrunk towards the trained row (bisection);
+- a new vehicle id starts from the trained row; :meth:`DriverAdapter.forget` drops ids
+  no longer seen.
 
 Units SI; states as the exported model's (physical ``s``).
 """
@@ -78,7 +80,7 @@ class AdaptConfig:
         scales: typical sizes of the regressors [h m, v m/s, v_l m/s, g-part m/s^2, u.g -].
         max_change: box half-widths of theta - trained per coefficient (A_h [1/s^2],
             A_v, B_vl [1/s], k_g [-], c [m/s^2]).
-        rho_margin: eigenvalue bound |lambda| <= max(rho(A), 1 + rho_margin).
+        rho_margin: eigenvalue bound |lambda| <= max(rho(A), 1) + rho_margin.
         a_limit: |a| above this [m/s^2] is not car following (rejected).
         outlier_sigma, warmup: residual gate (in running residual scales) after warmup samples.
         min_sigma: floor of the residual scale [m/s^2].
@@ -153,7 +155,7 @@ class DriverAdapter:
         sc = np.asarray(self.cfg.scales, np.float64)
         self.L0 = self.cfg.prior_samples * np.diag(sc ** 2)
         self.half_width = np.asarray(self.cfg.max_change, np.float64)
-        self.rho_bound = max(float(np.max(np.abs(np.linalg.eigvals(self.A)))), 1.0 + self.cfg.rho_margin)
+        self.rho_bound = max(float(np.max(np.abs(np.linalg.eigvals(self.A)))), 1.0) + self.cfg.rho_margin
         self.drivers: dict[str, _Driver] = {}
 
     @classmethod
