@@ -32,8 +32,10 @@ acceleration" (p ~ 1, weak gains) fits one step ahead best on smooth data (measu
 SUMO with p fitted: p = 0.87 and gains of the wrong sign), while "react to the
 situation" (p = 0) is how an IDM driver reacts to a leader change (the tests: the
 10-step leader-step response of a SUMO IDM driver within 30 % after 60 s). On the
-OpenACC test split p = 0 was much worse (v RMSE at 1.8 s 1.52 against 0.29 of the
-trained row, 2000 windows) and the trained p about neutral (0.31), hence the default.
+evaluator's online protocol neither mode improved the open-loop prediction (v RMSE at
+1.8 s, AdapKoopnet-K on the OpenACC test split: trained row 0.30, adapted 0.37 with the
+trained p, 1.63 with p = 0; see trained_models/eval/issue14), so the controller keeps
+``adapt: false`` by default.
 Until ``warmup`` samples are in, the trained row is used unchanged.
 
 ``R = sum lambda^(t-k) phi phi'`` and ``r = sum lambda^(t-k) phi y`` are updated each
