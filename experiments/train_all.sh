@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 export PYTHONPATH="${PYTHONPATH:-}:$(pwd)"
 PY="${PYTHON:-.venv/bin/python}"  # the project venv unless PYTHON says otherwise
 if [[ "${1:-}" != "--skip-data" ]]; then
-  "$PY" -m koopsumo.data.sumo_generator experiments/data/sumo_generator.yaml
+  "$PY" -m koopsumo.generate experiments/data/sumo_generator.yaml
 fi
 for name in AdapKoopnet AdapKoopnet-OpenACC S-AdapKoopnet Koopnet N-Koopnet MLP LSTM N-AdapKoopnet; do
   "$PY" -m koopsumo.train "experiments/train_configs/${name}.yaml" --resume
@@ -15,6 +15,6 @@ done
 # issue 14: the wider SUMO data (0-35 m/s, stop-and-go, five SUMO car-following models) and AdapKoopnet-K2
 # (fine-tuned from AdapKoopnet-K on it plus the OpenACC training split; ../shared/realdata beside the checkout)
 if [[ "${1:-}" != "--skip-data" ]]; then
-  "$PY" -m koopsumo.data.sumo_generator experiments/data/sumo_generator_wide.yaml
+  "$PY" -m koopsumo.generate experiments/data/sumo_generator_wide.yaml
 fi
 "$PY" -m koopsumo.train experiments/train_configs/AdapKoopnet-K2.yaml --resume

@@ -1,13 +1,13 @@
 """``python -m koopsumo.generate generator.yaml``: car-following training data from SUMO.
 
-The same program as ``koopsumo generate``; see :mod:`koopsumo.data.sumo_generator` for the
+The same program as ``koopsumo generate``; see :mod:`koopsumo.sim.generator` for the
 generator YAML.
 """
 from __future__ import annotations
 
 import sys
 
-from koopsumo.data.sumo_generator import main
+from koopsumo.sim.generator import main
 
 __all__ = ["main"]
 

@@ -156,7 +156,7 @@ def test_model_card_with_nan_normalisation_is_refused(nan_model, tmp_path):
 
 # ---- deep_lcc data cache -----------------------------------------------------------
 def test_deep_lcc_says_where_it_caches(tmp_path, monkeypatch, capfd):
-    from koopsumo.control.deep_lcc_data import data_spec, load_or_collect
+    from koopsumo.control.deep_lcc.data import data_spec, load_or_collect
 
     monkeypatch.setenv("KOOPSUMO_CACHE", str(tmp_path / "cache"))
     sc = scenario_from_dict({"duration": 10, "vehicles": {"order": [{"role": "cav"}, {"role": "hdv"}]}})

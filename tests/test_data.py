@@ -194,7 +194,7 @@ def test_field_reader_on_real_openacc_slice() -> None:
 # ---- SUMO generator --------------------------------------------------------------------
 def test_sumo_generator_tiny_run(tmp_path: Path) -> None:
     pytest.importorskip("libsumo")
-    from koopsumo.data.sumo_generator import GeneratorConfig, generate, scenario_dict
+    from koopsumo.sim.generator import GeneratorConfig, generate, scenario_dict
 
     cfg = GeneratorConfig(seed=1, n_scenarios=1, duration=12.0, vehicles_per_scenario=3,
                           out=str(tmp_path / "ev.parquet"))

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from koopsumo.data.drivers import CF_MODELS, stopgo_trace, vtype_line
-from koopsumo.data.sumo_generator import GeneratorConfig, run_scenario, scenario_parts
+from koopsumo.sim.generator import GeneratorConfig, run_scenario, scenario_parts
 
 
 def test_stopgo_trace_stops_and_restarts() -> None:

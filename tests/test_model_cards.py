@@ -32,7 +32,7 @@ import numpy as np
 import pytest
 import yaml
 
-from koopsumo.data.sumo_generator import GeneratorConfig, run_scenario, scenario_dict
+from koopsumo.sim.generator import GeneratorConfig, run_scenario, scenario_dict
 from koopsumo.data.windows import Windows, build_windows, split_event_ids
 from koopsumo.models.loader import load_model
 from koopsumo.models.metrics import table_row, true_future

@@ -136,7 +136,7 @@ def test_failed_run_is_recorded_and_others_go_on(tmp_path):
     ({"grid": {"bad key": [1]}}, "is not a dotted scenario key"),
     ({"base": "nope.yaml"}, "sweep.base: 'nope.yaml' does not exist"),
     ({"grid": {"seed": [1]}, "cases": [{"controller.type": "warp_drive"}]}, "unknown controller 'warp_drive'"),
-    ({"grid": {"seed": [1]}, "cases": [{"controller.params": {"x": 1}}]}, "'none' takes no parameters"),
+    ({"grid": {"seed": [1]}, "cases": [{"controller.params": {"x": 1}}]}, "unknown key for 'none'; allowed: preset"),
     ({"grid": {"seed": [1, 1]}}, "same scenario as run 0"),
     ({"workers": 0}, "sweep.workers: 0"),
 ])

@@ -1,4 +1,4 @@
-# Naturalistic-like SUMO training data for AdapKoopnet (koopsumo.data.sumo_generator).
+# Naturalistic-like SUMO training data for AdapKoopnet (koopsumo.sim.generator).
 # 150 scenarios x 12 heterogeneous HDVs x 90 s = 1800 car-following events.
 seed: 0
 n_scenarios: 150

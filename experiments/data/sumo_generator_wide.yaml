@@ -1,4 +1,4 @@
-# Wider SUMO training data (issue 14 item 1; koopsumo.data.sumo_generator):
+# Wider SUMO training data (issue 14 item 1; koopsumo.sim.generator):
 # 300 scenarios x 12 HDVs x 90 s = 3600 car-following events, 0-35 m/s incl. stop-and-go with
 # full stops and restarts, drivers log-uniform over wide ranges, five SUMO car-following models.
 seed: 14

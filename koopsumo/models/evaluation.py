@@ -81,6 +81,25 @@ def eval_windows(data_type: str, path: str | list[str], split: str, split_seed: 
     return out, parts["train"], report, events
 
 
+def _model_predictions(model_dirs: list[Path], w: Windows, events: Any, report: dict, online: Any, echo: Any
+                       ) -> tuple[dict[str, np.ndarray], dict[str, tuple[Any, Normalizer, dict]]]:
+    """Each model's physical predictions (and its online row, where ``online`` serves it)."""
+    preds: dict[str, np.ndarray] = {}
+    loaded: dict[str, tuple[Any, Normalizer, dict]] = {}
+    for md in model_dirs:
+        model, card = load_torch_model(md)
+        norm = Normalizer.from_dict(card["normalization"])
+        name = str(card.get("name", md.name))
+        preds[name] = predict_physical(model, norm, w)
+        loaded[name] = (model, norm, card)
+        got = online(md, w, events) if online is not None else None
+        if got is not None:
+            preds[f"{name} (online)"], report.setdefault("online", {})[name] = got
+            if echo is not None:
+                echo(f"online {name}: {got[1]}")
+    return preds, loaded
+
+
 def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_dir: str | Path,
              split: str = "test", split_seed: int = 0, stride: int = 2, max_windows: int | None = None,
              calib_windows: int = 4000, plots: bool = True, seed: int = 0,
@@ -106,19 +125,7 @@ def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     true = true_future(w)
-    preds: dict[str, np.ndarray] = {}
-    loaded: dict[str, tuple[Any, Normalizer, dict]] = {}
-    for md in model_dirs:
-        model, card = load_torch_model(md)
-        norm = Normalizer.from_dict(card["normalization"])
-        name = str(card.get("name", md.name))
-        preds[name] = predict_physical(model, norm, w)
-        loaded[name] = (model, norm, card)
-        got = online(md, w, events) if online is not None else None
-        if got is not None:
-            preds[f"{name} (online)"], report.setdefault("online", {})[name] = got
-            if echo is not None:
-                echo(f"online {name}: {got[1]}")
+    preds, loaded = _model_predictions(model_dirs, w, events, report, online, echo)
     preds["Constant speed"] = constant_speed(w)
     idm_params, idm_report = calibrate_idm(train, max_windows=calib_windows, seed=seed)
     preds["IDM (calibrated)"] = idm_rollout(idm_params, w)

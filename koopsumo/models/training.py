@@ -127,6 +127,83 @@ def _val_mse(model: torch.nn.Module, norm: Normalizer, w: Windows, device: str) 
     return float(np.mean((pred[:, :, :2] - true[:, :, :2]) ** 2))
 
 
+def _make_model(cfg: RunConfig, norm: Normalizer, init_model: Any, device: Any) -> Any:
+    spec = replace(VARIANTS[cfg.variant], **cfg.model) if cfg.model else VARIANTS[cfg.variant]
+    model = build_model(spec)
+    if hasattr(model, "set_normalization"):  # state-inclusive variant: es -> es / es_scale
+        model.set_normalization(norm.x_mean, norm.x_std, norm.es_scale, norm.vl_scale)
+    model = model.to(device)
+    if init_model is not None:
+        try:
+            model.load_state_dict(init_model.state_dict())
+        except RuntimeError as exc:
+            raise ConfigError(f"training.init_from {cfg.training.init_from}: weights do not fit variant "
+                              f"{cfg.variant}") from exc
+    return model
+
+
+def _resume(work: Path, model: Any, opt: Any, sched: Any, device: Any, name: str) -> dict[str, Any] | None:
+    """The training state of ``work/last.pt`` loaded into model, optimiser, scheduler."""
+    if not (work / "last.pt").is_file():
+        return None
+    ck = torch.load(work / "last.pt", map_location=device, weights_only=False)
+    model.load_state_dict(ck["model"])
+    opt.load_state_dict(ck["opt"])
+    sched.load_state_dict(ck["sched"])
+    torch.set_rng_state(ck["rng"])
+    print(f"resumed {name} after epoch {ck['state']['epoch']}")
+    return dict(ck["state"])
+
+
+def _epoch(model: Any, opt: Any, tensors: tuple[Any, Any, Any], names: list[str], weights: dict[str, float],
+           tc: Any, epoch: int, label: str, device: Any) -> dict[str, float]:
+    """One pass over the training windows; mean of each loss term."""
+    xw, es_t, vl = tensors
+    n = xw.shape[0]
+    model.train()
+    perm = torch.randperm(n, generator=torch.Generator().manual_seed(tc.seed * 1000 + epoch))
+    sums = {k: 0.0 for k in names}
+    bar = tqdm(range(0, n, tc.batch_size), desc=f"{label} epoch {epoch + 1}/{tc.epochs}",
+               unit="batch", leave=False, mininterval=2.0)
+    for i in bar:
+        idx = perm[i:i + tc.batch_size]
+        terms = model.loss_terms(xw[idx].to(device), es_t[idx].to(device), vl[idx].to(device), tc.lc_windows)
+        loss = sum(weights[k] * v for k, v in terms.items())
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        if tc.grad_clip:
+            torch.nn.utils.clip_grad_norm_(model.parameters(), tc.grad_clip)
+        opt.step()
+        for k, v in terms.items():
+            sums[k] += float(v.detach()) * len(idx)
+        bar.set_postfix({k: f"{v.item():.4f}" for k, v in terms.items()})
+    return {k: v / n for k, v in sums.items()}
+
+
+def _card(cfg: RunConfig, norm: Normalizer, data_desc: dict[str, Any], state: dict[str, Any], seconds: float,
+          n_train: int, test_windows: int, metrics: dict[str, float], command: str | None, model: Any) -> dict:
+    tc = cfg.training
+    card = {
+        "name": cfg.name, "variant": cfg.variant, "description": cfg.description,
+        "normalization": norm.to_dict(), "dt": 0.12,
+        "training_data": data_desc,
+        "training": {**tc.model_dump(), "epochs_done": state["epoch"], "best_val_mse": state["best"],
+                     "train_seconds_this_session": seconds, "log": state["log"],
+                     "note": (f"budget training on a shared 2-core CPU: {n_train} windows x "
+                              f"{state['epoch']} epochs, batch {tc.batch_size}, lr {tc.lr:g} decayed "
+                              f"x{tc.lr_decay:g} per epoch, L_C on {tc.lc_windows if tc.lc_windows is not None else 'all'}"
+                              " random + the two end windows; the paper's lr 1e-5 over 25 epochs "
+                              "(batch 256) was not affordable here")},
+        "test_metrics": {"split": "test", "windows": test_windows, **metrics},
+        "command": command or "python -m koopsumo.train " + " ".join(shlex.quote(a) for a in sys.argv[1:]),
+    }
+    if getattr(model.spec, "kinematic_rows", False):
+        card["departure_from_paper"] = KINEMATIC_NOTE
+    elif getattr(model.spec, "state_in_koopman", False):
+        card["departure_from_paper"] = STATE_INCLUSIVE_NOTE
+    return card
+
+
 def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> Path:
     """Run one training; returns the exported model folder."""
     tc = cfg.training
@@ -137,56 +214,23 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
     init_model, init_card = (load_torch_model(tc.init_from) if tc.init_from else (None, None))
     init_norm = Normalizer.from_dict(init_card["normalization"]) if init_card else None
     parts, norm, data_desc = prepare_data(cfg, init_norm)
-    spec = replace(VARIANTS[cfg.variant], **cfg.model) if cfg.model else VARIANTS[cfg.variant]
-    model = build_model(spec)
-    if hasattr(model, "set_normalization"):  # state-inclusive variant: es -> es / es_scale
-        model.set_normalization(norm.x_mean, norm.x_std, norm.es_scale, norm.vl_scale)
-    model = model.to(device)
-    if init_model is not None:
-        try:
-            model.load_state_dict(init_model.state_dict())
-        except RuntimeError as exc:
-            raise ConfigError(f"training.init_from {tc.init_from}: weights do not fit variant {cfg.variant}") from exc
+    model = _make_model(cfg, norm, init_model, device)
     opt = torch.optim.Adam(model.parameters(), lr=tc.lr)
     sched = torch.optim.lr_scheduler.ExponentialLR(opt, gamma=tc.lr_decay)
     work = Path(cfg.work_dir or "runs/train")
     work.mkdir(parents=True, exist_ok=True)
     state: dict[str, Any] = {"epoch": 0, "history": [], "best": math.inf, "log": []}
-    if resume and (work / "last.pt").is_file():
-        ck = torch.load(work / "last.pt", map_location=device, weights_only=False)
-        model.load_state_dict(ck["model"])
-        opt.load_state_dict(ck["opt"])
-        sched.load_state_dict(ck["sched"])
-        state = ck["state"]
-        torch.set_rng_state(ck["rng"])
-        print(f"resumed {cfg.name} after epoch {state['epoch']}")
-    xw, es_t, vl = to_tensors(parts["train"], norm)
-    n = xw.shape[0]
-    names = list(model.loss_terms(xw[:2].to(device), es_t[:2].to(device), vl[:2].to(device), tc.lc_windows))
+    if resume:
+        state = _resume(work, model, opt, sched, device, cfg.name) or state
+    tensors = to_tensors(parts["train"], norm)
+    n = tensors[0].shape[0]
+    names = list(model.loss_terms(*(x[:2].to(device) for x in tensors), tc.lc_windows))
     t_start = time.perf_counter()
     for epoch in range(state["epoch"], tc.epochs):
         weights = dwa_weights(state["history"], names, tc.dwa_temperature)
-        model.train()
-        gen = torch.Generator().manual_seed(tc.seed * 1000 + epoch)
-        perm = torch.randperm(n, generator=gen)
-        sums = {k: 0.0 for k in names}
         t0 = time.perf_counter()
-        bar = tqdm(range(0, n, tc.batch_size), desc=f"{cfg.name} epoch {epoch + 1}/{tc.epochs}",
-                   unit="batch", leave=False, mininterval=2.0)
-        for i in bar:
-            idx = perm[i:i + tc.batch_size]
-            terms = model.loss_terms(xw[idx].to(device), es_t[idx].to(device), vl[idx].to(device), tc.lc_windows)
-            loss = sum(weights[k] * v for k, v in terms.items())
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            if tc.grad_clip:
-                torch.nn.utils.clip_grad_norm_(model.parameters(), tc.grad_clip)
-            opt.step()
-            for k, v in terms.items():
-                sums[k] += float(v.detach()) * len(idx)
-            bar.set_postfix({k: f"{v.item():.4f}" for k, v in terms.items()})
+        means = _epoch(model, opt, tensors, names, weights, tc, epoch, cfg.name, device)
         sched.step()
-        means = {k: v / n for k, v in sums.items()}
         val = _val_mse(model, norm, parts["val"], device)
         dt_ep = time.perf_counter() - t0
         state["history"].append(means)
@@ -204,24 +248,8 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
     model = model.cpu().eval()
     test = parts["test"]
     metrics = table_row(predict_physical(model, norm, test), true_future(test)) if len(test) else {}
-    card = {
-        "name": cfg.name, "variant": cfg.variant, "description": cfg.description,
-        "normalization": norm.to_dict(), "dt": 0.12,
-        "training_data": data_desc,
-        "training": {**tc.model_dump(), "epochs_done": state["epoch"], "best_val_mse": state["best"],
-                     "train_seconds_this_session": time.perf_counter() - t_start, "log": state["log"],
-                     "note": (f"budget training on a shared 2-core CPU: {len(parts['train'])} windows x "
-                              f"{state['epoch']} epochs, batch {tc.batch_size}, lr {tc.lr:g} decayed "
-                              f"x{tc.lr_decay:g} per epoch, L_C on {tc.lc_windows if tc.lc_windows is not None else 'all'}"
-                              " random + the two end windows; the paper's lr 1e-5 over 25 epochs "
-                              "(batch 256) was not affordable here")},
-        "test_metrics": {"split": "test", "windows": len(test), **metrics},
-        "command": command or "python -m koopsumo.train " + " ".join(shlex.quote(a) for a in sys.argv[1:]),
-    }
-    if getattr(model.spec, "kinematic_rows", False):
-        card["departure_from_paper"] = KINEMATIC_NOTE
-    elif getattr(model.spec, "state_in_koopman", False):
-        card["departure_from_paper"] = STATE_INCLUSIVE_NOTE
+    card = _card(cfg, norm, data_desc, state, time.perf_counter() - t_start, len(parts["train"]), len(test),
+                 metrics, command, model)
     out = save_model(model, Path(cfg.out_dir) / cfg.name, card)
     print(f"saved {out}  test: " + ", ".join(f"{k}={v:.3f}" for k, v in metrics.items()))
     return out

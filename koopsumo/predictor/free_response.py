@@ -43,6 +43,20 @@ def _powers(A: np.ndarray, left: np.ndarray, n: int) -> np.ndarray:
     return out
 
 
+
+def _toeplitz(h: np.ndarray, N: int) -> np.ndarray:
+    """T[k, j] = h[k-1-j] for j < k; rows k = 0..N, columns j = 0..N."""
+    T = np.zeros((N + 1, N + 1))
+    for k in range(1, N + 1):
+        T[k, :k] = h[k - 1::-1][:k]
+    return T
+
+
+def _selector(i: int, c: int, ks: np.ndarray, N: int, nz: int) -> sp.csr_matrix:
+    """Rows picking channel ``c`` of vehicle ``i`` at steps ``ks`` from the flat (vehicle, k, channel) vector."""
+    cols = (i * (N + 1) + ks) * 3 + c
+    return sp.csr_matrix((np.ones(len(ks)), (np.arange(len(ks)), cols)), shape=(len(ks), nz))
+
 class FreeResponseMap:
     """Per-composition map of :meth:`CondensedPredictor.free_response` (see module doc).
 
@@ -66,20 +80,11 @@ class FreeResponseMap:
         n_held = len(pred.held)
         nz = nY + n_held
         held = {int(h): j for j, h in enumerate(pred.held)}
-
-        def toeplitz(h: np.ndarray, rows: int) -> np.ndarray:
-            """T[k, j] = h[k-1-j] for j < k; rows k = 0..rows-1, columns j = 0..N."""
-            T = np.zeros((rows, N + 1))
-            for k in range(1, rows):
-                T[k, :k] = h[k - 1::-1][:k]
-            return T
-
-        T_hdv = [[toeplitz(H[:, c], N + 1) for c in range(3)] for H in H_hdv]
-        T_cav = [toeplitz(H_cav[:, c], N + 1) for c in range(3)]
+        T_hdv = [[_toeplitz(H[:, c], N) for c in range(3)] for H in H_hdv]
+        T_cav = [_toeplitz(H_cav[:, c], N) for c in range(3)]
 
         def sel(i: int, c: int, ks: np.ndarray) -> sp.csr_matrix:
-            cols = (i * (N + 1) + ks) * 3 + c
-            return sp.csr_matrix((np.ones(len(ks)), (np.arange(len(ks)), cols)), shape=(len(ks), nz))
+            return _selector(i, c, ks, N, nz)
 
         ks_all, ks_out = np.arange(N + 1), np.arange(1, N + 1)
         blocks: list[sp.csr_matrix] = []  # per vehicle: (N, 3) outputs as 3 channel maps

@@ -58,6 +58,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from koopsumo.control.adapkooppc.encoding import encode_chain, planned_states
 from koopsumo.control.adapkooppc.groups import Group, System, empty_stats, load_group, make_group
 from koopsumo.control.adapkooppc.settings import (FALLBACK_GAIN, LINEAR_IDM, AdapKoopPCSettings, check_model,
                                                   linear_idm_model, parse_params, resolve_model_path, speed_limits,
@@ -304,33 +305,10 @@ class AdapKoopPC:
         return out
 
     def _encode(self, obs: Observation) -> np.ndarray:
-        """Koopman states (nh, d) of the chain's HDVs, one batched encoder call.
-
-        With ``reencode_every = k > 1`` only every k-th HDV (round robin) is encoded
-        from its history; the others advance their previous state with the model's own
-        linear evolution ``s <- A s + B v_l`` driven by the leader speed measured at the
-        previous step (an approximation the paper does not make; default k = 1).
-        """
-        n_h, d = len(self._hdv_pos), self.A.shape[0]
-        if n_h == 0:
-            return np.zeros((0, d))
-        k = self.cfg["reencode_every"]
-        if k == 1 or self._s_prev is None:
-            fresh = np.arange(n_h)
-        else:
-            fresh = np.flatnonzero((np.arange(n_h) + self._counts["steps"]) % k == 0)
-        if k > 1 and self._s_prev is not None:
-            s = self._s_prev @ self.A.T + np.outer(self._vl_prev, self.B[:, 0])
-        else:
-            s = np.empty((n_h, d))
-        if len(fresh):
-            pos = self._hdv_pos[fresh]
-            enc = np.asarray(self.model.encode(obs.history[pos, -self.P:, :]), np.float64)
-            if enc.shape != (len(fresh), d):
-                raise DataError(f"model encode: returned shape {enc.shape}; expected ({len(fresh)}, {d})")
-            s[fresh] = enc
-        if k > 1:
-            self._s_prev, self._vl_prev = s, obs.speed[self._hdv_pos - 1].copy()
+        """Koopman states (nh, d) of the chain's HDVs (:func:`encode_chain`)."""
+        s, self._s_prev, self._vl_prev = encode_chain(
+            self.model, obs, self._hdv_pos, self.A, self.B, self.P, self.cfg["reencode_every"],
+            self._counts["steps"], self._s_prev, self._vl_prev)
         return s
 
     def _solve_all(self, obs: Observation) -> tuple[dict[str, float], dict[str, Any]]:
@@ -394,17 +372,7 @@ class AdapKoopPC:
         """Diagnostics, off the hot path: the last step's planned prediction per vehicle id,
         (N, 3) rows [h, v, a] (CAV) or [h, v, dv] (HDV) at t+1..t+N, for systems whose
         last solve succeeded."""
-        out: dict[str, np.ndarray] = {}
-        if self._last_free is None:
-            return out
-        for sysm in self._systems:
-            if sysm.prev_x is None or sysm.age != 1:
-                continue
-            pred = sysm.problem.pred
-            es = (self._last_free[sysm.rows] + pred.gamma @ sysm.prev_x[: sysm.problem.nu]).reshape(self.N, pred.n, 3)
-            for j, i in enumerate(sysm.members):
-                out[self._last_ids[i]] = es[:, j]
-        return out
+        return planned_states(self._systems, self._last_free, self._last_ids, self.N)
 
     def stats(self) -> dict[str, Any]:
         return dict(self._last)

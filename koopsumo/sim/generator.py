@@ -1,6 +1,6 @@
 """Naturalistic-like car-following data from SUMO (training data for AdapKoopnet).
 
-``python -m koopsumo.data.sumo_generator generator.yaml [--set key=value]`` builds
+``python -m koopsumo.sim.generator generator.yaml [--set key=value]`` builds
 ``n_scenarios`` single-lane scenarios programmatically and runs each with libsumo
 (:class:`koopsumo.sim.session.SumoSession`, controller ``none``):
 
@@ -76,7 +76,8 @@ def _head(rng: np.random.Generator, kind: str, cfg: GeneratorConfig, seed: int) 
                 "omega": 2 * math.pi / period, "t_start": float(rng.uniform(2.0, 10.0))}
     if kind == "brake":
         v0 = max(v0, 4.0)
-        full = rng.random() < cfg.full_stop_share
+        # no draw when no full stops are asked for: older configs keep their random stream
+        full = cfg.full_stop_share > 0 and rng.random() < cfg.full_stop_share
         return {"type": "brake", "v0": v0, "depth": v0 if full else float(rng.uniform(3.0, v0 - 1.0)),
                 "t_start": float(rng.uniform(5.0, 25.0)), "decel": float(rng.uniform(1.0, 4.0)),
                 "duration": float(rng.uniform(0.0, 10.0)), "accel": float(rng.uniform(0.5, 2.0))}
@@ -115,7 +116,8 @@ def scenario_parts(cfg: GeneratorConfig, k: int) -> tuple[dict[str, Any], dict[s
         typ = "truck" if rng.random() < cfg.truck_share else "car"
         base = (TRUCK if typ == "truck" else CAR).model_dump()
         idm = sample_idm(rng, base, typ, cfg.idm_spread, cfg.wide_drivers, v_init)
-        model = models[int(rng.choice(len(models), p=q / q.sum()))]
+        # one model: no draw, so an IDM-only config gives the data it gave before cf_mix existed
+        model = models[0] if len(models) == 1 else models[int(rng.choice(len(models), p=q / q.sum()))]
         extras["cf"][f"{typ}_{i + 1}"] = (model, model_attributes(rng, model, idm))
         order.append({"type": typ, "role": "hdv", "idm": idm})
     data = {"name": f"gen{k:04d}", "seed": int(cfg.seed * 100003 + k), "dt": cfg.dt,
@@ -205,13 +207,13 @@ def generate(cfg: GeneratorConfig, base: Path = Path(".")) -> Path:
     ev = pd.concat(frames, ignore_index=True)
     write_events(ev, out)
     meta = {"config": cfg.model_dump(), "summary": summarize_events(ev, cfg.dt),
-            "command": "python -m koopsumo.data.sumo_generator " + " ".join(sys.argv[1:])}
+            "command": "python -m koopsumo.sim.generator " + " ".join(sys.argv[1:])}
     out.with_suffix(".json").write_text(json.dumps(meta, indent=2))
     return out
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m koopsumo.data.sumo_generator")
+    ap = argparse.ArgumentParser(prog="python -m koopsumo.sim.generator")
     ap.add_argument("config", help="generator YAML")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     args = ap.parse_args(argv)
