@@ -58,6 +58,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from koopsumo.control.adapkooppc.encoding import encode_chain, planned_states
 from koopsumo.control.adapkooppc.groups import Group, System, empty_stats, load_group, make_group
 from koopsumo.control.adapkooppc.settings import (
     FALLBACK_GAIN,
@@ -73,6 +74,7 @@ from koopsumo.control.adapkooppc.settings import (
 from koopsumo.control.base import Observation
 from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
 from koopsumo.errors import ConfigError, DataError
+from koopsumo.idm import equilibrium_gap
 from koopsumo.models.loader import load_model
 from koopsumo.predictor.adaptation import DriverAdapter
 from koopsumo.predictor.condensed import CondensedPredictor
@@ -160,7 +162,7 @@ class AdapKoopPC:
             pred = CondensedPredictor(kinds, *self._blocks(hdv_ids), self.C, self.dt, self.N)
             idm = [self._vtype_idm.get(t, self._vtype_idm["car"]) for t in types]
             lines = None if self.policy.fixed else self.policy.lines(idm)
-            des = np.array([[float(p.s0), float(p.T)] for p in idm])
+            des = np.array([[float(p.s0), float(p.T) if self.cfg["gap_ref"] == "speed" else 0.0] for p in idm])
             self._predictors[key] = (pred, MpcProblem(pred, self.weights, self.bounds, lines, des))
         return self._predictors[key]
 
@@ -250,8 +252,9 @@ class AdapKoopPC:
             self._last_free, self._last_ids = free, obs.ids
             v_ref = self._reference(obs)
             lo_of = self._safety_bounds(obs, free) if self.cfg["safety_row"] else None
+            gap = self._gap_targets(obs, v_ref) if self.weights.q_cav_h > 0 and self.cfg["gap_ref"] == "equilibrium" else None
             for grp in self._groups:
-                load_group(grp, free, v_ref, self.cfg["warm_start"], lo_of)
+                load_group(grp, free, v_ref, self.cfg["warm_start"], lo_of, gap)
         t3 = time.perf_counter()
         commands, st = self._solve_all(obs)
         self._count_step(obs, st)
@@ -287,6 +290,15 @@ class AdapKoopPC:
             out[j] = self._ema[vid] = prev + g * (vl - prev)
         return out
 
+    def _gap_targets(self, obs: Observation, v_ref: np.ndarray) -> np.ndarray:
+        """Desired gap of each chain CAV [m]: its type's IDM equilibrium gap at its
+        reference speed (what lti_mpc and deep_lcc steer the spacing error to)."""
+        out = np.empty(len(self._cav_pos))
+        for j, i in enumerate(self._cav_pos):
+            p = self._vtype_idm.get(obs.vtype[i], self._vtype_idm["car"])
+            out[j] = equilibrium_gap(p, min(float(v_ref[j]), 0.999 * float(p.v0)))
+        return out
+
     def _safety_bounds(self, obs: Observation, free: np.ndarray) -> dict[int, np.ndarray]:
         """Per system, its lower bounds with each CAV's gap row raised to the safety
         filter's condition at the speeds the shifted previous plan predicts."""
@@ -302,33 +314,10 @@ class AdapKoopPC:
         return out
 
     def _encode(self, obs: Observation) -> np.ndarray:
-        """Koopman states (nh, d) of the chain's HDVs, one batched encoder call.
-
-        With ``reencode_every = k > 1`` only every k-th HDV (round robin) is encoded
-        from its history; the others advance their previous state with the model's own
-        linear evolution ``s <- A s + B v_l`` driven by the leader speed measured at the
-        previous step (an approximation the paper does not make; default k = 1).
-        """
-        n_h, d = len(self._hdv_pos), self.A.shape[0]
-        if n_h == 0:
-            return np.zeros((0, d))
-        k = self.cfg["reencode_every"]
-        if k == 1 or self._s_prev is None:
-            fresh = np.arange(n_h)
-        else:
-            fresh = np.flatnonzero((np.arange(n_h) + self._counts["steps"]) % k == 0)
-        if k > 1 and self._s_prev is not None:
-            s = self._s_prev @ self.A.T + np.outer(self._vl_prev, self.B[:, 0])
-        else:
-            s = np.empty((n_h, d))
-        if len(fresh):
-            pos = self._hdv_pos[fresh]
-            enc = np.asarray(self.model.encode(obs.history[pos, -self.P:, :]), np.float64)
-            if enc.shape != (len(fresh), d):
-                raise DataError(f"model encode: returned shape {enc.shape}; expected ({len(fresh)}, {d})")
-            s[fresh] = enc
-        if k > 1:
-            self._s_prev, self._vl_prev = s, obs.speed[self._hdv_pos - 1].copy()
+        """Koopman states (nh, d) of the chain's HDVs (:func:`encode_chain`)."""
+        s, self._s_prev, self._vl_prev = encode_chain(
+            self.model, obs, self._hdv_pos, self.A, self.B, self.P, self.cfg["reencode_every"],
+            self._counts["steps"], self._s_prev, self._vl_prev)
         return s
 
     def _solve_all(self, obs: Observation) -> tuple[dict[str, float], dict[str, Any]]:
@@ -392,17 +381,7 @@ class AdapKoopPC:
         """Diagnostics, off the hot path: the last step's planned prediction per vehicle id,
         (N, 3) rows [h, v, a] (CAV) or [h, v, dv] (HDV) at t+1..t+N, for systems whose
         last solve succeeded."""
-        out: dict[str, np.ndarray] = {}
-        if self._last_free is None:
-            return out
-        for sysm in self._systems:
-            if sysm.prev_x is None or sysm.age != 1:
-                continue
-            pred = sysm.problem.pred
-            es = (self._last_free[sysm.rows] + pred.gamma @ sysm.prev_x[: sysm.problem.nu]).reshape(self.N, pred.n, 3)
-            for j, i in enumerate(sysm.members):
-                out[self._last_ids[i]] = es[:, j]
-        return out
+        return planned_states(self._systems, self._last_free, self._last_ids, self.N)
 
     def stats(self) -> dict[str, Any]:
         return dict(self._last)
