@@ -108,3 +108,22 @@ def test_lti_mpc_paper_preset_is_infeasible_at_standstill(tmp_path) -> None:
     m = _stop_and_go("lti_mpc", "paper", tmp_path)
     assert m["solver_failures"] > 0.05 * m["steps"]
     assert math.isfinite(m["v_std"])
+
+
+def test_adapkooppc_gap_term_closes_a_large_gap(small_yaml) -> None:
+    """With q_cav_h > 0 a CAV 30 m behind its equilibrium gap speeds up more than without."""
+    from test_controller_contract import equilibrium_observation
+
+    from koopsumo.config import load_scenario
+    from koopsumo.control.registry import make_controller
+
+    sc = load_scenario(small_yaml)
+    out = []
+    for params in ({}, {"q_cav_h": 2.0}):
+        obs = equilibrium_observation(sc)
+        obs.gap[1] += 30.0
+        obs.history[1, :, 1] += 30.0
+        ctl = make_controller("adapkooppc", params, sc)
+        ctl.reset(obs)
+        out.append(ctl.act(obs)["cav_1"])
+    assert out[1] > out[0] + 1e-3

@@ -58,14 +58,13 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from koopsumo.control.adapkooppc.groups import Group, System, empty_stats, load_group, make_group
+from koopsumo.control.adapkooppc.groups import Group, System, empty_stats, gap_targets, load_group, make_group
 from koopsumo.control.adapkooppc.settings import (FALLBACK_GAIN, LINEAR_IDM, AdapKoopPCSettings, check_model,
                                                   linear_idm_model, parse_params, resolve_model_path, speed_limits,
                                                   type_idm)
 from koopsumo.control.base import Observation
 from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
 from koopsumo.errors import ConfigError, DataError
-from koopsumo.idm import equilibrium_gap
 from koopsumo.models.export import load_model
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.kinematics import command_speed
@@ -227,7 +226,9 @@ class AdapKoopPC:
             self._last_free, self._last_ids = free, obs.ids
             v_ref = self._reference(obs)
             lo_of = self._safety_bounds(obs, free) if self.cfg["safety_row"] else None
-            gap = self._gap_targets(obs, v_ref) if self.weights.q_cav_h > 0 and self.cfg["gap_ref"] == "equilibrium" else None
+            gap = None
+            if self.weights.q_cav_h > 0 and self.cfg["gap_ref"] == "equilibrium":
+                gap = gap_targets(obs, self._cav_pos, v_ref, self._vtype_idm)
             for grp in self._groups:
                 load_group(grp, free, v_ref, self.cfg["warm_start"], lo_of, gap)
         t3 = time.perf_counter()
@@ -262,15 +263,6 @@ class AdapKoopPC:
             vid, vl = obs.ids[i], float(obs.speed[i - 1])
             prev = self._ema.get(vid, vl)
             out[j] = self._ema[vid] = prev + g * (vl - prev)
-        return out
-
-    def _gap_targets(self, obs: Observation, v_ref: np.ndarray) -> np.ndarray:
-        """Desired gap of each chain CAV [m]: its type's IDM equilibrium gap at its
-        reference speed (what lti_mpc and deep_lcc steer the spacing error to)."""
-        out = np.empty(len(self._cav_pos))
-        for j, i in enumerate(self._cav_pos):
-            p = self._vtype_idm.get(obs.vtype[i], self._vtype_idm["car"])
-            out[j] = equilibrium_gap(p, min(float(v_ref[j]), 0.999 * float(p.v0)))
         return out
 
     def _safety_bounds(self, obs: Observation, free: np.ndarray) -> dict[int, np.ndarray]:

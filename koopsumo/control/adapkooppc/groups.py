@@ -13,6 +13,8 @@ from typing import Any
 import numpy as np
 import scipy.sparse as sp
 
+from koopsumo.idm import equilibrium_gap
+from koopsumo.observation import Observation
 from koopsumo.predictor.mpc_problem import MpcProblem
 from koopsumo.predictor.qp import make_qp
 
@@ -113,3 +115,13 @@ def load_group(grp: Group, free: np.ndarray, v_ref_all: np.ndarray, warm_start: 
     grp.qp.update(q=grp.q, l=grp.l, u=grp.u)
     if warm:
         grp.qp.warm_start(x=x_ws, y=y_ws if getattr(grp.qp, "last_y", None) is not None else None)
+
+
+def gap_targets(obs: Observation, cav_pos: np.ndarray, v_ref: np.ndarray, type_idm: dict[str, Any]) -> np.ndarray:
+    """Desired gap of each chain CAV [m]: its type's IDM equilibrium gap at its
+    reference speed (what lti_mpc and deep_lcc steer the spacing error to)."""
+    out = np.empty(len(cav_pos))
+    for j, i in enumerate(cav_pos):
+        p = type_idm.get(obs.vtype[i], type_idm["car"])
+        out[j] = equilibrium_gap(p, min(float(v_ref[j]), 0.999 * float(p.v0)))
+    return out
