@@ -181,8 +181,11 @@ def table(df: pd.DataFrame) -> pd.DataFrame:
                 min_ttc=("min_ttc", "min"), clip=("standstill_clip", "sum"), gap_cap=("gap_cap", "sum"),
                 brake_cap=("braking_cap", "sum"), accel_cap=("accel_cap", "sum"), emerg=("emergency", "sum"),
                 stalls=("stalls", "sum"), fail_pct=("solver_fail_pct", "max"), coll=("collisions", "sum"),
-                partial=("partial", "sum"))
-    return out.reset_index()
+                partial=("partial", "sum")).reset_index()
+    order = {"head": list(HEADS), "drivers": list(DRIVERS), "controller": list(CONTROLLERS)}
+    out = out.sort_values(["size", "head", "drivers", "controller"],
+                          key=lambda c: c.map({v: i for i, v in enumerate(order[c.name])}) if c.name in order else c)
+    return out.reset_index(drop=True)
 
 
 def markdown(t: pd.DataFrame) -> str:
