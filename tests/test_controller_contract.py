@@ -127,3 +127,22 @@ def test_a_user_class_is_named_by_module_and_class(scenario) -> None:
         make_controller("koopsumo.control.none:Nope", {}, scenario)
     with pytest.raises(ConfigError, match="unknown controller 'nonesuch'; allowed: .*adapkooppc"):
         make_controller("nonesuch", {}, scenario)
+
+
+def test_builtin_controllers_are_found_by_their_marker(tmp_path):
+    """A controller is added by one module with ``CONTROLLER = "Class"``: the registry
+    reads the marker from the source (no import), module name = controller name."""
+    from koopsumo.control.registry import _marker
+
+    assert BUILTIN == {
+        "adapkooppc": "koopsumo.control.adapkooppc.controller:AdapKoopPC",
+        "basic_mpc": "koopsumo.control.basic_mpc:BasicMpc",
+        "deep_lcc": "koopsumo.control.deep_lcc.controller:DeepLcc",
+        "lti_mpc": "koopsumo.control.lti_mpc:LtiMpc",
+        "none": "koopsumo.control.none:NoControl",
+    }
+    f = tmp_path / "mine.py"
+    f.write_text('"""doc"""\nX = 1\nCONTROLLER = "Mine"\n')
+    assert _marker(f) == "Mine"
+    f.write_text('CONTROLLER = Mine\n')  # not a string: not a marker
+    assert _marker(f) is None

@@ -174,3 +174,6 @@ class BasicMpc:
         return {"solver_failures": self.failures, "slack_steps": self.slack_steps, "controller_steps": self.steps,
                 "negative_commands_clipped": self.clipped, "basic_mpc_preset": self.cfg.preset,
                 **self.stall.summary()}
+
+#: this module is the built-in controller of its name (koopsumo.control.registry)
+CONTROLLER = "BasicMpc"

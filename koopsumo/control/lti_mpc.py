@@ -272,3 +272,6 @@ class LtiMpc:
         return {"solver_failures": self.failures, "controller_steps": self.steps,
                 "slack_steps": self.slack_steps, "negative_commands_clipped": self.clipped,
                 "lti_mpc_preset": self.cfg.preset, **self.stall.summary()}
+
+#: this module is the built-in controller of its name (koopsumo.control.registry)
+CONTROLLER = "LtiMpc"

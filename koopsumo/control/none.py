@@ -28,3 +28,6 @@ class NoControl(ZeroTimingMixin):
 
     def act(self, obs: Observation) -> dict[str, float]:
         return {}
+
+#: this module is the built-in controller of its name (koopsumo.control.registry)
+CONTROLLER = "NoControl"

@@ -5,27 +5,63 @@ registered at run time with :func:`register`, or ``package.module:ClassName`` of
 own class (importable from the run's Python path). A controller class takes
 ``(params, scenario)``; a class that declares ``Settings`` (a
 :class:`~koopsumo.control.settings.ControllerSettings` subclass) gets its params
-validated against it, unknown keys refused. Adding a built-in controller: its module
-plus one line here; the contract test (tests/test_controller_contract.py) runs over
-every name in :func:`available`.
+validated against it, unknown keys refused. Adding a built-in controller: one module
+(or package) in koopsumo/control with ``CONTROLLER = "ClassName"``, plus its test; the
+contract test (tests/test_controller_contract.py) runs over every name in
+:func:`available`.
 """
 from __future__ import annotations
 
+import ast
 import importlib
+import pkgutil
+from pathlib import Path
 from typing import Any, Callable
 
 from koopsumo.errors import ConfigError
 
 __all__ = ["BUILTIN", "available", "make_controller", "register", "resolve"]
 
-#: built-in controllers, imported lazily
-BUILTIN: dict[str, str] = {
-    "none": "koopsumo.control.none:NoControl",
-    "basic_mpc": "koopsumo.control.basic_mpc:BasicMpc",
-    "lti_mpc": "koopsumo.control.lti_mpc:LtiMpc",
-    "deep_lcc": "koopsumo.control.deep_lcc.controller:DeepLcc",
-    "adapkooppc": "koopsumo.control.adapkooppc.controller:AdapKoopPC",
-}
+#: the marker a built-in controller module (or package ``__init__``) of koopsumo.control
+#: carries: ``CONTROLLER = "ClassName"`` (a class of that module) or
+#: ``CONTROLLER = "submodule:ClassName"`` (in a package); the module's name is the
+#: controller's name. Read from the source text, so listing the names imports nothing.
+MARKER = "CONTROLLER"
+
+
+def _marker(path: Path) -> str | None:
+    try:
+        tree = ast.parse(path.read_text())
+    except (OSError, SyntaxError):
+        return None
+    for node in tree.body:
+        if (isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name)
+                and node.targets[0].id == MARKER and isinstance(node.value, ast.Constant)
+                and isinstance(node.value.value, str)):
+            return node.value.value
+    return None
+
+
+def _discover() -> dict[str, str]:
+    """name -> "module:Class" of every koopsumo.control module or package with the marker."""
+    root = Path(__file__).resolve().parent
+    out: dict[str, str] = {}
+    for info in sorted(pkgutil.iter_modules([str(root)]), key=lambda m: m.name):
+        path = root / info.name / "__init__.py" if info.ispkg else root / f"{info.name}.py"
+        target = _marker(path)
+        if target is None:
+            continue
+        mod = f"{__package__}.{info.name}"
+        if ":" in target:
+            sub, _, cls = target.partition(":")
+            out[info.name] = f"{mod}.{sub}:{cls}"
+        else:
+            out[info.name] = f"{mod}:{target}"
+    return out
+
+
+#: built-in controllers (discovered by their marker), imported lazily
+BUILTIN: dict[str, str] = _discover()
 _RUNTIME: dict[str, Callable[..., Any]] = {}
 
 

@@ -11,3 +11,6 @@ from koopsumo.control.adapkooppc.settings import (DEFAULT_MODEL, AdapKoopPCSetti
 
 __all__ = ["AdapKoopPC", "AdapKoopPCSettings", "DEFAULT_MODEL", "parse_params",
            "resolve_model_path"]
+
+#: this module is the built-in controller of its name (koopsumo.control.registry)
+CONTROLLER = "controller:AdapKoopPC"
