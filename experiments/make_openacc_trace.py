@@ -1,7 +1,8 @@
 """Build the measured leader trace ``sumo_scenarios/traces/openacc_platoon3_leader.csv``.
 
 Source: the OpenACC AstaZero human-driven platoon data (JRC), file
-``/work/shared/realdata/openacc_astazero_human/openacc_astazero_human.csv``, pair
+``$KOOPSUMO_REALDATA/openacc_astazero_human/openacc_astazero_human.csv`` (default
+``../shared/realdata`` beside the repository), pair
 ``az_platoon3_v1-v2``, column ``leader_speed`` (10 Hz). That test drives speed steps
 between about 16 and 25 m/s; the window used here starts on a 25 m/s plateau (so the
 platoon can start in the paper's 25 m/s equilibrium), holds it, drops to about 16 m/s
@@ -18,13 +19,15 @@ written into the CSV's header comment; it is about +0.1 m/s). No scaling, no fil
 from __future__ import annotations
 
 import argparse
+import os
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
-SOURCE = Path("/work/shared/realdata/openacc_astazero_human/openacc_astazero_human.csv")
+SOURCE = (Path(os.environ.get("KOOPSUMO_REALDATA", Path(__file__).resolve().parents[2] / "shared" / "realdata"))
+          / "openacc_astazero_human" / "openacc_astazero_human.csv")
 OUT = ROOT / "sumo_scenarios" / "traces" / "openacc_platoon3_leader.csv"
 
 
