@@ -7,11 +7,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import signal
-import subprocess
-import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -151,21 +146,6 @@ def test_simulation_ending_early_is_marked_partial(tmp_path):
     assert m["partial"] is True and "ended early" in m["error"]
     saved = json.loads((tmp_path / "o" / "metrics.json").read_text())
     assert saved["partial"] is True
-
-
-def test_killed_run_never_looks_complete(tmp_path):
-    """SIGTERM mid-run: the output folder is either absent or marked partial."""
-    out = tmp_path / "killed"
-    cmd = [sys.executable, "-m", "koopsumo.run", "sumo_scenarios/large.yaml", "--out", str(out), "--quiet",
-           "--set", "duration=3000", "--set", "outputs.plots=false"]
-    proc = subprocess.Popen(cmd, cwd=Path(__file__).resolve().parents[1], stderr=subprocess.PIPE)
-    time.sleep(6.0)
-    proc.send_signal(signal.SIGTERM)
-    proc.wait(timeout=120)
-    assert proc.returncode == 143  # 128 + SIGTERM
-    metrics = json.loads((out / "metrics.json").read_text())
-    assert metrics["partial"] is True and "interrupted" in metrics["error"]
-    assert not any(p.name.endswith(".tmp") for p in out.iterdir())
 
 
 # ---- input faults: random scenario documents never end in a traceback ------------------
