@@ -41,7 +41,7 @@ def main(argv: list[str] | None = None) -> int:
     from koopsumo.sim.session import SumoSession
 
     m = load_model(args.model, backend="torch")
-    drivers = [{"a": 1.13, "b": 4.0, "s0": 8.16, "T": 1.13, "v0": 35.96},  # DESIGN.md car
+    drivers = [{"a": 1.13, "b": 4.0, "s0": 8.16, "T": 1.13, "v0": 35.96},  # docs/DESIGN.md car
                {"a": 1.5, "b": 3.0, "s0": 4.0, "T": 1.3, "v0": 33.0},
                {"a": 0.8, "b": 2.0, "s0": 2.0, "T": 1.0, "v0": 30.0}]
     data = {"name": "step", "seed": 1, "dt": m.dt, "duration": args.duration, "initial_speed": 20.0,

@@ -1,6 +1,6 @@
 """Beyond the paper: the Fig. 11 penetration sweep under a head disturbance inside the
 string-unstable band of the car IDM (head.omega = 0.1 rad/s, |Gamma| = 1.021 per car at
-25 m/s, unstable below 0.142 rad/s; DESIGN.md), where the uncontrolled platoon
+25 m/s, unstable below 0.142 rad/s; docs/DESIGN.md), where the uncontrolled platoon
 amplifies the wave instead of carrying it.
 
 Runs ``sumo_scenarios/sweeps/unstable_band.yaml``; writes

@@ -1,4 +1,4 @@
-"""Oscillation and safety metrics of one run (names fixed by DESIGN.md).
+"""Oscillation and safety metrics of one run (names fixed by docs/DESIGN.md).
 
 All metrics are computed from the trajectories table, so anyone can recompute them
 from ``trajectories.csv``:

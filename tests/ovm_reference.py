@@ -1,7 +1,7 @@
 """The DeeP-LCC reference's own brake scenario in plain numpy (a known answer).
 
 Rebuilds soc-ucsd/DeeP-LCC's ``main_brake_simulation`` and its data collection
-(``baselines.md``): 8 point vehicles behind the head, CAVs at positions 3 and 6, HDVs
+(docs/DESIGN.md §8): 8 point vehicles behind the head, CAVs at positions 3 and 6, HDVs
 on the optimal velocity model (OVM) with per-vehicle (alpha, beta, s_go), saturation
 [-5, 2] m/s^2, the reference's AEB rule and uniform acceleration noise U[-0.1, 0.1];
 Ts = 0.05 s, 40 s; positions advance with the old speed (the reference's Euler order).

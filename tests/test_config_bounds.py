@@ -94,7 +94,7 @@ def test_vehicles_take_exactly_one_form() -> None:
 
 
 def test_defaults_are_inside_their_bounds() -> None:
-    """The paper's values as defaults (DESIGN.md, Table 3) and a safety filter that brakes."""
+    """The paper's values as defaults (docs/DESIGN.md, Table 3) and a safety filter that brakes."""
     sc = scenario_from_dict(BASE)
     assert sc.dt == 0.12 and sc.safety.b_safe > 0 and sc.safety.a_min < 0 < sc.safety.a_max
     assert (sc.vtypes.car.T, sc.vtypes.truck.T) == (1.13, 1.72)

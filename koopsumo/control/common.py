@@ -1,6 +1,6 @@
 """Pieces shared by the MPC controllers (``basic_mpc``, ``lti_mpc``, ``deep_lcc``).
 
-Past-window convention (soc-ucsd/DeeP-LCC, ``baselines.md``): at control step k the
+Past-window convention (soc-ucsd/DeeP-LCC, docs/DESIGN.md §8): at control step k the
 controller has the samples j = k-Tini .. k-1 and plans u(k) .. u(k+N-1); the outputs
 it weights are y(k) .. y(k+N-1). ``u(j)`` is the CAV acceleration realised over
 (j, j+1] [m/s^2], which SUMO reports at j+1 (``Observation.history[..., 3]``); it is the

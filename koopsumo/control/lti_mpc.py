@@ -1,7 +1,7 @@
 """Controller ``lti_mpc``: MPC on the linearised LCC model with the true HDV model.
 
 The baseline "LTI-MPC" of the paper (Section 6.2) as Wang et al.'s reference defines
-it (soc-ucsd/DeeP-LCC ``qp_MPC``; ``baselines.md``). It is granted the true model: it
+it (soc-ucsd/DeeP-LCC ``qp_MPC``; docs/DESIGN.md §8). It is granted the true model: it
 reads ``Observation.idm``, the IDM parameters SUMO simulates, per vehicle.
 
 Each step k:

@@ -3,7 +3,7 @@
 A driver is one SUMO car-following model with its own parameters:
 
 - the IDM parameters ``a, b, s0, T, v0`` (accel, decel, minGap, tau, maxSpeed), drawn
-  log-uniformly from wide ranges (or as DESIGN.md value x exp(N(0, spread))). Every
+  log-uniformly from wide ranges (or as docs/DESIGN.md value x exp(N(0, spread))). Every
   model reads accel, decel, minGap, tau and maxSpeed; the koopsumo scenario uses the
   IDM values for the equilibrium insertion only;
 - a car-following model from ``cf_mix`` with its model-specific SUMO vType attributes

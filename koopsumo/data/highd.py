@@ -1,6 +1,6 @@
 """HighD reader and car-following event extraction.
 
-Files per recording NN (DESIGN.md): ``NN_tracks.csv`` (25 Hz, x/y the upper-left
+Files per recording NN (docs/DESIGN.md): ``NN_tracks.csv`` (25 Hz, x/y the upper-left
 corner of the bounding box, ``width`` the length along the road), ``NN_tracksMeta.csv``
 (class, drivingDirection 1: x decreasing, 2: x increasing) and ``NN_recordingMeta.csv``
 (frameRate).

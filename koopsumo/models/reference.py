@@ -13,7 +13,7 @@ from koopsumo import DT
 from koopsumo.data.windows import Windows
 
 IDM_NAMES = ("a", "b", "s0", "T", "v0")
-IDM_X0 = np.array([1.13, 4.0, 8.16, 1.13, 35.96])  # DESIGN.md car values as the start
+IDM_X0 = np.array([1.13, 4.0, 8.16, 1.13, 35.96])  # docs/DESIGN.md car values as the start
 IDM_LO = np.array([0.1, 0.3, 0.0, 0.1, 5.0])
 IDM_HI = np.array([5.0, 10.0, 15.0, 4.0, 60.0])
 

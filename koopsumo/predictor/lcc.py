@@ -2,10 +2,10 @@
 
 The per-vehicle linearisation (alpha1..alpha3) is :func:`koopsumo.idm.linearization`.
 
-Follows ``baselines.md`` (Wang et al.'s LCC model, as in soc-ucsd/DeeP-LCC's
+Follows docs/DESIGN.md §8 (Wang et al.'s LCC model, as in soc-ucsd/DeeP-LCC's
 ``traffic_linear_model``), with koopsumo's gap convention: the spacing ``s`` is the
 bumper-to-bumper gap [m], which is the ``s`` of the IDM formula SUMO simulates
-(SUMO's ``getLeader`` gap + minGap, DESIGN.md).
+(SUMO's ``getLeader`` gap + minGap, docs/DESIGN.md).
 
 HDV law ``a = F(s, sdot, v)`` with ``sdot = v_leader - v``; linearised at
 ``(s*, 0, v*)``::

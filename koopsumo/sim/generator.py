@@ -7,7 +7,7 @@
 - an explicit vehicle list of ``vehicles_per_scenario`` HDVs behind the head,
   trucks with probability ``truck_share``;
 - heterogeneous drivers (:mod:`koopsumo.data.drivers`): every vehicle its own
-  parameters, either DESIGN.md value x exp(N(0, idm_spread)) or (``wide_drivers``)
+  parameters, either docs/DESIGN.md value x exp(N(0, idm_spread)) or (``wide_drivers``)
   log-uniform over wide ranges, v0 kept >= initial speed + 3 m/s; and its own SUMO
   car-following model drawn by ``cf_mix`` (IDM, EIDM, Krauss, W99, ACC) with its
   model-specific attributes, so that the data are not IDM only;

@@ -7,7 +7,7 @@
             sim.apply(controller.act(obs))
             sim.step()
 
-libsumo runs one simulation per process (DESIGN.md); parallel runs use processes.
+libsumo runs one simulation per process (docs/DESIGN.md); parallel runs use processes.
 """
 from __future__ import annotations
 

@@ -32,7 +32,7 @@ paper's CAV gap bounds [20, 150] m (the reference's [5, 40] m belong to its OVM 
 Measured on the small scenario (seed 7): the input Hankel ``[U; E]`` has full row rank
 87/87 (persistently exciting); the full ``[U; E; Y]`` has numerical rank 324/435 (an
 LTI platoon of order 20 would give 87 + 20 = 107; IDM's nonlinearity adds the rest).
-OSQP: eps 1e-4, polishing off (baselines.md), ``check_termination`` 5 (see
+OSQP: eps 1e-4, polishing off (docs/DESIGN.md §8), ``check_termination`` 5 (see
 :data:`~koopsumo.control.deep_lcc.core.DEEP_LCC_OSQP`).
 """
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 Wang, Zheng, Li, Xu, "DeeP-LCC: Data-EnablEd Predictive Leading Cruise Control in
 Mixed Traffic Flow", IEEE TCST 2023; reference code soc-ucsd/DeeP-LCC
-(``qp_DeeP_LCC``). See ``baselines.md``.
+(``qp_DeeP_LCC``). See docs/DESIGN.md §8.
 
 Offline: samples ``(u(j), eps(j), y(j))``, j = 0..T-1, with u (m,) CAV accelerations
 [m/s^2], eps the head's speed error [m/s] and y (p,) = ``[v~_1..v~_n, s~ of CAVs]``
@@ -20,7 +20,7 @@ Online QP in ``g`` (T-L+1,), OSQP form ``0.5 g'Pg + q'g``::
 P and the constraint matrix are constant: OSQP is set up once, each step updates q, l,
 u (warm-started from the previous solution). Scale as the reference's ``quadprog``
 call: P = H, q = -lambda_y Yp' y_ini (the objective above halved). The Hessian is badly conditioned
-(lambda_y Yp'Yp next to lambda_g I); ``baselines.md``: eps_abs = eps_rel = 1e-4 with
+(lambda_y Yp'Yp next to lambda_g I); docs/DESIGN.md §8: eps_abs = eps_rel = 1e-4 with
 polishing off solves every step; tighter tolerances were much slower.
 """
 from __future__ import annotations
@@ -32,7 +32,7 @@ import numpy as np
 
 from koopsumo.predictor.qp import DenseQP, QPResult
 
-#: OSQP settings of baselines.md for DeeP-LCC
+#: OSQP settings of docs/DESIGN.md §8 for DeeP-LCC
 #: (check_termination 5 instead of OSQP's 25: warm-started steps converge in 5-15
 #: iterations, and each KKT solve costs ~1 M flops, so checking every 25 wasted half
 #: of the time; the solutions agree to the tolerance)
