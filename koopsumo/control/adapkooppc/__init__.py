@@ -15,3 +15,6 @@ __all__ = [
                                                   "parse_params",
                                                   "resolve_model_path",
 ]
+
+#: this module is the built-in controller of its name (koopsumo.control.registry)
+CONTROLLER = "controller:AdapKoopPC"
