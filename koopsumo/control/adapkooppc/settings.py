@@ -20,7 +20,9 @@ from koopsumo.models.lookup import resolve_model
 from koopsumo.predictor.linear_idm import LinearIdmKoopman
 from koopsumo.predictor.systems import COMMUNICATION, PARTITION
 
-DEFAULT_MODEL = "trained_models/AdapKoopnet-K"
+#: the default model: AdapKoopnet-K distilled into a fast window-MLP encoder (same A, B, C;
+#: closed loop within 0.2 % of AdapKoopnet-K, 13-40x less controller time; README "Models")
+DEFAULT_MODEL = "AdapKoopnet-KD"
 #: ``model: linear_idm``: the car IDM linearised at the initial speed, no training
 #: (:class:`koopsumo.predictor.linear_idm.LinearIdmKoopman`), a sanity reference
 LINEAR_IDM = "linear_idm"
