@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Closed-loop check for the controller's default model: each candidate drives the CAVs of
+# the small scenario and of the large one at 20 % penetration (and of the large one with
+# the OpenACC platoon-3 leader trace as head), against no control. Writes one folder per
+# run under $OUT (default results/default_model); their metrics.json files are kept in
+# trained_models/eval/default_model/ (table there).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
+K="${KOOPSUMO:-.venv/bin/koopsumo}"
+OUT="${OUT:-results/default_model}"
+MODELS="${MODELS:-AdapKoopnet-K AdapKoopnet-K2 AdapKoopnet-KD AdapKoopnet-K2D}"
+TRACE="head={type: trace, file: traces/openacc_platoon3_leader.csv}"
+for m in none $MODELS; do
+  if [ "$m" = none ]; then c=(--set controller.type=none)
+  else c=(--set controller.type=adapkooppc --set "controller.params.model=$m"); fi
+  "$K" run small "${c[@]}" --out "$OUT/small_$m" --overwrite --quiet
+  "$K" run large "${c[@]}" --set vehicles.penetration=0.2 --out "$OUT/large20_$m" --overwrite --quiet
+  "$K" run large "${c[@]}" --set vehicles.penetration=0.2 --set "$TRACE" --out "$OUT/realleader20_$m" --overwrite --quiet
+done
