@@ -3,7 +3,8 @@
 # the small scenario and of the large one at 20 % penetration (and of the large one with
 # the OpenACC platoon-3 leader trace as head), against no control. Writes one folder per
 # run under $OUT (default results/default_model); their metrics.json files are kept in
-# trained_models/eval/default_model/ (table there).
+# trained_models/eval/default_model/ (table: python experiments/default_model_table.py [DIR],
+# DIR/s1 and DIR/s2 for the other seeds).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
@@ -17,4 +18,8 @@ for m in none $MODELS; do
   "$K" run small "${c[@]}" --out "$OUT/small_$m" --overwrite --quiet
   "$K" run large "${c[@]}" --set vehicles.penetration=0.2 --out "$OUT/large20_$m" --overwrite --quiet
   "$K" run large "${c[@]}" --set vehicles.penetration=0.2 --set "$TRACE" --out "$OUT/realleader20_$m" --overwrite --quiet
+  for s in ${EXTRA_SEEDS:-1 2}; do  # the trace case again with other seeds (CAV positions, drivers)
+    "$K" run large "${c[@]}" --set vehicles.penetration=0.2 --set seed="$s" --set "$TRACE" \
+      --out "$OUT/s$s/realleader20_$m" --overwrite --quiet
+  done
 done
