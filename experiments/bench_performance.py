@@ -239,6 +239,7 @@ def run_case(spec: dict) -> dict:
     import numpy as np
 
     import koopsumo.control.adapkooppc.controller as akp
+    import koopsumo.control.adapkooppc.groups as akg  # where AdapKoopPC makes its QPs
     from koopsumo.config import load_scenario
     from koopsumo.runtime import simulate
 
@@ -246,8 +247,8 @@ def run_case(spec: dict) -> dict:
     qlog: list = []
     clock = [0]
     want = set(np.linspace(5, max(6, int(spec["duration"] / 0.12) - 2), spec["qp_samples"]).astype(int).tolist())
-    real_make = akp.make_qp
-    akp.make_qp = lambda *a, **k: _RecordingQP(real_make(*a, **k), qlog, want, clock)
+    real_make = akg.make_qp
+    akg.make_qp = lambda *a, **k: _RecordingQP(real_make(*a, **k), qlog, want, clock)
     ov = [f"duration={spec['duration']}"]
     if spec["yaml"] == "large.yaml":
         ov += [f"vehicles.count={spec['n']}", f"vehicles.penetration={spec['pen']}"]
