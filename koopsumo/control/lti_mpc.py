@@ -47,30 +47,14 @@ from pydantic import Field
 from koopsumo.control.base import Observation
 from koopsumo.control.common import past_window, shifted, timings
 from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
-from koopsumo.control.settings import EnvelopeSettings, check_order, parse_settings
+from koopsumo.control.settings import LccSettings, check_order, parse_settings
 from koopsumo.idm import linearization
 from koopsumo.predictor.lcc import euler, lcc_continuous, lifted, output_matrix
 from koopsumo.predictor.qp import DenseQP
 
-PAPER = {"gap_bounds": "paper", "leader": "hold", "safety_row": False, "soft": False}
-
-
-class LtiMpcSettings(EnvelopeSettings):
+class LtiMpcSettings(LccSettings):
     """Parameters of ``lti_mpc`` (reference weights, horizons kept in seconds)."""
 
-    PRESETS: ClassVar[dict[str, dict[str, Any]]] = {"default": {}, "paper": PAPER}
-
-    t_ini: int = Field(8, gt=0, description="past samples for the state estimate [steps]")
-    horizon: int = Field(21, gt=0, description="N [steps]")
-    weight_v: float = Field(1.0, gt=0)
-    weight_s: float = Field(0.5, ge=0)
-    weight_u: float = Field(0.1, gt=0)
-    u_min: float = Field(-5.0, description="acceleration bounds [m/s^2]")
-    u_max: float = 2.0
-    s_min: float = Field(20.0, description="CAV gap bounds with gap_bounds: paper [m]")
-    s_max: float = 150.0
-    soft: bool = Field(True, description="spacing bounds with slack (never infeasible)")
-    slack_weight: float = Field(1e4, gt=0, description="quadratic penalty per slack")
     qp_backend: Literal["osqp", "daqp"] = "osqp"
     eps_abs: float = Field(1e-5, gt=0)
     eps_rel: float = Field(1e-5, ge=0)

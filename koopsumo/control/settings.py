@@ -128,3 +128,24 @@ class EnvelopeSettings(PresetSettings):
     leader_tau: float = Field(2.0, gt=0, description="decay time of the leader's acceleration [s]")
     safety_row: bool = Field(True, description="the safety filter's gap condition in the QP")
     stall_s: float = Field(3.0, gt=0, description="stopped this long behind a moving leader: a stall [s]")
+
+
+class LccSettings(EnvelopeSettings):
+    """Keys shared by the two leading-cruise-control MPCs (``lti_mpc``, ``deep_lcc``):
+    the reference implementation's weights and bounds (docs/DESIGN.md §8), horizons kept
+    in seconds at dt = 0.12 s."""
+
+    PRESETS: ClassVar[dict[str, dict[str, Any]]] = {
+        "default": {}, "paper": {"gap_bounds": "paper", "leader": "hold", "safety_row": False, "soft": False}}
+
+    t_ini: int = Field(8, gt=0, description="past samples [steps]")
+    horizon: int = Field(21, gt=0, description="N [steps]")
+    weight_v: float = Field(1.0, gt=0)
+    weight_s: float = Field(0.5, ge=0)
+    weight_u: float = Field(0.1, gt=0)
+    u_min: float = Field(-5.0, description="acceleration bounds [m/s^2]")
+    u_max: float = 2.0
+    s_min: float = Field(20.0, description="CAV gap bounds with gap_bounds: paper [m]")
+    s_max: float = 150.0
+    soft: bool = Field(True, description="spacing bounds with slack (never infeasible)")
+    slack_weight: float = Field(1e4, gt=0, description="quadratic penalty per slack")

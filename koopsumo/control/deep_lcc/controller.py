@@ -49,31 +49,17 @@ from koopsumo.control.common import past_window, shifted, timings
 from koopsumo.control.deep_lcc.core import DEEP_LCC_OSQP, DeepLccCore, DeepLccSettings
 from koopsumo.control.deep_lcc.data import data_spec, load_or_collect
 from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
-from koopsumo.control.settings import EnvelopeSettings, check_order, parse_settings
+from koopsumo.control.settings import LccSettings, check_order, parse_settings
 from koopsumo.errors import ConfigError
 from koopsumo.idm import equilibrium_gap
 
 
-class DeepLccParams(EnvelopeSettings):
+class DeepLccParams(LccSettings):
     """Parameters of ``deep_lcc`` (reference weights; horizons kept in seconds)."""
 
-    PRESETS: ClassVar[dict[str, dict[str, Any]]] = {
-        "default": {}, "paper": {"gap_bounds": "paper", "leader": "hold", "safety_row": False, "soft": False}}
-
-    t_ini: int = Field(8, gt=0)
-    horizon: int = Field(21, gt=0)
     T: int = Field(1200, gt=0, description="offline samples")
-    weight_v: float = Field(1.0, gt=0)
-    weight_s: float = Field(0.5, ge=0)
-    weight_u: float = Field(0.1, gt=0)
     lambda_g: float = Field(100.0, gt=0)
     lambda_y: float = Field(1e4, gt=0)
-    u_min: float = Field(-5.0, description="acceleration bounds [m/s^2]")
-    u_max: float = 2.0
-    s_min: float = Field(20.0, description="CAV gap bounds with gap_bounds: paper [m]")
-    s_max: float = 150.0
-    soft: bool = Field(True, description="spacing bounds with slack (never infeasible)")
-    slack_weight: float = Field(1e4, gt=0, description="quadratic penalty per slack")
     data_v_star: float = Field(-1.0, description="< 0: the scenario's initial speed [m/s]")
     data_seed: int = Field(-1, description="< 0: the scenario's seed")
     data_k_s: float = 0.03
@@ -88,7 +74,7 @@ class DeepLccParams(EnvelopeSettings):
 class DeepLcc:
     name = "deep_lcc"
     drives_cavs = True
-    Settings: ClassVar[type[ControllerSettings]] = DeepLccParams
+    Settings: ClassVar[type[DeepLccParams]] = DeepLccParams
 
     def __init__(self, params: dict[str, Any] | None, scenario: Any) -> None:
         cfg = parse_settings(self.Settings, self.name, params)
