@@ -52,6 +52,7 @@ from koopsumo.idm import linearization
 from koopsumo.predictor.lcc import euler, lcc_continuous, lifted, output_matrix
 from koopsumo.predictor.qp import DenseQP
 
+
 class LtiMpcSettings(LccSettings):
     """Parameters of ``lti_mpc`` (reference weights, horizons kept in seconds)."""
 
