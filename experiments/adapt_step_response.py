@@ -9,6 +9,7 @@ adapted row (persistence trained / 0) and the driver's linearised IDM at his mea
 
     python experiments/adapt_step_response.py --model trained_models/AdapKoopnet-K2 [--duration 60]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -41,21 +42,33 @@ def main(argv: list[str] | None = None) -> int:
     from koopsumo.sim.session import SumoSession
 
     m = load_model(args.model, backend="torch")
-    drivers = [{"a": 1.13, "b": 4.0, "s0": 8.16, "T": 1.13, "v0": 35.96},  # docs/DESIGN.md car
-               {"a": 1.5, "b": 3.0, "s0": 4.0, "T": 1.3, "v0": 33.0},
-               {"a": 0.8, "b": 2.0, "s0": 2.0, "T": 1.0, "v0": 30.0}]
-    data = {"name": "step", "seed": 1, "dt": m.dt, "duration": args.duration, "initial_speed": 20.0,
-            "vehicles": {"order": [{"type": "car", "role": "hdv", "idm": d} for d in drivers]},
-            "head": {"type": "sinusoid", "v0": 20.0, "amplitude": 3.0, "omega": 0.35, "t_start": 2.0},
-            "controller": {"type": "none"}, "outputs": {"fcd": False, "parquet": False, "plots": False}}
-    adapters = {"trained p": DriverAdapter(m.A, m.B, m.dt), "p = 0": DriverAdapter(m.A, m.B, m.dt, AdaptConfig(persistence=0.0))}
+    drivers = [
+        {"a": 1.13, "b": 4.0, "s0": 8.16, "T": 1.13, "v0": 35.96},  # docs/DESIGN.md car
+        {"a": 1.5, "b": 3.0, "s0": 4.0, "T": 1.3, "v0": 33.0},
+        {"a": 0.8, "b": 2.0, "s0": 2.0, "T": 1.0, "v0": 30.0},
+    ]
+    data = {
+        "name": "step",
+        "seed": 1,
+        "dt": m.dt,
+        "duration": args.duration,
+        "initial_speed": 20.0,
+        "vehicles": {"order": [{"type": "car", "role": "hdv", "idm": d} for d in drivers]},
+        "head": {"type": "sinusoid", "v0": 20.0, "amplitude": 3.0, "omega": 0.35, "t_start": 2.0},
+        "controller": {"type": "none"},
+        "outputs": {"fcd": False, "parquet": False, "plots": False},
+    }
+    adapters = {
+        "trained p": DriverAdapter(m.A, m.B, m.dt),
+        "p = 0": DriverAdapter(m.A, m.B, m.dt, AdaptConfig(persistence=0.0)),
+    }
     speeds: dict[str, list[float]] = {}
     with tempfile.TemporaryDirectory() as tmp:
         sc = scenario_from_dict(data, base_dir=Path(tmp))
         with SumoSession(sc, Path(tmp), history=m.P) as sim:
             for k in range(sim.n_steps):
                 obs = sim.observe()
-                s = m.encode(obs.history[1:, -m.P:, :])
+                s = m.encode(obs.history[1:, -m.P :, :])
                 for j, vid in enumerate(obs.ids[1:]):
                     speeds.setdefault(vid, []).append(float(obs.speed[j + 1]))
                     for ad in adapters.values():

@@ -10,6 +10,7 @@ separately; the statistics are over the remaining steps. ``--threads`` pins BLAS
 threads before numpy loads (1 on a shared 2-core machine: multithreaded BLAS on the
 encoder's small matmuls was 4x slower there).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -42,9 +43,14 @@ def run_case(yaml_name: str, overrides: list[str], params: dict, args: argparse.
     ctrl = AdapKoopPC(params, sc, model=model)
     res = simulate(sc, controller=ctrl)  # the runtime's step loop: guard, safety filter, SUMO
     rows = res.timings  # one row per step: the controller's stats
-    out = {"first_total_ms": float(rows["total_ms"].iloc[0]), "collisions": res.collisions, "steps": len(rows),
-           "iterations_median": float(np.median(rows["iterations"].iloc[1:])),
-           "n_systems": int(rows["n_systems"].iloc[-1]), "failures": ctrl.summary()["solver_failures"]}
+    out = {
+        "first_total_ms": float(rows["total_ms"].iloc[0]),
+        "collisions": res.collisions,
+        "steps": len(rows),
+        "iterations_median": float(np.median(rows["iterations"].iloc[1:])),
+        "n_systems": int(rows["n_systems"].iloc[-1]),
+        "failures": ctrl.summary()["solver_failures"],
+    }
     for ph in PHASES:
         a = rows[ph].to_numpy(float)[1:]
         out[ph] = (float(np.median(a)), float(np.percentile(a, 99)))
@@ -57,8 +63,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--duration", type=float, default=30.0, help="simulated seconds per case")
     p.add_argument("--threads", type=int, default=1, help="BLAS threads (0: leave as is)")
     p.add_argument("--linear-idm", action="store_true", help="linearised-IDM model instead of a trained one")
-    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
-                   help="extra controller params, e.g. --set reencode_every=4 --set encoder_backend=numpy")
+    p.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="extra controller params, e.g. --set reencode_every=4 --set encoder_backend=numpy",
+    )
     p.add_argument("--cases", default="small,large", help="comma list of: small, large")
     args = p.parse_args(argv)
     if args.threads > 0:
@@ -70,10 +82,15 @@ def main(argv: list[str] | None = None) -> int:
     label = "linearised IDM (d=4)" if args.linear_idm else Path(args.model).name
     if args.overrides:
         label += " [" + ", ".join(args.overrides) + "]"
-    print(f"adapkooppc timings [ms], model {label}, {args.duration:g} s per case, "
-          f"BLAS threads {args.threads or 'default'}")
-    print(f"{'case':28s} {'mode':8s} {'sys':>3s} " + " ".join(f"{ph[:-3]:>15s}" for ph in PHASES)
-          + f" {'iters':>5s} {'setup':>7s} {'fail':>4s} {'coll':>4s}")
+    print(
+        f"adapkooppc timings [ms], model {label}, {args.duration:g} s per case, "
+        f"BLAS threads {args.threads or 'default'}"
+    )
+    print(
+        f"{'case':28s} {'mode':8s} {'sys':>3s} "
+        + " ".join(f"{ph[:-3]:>15s}" for ph in PHASES)
+        + f" {'iters':>5s} {'setup':>7s} {'fail':>4s} {'coll':>4s}"
+    )
     import yaml
 
     extra = {k: yaml.safe_load(v) for k, v in (o.split("=", 1) for o in args.overrides)}
@@ -84,8 +101,11 @@ def main(argv: list[str] | None = None) -> int:
         for mode, params in MODES:
             r = run_case(yaml_name, ov, {**params, **extra}, args)
             cells = " ".join(f"{r[ph][0]:6.2f} / {r[ph][1]:6.2f}" for ph in PHASES)
-            print(f"{name:28s} {mode:8s} {r['n_systems']:3d} {cells} {r['iterations_median']:5.0f} "
-                  f"{r['first_total_ms']:7.1f} {r['failures']:4d} {r['collisions']:4d}", flush=True)
+            print(
+                f"{name:28s} {mode:8s} {r['n_systems']:3d} {cells} {r['iterations_median']:5.0f} "
+                f"{r['first_total_ms']:7.1f} {r['failures']:4d} {r['collisions']:4d}",
+                flush=True,
+            )
     print("cells: median / p99 over the steps after the first; setup: the first step's total")
     return 0
 

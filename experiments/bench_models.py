@@ -10,6 +10,7 @@ backend (numpy, torch eager under inference_mode, jit = frozen TorchScript trace
 trained models from trained_models/ when present, else a random export of the same
 dims. The machine's load average is recorded: on a shared machine numbers vary.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -59,8 +60,16 @@ def model_dir(name: str, tmp: Path) -> Path:
 def encoder_latency(path: Path, backend: str, n: int, repeats: int) -> float:
     em = load_model(path, backend=backend)
     rng = np.random.default_rng(0)
-    x = np.stack([20 + rng.normal(0, 1, (n, 31)), 30 + rng.normal(0, 2, (n, 31)), rng.normal(0, .5, (n, 31)),
-                  rng.normal(0, .3, (n, 31)), np.full((n, 31), 4.6)], axis=-1)
+    x = np.stack(
+        [
+            20 + rng.normal(0, 1, (n, 31)),
+            30 + rng.normal(0, 2, (n, 31)),
+            rng.normal(0, 0.5, (n, 31)),
+            rng.normal(0, 0.3, (n, 31)),
+            np.full((n, 31), 4.6),
+        ],
+        axis=-1,
+    )
     for _ in range(3):
         em.encode(x)
     ts = []
@@ -81,8 +90,12 @@ def main() -> None:
     ap.add_argument("--out", default=str(ROOT / "results" / "bench_models.json"))
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
-    res: dict = {"threads": args.threads, "load_avg_before": os.getloadavg(), "train_windows_per_s": {},
-                 "encoder_ms_median": {}}
+    res: dict = {
+        "threads": args.threads,
+        "load_avg_before": os.getloadavg(),
+        "train_windows_per_s": {},
+        "encoder_ms_median": {},
+    }
     for name in args.variants:
         lcw = 1 if VARIANTS[name].kind == "koopman" else None
         res["train_windows_per_s"][name] = round(train_throughput(name, args.batch_size, args.batches, lcw), 1)

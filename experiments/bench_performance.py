@@ -38,6 +38,7 @@ The machine is shared: every case records the load average before and after.
 ``--extra`` adds: 50 vehicles with per_cav and ``reencode_every=4`` (a departure from
 the paper, reported apart).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -97,11 +98,19 @@ def slsqp_solve(P, q, A, l, u, x0):
     Pd = np.triu(Pd) + np.triu(Pd, 1).T
     Ad = A.toarray() if hasattr(A, "toarray") else np.asarray(A)
     lo, hi = np.isfinite(l), np.isfinite(u)
-    cons = [{"type": "ineq", "fun": lambda x: Ad[lo] @ x - l[lo], "jac": lambda x: Ad[lo]},
-            {"type": "ineq", "fun": lambda x: u[hi] - Ad[hi] @ x, "jac": lambda x: -Ad[hi]}]
+    cons = [
+        {"type": "ineq", "fun": lambda x: Ad[lo] @ x - l[lo], "jac": lambda x: Ad[lo]},
+        {"type": "ineq", "fun": lambda x: u[hi] - Ad[hi] @ x, "jac": lambda x: -Ad[hi]},
+    ]
     t = time.perf_counter()
-    r = minimize(lambda x: 0.5 * x @ Pd @ x + q @ x, x0, jac=lambda x: Pd @ x + q, method="SLSQP",
-                 constraints=cons, options={"maxiter": 500, "ftol": 1e-9})
+    r = minimize(
+        lambda x: 0.5 * x @ Pd @ x + q @ x,
+        x0,
+        jac=lambda x: Pd @ x + q,
+        method="SLSQP",
+        constraints=cons,
+        options={"maxiter": 500, "ftol": 1e-9},
+    )
     return r.x, (time.perf_counter() - t) * 1e3, bool(r.success)
 
 
@@ -109,9 +118,18 @@ def _split_blocks(rec: dict, systems: list) -> list[dict]:
     """The per-system QPs of a batched block-diagonal QP (slices xs, ys)."""
     out = []
     for s in systems:
-        out.append({"P": rec["P"][s.xs][:, s.xs], "A": rec["A"][s.ys][:, s.xs], "q": rec["q"][s.xs],
-                    "l": rec["l"][s.ys], "u": rec["u"][s.ys], "x": rec["x"][s.xs],
-                    "x0": None if rec.get("x0") is None else rec["x0"][s.xs], "nu": s.problem.nu})
+        out.append(
+            {
+                "P": rec["P"][s.xs][:, s.xs],
+                "A": rec["A"][s.ys][:, s.xs],
+                "q": rec["q"][s.xs],
+                "l": rec["l"][s.ys],
+                "u": rec["u"][s.ys],
+                "x": rec["x"][s.xs],
+                "x0": None if rec.get("x0") is None else rec["x0"][s.xs],
+                "nu": s.problem.nu,
+            }
+        )
     return out
 
 
@@ -150,10 +168,18 @@ def compare_qps(recs: list[dict], ctrl, max_slsqp_vars: int) -> dict:
         sl_ms.append(tot)
         du_sl.append(err)
     med = lambda a: float(np.median(a)) if a else float("nan")  # noqa: E731
-    return {"qp_n": len(recs), "osqp_ms": med(osqp_ms), "daqp_ms": med(daqp_ms), "slsqp_ms": med(sl_ms),
-            "slsqp_n": len(sl_ms), "slsqp_failed": sl_fail, "slsqp_over_osqp": med(sl_ms) / med(osqp_ms[: len(sl_ms)]),
-            "daqp_over_osqp": med(daqp_ms) / med(osqp_ms), "max_dU_daqp": max(du_daqp, default=float("nan")),
-            "max_dU_slsqp": max(du_sl, default=float("nan"))}
+    return {
+        "qp_n": len(recs),
+        "osqp_ms": med(osqp_ms),
+        "daqp_ms": med(daqp_ms),
+        "slsqp_ms": med(sl_ms),
+        "slsqp_n": len(sl_ms),
+        "slsqp_failed": sl_fail,
+        "slsqp_over_osqp": med(sl_ms) / med(osqp_ms[: len(sl_ms)]),
+        "daqp_over_osqp": med(daqp_ms) / med(osqp_ms),
+        "max_dU_daqp": max(du_daqp, default=float("nan")),
+        "max_dU_slsqp": max(du_sl, default=float("nan")),
+    }
 
 
 def _interleaved(fns: dict, x, repeats: int) -> dict:
@@ -193,7 +219,11 @@ def compare_encoders(encoders: list[str], x, repeats: int) -> dict:
             dev[k] = float(np.abs(fns[k](x) - ref).max() / np.abs(ref).max())
     for k, f in fns.items():  # a batch size never seen before, then the same again
         x2 = np.concatenate([x, x[:3]])
-        t = time.perf_counter(); f(x2); t1 = time.perf_counter(); f(x2); t2 = time.perf_counter()
+        t = time.perf_counter()
+        f(x2)
+        t1 = time.perf_counter()
+        f(x2)
+        t2 = time.perf_counter()
         first[k] = {"first_ms": (t1 - t) * 1e3, "second_ms": (t2 - t1) * 1e3}
     return {"n_hdv": len(x), "ms": _interleaved(fns, x, repeats), "rel_dev": dev, "new_batch_size": first}
 
@@ -222,8 +252,15 @@ def _ort_encoder(path: Path):
     onnx_path = Path(tempfile.mkdtemp()) / "enc.onnx"
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        torch.onnx.export(Enc(module).eval(), (torch.zeros(3, em.P, 5),), str(onnx_path), input_names=["x"],
-                          output_names=["s"], dynamic_axes={"x": {0: "n"}, "s": {0: "n"}}, dynamo=False)
+        torch.onnx.export(
+            Enc(module).eval(),
+            (torch.zeros(3, em.P, 5),),
+            str(onnx_path),
+            input_names=["x"],
+            output_names=["s"],
+            dynamic_axes={"x": {0: "n"}, "s": {0: "n"}},
+            dynamo=False,
+        )
     so = ort.SessionOptions()
     so.intra_op_num_threads = so.inter_op_num_threads = 1
     so.add_session_config_entry("session.intra_op.allow_spinning", "0")
@@ -267,19 +304,28 @@ def run_case(spec: dict) -> dict:
         clock[0] = k + 1  # the QPs of step k + 1 are recorded under k + 1
         seen["obs"] = systems[0].obs
         if k == n_steps // 2:
-            seen["hist"] = seen["obs"].history[ctrl._hdv_pos, -ctrl.P:, :].copy()
+            seen["hist"] = seen["obs"].history[ctrl._hdv_pos, -ctrl.P :, :].copy()
 
     res = simulate(sc, controller=ctrl, on_step=on_step)  # the runtime's step loop
     t = res.timings
     rows = t.to_dict("records")
     wall, cpu, collisions = res.wall_s, res.cpu_s, res.collisions  # CPU: what an unshared core would need
     obs, hist = seen["obs"], seen.get("hist")
-    out = {**{k: spec[k] for k in ("label", "n", "pen", "model")}, "params": spec["params"],
-           "steps": len(rows), "wall_s": wall, "cpu_s": cpu, "rtf": len(rows) * sc.dt / wall, "collisions": collisions,
-           "first_total_ms": rows[0]["total_ms"], "n_systems": rows[-1]["n_systems"],
-           "n_cav": int(sum(obs.is_cav)), "n_hdv_encoded": len(ctrl._hdv_pos),
-           "solver_failures": ctrl.summary()["solver_failures"],
-           "iterations_median": float(np.median([r["iterations"] for r in rows[1:]]))}
+    out = {
+        **{k: spec[k] for k in ("label", "n", "pen", "model")},
+        "params": spec["params"],
+        "steps": len(rows),
+        "wall_s": wall,
+        "cpu_s": cpu,
+        "rtf": len(rows) * sc.dt / wall,
+        "collisions": collisions,
+        "first_total_ms": rows[0]["total_ms"],
+        "n_systems": rows[-1]["n_systems"],
+        "n_cav": int(sum(obs.is_cav)),
+        "n_hdv_encoded": len(ctrl._hdv_pos),
+        "solver_failures": ctrl.summary()["solver_failures"],
+        "iterations_median": float(np.median([r["iterations"] for r in rows[1:]])),
+    }
     for ph in PHASES:
         a = np.array(loop[1:]) if ph == "loop_ms" else np.array([r[ph] for r in rows[1:]])
         out[ph] = {"median": float(np.median(a)), "p99": float(np.percentile(a, 99))}
@@ -299,9 +345,13 @@ def stage_shares(rows: list[dict], loop: list[float]) -> dict:
     the rest of the controller, and SUMO + observe + safety filter + apply."""
     tot = {k: sum(r[k] for r in rows) for k in ("encode_ms", "assemble_ms", "solve_ms", "total_ms")}
     wall = max(sum(loop), 1e-9)
-    return {"encode": tot["encode_ms"] / wall, "assemble": tot["assemble_ms"] / wall, "solve": tot["solve_ms"] / wall,
-            "controller_other": (tot["total_ms"] - tot["encode_ms"] - tot["assemble_ms"] - tot["solve_ms"]) / wall,
-            "sim_and_rest": (wall - tot["total_ms"]) / wall}
+    return {
+        "encode": tot["encode_ms"] / wall,
+        "assemble": tot["assemble_ms"] / wall,
+        "solve": tot["solve_ms"] / wall,
+        "controller_other": (tot["total_ms"] - tot["encode_ms"] - tot["assemble_ms"] - tot["solve_ms"]) / wall,
+        "sim_and_rest": (wall - tot["total_ms"]) / wall,
+    }
 
 
 def _compare_free(ctrl, obs, repeats: int) -> dict:
@@ -312,16 +362,27 @@ def _compare_free(ctrl, obs, repeats: int) -> dict:
     cav_x = np.stack([obs.gap[c], obs.speed[c], obs.accel[c]], axis=1)
     s = ctrl._encode(obs)
     v0 = obs.speed[ctrl._leaders]
-    fns = {"sparse_map": lambda _: ch.free_response(cav_x, s, v0), "rollout": lambda _: ch.free_response_rollout(cav_x, s, v0)}
+    fns = {
+        "sparse_map": lambda _: ch.free_response(cav_x, s, v0),
+        "rollout": lambda _: ch.free_response_rollout(cav_x, s, v0),
+    }
     a, b = fns["sparse_map"](0), fns["rollout"](0)
-    return {"ms": _interleaved(fns, 0, repeats), "rel_dev": float(np.abs(a - b).max() / np.abs(b).max()),
-            "map_nnz": int(ch._free_map.nnz)}
+    return {
+        "ms": _interleaved(fns, 0, repeats),
+        "rel_dev": float(np.abs(a - b).max() / np.abs(b).max()),
+        "map_nnz": int(ch._free_map.nnz),
+    }
 
 
 def cases(args: argparse.Namespace) -> list[dict]:
     encoders = args.encoders.split(",")
-    base = {"duration": args.duration, "qp_samples": args.qp_samples, "repeats": args.repeats,
-            "max_slsqp_vars": args.max_slsqp_vars, "encoders": encoders}
+    base = {
+        "duration": args.duration,
+        "qp_samples": args.qp_samples,
+        "repeats": args.repeats,
+        "max_slsqp_vars": args.max_slsqp_vars,
+        "encoders": encoders,
+    }
     out = []
     for n in [int(v) for v in args.sizes.split(",")]:
         for pen in [float(v) for v in args.pens.split(",")]:
@@ -336,15 +397,35 @@ def cases(args: argparse.Namespace) -> list[dict]:
                 label = f"{n} veh {pen:.0%} CAV" + (" (small.yaml)" if small else "") + f" [{Path(model).name}]"
                 # the side-by-side encoder table once per case, in the run that reaches it first
                 first = i == 0 or (i == 1 and n > args.current_max_n)
-                out.append({**base, "label": label, "n": n, "pen": pen, "yaml": "small.yaml" if small else "large.yaml",
-                            "model": model, "params": params, "side_by_side": first})
+                out.append(
+                    {
+                        **base,
+                        "label": label,
+                        "n": n,
+                        "pen": pen,
+                        "yaml": "small.yaml" if small else "large.yaml",
+                        "model": model,
+                        "params": params,
+                        "side_by_side": first,
+                    }
+                )
     if args.extra:
         model, backend = encoders[-1].split(":")
         m0, b0 = encoders[0].split(":")
         big = {**base, "n": 50, "pen": 0.2, "yaml": "large.yaml", "model": model, "side_by_side": False}
-        out += [{**big, "label": f"50 veh 20% per_cav [{Path(model).name}]", "params": {"encoder_backend": backend, "partition": "per_cav"}},
-                {**big, "label": f"50 veh 20% reencode_every=4 (not the paper) [{Path(m0).name}]",
-                 "model": m0, "params": {"encoder_backend": b0, "reencode_every": 4}}]
+        out += [
+            {
+                **big,
+                "label": f"50 veh 20% per_cav [{Path(model).name}]",
+                "params": {"encoder_backend": backend, "partition": "per_cav"},
+            },
+            {
+                **big,
+                "label": f"50 veh 20% reencode_every=4 (not the paper) [{Path(m0).name}]",
+                "model": m0,
+                "params": {"encoder_backend": b0, "reencode_every": 4},
+            },
+        ]
     return out
 
 
@@ -352,32 +433,66 @@ def startup(encoders: list[str], repeats: int) -> list[dict]:
     """Wall seconds from spawning ``python -m koopsumo.run`` to its first simulation step."""
     import tempfile
 
-    hook = ("import os, sys, time, runpy, libsumo\n"
-            "def first(*a, **k):\n"
-            "    print(f'FIRST_STEP {time.time():.6f} {\"torch\" in sys.modules}', flush=True)\n"
-            "    os._exit(0)\n"
-            "libsumo.simulationStep = first\n"
-            "sys.argv = ['koopsumo.run'] + sys.argv[1:]\n"
-            "runpy.run_module('koopsumo.run', run_name='__main__')\n")
+    hook = (
+        "import os, sys, time, runpy, libsumo\n"
+        "def first(*a, **k):\n"
+        "    print(f'FIRST_STEP {time.time():.6f} {\"torch\" in sys.modules}', flush=True)\n"
+        "    os._exit(0)\n"
+        "libsumo.simulationStep = first\n"
+        "sys.argv = ['koopsumo.run'] + sys.argv[1:]\n"
+        "runpy.run_module('koopsumo.run', run_name='__main__')\n"
+    )
     variants = [("small.yaml, controller none", [])]
     for enc in encoders:
         model, backend = enc.split(":")
-        variants.append((f"small.yaml, adapkooppc {Path(model).name} ({backend})",
-                         ["--set", "controller.type=adapkooppc", "--set", f"controller.params.model={model}",
-                          "--set", f"controller.params.encoder_backend={backend}"]))
+        variants.append(
+            (
+                f"small.yaml, adapkooppc {Path(model).name} ({backend})",
+                [
+                    "--set",
+                    "controller.type=adapkooppc",
+                    "--set",
+                    f"controller.params.model={model}",
+                    "--set",
+                    f"controller.params.encoder_backend={backend}",
+                ],
+            )
+        )
     model0 = encoders[0].split(":")[0]
-    variants.append((f"small.yaml, adapkooppc {Path(model0).name} (jit: torch, the former default)",
-                     ["--set", "controller.type=adapkooppc", "--set", f"controller.params.model={model0}",
-                      "--set", "controller.params.encoder_backend=jit"]))
+    variants.append(
+        (
+            f"small.yaml, adapkooppc {Path(model0).name} (jit: torch, the former default)",
+            [
+                "--set",
+                "controller.type=adapkooppc",
+                "--set",
+                f"controller.params.model={model0}",
+                "--set",
+                "controller.params.encoder_backend=jit",
+            ],
+        )
+    )
     out = []
     for label, extra in variants:
         ts, torch_seen = [], None
         for _ in range(repeats):
             with tempfile.TemporaryDirectory() as tmp:
                 t0 = time.time()
-                proc = subprocess.run([sys.executable, "-c", hook, str(ROOT / "sumo_scenarios" / "small.yaml"),
-                                       "--out", str(Path(tmp) / "run"), "--quiet", *extra],
-                                      capture_output=True, text=True, cwd=tmp)
+                proc = subprocess.run(
+                    [
+                        sys.executable,
+                        "-c",
+                        hook,
+                        str(ROOT / "sumo_scenarios" / "small.yaml"),
+                        "--out",
+                        str(Path(tmp) / "run"),
+                        "--quiet",
+                        *extra,
+                    ],
+                    capture_output=True,
+                    text=True,
+                    cwd=tmp,
+                )
                 line = [ln for ln in proc.stdout.splitlines() if ln.startswith("FIRST_STEP ")]
                 if not line:
                     print(f"startup {label}: FAILED rc {proc.returncode}\n{proc.stderr[-1500:]}", flush=True)
@@ -385,8 +500,15 @@ def startup(encoders: list[str], repeats: int) -> list[dict]:
                 _, t1, torch_seen = line[0].split()
                 ts.append(float(t1) - t0)
         if ts:
-            out.append({"label": label, "seconds": sorted(ts), "median_s": sorted(ts)[len(ts) // 2],
-                        "torch_imported": torch_seen == "True", "load": os.getloadavg()[0]})
+            out.append(
+                {
+                    "label": label,
+                    "seconds": sorted(ts),
+                    "median_s": sorted(ts)[len(ts) // 2],
+                    "torch_imported": torch_seen == "True",
+                    "load": os.getloadavg()[0],
+                }
+            )
             print(f"  startup {label}: {out[-1]['median_s']:.2f} s median of {len(ts)}, torch {torch_seen}", flush=True)
     return out
 
@@ -404,34 +526,81 @@ def _md(header: list[str], rows: list[list[str]]) -> None:
 def report(results: list[dict], starts: list[dict]) -> None:
     """Markdown tables: closed loop, stage shares, QP, encoders, start-up."""
     print("\nClosed loop, ms per step, median / p99 (loop = observe + act + filter + apply + SUMO step)\n")
-    _md(["case", "sys", "HDVs", *[p[:-3] for p in PHASES], "RTF", "MiB", "load"],
-        [[r["label"], str(r["n_systems"]), str(r["n_hdv_encoded"]), *[_fmt(r, p) for p in PHASES],
-          f"{r['rtf']:.1f}", f"{r['maxrss_mb']:.0f}", f"{r['load'][0]:.1f}-{r['load'][1]:.1f}"] for r in results])
+    _md(
+        ["case", "sys", "HDVs", *[p[:-3] for p in PHASES], "RTF", "MiB", "load"],
+        [
+            [
+                r["label"],
+                str(r["n_systems"]),
+                str(r["n_hdv_encoded"]),
+                *[_fmt(r, p) for p in PHASES],
+                f"{r['rtf']:.1f}",
+                f"{r['maxrss_mb']:.0f}",
+                f"{r['load'][0]:.1f}-{r['load'][1]:.1f}",
+            ]
+            for r in results
+        ],
+    )
     print("\nShare of the loop's wall time\n")
     keys = ("encode", "assemble", "solve", "controller_other", "sim_and_rest")
     _md(["case", *keys], [[r["label"], *[f"{100 * r['share'][k]:.0f} %" for k in keys]] for r in results])
     qs = [r for r in results if r.get("qp")]
     if qs:
         print("\nQP on the same recorded QPs, median ms; dU = max |U - U_osqp| [m/s^3]\n")
-        _md(["case", "OSQP", "DAQP", "SLSQP", "SLSQP/OSQP", "|dU| SLSQP", "|dU| DAQP", "n"],
-            [[r["label"], f"{r['qp']['osqp_ms']:.3f}", f"{r['qp']['daqp_ms']:.3f}", f"{r['qp']['slsqp_ms']:.2f}",
-              f"{r['qp']['slsqp_over_osqp']:.1f}", f"{r['qp']['max_dU_slsqp']:.1e}", f"{r['qp']['max_dU_daqp']:.1e}",
-              str(r['qp']['slsqp_n'])] for r in qs])
+        _md(
+            ["case", "OSQP", "DAQP", "SLSQP", "SLSQP/OSQP", "|dU| SLSQP", "|dU| DAQP", "n"],
+            [
+                [
+                    r["label"],
+                    f"{r['qp']['osqp_ms']:.3f}",
+                    f"{r['qp']['daqp_ms']:.3f}",
+                    f"{r['qp']['slsqp_ms']:.2f}",
+                    f"{r['qp']['slsqp_over_osqp']:.1f}",
+                    f"{r['qp']['max_dU_slsqp']:.1e}",
+                    f"{r['qp']['max_dU_daqp']:.1e}",
+                    str(r["qp"]["slsqp_n"]),
+                ]
+                for r in qs
+            ],
+        )
     es = [r for r in results if r.get("encoders")]
     if es:
         names = list(dict.fromkeys(k for r in es for k in r["encoders"]["ms"]))
-        print("\nEncoders on the run's own HDV histories, median ms per call (max rel. deviation from "
-              "the model's eager torch in the last row block); free response map / rollout ms\n")
-        _md(["case", "HDVs", *names, "free map/rollout"],
-            [[r["label"], str(r["encoders"]["n_hdv"]), *[f"{r['encoders']['ms'].get(k, float('nan')):.3f}" for k in names],
-              f"{r['free_response']['ms']['sparse_map']:.3f}/{r['free_response']['ms']['rollout']:.3f}"] for r in es])
-        _md(["case (max rel. dev)", *names], [[r["label"], *[f"{r['encoders']['rel_dev'].get(k, float('nan')):.1e}"
-                                                            for k in names]] for r in es])
+        print(
+            "\nEncoders on the run's own HDV histories, median ms per call (max rel. deviation from "
+            "the model's eager torch in the last row block); free response map / rollout ms\n"
+        )
+        _md(
+            ["case", "HDVs", *names, "free map/rollout"],
+            [
+                [
+                    r["label"],
+                    str(r["encoders"]["n_hdv"]),
+                    *[f"{r['encoders']['ms'].get(k, float('nan')):.3f}" for k in names],
+                    f"{r['free_response']['ms']['sparse_map']:.3f}/{r['free_response']['ms']['rollout']:.3f}",
+                ]
+                for r in es
+            ],
+        )
+        _md(
+            ["case (max rel. dev)", *names],
+            [[r["label"], *[f"{r['encoders']['rel_dev'].get(k, float('nan')):.1e}" for k in names]] for r in es],
+        )
     if starts:
         print("\nStart-up: spawn of python -m koopsumo.run to the first simulation step\n")
-        _md(["run", "median s", "all s", "torch imported", "load"],
-            [[s["label"], f"{s['median_s']:.2f}", " ".join(f"{t:.2f}" for t in s["seconds"]),
-              str(s["torch_imported"]), f"{s['load']:.1f}"] for s in starts])
+        _md(
+            ["run", "median s", "all s", "torch imported", "load"],
+            [
+                [
+                    s["label"],
+                    f"{s['median_s']:.2f}",
+                    " ".join(f"{t:.2f}" for t in s["seconds"]),
+                    str(s["torch_imported"]),
+                    f"{s['load']:.1f}",
+                ]
+                for s in starts
+            ],
+        )
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -439,8 +608,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--duration", type=float, default=20.0, help="simulated seconds per case")
     p.add_argument("--sizes", default="10,50,200,1000")
     p.add_argument("--pens", default="0.1,0.2")
-    p.add_argument("--encoders", default="AdapKoopnet-K:numpy,AdapKoopnet-KD:numpy",
-                   help="model:backend pairs, the first the current one (models by name or path)")
+    p.add_argument(
+        "--encoders",
+        default="AdapKoopnet-K:numpy,AdapKoopnet-KD:numpy",
+        help="model:backend pairs, the first the current one (models by name or path)",
+    )
     p.add_argument("--current-max-n", type=int, default=200, help="largest case for the first encoder")
     p.add_argument("--qp-samples", type=int, default=3, help="recorded QPs per case for the QP comparison")
     p.add_argument("--max-slsqp-vars", type=int, default=400, help="skip SLSQP on QPs with more variables")
@@ -454,8 +626,11 @@ def main(argv: list[str] | None = None) -> int:
         print("RESULT " + json.dumps(run_case(json.loads(args.child))), flush=True)
         return 0
     _pin_threads()
-    print(f"bench_performance: uptime {os.popen('uptime').read().strip()}; cpus {os.cpu_count()}; "
-          f"{args.duration:g} s per case; 1 BLAS/torch thread", flush=True)
+    print(
+        f"bench_performance: uptime {os.popen('uptime').read().strip()}; cpus {os.cpu_count()}; "
+        f"{args.duration:g} s per case; 1 BLAS/torch thread",
+        flush=True,
+    )
     starts = startup(args.encoders.split(","), args.startup_repeats) if args.startup_repeats else []
     results = []
     for spec in cases(args):
@@ -469,13 +644,17 @@ def main(argv: list[str] | None = None) -> int:
         results.append(r)
         Path(args.out).parent.mkdir(parents=True, exist_ok=True)
         Path(args.out).write_text(json.dumps({"partial": True, "startup": starts, "results": results}, indent=1))
-        print(f"  {r['label']}: total {r['total_ms']['median']:.2f} ms median, RTF {r['rtf']:.1f}, "
-              f"loop wall {r['wall_s']:.1f} s / CPU {r['cpu_s']:.1f} s, "
-              f"{time.perf_counter() - t:.0f} s, load {r['load'][0]:.1f}", flush=True)
+        print(
+            f"  {r['label']}: total {r['total_ms']['median']:.2f} ms median, RTF {r['rtf']:.1f}, "
+            f"loop wall {r['wall_s']:.1f} s / CPU {r['cpu_s']:.1f} s, "
+            f"{time.perf_counter() - t:.0f} s, load {r['load'][0]:.1f}",
+            flush=True,
+        )
     report(results, starts)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    Path(args.out).write_text(json.dumps({"uptime_end": os.popen("uptime").read().strip(), "startup": starts,
-                                          "results": results}, indent=1))
+    Path(args.out).write_text(
+        json.dumps({"uptime_end": os.popen("uptime").read().strip(), "startup": starts, "results": results}, indent=1)
+    )
     print(f"\nwritten {args.out}; uptime {os.popen('uptime').read().strip()}")
     return 0
 

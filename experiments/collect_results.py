@@ -6,6 +6,7 @@ document are always the ones the last run wrote; the prose around them is kept.
 
     python experiments/collect_results.py [--doc docs/RESULTS.md]
 """
+
 from __future__ import annotations
 
 import argparse

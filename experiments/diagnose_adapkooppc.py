@@ -15,6 +15,7 @@ its reference.
     python experiments/diagnose_adapkooppc.py [--model DIR | --linear-idm]
         [--scenario sumo_scenarios/small.yaml] [--duration 60] [--set key=value ...]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -31,8 +32,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--linear-idm", action="store_true")
     p.add_argument("--scenario", default=str(ROOT / "sumo_scenarios" / "small.yaml"))
     p.add_argument("--duration", type=float, default=60.0)
-    p.add_argument("--set", dest="overrides", action="append", default=[],
-                   help="controller params as key=value (e.g. --set partition=per_cav)")
+    p.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        help="controller params as key=value (e.g. --set partition=per_cav)",
+    )
     args = p.parse_args(argv)
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -87,7 +93,7 @@ def main(argv: list[str] | None = None) -> int:
         for k in (1, 5, 10):
             if k <= N and err[role][k - 1]:
                 e = np.array(err[role][k - 1])
-                r = np.sqrt(np.nanmean(e ** 2, axis=0))
+                r = np.sqrt(np.nanmean(e**2, axis=0))
                 print(f"      {k:4d}  {r[0]:6.3f} {r[1]:7.3f} {r[2]:8.3f}")
     print(ctrl.summary())
     return 0

@@ -9,6 +9,7 @@ h_std are taken over the whole run (a trace has no disturbance start).
 
     python experiments/ext_real_leader.py [--quick] [--seeds 1 2 3] [--model ...]
 """
+
 from __future__ import annotations
 
 import paperlib as pl
@@ -21,8 +22,15 @@ def main() -> None:
     args = pl.parser(__doc__).parse_args()
     raw, folder, notes = pl.prepare("real_leader", args)
     df = pl.run(EXP, raw, folder, args)
-    report(EXP, df, pl.exp_dir(EXP, args), "Extension — penetration sweep behind the OpenACC leader trace",
-           notes + ["0 %: no CAV, so the controller is 'none'"], "real_leader", t_from=0.0)
+    report(
+        EXP,
+        df,
+        pl.exp_dir(EXP, args),
+        "Extension — penetration sweep behind the OpenACC leader trace",
+        notes + ["0 %: no CAV, so the controller is 'none'"],
+        "real_leader",
+        t_from=0.0,
+    )
 
 
 if __name__ == "__main__":

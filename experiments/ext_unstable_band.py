@@ -8,6 +8,7 @@ Runs ``sumo_scenarios/sweeps/unstable_band.yaml``; writes
 
     python experiments/ext_unstable_band.py [--quick] [--seeds 1 2 3] [--model ...]
 """
+
 from __future__ import annotations
 
 import paperlib as pl
@@ -20,8 +21,14 @@ def main() -> None:
     args = pl.parser(__doc__).parse_args()
     raw, folder, notes = pl.prepare("unstable_band", args)
     df = pl.run(EXP, raw, folder, args)
-    report(EXP, df, pl.exp_dir(EXP, args), "Extension — penetration sweep, head omega = 0.1 rad/s",
-           notes + ["0 %: no CAV, so the controller is 'none'"], "unstable")
+    report(
+        EXP,
+        df,
+        pl.exp_dir(EXP, args),
+        "Extension — penetration sweep, head omega = 0.1 rad/s",
+        notes + ["0 %: no CAV, so the controller is 'none'"],
+        "unstable",
+    )
 
 
 if __name__ == "__main__":

@@ -12,6 +12,7 @@ gone; 30 % is very close to 20 % (saturation).
 
 :func:`report` is shared with the two extensions (unstable band, real leader).
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -22,22 +23,38 @@ import pandas as pd
 import paperlib as pl
 
 EXP = "fig11_penetration"
-COLS = ("v_std", "h_std", "v_std_veh", "h_std_veh", "max_abs_accel", "min_gap", "collisions", "safety_interventions",
-        "solver_failures", "act_mean_ms", "wall_s")
+COLS = (
+    "v_std",
+    "h_std",
+    "v_std_veh",
+    "h_std_veh",
+    "max_abs_accel",
+    "min_gap",
+    "collisions",
+    "safety_interventions",
+    "solver_failures",
+    "act_mean_ms",
+    "wall_s",
+)
 
 
 def metric_rows(agg: pd.DataFrame, key: str, key_name: str, fmt_key=lambda v: v) -> list[dict]:
-    return [{key_name: fmt_key(r[key]),
-             "v_std [m/s]": pl.fmt(r["v_std_mean"], r["v_std_min"], r["v_std_max"], 3),
-             "h_std [m]": pl.fmt(r["h_std_mean"], r["h_std_min"], r["h_std_max"], 3),
-             "per-vehicle v / h std [m/s, m]": f"{r['v_std_veh_mean']:.3f} / {r['h_std_veh_mean']:.3f}",
-             "max abs a [m/s²]": pl.fmt(r["max_abs_accel_mean"], r["max_abs_accel_min"], r["max_abs_accel_max"], 2),
-             "min gap [m]": pl.fmt(r["min_gap_mean"], r["min_gap_min"], r["min_gap_max"], 1),
-             "collisions": f"{r['collisions_max']:.0f}",
-             "safety interventions": f"{r['safety_interventions_mean']:.0f}",
-             "solver failures": f"{r['solver_failures_mean']:.0f}",
-             "controller ms/step": f"{r['act_mean_ms_mean']:.2f}",
-             "n": int(r["n_runs"])} for _, r in agg.iterrows()]
+    return [
+        {
+            key_name: fmt_key(r[key]),
+            "v_std [m/s]": pl.fmt(r["v_std_mean"], r["v_std_min"], r["v_std_max"], 3),
+            "h_std [m]": pl.fmt(r["h_std_mean"], r["h_std_min"], r["h_std_max"], 3),
+            "per-vehicle v / h std [m/s, m]": f"{r['v_std_veh_mean']:.3f} / {r['h_std_veh_mean']:.3f}",
+            "max abs a [m/s²]": pl.fmt(r["max_abs_accel_mean"], r["max_abs_accel_min"], r["max_abs_accel_max"], 2),
+            "min gap [m]": pl.fmt(r["min_gap_mean"], r["min_gap_min"], r["min_gap_max"], 1),
+            "collisions": f"{r['collisions_max']:.0f}",
+            "safety interventions": f"{r['safety_interventions_mean']:.0f}",
+            "solver failures": f"{r['solver_failures_mean']:.0f}",
+            "controller ms/step": f"{r['act_mean_ms_mean']:.2f}",
+            "n": int(r["n_runs"]),
+        }
+        for _, r in agg.iterrows()
+    ]
 
 
 def per_vehicle_plot(ax: plt.Axes, df: pd.DataFrame, key: str, fmt_key) -> None:
@@ -48,7 +65,7 @@ def per_vehicle_plot(ax: plt.Axes, df: pd.DataFrame, key: str, fmt_key) -> None:
         if not len(arr):
             continue
         x = np.arange(arr.shape[1])
-        line, = ax.plot(x, arr.mean(0), label=fmt_key(value))
+        (line,) = ax.plot(x, arr.mean(0), label=fmt_key(value))
         ax.fill_between(x, arr.min(0), arr.max(0), color=line.get_color(), alpha=0.2)
     ax.set_xlabel("vehicle index (0 = head)")
     ax.set_ylabel("speed std [m/s]")
@@ -56,8 +73,9 @@ def per_vehicle_plot(ax: plt.Axes, df: pd.DataFrame, key: str, fmt_key) -> None:
     ax.legend(fontsize=8)
 
 
-def report(exp: str, df: pd.DataFrame, d: Path, title: str, notes: list[str], fig_prefix: str,
-           t_from: float = 4.8) -> pd.DataFrame:
+def report(
+    exp: str, df: pd.DataFrame, d: Path, title: str, notes: list[str], fig_prefix: str, t_from: float = 4.8
+) -> pd.DataFrame:
     """Table, time-space panels, metrics-vs-penetration and per-vehicle plots of a
     penetration sweep (column ``vehicles.penetration``)."""
     key = "vehicles.penetration"
@@ -88,8 +106,14 @@ def main() -> None:
     args = pl.parser(__doc__).parse_args()
     raw, folder, notes = pl.prepare("penetration", args)
     df = pl.run(EXP, raw, folder, args)
-    report(EXP, df, pl.exp_dir(EXP, args), "Fig. 11 — AdapKoopPC vs CAV penetration (50 vehicles)",
-           notes + ["0 %: no CAV, so the controller is 'none'"], "fig11")
+    report(
+        EXP,
+        df,
+        pl.exp_dir(EXP, args),
+        "Fig. 11 — AdapKoopPC vs CAV penetration (50 vehicles)",
+        notes + ["0 %: no CAV, so the controller is 'none'"],
+        "fig11",
+    )
 
 
 if __name__ == "__main__":

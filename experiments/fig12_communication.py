@@ -12,6 +12,7 @@ only still damps the wave clearly (vs 0 %), slightly worse than full communicati
 
     python experiments/fig12_communication.py [--quick] [--seeds 1 2 3] [--model ...]
 """
+
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
@@ -30,11 +31,21 @@ def main() -> None:
     df = pl.with_per_vehicle_std(df, 4.8)
     agg = pl.spread(df, ["label", KEY], COLS).sort_values(["label", KEY])
     agg["case"] = agg["label"] + " @ " + (100 * agg[KEY]).round().astype(int).astype(str) + " %"
-    pl.write_tables(d, agg, metric_rows(agg, "case", "communication @ penetration"),
-                    "Fig. 12 — full vs follower-only communication (50 vehicles)", notes, df)
+    pl.write_tables(
+        d,
+        agg,
+        metric_rows(agg, "case", "communication @ penetration"),
+        "Fig. 12 — full vs follower-only communication (50 vehicles)",
+        notes,
+        df,
+    )
     pens = sorted(df[KEY].unique())
-    runs = [(f"{mode}, {100 * p:.0f} % CAVs", run) for mode in ("full", "follower_only") for p in pens
-            if (run := pl.first_seed_run(df, label=mode, **{KEY: p}))]
+    runs = [
+        (f"{mode}, {100 * p:.0f} % CAVs", run)
+        for mode in ("full", "follower_only")
+        for p in pens
+        if (run := pl.first_seed_run(df, label=mode, **{KEY: p}))
+    ]
     pl.time_space_panels(runs, d / "fig12_time_space.png", "Fig. 12: communication range (seed 1)", ncols=len(pens))
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
     for mode, g in agg.groupby("label", sort=False):

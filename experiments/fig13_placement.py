@@ -9,6 +9,7 @@ worse; uniform is better than middle and rear.
 
     python experiments/fig13_placement.py [--quick] [--seeds 1 2 3] [--model ...]
 """
+
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
@@ -27,8 +28,14 @@ def main() -> None:
     d = pl.exp_dir(EXP, args)
     df = pl.with_per_vehicle_std(df, 4.8)
     agg = pl.spread(df, [KEY], COLS)
-    pl.write_tables(d, agg, metric_rows(agg, KEY, "placement"), "Fig. 13 — CAV placement at 10 % (50 vehicles)",
-                    notes + ["front/middle/rear/uniform fix the CAV slots; the seed changes the truck positions"], df)
+    pl.write_tables(
+        d,
+        agg,
+        metric_rows(agg, KEY, "placement"),
+        "Fig. 13 — CAV placement at 10 % (50 vehicles)",
+        notes + ["front/middle/rear/uniform fix the CAV slots; the seed changes the truck positions"],
+        df,
+    )
     runs = [(f"{p}", run) for p in dict.fromkeys(df[KEY]) if (run := pl.first_seed_run(df, **{KEY: p}))]
     pl.time_space_panels(runs, d / "fig13_time_space.png", "Fig. 13: CAV placement, 10 % (seed 1)")
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))

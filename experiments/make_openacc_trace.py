@@ -16,6 +16,7 @@ written into the CSV's header comment; it is about +0.1 m/s). No scaling, no fil
 
     python experiments/make_openacc_trace.py [--t0 975] [--duration 190]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -26,8 +27,11 @@ import numpy as np
 import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
-SOURCE = (Path(os.environ.get("KOOPSUMO_REALDATA", Path(__file__).resolve().parents[2] / "shared" / "realdata"))
-          / "openacc_astazero_human" / "openacc_astazero_human.csv")
+SOURCE = (
+    Path(os.environ.get("KOOPSUMO_REALDATA", Path(__file__).resolve().parents[2] / "shared" / "realdata"))
+    / "openacc_astazero_human"
+    / "openacc_astazero_human.csv"
+)
 OUT = ROOT / "sumo_scenarios" / "traces" / "openacc_platoon3_leader.csv"
 
 
@@ -53,9 +57,11 @@ def main() -> None:
     args.out.parent.mkdir(parents=True, exist_ok=True)
     with open(args.out, "w") as f:
         df.to_csv(f, index=False)
-    print(f"{args.out}: {len(df)} rows, {df['t'].iloc[-1]:.1f} s, "
-          f"speed {df['speed'].min():.2f}..{df['speed'].max():.2f} m/s, "
-          f"offset {offset:+.4f} m/s (OpenACC az_platoon3 leader, t0 = {args.t0} s)")
+    print(
+        f"{args.out}: {len(df)} rows, {df['t'].iloc[-1]:.1f} s, "
+        f"speed {df['speed'].min():.2f}..{df['speed'].max():.2f} m/s, "
+        f"offset {offset:+.4f} m/s (OpenACC az_platoon3 leader, t0 = {args.t0} s)"
+    )
 
 
 if __name__ == "__main__":

@@ -10,6 +10,7 @@ writes into ``DIR`` (default results/merge_systems): one run folder per controll
 with systems.png, metrics.json, ...), ``compare.csv`` (one row per controller) and
 ``systems_compare.png`` (local systems over time, all controllers).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -20,10 +21,30 @@ import pandas as pd
 import yaml
 from own_loop_example import build_network  # same folder
 
-KEYS = ("v_std", "h_std", "v_std_mean_per_vehicle", "accel_std", "max_abs_accel", "min_gap", "min_ttc",
-        "mean_speed", "collisions", "emergency_brakes", "safety_interventions", "solver_failures",
-        "controller_errors", "systems_formed", "systems_dissolved", "n_systems_mean", "n_systems_max",
-        "cav_takeovers", "cav_releases", "departed", "arrived", "wall_s")
+KEYS = (
+    "v_std",
+    "h_std",
+    "v_std_mean_per_vehicle",
+    "accel_std",
+    "max_abs_accel",
+    "min_gap",
+    "min_ttc",
+    "mean_speed",
+    "collisions",
+    "emergency_brakes",
+    "safety_interventions",
+    "solver_failures",
+    "controller_errors",
+    "systems_formed",
+    "systems_dissolved",
+    "n_systems_mean",
+    "n_systems_max",
+    "cav_takeovers",
+    "cav_releases",
+    "departed",
+    "arrived",
+    "wall_s",
+)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -44,16 +65,31 @@ def main(argv: list[str] | None = None) -> int:
     for ctrl in args.controllers:
         params = {"model": str(Path(args.model).resolve())} if (args.model and ctrl == "adapkooppc") else {}
         yml = out / "network" / f"{ctrl}.yaml"
-        yml.write_text(yaml.safe_dump({
-            "name": f"merge_{ctrl}", "seed": 1, "duration": args.duration,
-            "controller": {"type": ctrl, "params": params},
-            "sumo": {"config": net.name, "cav": {"vtype": "cav"}, "communication_range": 150,
-                     "warmup": args.warmup}}))
+        yml.write_text(
+            yaml.safe_dump(
+                {
+                    "name": f"merge_{ctrl}",
+                    "seed": 1,
+                    "duration": args.duration,
+                    "controller": {"type": ctrl, "params": params},
+                    "sumo": {
+                        "config": net.name,
+                        "cav": {"vtype": "cav"},
+                        "communication_range": 150,
+                        "warmup": args.warmup,
+                    },
+                }
+            )
+        )
         m = run_scenario(load_scenario(yml), out / ctrl, progress=False)
         rows.append({"controller": ctrl, **{k: m.get(k) for k in KEYS}})
         systems[ctrl] = pd.read_csv(out / ctrl / "systems.csv")
-        print(f"{ctrl}: " + ", ".join(f"{k} {rows[-1][k]:.3g}" if isinstance(rows[-1][k], float)
-                                      else f"{k} {rows[-1][k]}" for k in KEYS))
+        print(
+            f"{ctrl}: "
+            + ", ".join(
+                f"{k} {rows[-1][k]:.3g}" if isinstance(rows[-1][k], float) else f"{k} {rows[-1][k]}" for k in KEYS
+            )
+        )
     pd.DataFrame(rows).to_csv(out / "compare.csv", index=False, float_format="%.6g")
     _compare_plot(systems, out / "systems_compare.png")
     print(f"outputs: {out}")

@@ -17,6 +17,7 @@ collision or a controller error (the safety filter's fallback then drove the CAV
 ``--controller adapkooppc`` needs ``--model`` (a trained_models/<name>
 folder; trained_models/_dev_random is an untrained development model).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -49,7 +50,9 @@ CONNECTIONS = """<connections>
   <connection from="merge" to="main_out" fromLane="2" toLane="1"/>
 </connections>
 """
-IDM_CAR = 'carFollowModel="IDM" accel="1.13" decel="4" minGap="8.16" tau="1.13" maxSpeed="35.96" delta="4" length="4.24"'
+IDM_CAR = (
+    'carFollowModel="IDM" accel="1.13" decel="4" minGap="8.16" tau="1.13" maxSpeed="35.96" delta="4" length="4.24"'
+)
 IDM_TRUCK = 'carFollowModel="IDM" accel="1.5" decel="4" minGap="9.66" tau="1.72" maxSpeed="25" delta="4" length="11.82"'
 ROUTES = f"""<routes>
   <vType id="car" vClass="passenger" {IDM_CAR} speedDev="0.05"/>
@@ -69,18 +72,34 @@ ROUTES = f"""<routes>
 def build_network(folder: Path) -> Path:
     """Write the merge network and routes into ``folder``; return the .sumocfg path."""
     folder.mkdir(parents=True, exist_ok=True)
-    for name, text in (("m.nod.xml", NODES), ("m.edg.xml", EDGES), ("m.con.xml", CONNECTIONS),
-                       ("m.rou.xml", ROUTES)):
+    for name, text in (("m.nod.xml", NODES), ("m.edg.xml", EDGES), ("m.con.xml", CONNECTIONS), ("m.rou.xml", ROUTES)):
         (folder / name).write_text(text)
-    res = subprocess.run([sumolib.checkBinary("netconvert"), "--node-files", str(folder / "m.nod.xml"),
-                          "--edge-files", str(folder / "m.edg.xml"), "--connection-files",
-                          str(folder / "m.con.xml"), "--output-file", str(folder / "m.net.xml"),
-                          "--no-turnarounds", "true", "--no-warnings", "true"], capture_output=True, text=True)
+    res = subprocess.run(
+        [
+            sumolib.checkBinary("netconvert"),
+            "--node-files",
+            str(folder / "m.nod.xml"),
+            "--edge-files",
+            str(folder / "m.edg.xml"),
+            "--connection-files",
+            str(folder / "m.con.xml"),
+            "--output-file",
+            str(folder / "m.net.xml"),
+            "--no-turnarounds",
+            "true",
+            "--no-warnings",
+            "true",
+        ],
+        capture_output=True,
+        text=True,
+    )
     if res.returncode != 0:
         raise SystemExit(f"netconvert failed: {res.stderr.strip()}")
     cfg = folder / "m.sumocfg"
-    cfg.write_text('<configuration>\n  <input>\n    <net-file value="m.net.xml"/>\n'
-                   '    <route-files value="m.rou.xml"/>\n  </input>\n</configuration>\n')
+    cfg.write_text(
+        '<configuration>\n  <input>\n    <net-file value="m.net.xml"/>\n'
+        '    <route-files value="m.rou.xml"/>\n  </input>\n</configuration>\n'
+    )
     return cfg
 
 
@@ -100,12 +119,33 @@ def main(argv: list[str] | None = None) -> int:
     folder = Path(args.out) if args.out else Path(tempfile.mkdtemp(prefix="own_loop_"))
     cfg = build_network(folder)
     dt = 0.12  # the model's step: SUMO must run at it
-    traci.start([sumolib.checkBinary("sumo"), "-c", str(cfg), "--step-length", str(dt), "--seed", "1",
-                 "--no-step-log", "true", "--no-warnings", "true", "--collision.mingap-factor", "0",
-                 "--default.action-step-length", str(dt)])
-    kc = KoopsumoController({"dt": dt, "controller": {"type": args.controller},
-                             "sumo": {"cav": {"vtype": "cav"}, "communication_range": args.range}},
-                            model=args.model)
+    traci.start(
+        [
+            sumolib.checkBinary("sumo"),
+            "-c",
+            str(cfg),
+            "--step-length",
+            str(dt),
+            "--seed",
+            "1",
+            "--no-step-log",
+            "true",
+            "--no-warnings",
+            "true",
+            "--collision.mingap-factor",
+            "0",
+            "--default.action-step-length",
+            str(dt),
+        ]
+    )
+    kc = KoopsumoController(
+        {
+            "dt": dt,
+            "controller": {"type": args.controller},
+            "sumo": {"cav": {"vtype": "cav"}, "communication_range": args.range},
+        },
+        model=args.model,
+    )
     n_systems, collisions = [], 0
     try:
         for k in range(int(args.duration / dt)):
@@ -117,21 +157,43 @@ def main(argv: list[str] | None = None) -> int:
             n_systems.append(len(systems))
             if k % int(10 / dt) == 0:
                 sizes = [len(s.obs.ids) for s in systems]
-                print(f"t = {traci.simulation.getTime():6.1f} s: {len(systems)} local systems "
-                      f"(vehicles incl. head: {sizes}), {len(kc.controlled)} CAVs controlled")
+                print(
+                    f"t = {traci.simulation.getTime():6.1f} s: {len(systems)} local systems "
+                    f"(vehicles incl. head: {sizes}), {len(kc.controlled)} CAVs controlled"
+                )
         kc.release_all(traci)
         modes = {traci.vehicle.getSpeedMode(v) for v in traci.vehicle.getIDList()}
     finally:
         traci.close()
-    summary = {**kc.summary(), "collisions": collisions, "n_systems_max": max(n_systems),
-               "speed_modes_after_release": sorted(modes), "warnings": kc.warnings()}
+    summary = {
+        **kc.summary(),
+        "collisions": collisions,
+        "n_systems_max": max(n_systems),
+        "speed_modes_after_release": sorted(modes),
+        "warnings": kc.warnings(),
+    }
     (folder / "summary.json").write_text(json.dumps(summary, indent=2))
-    print(json.dumps({k: summary[k] for k in ("systems_formed", "systems_dissolved", "cav_takeovers",
-                                              "cav_releases", "collisions", "n_systems_max")}))
+    print(
+        json.dumps(
+            {
+                k: summary[k]
+                for k in (
+                    "systems_formed",
+                    "systems_dissolved",
+                    "cav_takeovers",
+                    "cav_releases",
+                    "collisions",
+                    "n_systems_max",
+                )
+            }
+        )
+    )
     print(f"summary: {folder / 'summary.json'}")
     if summary["controller_errors"]:
-        print(f"controller errors: {summary['controller_errors']} (first: {summary['controller_first_error']})",
-              file=sys.stderr)
+        print(
+            f"controller errors: {summary['controller_errors']} (first: {summary['controller_first_error']})",
+            file=sys.stderr,
+        )
     return 1 if collisions or summary["controller_errors"] else 0
 
 

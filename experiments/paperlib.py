@@ -13,6 +13,7 @@ Common options: ``--quick`` (30 s simulated, seed 1 only: a smoke test),
 (AdapKoopPC's trained model folder), ``--root``, ``--plot-only`` (redraw from the
 existing sweep table).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -39,13 +40,25 @@ ROOT = Path(__file__).resolve().parents[1]
 SWEEPS = ROOT / "sumo_scenarios" / "sweeps"
 QUICK_DURATION = 30.0
 #: metrics summarised with their spread over seeds
-MAIN_METRICS = ("v_std", "h_std", "max_abs_accel", "min_gap", "collisions", "safety_interventions",
-                "solver_failures", "ctrl_total_mean_ms", "ctrl_total_median_ms", "ctrl_total_p99_ms", "wall_s")
+MAIN_METRICS = (
+    "v_std",
+    "h_std",
+    "max_abs_accel",
+    "min_gap",
+    "collisions",
+    "safety_interventions",
+    "solver_failures",
+    "ctrl_total_mean_ms",
+    "ctrl_total_median_ms",
+    "ctrl_total_p99_ms",
+    "wall_s",
+)
 
 
 def parser(doc: str) -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(description=doc.splitlines()[0], epilog=doc,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = argparse.ArgumentParser(
+        description=doc.splitlines()[0], epilog=doc, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     p.add_argument("--quick", action="store_true", help=f"smoke test: {QUICK_DURATION:g} s simulated, seed 1 only")
     p.add_argument("--seeds", type=int, nargs="+", help="seeds (default: the sweep YAML's; --quick: 1)")
     p.add_argument("--duration", type=float, help="simulated time per run [s] (default 180; --quick 30)")
@@ -53,14 +66,26 @@ def parser(doc: str) -> argparse.ArgumentParser:
     p.add_argument("--engine", choices=["local", "dask"], default="local")
     p.add_argument("--scheduler", help="Dask scheduler address (with --engine dask)")
     p.add_argument("--model", help="AdapKoopPC model folder (default: the controller's, trained_models/adapkoopnet)")
-    p.add_argument("--controller", default="adapkooppc",
-                   help="controller to run where the paper runs AdapKoopPC (e.g. lti_mpc for a baseline at scale)")
-    p.add_argument("--controllers", nargs="+", help="keep only the cases of these controllers (default: all registered)")
-    p.add_argument("--root", type=Path, default=ROOT / "results" / "experiments",
-                   help="results root: <root>/<experiment>/ and the shared run cache <root>/runs")
+    p.add_argument(
+        "--controller",
+        default="adapkooppc",
+        help="controller to run where the paper runs AdapKoopPC (e.g. lti_mpc for a baseline at scale)",
+    )
+    p.add_argument(
+        "--controllers", nargs="+", help="keep only the cases of these controllers (default: all registered)"
+    )
+    p.add_argument(
+        "--root",
+        type=Path,
+        default=ROOT / "results" / "experiments",
+        help="results root: <root>/<experiment>/ and the shared run cache <root>/runs",
+    )
     p.add_argument("--plot-only", action="store_true", help="only redraw figures/tables from the sweep table")
-    p.add_argument("--rerun", action="store_true",
-                   help="run every point again, even if cached (e.g. to time all controllers under one load)")
+    p.add_argument(
+        "--rerun",
+        action="store_true",
+        help="run every point again, even if cached (e.g. to time all controllers under one load)",
+    )
     return p
 
 
@@ -70,8 +95,12 @@ def available_controllers() -> set[str]:
     return set(available())
 
 
-def prepare(name: str, args: argparse.Namespace, extra_set: dict[str, Any] | None = None,
-            grid: dict[str, list[Any]] | None = None) -> tuple[dict[str, Any], Path, list[str]]:
+def prepare(
+    name: str,
+    args: argparse.Namespace,
+    extra_set: dict[str, Any] | None = None,
+    grid: dict[str, list[Any]] | None = None,
+) -> tuple[dict[str, Any], Path, list[str]]:
     """The sweep mapping of ``sumo_scenarios/sweeps/<name>.yaml`` adjusted by the options.
 
     Cases whose controller is not registered are dropped (named in the returned notes).
@@ -95,8 +124,10 @@ def prepare(name: str, args: argparse.Namespace, extra_set: dict[str, Any] | Non
     for case in raw.get("cases") or []:
         ctype = case.get("controller.type", fixed.get("controller.type", "none"))
         if ctype not in have:
-            notes.append(f"controller {ctype!r} is not available in this checkout (registered: "
-                         f"{', '.join(sorted(have))}); its runs were skipped")
+            notes.append(
+                f"controller {ctype!r} is not available in this checkout (registered: "
+                f"{', '.join(sorted(have))}); its runs were skipped"
+            )
             continue
         if args.controllers and ctype not in args.controllers:
             notes.append(f"controller {ctype!r} left out (--controllers {' '.join(args.controllers)})")
@@ -126,12 +157,21 @@ def run(exp: str, raw: dict[str, Any], folder: Path, args: argparse.Namespace) -
     out = Path(args.root) / exp / "sweep"
     if args.plot_only:
         return pd.read_csv(out / "results.csv")
-    sweep = expand_sweep(copy.deepcopy(raw), folder, out=str(out), runs_dir=str(Path(args.root) / "runs"),
-                         workers=args.workers, engine=args.engine, scheduler=args.scheduler)
+    sweep = expand_sweep(
+        copy.deepcopy(raw),
+        folder,
+        out=str(out),
+        runs_dir=str(Path(args.root) / "runs"),
+        workers=args.workers,
+        engine=args.engine,
+        scheduler=args.scheduler,
+    )
     t0 = time.perf_counter()
     df = run_sweep(sweep, rerun=args.rerun)
-    print(f"{exp}: {len(df)} runs in {time.perf_counter() - t0:.0f} s "
-          f"({(df['status'] == 'failed').sum()} failed, {(df['status'] == 'cached').sum()} cached)")
+    print(
+        f"{exp}: {len(df)} runs in {time.perf_counter() - t0:.0f} s "
+        f"({(df['status'] == 'failed').sum()} failed, {(df['status'] == 'cached').sum()} cached)"
+    )
     return df
 
 
@@ -148,7 +188,9 @@ def spread(df: pd.DataFrame, by: list[str], metrics: Iterable[str] = MAIN_METRIC
     agg = ok.groupby(by, sort=False)[cols].agg(["mean", "std", "min", "max"])
     agg.columns = [f"{m}_{s}" for m, s in agg.columns]
     agg["n_runs"] = ok.groupby(by, sort=False).size()
-    agg["n_failed"] = df[df["status"] == "failed"].groupby(by, sort=False).size().reindex(agg.index).fillna(0).astype(int)
+    agg["n_failed"] = (
+        df[df["status"] == "failed"].groupby(by, sort=False).size().reindex(agg.index).fillna(0).astype(int)
+    )
     return agg.reset_index()
 
 
@@ -161,8 +203,9 @@ def fmt(mean: float, lo: float, hi: float, digits: int = 2) -> str:
     return f"{mean:.{digits}f} [{lo:.{digits}f}, {hi:.{digits}f}]"
 
 
-def write_tables(d: Path, table: pd.DataFrame, md_rows: list[dict[str, Any]], title: str,
-                 notes: list[str], df: pd.DataFrame) -> None:
+def write_tables(
+    d: Path, table: pd.DataFrame, md_rows: list[dict[str, Any]], title: str, notes: list[str], df: pd.DataFrame
+) -> None:
     """``table.csv`` (full spread columns) and ``table.md`` (readable, with the command)."""
     table.to_csv(d / "table.csv", index=False)
     lines = [f"# {title}", "", f"Command: `{command_line()}`", ""]
@@ -186,8 +229,11 @@ def command_line() -> str:
 
 def trajectories(run_dir: str | Path) -> pd.DataFrame:
     p = Path(run_dir)
-    return pd.read_parquet(p / "trajectories.parquet") if (p / "trajectories.parquet").is_file() \
+    return (
+        pd.read_parquet(p / "trajectories.parquet")
+        if (p / "trajectories.parquet").is_file()
         else pd.read_csv(p / "trajectories.csv")
+    )
 
 
 def time_space(ax: plt.Axes, traj: pd.DataFrame, vmin: float, vmax: float, title: str) -> LineCollection:
@@ -218,12 +264,13 @@ def time_space_panels(runs: list[tuple[str, str]], path: Path, suptitle: str, nc
     vmax = max(float(tr["speed"].max()) for _, tr in trajs)
     ncols = ncols or len(trajs)
     nrows = int(np.ceil(len(trajs) / ncols))
-    fig, axes = plt.subplots(nrows, ncols, figsize=(4.2 * ncols, 3.6 * nrows), squeeze=False, sharey=True,
-                             layout="constrained")
+    fig, axes = plt.subplots(
+        nrows, ncols, figsize=(4.2 * ncols, 3.6 * nrows), squeeze=False, sharey=True, layout="constrained"
+    )
     lc = None
     for ax, (title, tr) in zip(axes.flat, trajs, strict=False):
         lc = time_space(ax, tr, vmin, vmax, title)
-    for ax in list(axes.flat)[len(trajs):]:
+    for ax in list(axes.flat)[len(trajs) :]:
         ax.axis("off")
     for ax in axes[:, 0]:
         ax.set_ylabel("position [m]")
@@ -235,7 +282,11 @@ def time_space_panels(runs: list[tuple[str, str]], path: Path, suptitle: str, nc
 
 def errorbar_plot(ax: plt.Axes, x: np.ndarray, agg: pd.DataFrame, metric: str, label: str, **kw: Any) -> None:
     """Mean with min-max error bars of ``metric`` from a :func:`spread` table."""
-    m, lo, hi = agg[f"{metric}_mean"].to_numpy(float), agg[f"{metric}_min"].to_numpy(float), agg[f"{metric}_max"].to_numpy(float)
+    m, lo, hi = (
+        agg[f"{metric}_mean"].to_numpy(float),
+        agg[f"{metric}_min"].to_numpy(float),
+        agg[f"{metric}_max"].to_numpy(float),
+    )
     ax.errorbar(x, m, yerr=[m - lo, hi - m], capsize=3, marker="o", label=label, **kw)
 
 

@@ -18,6 +18,7 @@ stalls, solver failures [% of steps], fuel [% vs none], collisions.
     python experiments/regimes.py                  # full suite (hours; --sizes/--heads/... to cut)
     python experiments/regimes.py --table-only     # rebuild the table from finished runs
 """
+
 from __future__ import annotations
 
 import argparse
@@ -96,8 +97,13 @@ def vehicles_spec(size: int, drivers: str, seed: int) -> dict[str, Any]:
     else:
         from koopsumo.config import resolve_platoon, scenario_from_dict
 
-        sc = scenario_from_dict({"name": "arr", "seed": seed, "vehicles": {
-            "count": size, "truck_share": 0.2, "penetration": 0.2, "placement": "random"}})
+        sc = scenario_from_dict(
+            {
+                "name": "arr",
+                "seed": seed,
+                "vehicles": {"count": size, "truck_share": 0.2, "penetration": 0.2, "placement": "random"},
+            }
+        )
         roles_types = [(rv.role, rv.type) for rv in resolve_platoon(sc)]
     rng = np.random.default_rng(5000 + seed)
     order = []
@@ -121,15 +127,23 @@ def seed_matters(size: int, head: str, drivers: str) -> bool:
     return size != 10 or drivers == "hetero" or head in ("random", "urban")
 
 
-def write_case(root: Path, size: int, head: str, drivers: str, ctl: str, seed: int, duration: float,
-               params: dict[str, Any]) -> Path:
+def write_case(
+    root: Path, size: int, head: str, drivers: str, ctl: str, seed: int, duration: float, params: dict[str, Any]
+) -> Path:
     folder = root / "cases" / case_name(size, head, drivers, ctl, seed)
     folder.mkdir(parents=True, exist_ok=True)
     head_d, v_init = head_spec(head, seed, folder, duration)
-    sc = {"name": folder.name, "seed": seed, "dt": 0.12, "duration": duration, "initial_speed": v_init,
-          "vehicles": vehicles_spec(size, drivers, seed), "head": head_d,
-          "controller": {"type": ctl, "params": dict(params.get(ctl, {}))},
-          "outputs": {"fcd": False, "parquet": False, "plots": False}}
+    sc = {
+        "name": folder.name,
+        "seed": seed,
+        "dt": 0.12,
+        "duration": duration,
+        "initial_speed": v_init,
+        "vehicles": vehicles_spec(size, drivers, seed),
+        "head": head_d,
+        "controller": {"type": ctl, "params": dict(params.get(ctl, {}))},
+        "outputs": {"fcd": False, "parquet": False, "plots": False},
+    }
     path = folder / "scenario.yaml"
     path.write_text(yaml.safe_dump(sc, sort_keys=False))
     return path
@@ -139,8 +153,12 @@ def run_case(path: Path, out: Path, timeout: float) -> str:
     if (out / "metrics.json").is_file():
         return "cached"
     t0 = time.time()
-    res = subprocess.run([sys.executable, "-m", "koopsumo.run", str(path), "--out", str(out), "--quiet"],
-                         capture_output=True, text=True, timeout=timeout)
+    res = subprocess.run(
+        [sys.executable, "-m", "koopsumo.run", str(path), "--out", str(out), "--quiet"],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
     tail = (res.stderr.strip().splitlines() or [""])[-1]
     return f"rc {res.returncode} in {time.time() - t0:.0f} s {tail[:160]}"
 
@@ -159,12 +177,29 @@ def collect(root: Path) -> pd.DataFrame:
         size, head, drivers, ctl_seed = mj.parent.name.split("_", 3)
         ctl, seed = ctl_seed.rsplit("_s", 1)
         dec_cav, dec_head = cav_extremes(mj.parent)
-        rows.append({"size": int(size[1:]), "head": head, "drivers": drivers, "controller": ctl, "seed": int(seed),
-                     "v_std": m["v_std"], "h_std": m["h_std"], "fuel_l": m.get("fuel_l"), "min_ttc": m.get("min_ttc"),
-                     "collisions": m.get("collisions", 0), "cav_decel_min": dec_cav, "head_decel_min": dec_head,
-                     "stalls": m.get("stalls", 0), "solver_fail_pct": 100.0 * m.get("solver_failures", 0) / max(m.get("steps", 1), 1),
-                     **{k: m.get(f"safety_{k}", 0) for k in ("standstill_clip", "gap_cap", "braking_cap", "emergency", "accel_cap")},
-                     "partial": m.get("partial", False)})
+        rows.append(
+            {
+                "size": int(size[1:]),
+                "head": head,
+                "drivers": drivers,
+                "controller": ctl,
+                "seed": int(seed),
+                "v_std": m["v_std"],
+                "h_std": m["h_std"],
+                "fuel_l": m.get("fuel_l"),
+                "min_ttc": m.get("min_ttc"),
+                "collisions": m.get("collisions", 0),
+                "cav_decel_min": dec_cav,
+                "head_decel_min": dec_head,
+                "stalls": m.get("stalls", 0),
+                "solver_fail_pct": 100.0 * m.get("solver_failures", 0) / max(m.get("steps", 1), 1),
+                **{
+                    k: m.get(f"safety_{k}", 0)
+                    for k in ("standstill_clip", "gap_cap", "braking_cap", "emergency", "accel_cap")
+                },
+                "partial": m.get("partial", False),
+            }
+        )
     return pd.DataFrame(rows)
 
 
@@ -175,22 +210,58 @@ def table(df: pd.DataFrame) -> pd.DataFrame:
     for q in ("v_std", "h_std", "fuel_l"):
         d[f"d_{q}"] = 100.0 * (d[q] / d[f"{q}_none"] - 1.0)
     g = d.groupby(["size", "head", "drivers", "controller"], sort=False)
-    out = g.agg(n=("seed", "count"), dv=("d_v_std", "mean"), dv_min=("d_v_std", "min"), dv_max=("d_v_std", "max"),
-                dh=("d_h_std", "mean"), dh_min=("d_h_std", "min"), dh_max=("d_h_std", "max"),
-                dfuel=("d_fuel_l", "mean"), cav_decel=("cav_decel_min", "min"), head_decel=("head_decel_min", "min"),
-                min_ttc=("min_ttc", "min"), clip=("standstill_clip", "sum"), gap_cap=("gap_cap", "sum"),
-                brake_cap=("braking_cap", "sum"), accel_cap=("accel_cap", "sum"), emerg=("emergency", "sum"),
-                stalls=("stalls", "sum"), fail_pct=("solver_fail_pct", "max"), coll=("collisions", "sum"),
-                partial=("partial", "sum")).reset_index()
+    out = g.agg(
+        n=("seed", "count"),
+        dv=("d_v_std", "mean"),
+        dv_min=("d_v_std", "min"),
+        dv_max=("d_v_std", "max"),
+        dh=("d_h_std", "mean"),
+        dh_min=("d_h_std", "min"),
+        dh_max=("d_h_std", "max"),
+        dfuel=("d_fuel_l", "mean"),
+        cav_decel=("cav_decel_min", "min"),
+        head_decel=("head_decel_min", "min"),
+        min_ttc=("min_ttc", "min"),
+        clip=("standstill_clip", "sum"),
+        gap_cap=("gap_cap", "sum"),
+        brake_cap=("braking_cap", "sum"),
+        accel_cap=("accel_cap", "sum"),
+        emerg=("emergency", "sum"),
+        stalls=("stalls", "sum"),
+        fail_pct=("solver_fail_pct", "max"),
+        coll=("collisions", "sum"),
+        partial=("partial", "sum"),
+    ).reset_index()
     order = {"head": list(HEADS), "drivers": list(DRIVERS), "controller": list(CONTROLLERS)}
-    out = out.sort_values(["size", "head", "drivers", "controller"],
-                          key=lambda c: c.map({v: i for i, v in enumerate(order[c.name])}) if c.name in order else c)
+    out = out.sort_values(
+        ["size", "head", "drivers", "controller"],
+        key=lambda c: c.map({v: i for i, v in enumerate(order[c.name])}) if c.name in order else c,
+    )
     return out.reset_index(drop=True)
 
 
 def markdown(t: pd.DataFrame) -> str:
-    cols = ["size", "head", "drivers", "controller", "n", "dv", "dh", "dfuel", "cav_decel", "head_decel", "min_ttc",
-            "clip", "gap_cap", "brake_cap", "accel_cap", "emerg", "stalls", "fail_pct", "coll"]
+    cols = [
+        "size",
+        "head",
+        "drivers",
+        "controller",
+        "n",
+        "dv",
+        "dh",
+        "dfuel",
+        "cav_decel",
+        "head_decel",
+        "min_ttc",
+        "clip",
+        "gap_cap",
+        "brake_cap",
+        "accel_cap",
+        "emerg",
+        "stalls",
+        "fail_pct",
+        "coll",
+    ]
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for _, r in t.iterrows():
         cells = []
@@ -222,10 +293,14 @@ def cases(a: argparse.Namespace) -> list[tuple[int, str, str, str, int]]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0], epilog=__doc__,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--quick", action="store_true",
-                   help="10 vehicles, heads paper/brake/urban, homogeneous, seed 1, 40 s; deep_lcc on the brake only")
+    p = argparse.ArgumentParser(
+        description=__doc__.splitlines()[0], epilog=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    p.add_argument(
+        "--quick",
+        action="store_true",
+        help="10 vehicles, heads paper/brake/urban, homogeneous, seed 1, 40 s; deep_lcc on the brake only",
+    )
     p.add_argument("--sizes", type=int, nargs="+", default=[10, 50])
     p.add_argument("--heads", nargs="+", default=list(HEADS), choices=HEADS)
     p.add_argument("--drivers", nargs="+", default=list(DRIVERS), choices=DRIVERS)
@@ -234,7 +309,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--duration", type=float, default=180.0)
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--timeout", type=float, default=3600.0, help="per run [s]")
-    p.add_argument("--params", type=json.loads, default={}, help='JSON {controller: {param: value}}')
+    p.add_argument("--params", type=json.loads, default={}, help="JSON {controller: {param: value}}")
     p.add_argument("--root", type=Path, default=ROOT / "results" / "regimes")
     p.add_argument("--table-only", action="store_true")
     a = p.parse_args(argv)

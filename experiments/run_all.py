@@ -16,6 +16,7 @@ call left). The list, with the paper result each one reproduces:
 - ``ext_unstable_band``  beyond the paper: penetration sweep, head omega = 0.1 rad/s
 - ``ext_real_leader``    beyond the paper: penetration sweep behind the OpenACC leader trace
 """
+
 from __future__ import annotations
 
 import argparse
@@ -25,14 +26,22 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-EXPERIMENTS = ["table4_timing", "fig09_10_small", "fig11_penetration", "fig12_communication",
-               "fig13_placement", "table5_deployment", "ext_unstable_band", "ext_real_leader"]
+EXPERIMENTS = [
+    "table4_timing",
+    "fig09_10_small",
+    "fig11_penetration",
+    "fig12_communication",
+    "fig13_placement",
+    "table5_deployment",
+    "ext_unstable_band",
+    "ext_real_leader",
+]
 
 
 def main() -> int:
     argv = sys.argv[1:]
-    extra = argv[argv.index("--") + 1:] if "--" in argv else []
-    argv = argv[:argv.index("--")] if "--" in argv else argv
+    extra = argv[argv.index("--") + 1 :] if "--" in argv else []
+    argv = argv[: argv.index("--")] if "--" in argv else argv
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="pass --quick to every experiment")
     ap.add_argument("--only", nargs="+", choices=EXPERIMENTS, help="run only these")

@@ -6,6 +6,7 @@ Writes ``table.md`` / ``table.csv`` (v_std, h_std, max |a|, min gap, controller 
 step median / p99) and one evolution plot per controller (the runner's own plots, as
 in paper Figs. 9-10). The README's comparison table is this script's ``table.md``.
 """
+
 from __future__ import annotations
 
 import os
@@ -46,19 +47,38 @@ def main() -> int:
     for label, ctrl, params in CASES:
         folder = out / label.replace(" ", "_").replace("(", "").replace(")", "").replace(",", "")
         if not (folder / "metrics.json").is_file() or (args.only and label.split(" ")[0] in args.only):
-            cmd = [sys.executable, "-m", "koopsumo.run", str(ROOT / "sumo_scenarios" / "small.yaml"),
-                   "--out", str(folder), "--overwrite", "--quiet", "--set", f"duration={args.duration}",
-                   "--set", f"controller.type={ctrl}"]
+            cmd = [
+                sys.executable,
+                "-m",
+                "koopsumo.run",
+                str(ROOT / "sumo_scenarios" / "small.yaml"),
+                "--out",
+                str(folder),
+                "--overwrite",
+                "--quiet",
+                "--set",
+                f"duration={args.duration}",
+                "--set",
+                f"controller.type={ctrl}",
+            ]
             cmd += [a for k, v in params.items() for a in ("--set", f"controller.params.{k}={v}")]
             print(label, flush=True)
             subprocess.run(cmd, cwd=ROOT, check=True)
         m = json.loads((folder / "metrics.json").read_text())
         ms = m["controller_ms"]["total"]
-        rows.append({"controller": label, "v_std [m/s]": round(m["v_std"], 3), "h_std [m]": round(m["h_std"], 3),
-                     "max |a| [m/s²]": round(m["max_abs_accel"], 3), "min gap [m]": round(m["min_gap"], 2),
-                     "collisions": m["collisions"], "solver failures": m.get("solver_failures", 0),
-                     "median / p99 ms per step": f"{ms['median']:.2f} / {ms['p99']:.2f}",
-                     "paper ms (Table 4)": PAPER_MS.get(ctrl, "—")})
+        rows.append(
+            {
+                "controller": label,
+                "v_std [m/s]": round(m["v_std"], 3),
+                "h_std [m]": round(m["h_std"], 3),
+                "max |a| [m/s²]": round(m["max_abs_accel"], 3),
+                "min gap [m]": round(m["min_gap"], 2),
+                "collisions": m["collisions"],
+                "solver failures": m.get("solver_failures", 0),
+                "median / p99 ms per step": f"{ms['median']:.2f} / {ms['p99']:.2f}",
+                "paper ms (Table 4)": PAPER_MS.get(ctrl, "—"),
+            }
+        )
     df = pd.DataFrame(rows)
     out.mkdir(parents=True, exist_ok=True)
     df.to_csv(out / "table.csv", index=False)

@@ -10,6 +10,7 @@ AdapKoopPC 0.009 s per step (MATLAB quadprog / SciPy SLSQP on an Apple M2).
 
     python experiments/table4_timing.py [--quick] [--seeds 1 2 3] [--model trained_models/adapkoopnet]
 """
+
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
@@ -19,8 +20,17 @@ import paperlib as pl
 EXP = "table4_timing"
 #: paper Table 4 [s per step]
 PAPER_S = {"lti_mpc": 0.004, "deep_lcc": 0.326, "adapkooppc": 0.009}
-METRICS = ("act_mean_ms", "act_p99_ms", "ctrl_total_median_ms", "ctrl_total_p99_ms", "v_std", "h_std",
-           "solver_failures", "safety_interventions", "wall_s")
+METRICS = (
+    "act_mean_ms",
+    "act_p99_ms",
+    "ctrl_total_median_ms",
+    "ctrl_total_p99_ms",
+    "v_std",
+    "h_std",
+    "solver_failures",
+    "safety_interventions",
+    "wall_s",
+)
 
 
 def main() -> None:
@@ -32,21 +42,27 @@ def main() -> None:
     rows = []
     for _, r in agg.iterrows():
         paper = PAPER_S.get(r["label"])
-        rows.append({
-            "controller": r["label"],
-            "time per step, mean [ms]": pl.fmt(r["act_mean_ms_mean"], r["act_mean_ms_min"], r["act_mean_ms_max"], 3),
-            "p99 [ms]": pl.fmt(r["act_p99_ms_mean"], r["act_p99_ms_min"], r["act_p99_ms_max"], 2),
-            "controller total median / p99 [ms]": (
-                f"{r['ctrl_total_median_ms_mean']:.3f} / {r['ctrl_total_p99_ms_mean']:.2f}"),
-            "paper [ms]": f"{paper * 1e3:g}" if paper else "—",
-            "v_std [m/s]": pl.fmt(r["v_std_mean"], r["v_std_min"], r["v_std_max"], 3),
-            "h_std [m]": pl.fmt(r["h_std_mean"], r["h_std_min"], r["h_std_max"], 3),
-            "solver failures": f"{r['solver_failures_mean']:.0f}",
-            "n": int(r["n_runs"]),
-        })
+        rows.append(
+            {
+                "controller": r["label"],
+                "time per step, mean [ms]": pl.fmt(
+                    r["act_mean_ms_mean"], r["act_mean_ms_min"], r["act_mean_ms_max"], 3
+                ),
+                "p99 [ms]": pl.fmt(r["act_p99_ms_mean"], r["act_p99_ms_min"], r["act_p99_ms_max"], 2),
+                "controller total median / p99 [ms]": (
+                    f"{r['ctrl_total_median_ms_mean']:.3f} / {r['ctrl_total_p99_ms_mean']:.2f}"
+                ),
+                "paper [ms]": f"{paper * 1e3:g}" if paper else "—",
+                "v_std [m/s]": pl.fmt(r["v_std_mean"], r["v_std_min"], r["v_std_max"], 3),
+                "h_std [m]": pl.fmt(r["h_std_mean"], r["h_std_min"], r["h_std_max"], 3),
+                "solver failures": f"{r['solver_failures_mean']:.0f}",
+                "n": int(r["n_runs"]),
+            }
+        )
     duration = raw["set"].get("duration", 180)
-    pl.write_tables(d, agg, rows, f"Table 4 — controller time per step, small system ({duration:g} s per run)",
-                    notes, df)
+    pl.write_tables(
+        d, agg, rows, f"Table 4 — controller time per step, small system ({duration:g} s per run)", notes, df
+    )
     fig, ax = plt.subplots(figsize=(7, 4))
     x = np.arange(len(agg))
     m = agg["act_mean_ms_mean"].to_numpy(float)
@@ -55,8 +71,15 @@ def main() -> None:
     ax.errorbar(x, m, yerr=[m - lo, hi - m], fmt="none", ecolor="k", capsize=4)
     ax.scatter(x, agg["act_p99_ms_mean"], marker="_", s=300, color="tab:red", label="measured p99", zorder=3)
     px = [i for i, c in enumerate(agg["label"]) if c in PAPER_S]
-    ax.scatter(px, [PAPER_S[agg["label"][i]] * 1e3 for i in px], marker="*", s=120, color="tab:orange",
-               label="paper Table 4", zorder=4)
+    ax.scatter(
+        px,
+        [PAPER_S[agg["label"][i]] * 1e3 for i in px],
+        marker="*",
+        s=120,
+        color="tab:orange",
+        label="paper Table 4",
+        zorder=4,
+    )
     ax.axhline(120, color="gray", ls="--", lw=1, label="step dt = 120 ms")
     ax.set_xticks(x, agg["label"])
     ax.set_yscale("log")

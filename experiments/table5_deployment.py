@@ -10,6 +10,7 @@ converged from about 15.
 
     python experiments/table5_deployment.py [--quick] [--deployed 0 5 10 15 20] [--model ...]
 """
+
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
@@ -19,10 +20,29 @@ from fig11_penetration import COLS
 EXP = "table5_deployment"
 KEY = "vehicles.deployed"
 #: paper Table 5: deployed -> (v_std [m/s], h_std [m])
-PAPER = {0: (3.30, 8.34), 1: (2.28, 5.55), 2: (2.18, 5.47), 3: (2.16, 5.65), 4: (2.07, 5.48), 5: (2.04, 5.55),
-         6: (1.85, 4.85), 7: (1.84, 4.86), 8: (1.65, 4.15), 9: (1.61, 3.99), 10: (1.61, 3.98), 11: (1.59, 3.92),
-         12: (1.60, 3.94), 13: (1.58, 3.89), 14: (1.58, 3.88), 15: (1.58, 3.89), 16: (1.59, 3.86),
-         17: (1.59, 3.84), 18: (1.59, 3.83), 19: (1.59, 3.83), 20: (1.59, 3.81)}
+PAPER = {
+    0: (3.30, 8.34),
+    1: (2.28, 5.55),
+    2: (2.18, 5.47),
+    3: (2.16, 5.65),
+    4: (2.07, 5.48),
+    5: (2.04, 5.55),
+    6: (1.85, 4.85),
+    7: (1.84, 4.86),
+    8: (1.65, 4.15),
+    9: (1.61, 3.99),
+    10: (1.61, 3.98),
+    11: (1.59, 3.92),
+    12: (1.60, 3.94),
+    13: (1.58, 3.89),
+    14: (1.58, 3.88),
+    15: (1.58, 3.89),
+    16: (1.59, 3.86),
+    17: (1.59, 3.84),
+    18: (1.59, 3.83),
+    19: (1.59, 3.83),
+    20: (1.59, 3.81),
+}
 QUICK_DEPLOYED = [0, 5, 20]
 
 
@@ -43,19 +63,30 @@ def main() -> None:
     for _, r in agg.iterrows():
         n = int(r[KEY])
         pv, ph = PAPER.get(n, (float("nan"), float("nan")))
-        rows.append({"controllers": n,
-                     "v_std [m/s]": pl.fmt(r["v_std_mean"], r["v_std_min"], r["v_std_max"], 2),
-                     "paper v_std": f"{pv:.2f}",
-                     "h_std [m]": pl.fmt(r["h_std_mean"], r["h_std_min"], r["h_std_max"], 2),
-                     "paper h_std": f"{ph:.2f}",
-                     "per-vehicle v / h std": f"{r['v_std_veh_mean']:.2f} / {r['h_std_veh_mean']:.2f}",
-                     "v_std change vs 0": f"{100 * (r['v_std_mean'] / v0 - 1):+.1f} %",
-                     "paper v_std change": f"{100 * (pv / PAPER[0][0] - 1):+.1f} %",
-                     "h_std change vs 0": f"{100 * (r['h_std_mean'] / h0 - 1):+.1f} %",
-                     "paper h_std change": f"{100 * (ph / PAPER[0][1] - 1):+.1f} %",
-                     "collisions": f"{r['collisions_max']:.0f}", "n": int(r["n_runs"])})
-    pl.write_tables(d, agg, rows, "Table 5 — number of deployed controllers (20 CAVs of 50 vehicles)",
-                    notes + ["change vs 0: relative to this table's 0-controller mean (paper: to its 0 row)"], df)
+        rows.append(
+            {
+                "controllers": n,
+                "v_std [m/s]": pl.fmt(r["v_std_mean"], r["v_std_min"], r["v_std_max"], 2),
+                "paper v_std": f"{pv:.2f}",
+                "h_std [m]": pl.fmt(r["h_std_mean"], r["h_std_min"], r["h_std_max"], 2),
+                "paper h_std": f"{ph:.2f}",
+                "per-vehicle v / h std": f"{r['v_std_veh_mean']:.2f} / {r['h_std_veh_mean']:.2f}",
+                "v_std change vs 0": f"{100 * (r['v_std_mean'] / v0 - 1):+.1f} %",
+                "paper v_std change": f"{100 * (pv / PAPER[0][0] - 1):+.1f} %",
+                "h_std change vs 0": f"{100 * (r['h_std_mean'] / h0 - 1):+.1f} %",
+                "paper h_std change": f"{100 * (ph / PAPER[0][1] - 1):+.1f} %",
+                "collisions": f"{r['collisions_max']:.0f}",
+                "n": int(r["n_runs"]),
+            }
+        )
+    pl.write_tables(
+        d,
+        agg,
+        rows,
+        "Table 5 — number of deployed controllers (20 CAVs of 50 vehicles)",
+        notes + ["change vs 0: relative to this table's 0-controller mean (paper: to its 0 row)"],
+        df,
+    )
     fig, axes = plt.subplots(1, 2, figsize=(11, 3.8))
     x = agg[KEY].to_numpy(float)
     for ax, m, k, lab in zip(axes, ("v_std", "h_std"), (0, 1), ("v_std [m/s]", "h_std [m]"), strict=False):

@@ -3,6 +3,7 @@
 Conventions (see README / DESIGN): SI units, dt = 0.12 s, vehicle index 0 is the
 head vehicle, gaps are bumper to bumper in metres.
 """
+
 from __future__ import annotations
 
 __version__ = "0.2.0"

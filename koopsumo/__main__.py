@@ -1,4 +1,5 @@
 """``python -m koopsumo`` is the ``koopsumo`` console script."""
+
 import sys
 
 from koopsumo.cli import main

@@ -34,6 +34,7 @@ This class is a thin wrapper: observe / act / apply are those of
 :class:`koopsumo.runtime.network.NetworkControl`, the same pieces that
 ``python -m koopsumo.run`` uses on your network (:mod:`koopsumo.runtime.loop`).
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -74,8 +75,9 @@ class KoopsumoController(NetworkControl):
     ``summary()``, ``warnings()``; attributes ``state``, ``controlled``, ``last_raw``.
     """
 
-    def __init__(self, scenario_or_params: Scenario | str | Path | dict | None = None,
-                 model: str | Path | None = None) -> None:
+    def __init__(
+        self, scenario_or_params: Scenario | str | Path | dict | None = None, model: str | Path | None = None
+    ) -> None:
         sc = _scenario(scenario_or_params)
         if sc.sumo is None:
             raise ConfigError("sumo: required for KoopsumoController; allowed: a sumo section with a cav rule")

@@ -12,6 +12,7 @@ Each subcommand is the same program as ``python -m koopsumo.<name>`` and takes t
 arguments (``koopsumo run --help``). Exit status: 0 done, 1 run ended early (partial
 outputs), 2 bad input (one line on stderr, nothing written).
 """
+
 from __future__ import annotations
 
 import importlib
@@ -34,8 +35,10 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
 def usage() -> str:
     width = max(map(len, SUBCOMMANDS))
     rows = "\n".join(f"  {name:<{width}}  {text}" for name, (_, text) in SUBCOMMANDS.items())
-    return (f"usage: koopsumo [--version] <command> [args]\n\ncommands:\n{rows}\n\n"
-            "'koopsumo <command> --help' shows the command's options.")
+    return (
+        f"usage: koopsumo [--version] <command> [args]\n\ncommands:\n{rows}\n\n"
+        "'koopsumo <command> --help' shows the command's options."
+    )
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,4 +1,5 @@
 """User-facing errors: one line, exit status 2, nothing written."""
+
 from __future__ import annotations
 
 

@@ -33,7 +33,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--calibrate-on", default=None, metavar="TYPE:PATH",
                     help="also an IDM calibrated on this other data set's training split (transfer row)")
     ap.add_argument("--online", action="store_true",
-                    help="also each physics-structured model adapted online per driver (RLS on its data before each window)")
+                    help="also each physics-structured model adapted online per driver "
+                         "(RLS on its data before each window)")
     ap.add_argument("--online-persistence", default="trained", metavar="trained|P",
                     help="online: A[3,3] of an adapted row, the trained value or a number (0: the IDM's structure)")
     ap.add_argument("--out", required=True, help="output folder (table2.csv, per_step.csv, plots)")
@@ -54,8 +55,8 @@ def main(argv: list[str] | None = None) -> int:
         table = evaluate(models, kind, path, args.out, split=args.split, split_seed=args.split_seed,
                          stride=args.stride, max_windows=args.max_windows,
                          calib_windows=args.calib_windows, plots=not args.no_plots,
-                         calibrate_on=calib, echo=print, online=(lambda md, w, ev: _online(md, w, ev, persistence)) if args.online else None,
-                         max_events=args.max_events)
+                         calibrate_on=calib, echo=print, max_events=args.max_events,
+                         online=(lambda md, w, ev: _online(md, w, ev, persistence)) if args.online else None)
         print(format_table(table))
         print(f"wrote {args.out}/table2.csv")
     except KoopsumoError as exc:

@@ -3,6 +3,7 @@
 The same program as ``koopsumo generate``; see :mod:`koopsumo.sim.generator` for the
 generator YAML.
 """
+
 from __future__ import annotations
 
 import sys

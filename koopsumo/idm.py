@@ -15,6 +15,7 @@ Linearised at the equilibrium ``(s*, sdot = 0, v*)`` with ``sdot = v_l - v``
 
     alpha1 = dF/ds,   alpha2 = dF/dsdot - dF/dv,   alpha3 = dF/dsdot
 """
+
 from __future__ import annotations
 
 import math
@@ -83,8 +84,8 @@ def linearization(p: Any, v_star: float) -> tuple[float, float, float, float]:
     if not math.isfinite(s):
         raise ValueError(f"v_star {v_star} has no IDM equilibrium (v0 = {q.v0})")
     sd = q.s0 + q.T * v
-    alpha1 = 2.0 * q.a * sd ** 2 / s ** 3
-    alpha3 = math.sqrt(q.a / q.b) * v * sd / s ** 2
-    free = q.a * q.delta * v ** (q.delta - 1.0) / q.v0 ** q.delta if v > 0 else 0.0
-    alpha2 = alpha3 + free + 2.0 * q.a * q.T * sd / s ** 2
+    alpha1 = 2.0 * q.a * sd**2 / s**3
+    alpha3 = math.sqrt(q.a / q.b) * v * sd / s**2
+    free = q.a * q.delta * v ** (q.delta - 1.0) / q.v0**q.delta if v > 0 else 0.0
+    alpha2 = alpha3 + free + 2.0 * q.a * q.T * sd / s**2
     return s, alpha1, alpha2, alpha3

@@ -15,6 +15,7 @@ from ``trajectories.csv``:
 - ``hard_brakes`` / ``hard_brakes_cav``: onsets of a deceleration of at least
   ``HARD_DECEL`` = 6 m/s^2 (beyond the IDM's comfortable 4 and the MPC's bound of 6).
 """
+
 from __future__ import annotations
 
 import math

@@ -3,6 +3,7 @@
 It is the contract between the simulation layer (which fills it) and the controllers
 (which read it); it lives below both so that neither imports the other.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -66,8 +67,4 @@ class Observation:
 
     def composition(self) -> tuple[str, ...]:
         """Hashable composition key, head excluded: 'cav' or 'hdv:<type>' per vehicle."""
-        return tuple(
-            "cav" if c else f"hdv:{t}" for c, t in zip(self.is_cav[1:], self.vtype[1:], strict=False)
-        )
-
-
+        return tuple("cav" if c else f"hdv:{t}" for c, t in zip(self.is_cav[1:], self.vtype[1:], strict=False))

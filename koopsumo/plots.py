@@ -1,5 +1,6 @@
 """Plots of one run: time-space diagram (paper Fig. 11) and per-vehicle evolution
 (Figs. 9-10). Matplotlib with the non-interactive Agg backend."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -16,8 +17,16 @@ from matplotlib.collections import LineCollection
 SPEED_CMAP = "RdYlGn"
 
 
-def draw_time_space(ax: plt.Axes, t: np.ndarray, x: np.ndarray, v: np.ndarray, ids: np.ndarray,
-                    vmin: float = 0.0, vmax: float | None = None, lw: float = 1.0) -> LineCollection:
+def draw_time_space(
+    ax: plt.Axes,
+    t: np.ndarray,
+    x: np.ndarray,
+    v: np.ndarray,
+    ids: np.ndarray,
+    vmin: float = 0.0,
+    vmax: float | None = None,
+    lw: float = 1.0,
+) -> LineCollection:
     """Speed-coloured trajectories (x = time [s], y = position [m], colour = speed [m/s]).
 
     One line per vehicle, cut where the vehicle jumps (a step longer than 1.5 s or a

@@ -6,6 +6,7 @@ parent dies (Linux ``PR_SET_PDEATHSIG``) and, on every platform, watches its par
 pid from a daemon thread, so that a worker whose parent is gone exits within
 :data:`POLL_S` seconds instead of writing run folders or blocking on a pipe.
 """
+
 from __future__ import annotations
 
 import ctypes

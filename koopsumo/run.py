@@ -9,6 +9,7 @@ not empty and not an earlier run, a file, an earlier run without ``--overwrite``
 128 + the signal's number when a signal ended the run (130 SIGINT, 143 SIGTERM;
 outputs marked ``partial``, or nothing written when it came before the first step).
 """
+
 from __future__ import annotations
 
 import os
@@ -31,10 +32,19 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m koopsumo.run", description=__doc__.splitlines()[0])
     p.add_argument("scenario", help="scenario YAML file")
     p.add_argument("--out", help="output folder (default: outputs.dir or results/<name>)")
-    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
-                   help="override a scenario key, e.g. --set controller.type=none --set duration=60")
-    p.add_argument("--overwrite", action="store_true",
-                   help="replace an earlier koopsumo run in the output folder (never any other folder)")
+    p.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a scenario key, e.g. --set controller.type=none --set duration=60",
+    )
+    p.add_argument(
+        "--overwrite",
+        action="store_true",
+        help="replace an earlier koopsumo run in the output folder (never any other folder)",
+    )
     p.add_argument("--gui", action="store_true", help="run live in sumo-gui (needs a display)")
     p.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
     return p
@@ -46,28 +56,38 @@ def _num(x: object, fmt: str) -> str:
 
 def summary_line(m: dict) -> str:
     ctrl = m.get("controller_ms", {}).get("total", {})
-    kinds = ", ".join(f"{k} {m[f'safety_{k}']}" for k in ("gap_cap", "braking_cap", "emergency", "standstill_clip")
-                      if m.get(f"safety_{k}"))
-    return (f"v_std {_num(m.get('v_std'), '.3f')} m/s | h_std {_num(m.get('h_std'), '.3f')} m | "
-            f"collisions {m['collisions']} | "
-            f"safety interventions {m['safety_interventions']}{f' ({kinds})' if kinds else ''} | "
-            f"{'STALLS ' + str(m['stalls']) + ' | ' if m.get('stalls') else ''}"
-            f"solver failures {m.get('solver_failures', 0)} | "
-            f"controller {ctrl.get('median', 0):.2f} ms median, {ctrl.get('p99', 0):.2f} ms p99 | "
-            f"wall {m['wall_s']:.1f} s | real-time factor {_num(m.get('real_time_factor'), '.0f')}x")
+    kinds = ", ".join(
+        f"{k} {m[f'safety_{k}']}"
+        for k in ("gap_cap", "braking_cap", "emergency", "standstill_clip")
+        if m.get(f"safety_{k}")
+    )
+    return (
+        f"v_std {_num(m.get('v_std'), '.3f')} m/s | h_std {_num(m.get('h_std'), '.3f')} m | "
+        f"collisions {m['collisions']} | "
+        f"safety interventions {m['safety_interventions']}{f' ({kinds})' if kinds else ''} | "
+        f"{'STALLS ' + str(m['stalls']) + ' | ' if m.get('stalls') else ''}"
+        f"solver failures {m.get('solver_failures', 0)} | "
+        f"controller {ctrl.get('median', 0):.2f} ms median, {ctrl.get('p99', 0):.2f} ms p99 | "
+        f"wall {m['wall_s']:.1f} s | real-time factor {_num(m.get('real_time_factor'), '.0f')}x"
+    )
 
 
 def _warn(m: dict) -> None:
     for w in m.get("warnings") or []:
         print(f"warning: {w}", file=sys.stderr)
     if m.get("controller_errors") or m.get("nonfinite_observations") or m.get("nonfinite_commands"):
-        print(f"warning: controller faults handled by the fallback: {m.get('controller_errors', 0)} errors, "
-              f"{m.get('nonfinite_observations', 0)} non-finite observations, "
-              f"{m.get('nonfinite_commands', 0)} non-finite commands (first: {m.get('controller_first_error')})",
-              file=sys.stderr)
+        print(
+            f"warning: controller faults handled by the fallback: {m.get('controller_errors', 0)} errors, "
+            f"{m.get('nonfinite_observations', 0)} non-finite observations, "
+            f"{m.get('nonfinite_commands', 0)} non-finite commands (first: {m.get('controller_first_error')})",
+            file=sys.stderr,
+        )
     if m.get("stalls"):
-        print(f"warning: {m['stalls']} stall(s): a controlled vehicle stood still for {m.get('stall_time_s', 0):.1f} s "
-              "in all while its leader drove away; the controller failed this run", file=sys.stderr)
+        print(
+            f"warning: {m['stalls']} stall(s): a controlled vehicle stood still for {m.get('stall_time_s', 0):.1f} s "
+            "in all while its leader drove away; the controller failed this run",
+            file=sys.stderr,
+        )
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -79,10 +99,17 @@ def main(argv: list[str] | None = None) -> int:
     try:
         sc = load_scenario(args.scenario, args.overrides)
         if args.gui and not os.environ.get("DISPLAY"):
-            raise KoopsumoError("--gui: no display (DISPLAY is unset); allowed: run without --gui, "
-                                "then open the run's run.sumocfg in sumo-gui")
-        m = run_scenario(sc, Path(args.out) if args.out else None, progress=None if not args.quiet else False,
-                         gui=args.gui, overwrite=args.overwrite)
+            raise KoopsumoError(
+                "--gui: no display (DISPLAY is unset); allowed: run without --gui, "
+                "then open the run's run.sumocfg in sumo-gui"
+            )
+        m = run_scenario(
+            sc,
+            Path(args.out) if args.out else None,
+            progress=None if not args.quiet else False,
+            gui=args.gui,
+            overwrite=args.overwrite,
+        )
     except KoopsumoError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -4,6 +4,7 @@ The per-step encoder and QP are small: extra BLAS/OpenMP threads only contend wi
 and with the other processes of a sweep (one process per core). Entry points call
 :func:`pin_threads` before numpy or torch is imported; a value the user has set wins.
 """
+
 from __future__ import annotations
 
 import os

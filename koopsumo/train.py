@@ -3,6 +3,7 @@
 Trains one model (see :mod:`koopsumo.models.config` for the YAML) and exports it to
 ``<out_dir>/<name>`` (safetensors + card.json). Errors: one line, exit status 2.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -17,8 +18,13 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m koopsumo.train", description=__doc__.splitlines()[0])
     ap.add_argument("config", help="training YAML")
     ap.add_argument("--resume", action="store_true", help="continue from work_dir/last.pt")
-    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                    help="override a config value, e.g. training.epochs=1")
+    ap.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a config value, e.g. training.epochs=1",
+    )
     args = ap.parse_args(argv)
     try:
         from koopsumo.models.config import load_run_config

@@ -17,6 +17,7 @@ defaults differ from the reference and are switchable:
 * ``update_bounds``: the spacing bounds [5, 40] m are re-expressed around the current
   s* each step; the reference keeps them around the initial s* = 20 m.
 """
+
 from __future__ import annotations
 
 from collections.abc import Callable
@@ -66,8 +67,9 @@ def _initial_state(n_steps: int, v_star: float) -> np.ndarray:
     return S
 
 
-def collect_data(T: int = 2000, rng: np.random.Generator | None = None, v_star: float = 15.0,
-                 noise: float = 0.1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def collect_data(
+    T: int = 2000, rng: np.random.Generator | None = None, v_star: float = 15.0, noise: float = 0.1
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Reference data collection: ud (T, 2) ~ U[-1, 1], ed (T,) ~ U[-1, 1] (the head's
     speed at k+1 is v* + ed(k)), yd (T, 10) with s* = 20 m fixed."""
     rng = rng or np.random.default_rng(0)
@@ -99,9 +101,14 @@ class BrakeResult:
     step_ms: np.ndarray  #: controller time per step [ms]
 
 
-def brake_simulation(controller: Controller | None, rng: np.random.Generator | None = None,
-                     t_ini: int = 20, total_time: float = 40.0, noise: float = 0.1,
-                     fix_eps_shift: bool = True) -> BrakeResult:
+def brake_simulation(
+    controller: Controller | None,
+    rng: np.random.Generator | None = None,
+    t_ini: int = 20,
+    total_time: float = 40.0,
+    noise: float = 0.1,
+    fix_eps_shift: bool = True,
+) -> BrakeResult:
     """The reference's brake scenario; ``controller=None`` is all-HDV traffic.
 
     ``controller(u_ini (Tini, 2), e_ini (Tini,), y_ini (Tini, 10), v*, s*)`` returns
@@ -134,8 +141,13 @@ def brake_simulation(controller: Controller | None, rng: np.random.Generator | N
         S[k, 1:, 2] = a
         if controller is not None:
             t0 = time.perf_counter()
-            u_opt = controller(u[k - t_ini:k] if k >= t_ini else np.vstack([np.zeros((t_ini - k, 2)), u[:k]]),
-                               e_ini, y[k - t_ini:k] if k >= t_ini else y[:t_ini], v_star, s_star)
+            u_opt = controller(
+                u[k - t_ini : k] if k >= t_ini else np.vstack([np.zeros((t_ini - k, 2)), u[:k]]),
+                e_ini,
+                y[k - t_ini : k] if k >= t_ini else y[:t_ini],
+                v_star,
+                s_star,
+            )
             ms[k] = (time.perf_counter() - t0) * 1e3
             if u_opt is None:
                 ok[k], u_opt = 0.0, np.zeros(2)
@@ -147,12 +159,12 @@ def brake_simulation(controller: Controller | None, rng: np.random.Generator | N
         tb = (k + 1 - t_ini) * TS  # the reference's (k - Tini) Tstep, 1-based k
         S[k + 1, 0, 2] = -5.0 if tb < 2.0 else 0.0 if tb < 7.0 else 2.0 if tb < 12.0 else 0.0
         S[k + 1, :, 0] = S[k, :, 0] + TS * S[k, :, 1]
-        v_star = float(np.mean(S[k - t_ini + 1:k + 1, 0, 1]))
+        v_star = float(np.mean(S[k - t_ini + 1 : k + 1, 0, 1]))
         s_star = float(ovm_spacing(v_star))
         for j in range(k - t_ini + 1, k + 1):
             y[j] = measure(S[j, :, 1], S[j, :, 0], v_star, s_star)
         lag = 1 if fix_eps_shift else 0
-        e_ini = S[k - t_ini + 1 + lag:k + 1 + lag, 0, 1] - v_star
+        e_ini = S[k - t_ini + 1 + lag : k + 1 + lag, 0, 1] - v_star
     return BrakeResult(S=S, solve_ok=ok, step_ms=ms)
 
 
@@ -176,7 +188,7 @@ def fuel_consumption(S: np.ndarray) -> float:
     acc = np.stack([_matlab_smooth(S[:, i, 2]) for i in range(S.shape[1])], axis=1)
     v = S[:, 3:, 1]
     a = acc[:, 3:]
-    R = 0.333 + 0.00108 * v ** 2 + 1.2 * a
+    R = 0.333 + 0.00108 * v**2 + 1.2 * a
     f = 0.444 + 0.09 * R * v + 0.054 * np.maximum(0.0, a) ** 2 * v
     f[R <= 0] = 0.444
     return float(f.sum() * TS)

@@ -1,4 +1,5 @@
 """Controller ``adapkooppc`` on hand-made observations (no SUMO, no trained model)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -28,15 +29,17 @@ class SpyModel(LinearIdmKoopman):
         return super().encode(x)
 
 
-def make_obs(roles: str, speed: float = 25.0, gap: float = H_EQ, H: int = 31,
-             lead_hist: np.ndarray | None = None) -> Observation:
+def make_obs(
+    roles: str, speed: float = 25.0, gap: float = H_EQ, H: int = 31, lead_hist: np.ndarray | None = None
+) -> Observation:
     """roles: one letter per vehicle behind the head, c = CAV, h = car HDV, t = truck HDV."""
     n = len(roles)
     is_cav = np.array([False] + [r == "c" for r in roles])
     vtype = ["car"] + ["truck" if r == "t" else "car" for r in roles]
     length = np.array([4.24 if t == "car" else 11.82 for t in vtype])
     sp = np.full(n + 1, speed)
-    gp = np.full(n + 1, gap); gp[0] = np.nan
+    gp = np.full(n + 1, gap)
+    gp[0] = np.nan
     pos = np.zeros(n + 1)
     for i in range(1, n + 1):
         pos[i] = pos[i - 1] - length[i - 1] - gp[i]
@@ -44,10 +47,21 @@ def make_obs(roles: str, speed: float = 25.0, gap: float = H_EQ, H: int = 31,
     hist = np.repeat(feat[:, None, :], H, axis=1)
     if lead_hist is not None:
         hist[0, :, 0] = lead_hist
-    return Observation(t=10.0, dt=DT, ids=["head"] + [f"{r}{i}" for i, r in enumerate(roles, 1)],
-                       is_cav=is_cav, vtype=vtype, length=length, pos=pos, speed=sp.copy(),
-                       accel=np.zeros(n + 1), gap=gp, dv=np.zeros(n + 1), history=hist,
-                       speed_history=hist[:, :, 0].copy())
+    return Observation(
+        t=10.0,
+        dt=DT,
+        ids=["head"] + [f"{r}{i}" for i, r in enumerate(roles, 1)],
+        is_cav=is_cav,
+        vtype=vtype,
+        length=length,
+        pos=pos,
+        speed=sp.copy(),
+        accel=np.zeros(n + 1),
+        gap=gp,
+        dv=np.zeros(n + 1),
+        history=hist,
+        speed_history=hist[:, :, 0].copy(),
+    )
 
 
 def ctrl(params=None, model=None) -> AdapKoopPC:
@@ -55,16 +69,19 @@ def ctrl(params=None, model=None) -> AdapKoopPC:
     return c
 
 
-@pytest.mark.parametrize("params, match", [
-    ({"bogus": 1}, "unknown key"),
-    ({"communication": "radio"}, "allowed: full, follower_only"),
-    ({"partition": "all"}, "allowed: none, per_cav"),
-    ({"horizon": 0}, ">= 1"),
-    ({"r_u": 0}, "> 0"),
-    ({"h_min": 200}, "h_min < h_max"),
-    ({"warm_start": "yes"}, "true, false"),
-    ({"v_max": "fast"}, "finite number"),
-])
+@pytest.mark.parametrize(
+    "params, match",
+    [
+        ({"bogus": 1}, "unknown key"),
+        ({"communication": "radio"}, "allowed: full, follower_only"),
+        ({"partition": "all"}, "allowed: none, per_cav"),
+        ({"horizon": 0}, ">= 1"),
+        ({"r_u": 0}, "> 0"),
+        ({"h_min": 200}, "h_min < h_max"),
+        ({"warm_start": "yes"}, "true, false"),
+        ({"v_max": "fast"}, "finite number"),
+    ],
+)
 def test_bad_params_raise_config_error(params, match):
     with pytest.raises(ConfigError, match=match):
         parse_params(params)
@@ -85,6 +102,7 @@ def test_mismatched_model_dimensions_are_a_data_error():
 def test_model_dt_must_match_scenario():
     class Sc:
         dt = 0.2
+
     with pytest.raises(ConfigError, match="dt"):
         AdapKoopPC({}, Sc(), model=SpyModel())
 
@@ -114,8 +132,16 @@ def test_equilibrium_commands_hold_speed_and_stats():
     for v in cmd.values():
         assert v == pytest.approx(25.0, abs=0.02)
     st = c.stats()
-    for key in ("encode_ms", "assemble_ms", "solve_ms", "total_ms", "solver_status", "iterations",
-                "slack_active", "solver_failed"):
+    for key in (
+        "encode_ms",
+        "assemble_ms",
+        "solve_ms",
+        "total_ms",
+        "solver_status",
+        "iterations",
+        "slack_active",
+        "solver_failed",
+    ):
         assert key in st
     assert st["solver_status"] == "solved" and st["solver_failed"] == 0 and st["n_systems"] == 1
     assert c.summary()["solver_failures"] == 0
@@ -132,11 +158,14 @@ def test_one_batched_encode_and_uncontrollable_front_hdvs_left_out():
     assert c.summary()["rebuilds"] == 1 and c.summary()["qp_setups"] == 1
 
 
-@pytest.mark.parametrize("params, n_sys, n_hdv", [
-    ({}, 1, 4),
-    ({"partition": "per_cav"}, 3, 4),
-    ({"communication": "follower_only"}, 3, 2),  # c1 -> h2, c4 -> c5 (a CAV: alone), c5 -> h6
-])
+@pytest.mark.parametrize(
+    "params, n_sys, n_hdv",
+    [
+        ({}, 1, 4),
+        ({"partition": "per_cav"}, 3, 4),
+        ({"communication": "follower_only"}, 3, 2),  # c1 -> h2, c4 -> c5 (a CAV: alone), c5 -> h6
+    ],
+)
 def test_communication_and_partition_modes(params, n_sys, n_hdv):
     m = SpyModel()
     c = ctrl(params, model=m)

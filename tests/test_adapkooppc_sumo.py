@@ -1,4 +1,5 @@
 """adapkooppc in the real libsumo loop (short runs of the small scenario)."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -30,9 +31,17 @@ def test_runner_closed_loop_small_no_collisions(tmp_path):
         pytest.skip("no trained model under trained_models/ (adapkoopnet or _dev_random)")
     from koopsumo.runtime import run_scenario
 
-    sc = load_scenario(SMALL, ["duration=30", "outputs.plots=false", "outputs.fcd=false",
-                               "outputs.parquet=false", "controller.type=adapkooppc",
-                               f"controller.params.model={model}"])
+    sc = load_scenario(
+        SMALL,
+        [
+            "duration=30",
+            "outputs.plots=false",
+            "outputs.fcd=false",
+            "outputs.parquet=false",
+            "controller.type=adapkooppc",
+            f"controller.params.model={model}",
+        ],
+    )
     m = run_scenario(sc, tmp_path / "run", progress=False)
     assert not m["partial"], m.get("error")
     assert m["collisions"] == 0

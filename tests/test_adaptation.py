@@ -1,5 +1,6 @@
 """Online adaptation per driver (issue 14, item 3): the RLS adapter, the predictor with
 per-vehicle blocks, and the controller option; convergence checked in real SUMO."""
+
 from __future__ import annotations
 
 import tempfile
@@ -144,10 +145,17 @@ def _sumo_driver_states(duration: float, idm: dict) -> tuple[list[np.ndarray], f
     pytest.importorskip("libsumo")
     from koopsumo.sim.session import SumoSession
 
-    data = {"name": "adapt", "seed": 3, "dt": DT, "duration": duration, "initial_speed": 20.0,
-            "vehicles": {"order": [{"type": "car", "role": "hdv", "idm": idm}]},
-            "head": {"type": "sinusoid", "v0": 20.0, "amplitude": 3.0, "omega": 0.35, "t_start": 2.0},
-            "controller": {"type": "none"}, "outputs": {"fcd": False, "parquet": False, "plots": False}}
+    data = {
+        "name": "adapt",
+        "seed": 3,
+        "dt": DT,
+        "duration": duration,
+        "initial_speed": 20.0,
+        "vehicles": {"order": [{"type": "car", "role": "hdv", "idm": idm}]},
+        "head": {"type": "sinusoid", "v0": 20.0, "amplitude": 3.0, "omega": 0.35, "t_start": 2.0},
+        "controller": {"type": "none"},
+        "outputs": {"fcd": False, "parquet": False, "plots": False},
+    }
     states = []
     with tempfile.TemporaryDirectory() as tmp:
         sc = scenario_from_dict(data, base_dir=Path(tmp))
@@ -197,10 +205,19 @@ def test_adapkooppc_adapt_option_in_sumo(tmp_path: Path) -> None:
         pytest.skip("AdapKoopnet-K not shipped")
     from koopsumo.runtime import run_scenario
 
-    sc = load_scenario(ROOT / "sumo_scenarios" / "small.yaml",
-                       ["duration=12", "outputs.plots=false", "outputs.fcd=false", "outputs.parquet=false",
-                        "controller.type=adapkooppc", f"controller.params.model={model}",
-                        "controller.params.adapt=true", "controller.params.adapt_every=10"])
+    sc = load_scenario(
+        ROOT / "sumo_scenarios" / "small.yaml",
+        [
+            "duration=12",
+            "outputs.plots=false",
+            "outputs.fcd=false",
+            "outputs.parquet=false",
+            "controller.type=adapkooppc",
+            f"controller.params.model={model}",
+            "controller.params.adapt=true",
+            "controller.params.adapt_every=10",
+        ],
+    )
     m = run_scenario(sc, tmp_path / "run", progress=False)
     assert not m["partial"], m.get("error")
     assert m["collisions"] == 0 and m["solver_failures"] == 0
@@ -244,7 +261,7 @@ def test_online_protocol_uses_only_data_before_each_window() -> None:
     later_steps = steps.subset(np.flatnonzero(steps.start <= cut))
     part, _ = online_predictions(model, w.subset(early), later_steps, cfg)
     np.testing.assert_allclose(part, full[early], atol=1e-12)
-    true = w.seq[:, w.P:][:, :, [1, 0, 2]].astype(np.float64)
+    true = w.seq[:, w.P :][:, :, [1, 0, 2]].astype(np.float64)
     late = np.flatnonzero(w.start > 100)
     vl = w.v_leader().astype(np.float64)
     s = model.encode(w.history()[late])

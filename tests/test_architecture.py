@@ -1,6 +1,7 @@
 """The package's structure holds: no import cycles (function-level imports included),
 imports only go down the layers of docs/DESIGN.md, no file over 400 lines, no function
 over 60 lines. ``python -m koopsumo.devtools.architecture`` prints the same findings."""
+
 from __future__ import annotations
 
 from pathlib import Path

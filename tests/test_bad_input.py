@@ -1,6 +1,7 @@
 """Inputs that used to run silently wrong or with a vague message are refused with one
 clear line (exit 2, nothing written), unless the user opts in; real SUMO where SUMO is
 involved."""
+
 from __future__ import annotations
 
 import json
@@ -37,11 +38,14 @@ def _err(data: dict, base: Path = Path(".")) -> str:
 
 
 # ---- own network: vTypes and lanes -------------------------------------------------
-@pytest.mark.parametrize("cav,needles", [
-    ({"vtype": "autonomous"}, ["sumo.cav.vtype", "'autonomous'", "car, cav", "allow_none"]),
-    ({"share": 0.5, "of_vtype": ["car", "lorry"]}, ["sumo.cav.of_vtype", "'lorry'", "car, cav"]),
-    ({"vtype": "mix"}, ["sumo.cav.vtype", "vTypeDistribution", "car, cav"]),
-])
+@pytest.mark.parametrize(
+    "cav,needles",
+    [
+        ({"vtype": "autonomous"}, ["sumo.cav.vtype", "'autonomous'", "car, cav", "allow_none"]),
+        ({"share": 0.5, "of_vtype": ["car", "lorry"]}, ["sumo.cav.of_vtype", "'lorry'", "car, cav"]),
+        ({"vtype": "mix"}, ["sumo.cav.vtype", "vTypeDistribution", "car, cav"]),
+    ],
+)
 def test_cav_rule_naming_no_vtype_is_refused(tmp_path, cav, needles):
     make_city(tmp_path)
     yml = write_run_yaml(tmp_path)
@@ -85,12 +89,22 @@ def test_duplicate_key_in_a_sweep_is_refused(tmp_path):
     (tmp_path / "base.yaml").write_text("duration: 10\nduration: 20\nvehicles: {count: 3}\n")
     (tmp_path / "sw.yaml").write_text(f"base: {tmp_path / 'sw_base.yaml'}\ngrid:\n  seed: [1]\n  seed: [2]\n")
     (tmp_path / "sw_base.yaml").write_text("vehicles: {count: 3}\n")
-    res = subprocess.run([sys.executable, "-m", "koopsumo.sweep", str(tmp_path / "sw.yaml"), "--out",
-                          str(tmp_path / "o")], capture_output=True, text=True, cwd=ROOT, timeout=120)
+    res = subprocess.run(
+        [sys.executable, "-m", "koopsumo.sweep", str(tmp_path / "sw.yaml"), "--out", str(tmp_path / "o")],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=120,
+    )
     one_line_exit_2(res, "duplicate key 'seed'", "line 4")
     (tmp_path / "sw.yaml").write_text(f"base: {tmp_path / 'base.yaml'}\ngrid: {{seed: [1]}}\n")
-    res = subprocess.run([sys.executable, "-m", "koopsumo.sweep", str(tmp_path / "sw.yaml"), "--out",
-                          str(tmp_path / "o")], capture_output=True, text=True, cwd=ROOT, timeout=120)
+    res = subprocess.run(
+        [sys.executable, "-m", "koopsumo.sweep", str(tmp_path / "sw.yaml"), "--out", str(tmp_path / "o")],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=120,
+    )
     one_line_exit_2(res, "duplicate key 'duration'", "line 2")
     assert not (tmp_path / "o").exists()
 
@@ -109,8 +123,7 @@ def _trace(tmp_path: Path, text: str, **head) -> dict:
 
 def test_trace_that_is_a_folder(tmp_path):
     (tmp_path / "lead.csv").mkdir()
-    assert "is a folder, expected a CSV file" in _err({**BASE, "head": {"type": "trace", "file": "lead.csv"}},
-                                                       tmp_path)
+    assert "is a folder, expected a CSV file" in _err({**BASE, "head": {"type": "trace", "file": "lead.csv"}}, tmp_path)
 
 
 def test_trace_with_nan_names_row_and_column(tmp_path):
@@ -148,8 +161,18 @@ def test_model_card_with_nan_normalisation_is_refused(nan_model, tmp_path):
 
     with pytest.raises(DataError, match=r"normalization.x_std = .*nan.* is not allowed"):
         load_model(nan_model, backend="numpy")
-    res = cli("sumo_scenarios/small.yaml", "--out", str(tmp_path / "o"), "--quiet", "--set", "duration=2",
-              "--set", "controller.type=adapkooppc", "--set", f"controller.params.model={nan_model}")
+    res = cli(
+        "sumo_scenarios/small.yaml",
+        "--out",
+        str(tmp_path / "o"),
+        "--quiet",
+        "--set",
+        "duration=2",
+        "--set",
+        "controller.type=adapkooppc",
+        "--set",
+        f"controller.params.model={nan_model}",
+    )
     one_line_exit_2(res, "normalization.x_std")
     assert not (tmp_path / "o").exists()
 

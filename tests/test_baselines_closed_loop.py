@@ -19,6 +19,7 @@ Properties (thresholds are properties, not golden numbers; each is argued below)
   the head's disturbance on unchanged (no better than IDM, which attenuates slightly);
   one that holds its speed "damps" only by letting the safety filter brake it.
 """
+
 from __future__ import annotations
 
 import os
@@ -47,11 +48,18 @@ DT = 0.12
 
 def _scenario(head: str, controller: str):
     profile, duration = HEADS[head]
-    return scenario_from_dict({
-        "name": f"cl_{head}", "seed": 1, "duration": duration, "initial_speed": 25,
-        "vehicles": {"order": [{"role": "cav", "type": "car"}] + [{"role": "hdv", "type": "car"}] * 4},
-        "head": profile, "controller": {"type": controller},
-        "outputs": {"plots": False, "fcd": False, "parquet": False}})
+    return scenario_from_dict(
+        {
+            "name": f"cl_{head}",
+            "seed": 1,
+            "duration": duration,
+            "initial_speed": 25,
+            "vehicles": {"order": [{"role": "cav", "type": "car"}] + [{"role": "hdv", "type": "car"}] * 4},
+            "head": profile,
+            "controller": {"type": controller},
+            "outputs": {"plots": False, "fcd": False, "parquet": False},
+        }
+    )
 
 
 @cache
@@ -103,8 +111,11 @@ def _bounds(name: str) -> tuple[int, float]:
 def tracks_with_bounded_jerk(head: str, controller: str, n_p: int, u_bound: float) -> bool:
     m, arr = run(head, controller)
     _, idm = run(head, "none")
-    return (tracking_error(arr, n_p) < 0.6 * tracking_error(idm, n_p)
-            and max_jerk(arr) <= 1.05 * u_bound and m["safety_interventions"] == 0)
+    return (
+        tracking_error(arr, n_p) < 0.6 * tracking_error(idm, n_p)
+        and max_jerk(arr) <= 1.05 * u_bound
+        and m["safety_interventions"] == 0
+    )
 
 
 def damps(head: str, controller: str, measure) -> bool:
@@ -138,9 +149,11 @@ def test_adapkooppc_damps_an_unstable_band_wave_behind_it() -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(os.environ.get("KOOPSUMO_SLOW_TESTS") != "1",
-                    reason="DeeP-LCC collects 1200 SUMO samples and solves a 1172-variable QP per step "
-                           "(about 3 min here); run with KOOPSUMO_SLOW_TESTS=1")
+@pytest.mark.skipif(
+    os.environ.get("KOOPSUMO_SLOW_TESTS") != "1",
+    reason="DeeP-LCC collects 1200 SUMO samples and solves a 1172-variable QP per step "
+    "(about 3 min here); run with KOOPSUMO_SLOW_TESTS=1",
+)
 def test_deep_lcc_damps_the_brake_wave_for_the_hdvs_behind() -> None:
     """As lti_mpc, from data instead of the model (measured: 0.92 of none's follower
     speed std, no intervention)."""

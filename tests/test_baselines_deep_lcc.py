@@ -1,5 +1,6 @@
 """DeeP-LCC core: Hankel layout, the fundamental lemma on a known linear platoon, the
 QP, and the reference's own OVM brake scenario (known answer: ~25 % fuel saved)."""
+
 from __future__ import annotations
 
 import os
@@ -94,8 +95,9 @@ def test_qp_plan_is_a_trajectory_of_the_platoon_and_respects_bounds() -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(os.environ.get("KOOPSUMO_SLOW_TESTS") != "1",
-                    reason="7-8 min on 2 cores; run with KOOPSUMO_SLOW_TESTS=1")
+@pytest.mark.skipif(
+    os.environ.get("KOOPSUMO_SLOW_TESTS") != "1", reason="7-8 min on 2 cores; run with KOOPSUMO_SLOW_TESTS=1"
+)
 def test_reference_ovm_brake_scenario_saves_about_25_percent_fuel() -> None:
     """The reference's own scenario and defaults (Ts 0.05, Tini 20, N 50, T 2000,
     lambda_g 100, lambda_y 1e4). Published: ~25 % less fuel than all-HDV traffic.

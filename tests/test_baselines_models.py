@@ -1,4 +1,5 @@
 """lti_mpc's linearised LCC model: IDM linearisation, platoon matrices, lifted matrices."""
+
 from __future__ import annotations
 
 import numpy as np

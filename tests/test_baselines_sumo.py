@@ -1,5 +1,6 @@
 """The control baselines in real SUMO on the paper's small scenario (shortened), plus
 their parameter checks and DeeP-LCC's SUMO data collection."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -31,8 +32,16 @@ def test_baselines_are_registered() -> None:
 def test_baseline_runs_small_scenario_without_collisions(name, small_yaml, tmp_path, cache_dir) -> None:
     # deep_lcc solves a 1172-variable QP per step (~0.1-0.4 s here): a shorter run
     duration = 18 if name == "deep_lcc" else 30
-    sc = load_scenario(small_yaml, [f"controller.type={name}", f"duration={duration}",
-                                    "outputs.plots=false", "outputs.fcd=false", "outputs.parquet=false"])
+    sc = load_scenario(
+        small_yaml,
+        [
+            f"controller.type={name}",
+            f"duration={duration}",
+            "outputs.plots=false",
+            "outputs.fcd=false",
+            "outputs.parquet=false",
+        ],
+    )
     sc.controller.params.update(_params(name, cache_dir))
     m = run_scenario(sc, tmp_path / name, progress=False)
     assert m["collisions"] == 0
@@ -70,11 +79,18 @@ def test_deep_lcc_data_are_cached_and_keyed(small_yaml, cache_dir) -> None:
     assert 0.4 < z["u"].std() < 0.8
 
 
-@pytest.mark.parametrize("name,params", [
-    ("lti_mpc", {"horizon": 0}), ("lti_mpc", {"u_min": 3.0}), ("lti_mpc", {"bogus": 1}),
-    ("basic_mpc", {"r_u": -1.0}), ("basic_mpc", {"horizon": "ten"}),
-    ("deep_lcc", {"T": 20}), ("deep_lcc", {"lambda_g": 0.0}),
-])
+@pytest.mark.parametrize(
+    "name,params",
+    [
+        ("lti_mpc", {"horizon": 0}),
+        ("lti_mpc", {"u_min": 3.0}),
+        ("lti_mpc", {"bogus": 1}),
+        ("basic_mpc", {"r_u": -1.0}),
+        ("basic_mpc", {"horizon": "ten"}),
+        ("deep_lcc", {"T": 20}),
+        ("deep_lcc", {"lambda_g": 0.0}),
+    ],
+)
 def test_bad_parameters_raise_config_error(name, params, small_yaml) -> None:
     sc = load_scenario(small_yaml)
     with pytest.raises(ConfigError) as exc:

@@ -9,6 +9,7 @@ T change; what it is scored on (es at T+1..T+F) must. These tests call
 rows indexed directly in the events table, so a window shifted by one step in either
 direction fails them.
 """
+
 from __future__ import annotations
 
 from dataclasses import replace
@@ -44,7 +45,7 @@ def _perturb_after(ev: pd.DataFrame, event_id: str, after: int, by: float = 3.0)
     """The follower's own v, h, a of one event raised by ``by`` at steps > ``after``; the
     leader's speed (an exogenous input, known over the horizon) is left as it is."""
     out = ev.copy()
-    rows = np.flatnonzero(out["event_id"].to_numpy() == event_id)[after + 1:]
+    rows = np.flatnonzero(out["event_id"].to_numpy() == event_id)[after + 1 :]
     for col in ("v", "h", "a"):
         out.loc[out.index[rows], col] += by
     return out
@@ -57,10 +58,10 @@ def test_window_rows_are_the_event_rows() -> None:
     i = _window(w)
     g = ev[ev.event_id == w.event_ids[1]].reset_index(drop=True)
     x = np.stack([g.v, g.h, g.v_leader - g.v, g.a, g.length], axis=1)
-    np.testing.assert_allclose(w.history()[i], x[START:T + 1], rtol=1e-6)
-    np.testing.assert_allclose(true_future(w)[i], x[T + 1:T + 1 + F][:, [1, 0, 2]], rtol=1e-6)
+    np.testing.assert_allclose(w.history()[i], x[START : T + 1], rtol=1e-6)
+    np.testing.assert_allclose(true_future(w)[i], x[T + 1 : T + 1 + F][:, [1, 0, 2]], rtol=1e-6)
     np.testing.assert_allclose(w.es()[i, 0], x[T, [1, 0, 2]], rtol=1e-6)
-    np.testing.assert_allclose(w.v_leader()[i], g.v_leader.to_numpy()[T:T + F], rtol=1e-5)
+    np.testing.assert_allclose(w.v_leader()[i], g.v_leader.to_numpy()[T : T + F], rtol=1e-5)
 
 
 def test_future_data_change_targets_not_inputs() -> None:
@@ -109,8 +110,11 @@ def test_predictions_do_not_see_the_future(name: str) -> None:
     np.testing.assert_allclose(pa, pb, rtol=1e-5, atol=1e-6)
     # a window that ends one step later does see the change
     j = _window(base, start=START + 1)
-    assert not np.allclose(predict_physical(m, norm, base.subset(np.array([j]))),
-                           predict_physical(m, norm, late.subset(np.array([j]))), atol=1e-4)
+    assert not np.allclose(
+        predict_physical(m, norm, base.subset(np.array([j]))),
+        predict_physical(m, norm, late.subset(np.array([j]))),
+        atol=1e-4,
+    )
 
 
 @pytest.mark.parametrize("name", ["AdapKoopnet", "AdapKoopnet-K"])

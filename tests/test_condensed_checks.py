@@ -1,5 +1,6 @@
 """CondensedPredictor's argument checks at their boundaries (written from the
 survivors of `bash scripts/mutation.sh condensed`, docs/MUTATION.md)."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -1,4 +1,5 @@
 """Scenario validation: every bad input is one ConfigError line, exit 2, nothing written."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -28,33 +29,43 @@ def test_defaults_fill_in():
     assert [v.type for v in sc.platoon()].count("truck") == 2
 
 
-@pytest.mark.parametrize("placement,expect", [
-    ("front", [1, 2]), ("rear", [9, 10]), ("middle", [5, 6]), ("uniform", [1, 6]),
-])
+@pytest.mark.parametrize(
+    "placement,expect",
+    [
+        ("front", [1, 2]),
+        ("rear", [9, 10]),
+        ("middle", [5, 6]),
+        ("uniform", [1, 6]),
+    ],
+)
 def test_placements(placement, expect):
     sc = scenario_from_dict({**BASE, "vehicles": {**BASE["vehicles"], "placement": placement}})
     assert [v.index for v in sc.platoon() if v.role == "cav"] == expect
 
 
-@pytest.mark.parametrize("patch,needle", [
-    ({"vehicles": {"count": 10, "penetration": 1.5}}, "vehicles.penetration: 1.5"),
-    ({"duration": -1}, "duration: -1"),
-    ({"dt": 0}, "dt: 0"),
-    ({"vehicles": {"count": 10, "bogus": 1}}, "vehicles.bogus: unknown key; allowed:"),
-    ({"colour": "red"}, "colour: unknown key"),
-    ({"vehicles": {"count": "ten"}}, "vehicles.count: 'ten'"),
-    ({"vehicles": {"count": 10, "placement": "left"}}, "vehicles.placement: 'left'"),
-    ({"head": {"type": "square"}}, "head: unknown type 'square'"),
-    ({"head": {"type": "brake", "depth": 30}}, "depth 30.0 exceeds v0"),
-    ({"road": {"length": 500}, "vehicles": {"count": 50}}, "road.length: 500"),
-    ({"head": {"type": "trace", "file": "missing.csv"}}, "head.file:"),
-    ({"controller": {"type": "nonexistent"}}, None),
-])
+@pytest.mark.parametrize(
+    "patch,needle",
+    [
+        ({"vehicles": {"count": 10, "penetration": 1.5}}, "vehicles.penetration: 1.5"),
+        ({"duration": -1}, "duration: -1"),
+        ({"dt": 0}, "dt: 0"),
+        ({"vehicles": {"count": 10, "bogus": 1}}, "vehicles.bogus: unknown key; allowed:"),
+        ({"colour": "red"}, "colour: unknown key"),
+        ({"vehicles": {"count": "ten"}}, "vehicles.count: 'ten'"),
+        ({"vehicles": {"count": 10, "placement": "left"}}, "vehicles.placement: 'left'"),
+        ({"head": {"type": "square"}}, "head: unknown type 'square'"),
+        ({"head": {"type": "brake", "depth": 30}}, "depth 30.0 exceeds v0"),
+        ({"road": {"length": 500}, "vehicles": {"count": 50}}, "road.length: 500"),
+        ({"head": {"type": "trace", "file": "missing.csv"}}, "head.file:"),
+        ({"controller": {"type": "nonexistent"}}, None),
+    ],
+)
 def test_bad_values(patch, needle):
     data = {**BASE, **patch}
     if needle is None:  # unknown controller: caught when the run builds it
         sc = scenario_from_dict(data)
         from koopsumo.control.base import make_controller
+
         with pytest.raises(ConfigError, match=r"controller\.type: unknown controller 'nonexistent'; allowed:"):
             make_controller(sc.controller.type, {}, sc)
         return
@@ -69,6 +80,7 @@ def test_malformed_trace(tmp_path):
     (tmp_path / "ok.csv").write_text("t,speed\n0,25\n10,20\n20,25\n")
     sc = scenario_from_dict({**BASE, "head": {"type": "trace", "file": "ok.csv"}}, tmp_path)
     from koopsumo.sim.profiles import make_profile
+
     assert make_profile(sc).speed(5.0) == pytest.approx(22.5)
 
 
@@ -77,13 +89,16 @@ def test_overrides(small_yaml):
     assert sc.duration == 60 and sc.head.omega == 0.1
 
 
-@pytest.mark.parametrize("args,needle", [
-    (["--set", "vehicles.penetration=2"], "vehicles.penetration: 2"),
-    (["--set", "duration=0"], "duration: 0"),
-    (["--set", "controller.type=warp"], "unknown controller 'warp'"),
-    (["--set", "nonsense"], "expected key=value"),
-    (["--set", "controller.params.model=/nonexistent/model"], None),
-])
+@pytest.mark.parametrize(
+    "args,needle",
+    [
+        (["--set", "vehicles.penetration=2"], "vehicles.penetration: 2"),
+        (["--set", "duration=0"], "duration: 0"),
+        (["--set", "controller.type=warp"], "unknown controller 'warp'"),
+        (["--set", "nonsense"], "expected key=value"),
+        (["--set", "controller.params.model=/nonexistent/model"], None),
+    ],
+)
 def test_cli_bad_input_exit2_nothing_written(small_yaml, tmp_path, capsys, args, needle):
     out = tmp_path / "out"
     if needle is None:  # 'none' takes no params: a clear error too

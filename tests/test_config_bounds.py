@@ -5,6 +5,7 @@ headway must be positive, a share lies in [0, 1], ...), not read from the schema
 a dropped or shifted bound fails here (issue #19: ``vtypes.T > 0`` and
 ``safety.b_safe > 0`` had been droppable without a failing test).
 """
+
 from __future__ import annotations
 
 import copy
@@ -101,9 +102,15 @@ def test_defaults_are_inside_their_bounds() -> None:
     assert (sc.vtypes.car.s0, sc.vtypes.truck.s0) == (8.16, 9.66)
 
 
-@pytest.mark.parametrize("kw", [
-    {"communication_range": 0}, {"lookahead": 0}, {"rejoin_hold": -0.1}, {"warmup": -0.1},
-])
+@pytest.mark.parametrize(
+    "kw",
+    [
+        {"communication_range": 0},
+        {"lookahead": 0},
+        {"rejoin_hold": -0.1},
+        {"warmup": -0.1},
+    ],
+)
 def test_sumo_section_bounds(kw) -> None:
     ok = SumoSpec(config="a.sumocfg", cav={"share": 0.2})
     assert ok.communication_range > 0 and ok.lookahead > 0 and ok.rejoin_hold >= 0 and ok.warmup == 0
@@ -116,8 +123,14 @@ def test_sumo_section_bounds(kw) -> None:
 def test_cav_rule_forms() -> None:
     assert CavRule(vtype="cav").vtype == ["cav"]
     assert CavRule(share=0.0).share == 0.0 and CavRule(share=1.0).share == 1.0
-    for kw in ({}, {"vtype": "a", "share": 0.5}, {"vtype": "a", "seed": 3}, {"vtype": "a", "of_vtype": "b"},
-               {"share": 1.01}, {"share": -0.01}):
+    for kw in (
+        {},
+        {"vtype": "a", "share": 0.5},
+        {"vtype": "a", "seed": 3},
+        {"vtype": "a", "of_vtype": "b"},
+        {"share": 1.01},
+        {"share": -0.01},
+    ):
         with pytest.raises(ValueError):
             CavRule(**kw)
     r = CavRule(share=0.3, of_vtype="car", seed=4)
@@ -137,11 +150,13 @@ def test_overrides_parse_and_reset_a_polymorphic_block() -> None:
     for bad, match in (("duration", "expected key=value"), ("=3", "empty key"), ("..=3", "empty key")):
         with pytest.raises(ConfigError, match=match):
             parse_override(bad)
-    d = apply_overrides({"head": {"type": "sinusoid", "omega": 0.2}, "x": 1},
-                        ["head.type=brake", "head.depth=20", "a.b=2", "x.y=3"])
+    d = apply_overrides(
+        {"head": {"type": "sinusoid", "omega": 0.2}, "x": 1}, ["head.type=brake", "head.depth=20", "a.b=2", "x.y=3"]
+    )
     assert d == {"head": {"type": "brake", "depth": 20}, "x": {"y": 3}, "a": {"b": 2}}
-    assert apply_overrides({"head": {"type": "brake", "depth": 3}}, ["head.type=brake"]) == \
-        {"head": {"type": "brake", "depth": 3}}  # same type: keys kept
+    assert apply_overrides({"head": {"type": "brake", "depth": 3}}, ["head.type=brake"]) == {
+        "head": {"type": "brake", "depth": 3}
+    }  # same type: keys kept
 
 
 def test_scenario_files(tmp_path) -> None:
@@ -163,13 +178,18 @@ def test_scenario_files(tmp_path) -> None:
         scenario_from_dict("duration: 3")
 
 
-@pytest.mark.parametrize("loc,allowed", [
-    ({"safety": {"bogus": 1}}, "a_max, a_min, b_safe, enabled, min_gap, reaction"),
-    ({"head": {"type": "brake", "bogus": 1}}, "accel, decel, depth, duration, t_start, type, v0"),
-    ({"vehicles": {"order": [{"role": "cav", "bogus": 1}]}}, "idm, role, type"),
-    ({"bogus": 1}, "controller, dt, duration, head, initial_speed, name, outputs, road, safety, seed, sumo, "
-                   "vehicles, vtypes"),
-])
+@pytest.mark.parametrize(
+    "loc,allowed",
+    [
+        ({"safety": {"bogus": 1}}, "a_max, a_min, b_safe, enabled, min_gap, reaction"),
+        ({"head": {"type": "brake", "bogus": 1}}, "accel, decel, depth, duration, t_start, type, v0"),
+        ({"vehicles": {"order": [{"role": "cav", "bogus": 1}]}}, "idm, role, type"),
+        (
+            {"bogus": 1},
+            "controller, dt, duration, head, initial_speed, name, outputs, road, safety, seed, sumo, vehicles, vtypes",
+        ),
+    ],
+)
 def test_unknown_key_names_the_allowed_keys(loc, allowed) -> None:
     d = {**BASE, **loc}
     if "vehicles" in loc:
@@ -200,8 +220,10 @@ def _sumo_files(d):
 
 def test_sumo_section_checks(tmp_path) -> None:
     _sumo_files(tmp_path)
-    ok = {"duration": 10, "sumo": {"config": "a.sumocfg", "routes": "r.rou.xml", "additional": ["x.add.xml"],
-                                   "cav": {"share": 0.2}}}
+    ok = {
+        "duration": 10,
+        "sumo": {"config": "a.sumocfg", "routes": "r.rou.xml", "additional": ["x.add.xml"], "cav": {"share": 0.2}},
+    }
     sc = scenario_from_dict(ok, base_dir=tmp_path)
     assert sc.sumo.routes == ["r.rou.xml"]
     cases = [
@@ -209,8 +231,10 @@ def test_sumo_section_checks(tmp_path) -> None:
         ({"initial_speed": 20}, "initial_speed: not allowed together with 'sumo'"),
         ({"sumo": {**ok["sumo"], "net": "n.net.xml"}}, "sumo.net: not allowed together with sumo.config"),
         ({"sumo": {**ok["sumo"], "config": "gone.sumocfg"}}, "sumo.config: 'gone.sumocfg' does not exist"),
-        ({"sumo": {"net": "n.net.xml", "routes": ["r.rou.xml", "no.rou.xml"], "cav": {"share": 0.2}}},
-         "sumo.routes: 'no.rou.xml' does not exist"),
+        (
+            {"sumo": {"net": "n.net.xml", "routes": ["r.rou.xml", "no.rou.xml"], "cav": {"share": 0.2}}},
+            "sumo.routes: 'no.rou.xml' does not exist",
+        ),
         ({"sumo": {**ok["sumo"], "additional": "no.add.xml"}}, "sumo.additional: 'no.add.xml' does not exist"),
         ({"dt": 0.5, "duration": 0.4}, "dt: 0.5 is longer than duration 0.4"),
     ]
@@ -223,14 +247,17 @@ def test_sumo_section_checks(tmp_path) -> None:
     assert d["sumo"]["config"] == str((tmp_path / "a.sumocfg").resolve()) and d["sumo"]["net"] is None
     assert d["sumo"]["routes"] == [str((tmp_path / "r.rou.xml").resolve())]
     assert d["sumo"]["additional"] == [str((tmp_path / "x.add.xml").resolve())]
-    net = scenario_from_dict({"duration": 10, "sumo": {"net": "n.net.xml", "routes": "r.rou.xml",
-                                                       "cav": {"vtype": "cav"}}}, base_dir=tmp_path)
+    net = scenario_from_dict(
+        {"duration": 10, "sumo": {"net": "n.net.xml", "routes": "r.rou.xml", "cav": {"vtype": "cav"}}},
+        base_dir=tmp_path,
+    )
     assert resolved_dict(net)["sumo"]["net"] == str((tmp_path / "n.net.xml").resolve())
 
 
 def test_resolved_scenario_reruns_the_same_platoon() -> None:
-    sc = scenario_from_dict({**BASE, "vehicles": {"count": 6, "penetration": 0.34, "truck_share": 0.34,
-                                                  "placement": "random"}, "seed": 3})
+    sc = scenario_from_dict(
+        {**BASE, "vehicles": {"count": 6, "penetration": 0.34, "truck_share": 0.34, "placement": "random"}, "seed": 3}
+    )
     d = resolved_dict(sc)
     assert "sumo" not in d and set(d["vehicles"]) == {"order"}
     assert d["road"]["length"] == round(sc.road_length(), 1) and isinstance(d["road"]["length"], float)

@@ -1,4 +1,5 @@
 """The head-type registry (schema + profile together) and the config package's layering."""
+
 from __future__ import annotations
 
 import ast
@@ -38,12 +39,14 @@ def test_every_registered_head_is_in_the_schema_and_builds_a_profile(tmp_path):
 
 
 def test_profiles_keep_their_values():
-    sc = scenario_from_dict({**BASE, "head": {"type": "brake", "v0": 25, "depth": 15, "t_start": 2,
-                                              "decel": 3, "duration": 1, "accel": 1}})
+    sc = scenario_from_dict(
+        {**BASE, "head": {"type": "brake", "v0": 25, "depth": 15, "t_start": 2, "decel": 3, "duration": 1, "accel": 1}}
+    )
     p = sc.head.profile(sc)
     assert p.speed(1.0) == 25.0 and p.speed(4.0) == pytest.approx(19.0) and p.speed(7.5) == pytest.approx(10.0)
-    sc = scenario_from_dict({**BASE, "head": {"type": "sinusoid", "v0": 25, "amplitude": 5, "omega": 0.5,
-                                              "t_start": 1.0}})
+    sc = scenario_from_dict(
+        {**BASE, "head": {"type": "sinusoid", "v0": 25, "amplitude": 5, "omega": 0.5, "t_start": 1.0}}
+    )
     p = sc.head.profile(sc)
     assert p.speed(1.0 + 3.14159265) == pytest.approx(20.0) and p.speed(0.5) == 25.0
 
@@ -67,8 +70,13 @@ def test_config_imports_nothing_above_it():
     folder = Path(koopsumo.__file__).parent / "config"
     for f in folder.glob("*.py"):
         for node in ast.walk(ast.parse(f.read_text())):
-            names = ([a.name for a in node.names] if isinstance(node, ast.Import) else
-                     [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            names = (
+                [a.name for a in node.names]
+                if isinstance(node, ast.Import)
+                else [node.module or ""]
+                if isinstance(node, ast.ImportFrom)
+                else []
+            )
             assert not isinstance(node, ast.ImportFrom) or node.level == 0, f"{f.name}: relative import"
             for n in names:
                 if n.startswith("koopsumo"):

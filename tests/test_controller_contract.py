@@ -1,6 +1,7 @@
 """Contract of every registered controller: settings declared on the class and
 validated (unknown keys refused with the allowed list), reset / act / stats / summary
 on a constructed observation of the small scenario's platoon in equilibrium."""
+
 from __future__ import annotations
 
 import json
@@ -31,11 +32,22 @@ def equilibrium_observation(sc, v: float = 25.0, H: int = 40) -> Observation:
         pos[i] = pos[i - 1] - length[i - 1] - gap[i]
     speed, accel, dv = np.full(n1, v), np.zeros(n1), np.zeros(n1)
     hist = np.stack([speed, np.nan_to_num(gap, nan=0.0), dv, accel, length], axis=1)
-    return Observation(t=10.0, dt=sc.dt, ids=["head"] + [rv.vid for rv in plat],
-                       is_cav=np.array([False] + [rv.role == "cav" for rv in plat]), vtype=vtype,
-                       length=length, pos=pos, speed=speed, accel=accel, gap=gap, dv=dv,
-                       history=np.repeat(hist[:, None, :], H, axis=1),
-                       speed_history=np.full((n1, H), v), idm=idm)
+    return Observation(
+        t=10.0,
+        dt=sc.dt,
+        ids=["head"] + [rv.vid for rv in plat],
+        is_cav=np.array([False] + [rv.role == "cav" for rv in plat]),
+        vtype=vtype,
+        length=length,
+        pos=pos,
+        speed=speed,
+        accel=accel,
+        gap=gap,
+        dv=dv,
+        history=np.repeat(hist[:, None, :], H, axis=1),
+        speed_history=np.full((n1, H), v),
+        idm=idm,
+    )
 
 
 @pytest.fixture(scope="module")
@@ -61,8 +73,11 @@ def test_builtin_names_resolve_lazily_to_classes_with_settings() -> None:
         assert issubclass(cls.Settings, ControllerSettings), name
 
 
-CASES = [(n, pr) for n in sorted(BUILTIN) for pr in (("default", "paper") if "preset" in resolve(n).Settings.model_fields
-                                                     else ("default",))]
+CASES = [
+    (n, pr)
+    for n in sorted(BUILTIN)
+    for pr in (("default", "paper") if "preset" in resolve(n).Settings.model_fields else ("default",))
+]
 
 
 @pytest.mark.parametrize("name, preset", CASES)
@@ -103,15 +118,18 @@ def test_unknown_key_is_refused_naming_the_allowed_keys(name, scenario) -> None:
         assert key in msg
 
 
-@pytest.mark.parametrize("name, params, match", [
-    ("basic_mpc", {"horizon": 0}, "controller.params.horizon: 0 is not allowed for 'basic_mpc'; allowed: > 0"),
-    ("basic_mpc", {"q_cav_v": True}, "allowed: a finite number"),
-    ("lti_mpc", {"s_min": 200.0}, "allowed: < s_max"),
-    ("lti_mpc", {"qp_backend": "cplex"}, "allowed: osqp, daqp"),
-    ("deep_lcc", {"lambda_g": float("nan")}, "lambda_g"),
-    ("adapkooppc", {"v_max": -1}, "allowed: > 0 or auto"),
-    ("adapkooppc", {"preset": "fast"}, "allowed: default, paper"),
-])
+@pytest.mark.parametrize(
+    "name, params, match",
+    [
+        ("basic_mpc", {"horizon": 0}, "controller.params.horizon: 0 is not allowed for 'basic_mpc'; allowed: > 0"),
+        ("basic_mpc", {"q_cav_v": True}, "allowed: a finite number"),
+        ("lti_mpc", {"s_min": 200.0}, "allowed: < s_max"),
+        ("lti_mpc", {"qp_backend": "cplex"}, "allowed: osqp, daqp"),
+        ("deep_lcc", {"lambda_g": float("nan")}, "lambda_g"),
+        ("adapkooppc", {"v_max": -1}, "allowed: > 0 or auto"),
+        ("adapkooppc", {"preset": "fast"}, "allowed: default, paper"),
+    ],
+)
 def test_bad_values_are_one_line_config_errors(name, params, match, scenario) -> None:
     with pytest.raises(ConfigError, match=match.replace("(", r"\(").replace(")", r"\)")) as exc:
         make_controller(name, params, scenario)
@@ -144,5 +162,5 @@ def test_builtin_controllers_are_found_by_their_marker(tmp_path):
     f = tmp_path / "mine.py"
     f.write_text('"""doc"""\nX = 1\nCONTROLLER = "Mine"\n')
     assert _marker(f) == "Mine"
-    f.write_text('CONTROLLER = Mine\n')  # not a string: not a marker
+    f.write_text("CONTROLLER = Mine\n")  # not a string: not a marker
     assert _marker(f) is None

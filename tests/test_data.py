@@ -1,4 +1,5 @@
 """Data pipeline: event format, HighD reader, field reader, windows, splits, generator."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -40,7 +41,7 @@ def test_windows_shapes_and_slices() -> None:
     i = int(np.flatnonzero((w.event == 0) & (w.start == 4))[0])
     T = 4 + 30  # last history step in the event
     np.testing.assert_allclose(w.es()[i, 0], [g.h.iloc[T], g.v.iloc[T], g.v_leader.iloc[T] - g.v.iloc[T]], rtol=1e-6)
-    np.testing.assert_allclose(w.v_leader()[i], g.v_leader.iloc[T:T + 15].to_numpy(), rtol=1e-5)
+    np.testing.assert_allclose(w.v_leader()[i], g.v_leader.iloc[T : T + 15].to_numpy(), rtol=1e-5)
     assert w.history().shape == (len(w), 31, 5)
 
 
@@ -76,8 +77,13 @@ def _write_highd(folder: Path, rec: str = "01", dhw_mode: str = "front_to_front"
     frames = np.arange(n)
     # direction 2 (x increasing), lane 5: leader 1, follower 2 (gap 20 m -> 25 m), follower 3
     # changes lane after 10 s (so only 10 s < 15 s with the same leader -> no event)
-    vehicles = {1: (2, 5, 4.5, 1.8, "Car"), 2: (2, 5, 12.0, 2.5, "Truck"), 3: (2, 5, 4.0, 1.8, "Car"),
-                4: (1, 2, 4.6, 1.8, "Car"), 5: (1, 2, 4.2, 1.8, "Car")}
+    vehicles = {
+        1: (2, 5, 4.5, 1.8, "Car"),
+        2: (2, 5, 12.0, 2.5, "Truck"),
+        3: (2, 5, 4.0, 1.8, "Car"),
+        4: (1, 2, 4.6, 1.8, "Car"),
+        5: (1, 2, 4.2, 1.8, "Car"),
+    }
     t = frames / fps
     v1 = 25 + np.sin(0.3 * t)
     x_front = {1: 300 + np.cumsum(v1) / fps}
@@ -92,30 +98,75 @@ def _write_highd(folder: Path, rec: str = "01", dhw_mode: str = "front_to_front"
         for k in frames:
             if d == 2:
                 front = x_front[vid][k]
-                x, vx = front - length, (x_front[vid][min(k + 1, n - 1)] - x_front[vid][max(k - 1, 0)]) * fps / (2 if 0 < k < n - 1 else 1)
+                x, vx = (
+                    front - length,
+                    (x_front[vid][min(k + 1, n - 1)] - x_front[vid][max(k - 1, 0)]) * fps / (2 if 0 < k < n - 1 else 1),
+                )
             else:
                 x, vx = xf[vid][k], -22.0
             lane_k = lane if not (vid == 3 and k >= 250) else 4
             prec = {2: 1, 3: 2 if lane_k == 5 else 0, 5: 4}.get(vid, 0)
             if prec:
-                gap = (gap12[k] if vid == 2 else (x_front[2][k] - vehicles[2][2] - x_front[3][k]) if vid == 3 else gap45[k])
+                gap = (
+                    gap12[k] if vid == 2 else (x_front[2][k] - vehicles[2][2] - x_front[3][k]) if vid == 3 else gap45[k]
+                )
                 dhw = gap + vehicles[prec][2] if dhw_mode == "front_to_front" else gap
             else:
                 dhw = 0.0
-            rows.append({"frame": k, "id": vid, "x": x, "y": lane * 3.5, "width": length, "height": width,
-                         "xVelocity": vx, "yVelocity": 0.0, "xAcceleration": 0.1 if d == 2 else -0.1,
-                         "yAcceleration": 0.0, "frontSightDistance": 0, "backSightDistance": 0, "dhw": dhw,
-                         "thw": 0, "ttc": 0, "precedingXVelocity": 0, "precedingId": prec, "followingId": 0,
-                         "leftPrecedingId": 0, "leftAlongsideId": 0, "leftFollowingId": 0,
-                         "rightPrecedingId": 0, "rightAlongsideId": 0, "rightFollowingId": 0, "laneId": lane_k})
-        meta.append({"id": vid, "width": length, "height": width, "initialFrame": 0, "finalFrame": n - 1,
-                     "numFrames": n, "class": cls, "drivingDirection": d, "traveledDistance": 500,
-                     "minXVelocity": 20, "maxXVelocity": 26, "meanXVelocity": 23, "minDHW": 10, "minTHW": 1,
-                     "minTTC": 5, "numLaneChanges": 1 if vid == 3 else 0})
+            rows.append(
+                {
+                    "frame": k,
+                    "id": vid,
+                    "x": x,
+                    "y": lane * 3.5,
+                    "width": length,
+                    "height": width,
+                    "xVelocity": vx,
+                    "yVelocity": 0.0,
+                    "xAcceleration": 0.1 if d == 2 else -0.1,
+                    "yAcceleration": 0.0,
+                    "frontSightDistance": 0,
+                    "backSightDistance": 0,
+                    "dhw": dhw,
+                    "thw": 0,
+                    "ttc": 0,
+                    "precedingXVelocity": 0,
+                    "precedingId": prec,
+                    "followingId": 0,
+                    "leftPrecedingId": 0,
+                    "leftAlongsideId": 0,
+                    "leftFollowingId": 0,
+                    "rightPrecedingId": 0,
+                    "rightAlongsideId": 0,
+                    "rightFollowingId": 0,
+                    "laneId": lane_k,
+                }
+            )
+        meta.append(
+            {
+                "id": vid,
+                "width": length,
+                "height": width,
+                "initialFrame": 0,
+                "finalFrame": n - 1,
+                "numFrames": n,
+                "class": cls,
+                "drivingDirection": d,
+                "traveledDistance": 500,
+                "minXVelocity": 20,
+                "maxXVelocity": 26,
+                "meanXVelocity": 23,
+                "minDHW": 10,
+                "minTHW": 1,
+                "minTTC": 5,
+                "numLaneChanges": 1 if vid == 3 else 0,
+            }
+        )
     pd.DataFrame(rows).to_csv(folder / f"{rec}_tracks.csv", index=False)
     pd.DataFrame(meta).to_csv(folder / f"{rec}_tracksMeta.csv", index=False)
     pd.DataFrame([{"id": int(rec), "frameRate": fps, "locationId": 1, "speedLimit": -1}]).to_csv(
-        folder / f"{rec}_recordingMeta.csv", index=False)
+        folder / f"{rec}_recordingMeta.csv", index=False
+    )
     return {"gap12": gap12, "gap45": gap45}
 
 
@@ -165,8 +216,18 @@ def _field_csv(path: Path) -> None:
         if pid == "good":
             keep[150:160] = False  # a 1 s drop-out
         for k in np.flatnonzero(keep):
-            rows.append({"pair_id": pid, "t": t[k], "follower_speed": 10.0, "follower_accel": 0.0,
-                         "gap": gap[k], "leader_speed": 10.5, "follower_length": "", "leader_length": ""})
+            rows.append(
+                {
+                    "pair_id": pid,
+                    "t": t[k],
+                    "follower_speed": 10.0,
+                    "follower_accel": 0.0,
+                    "gap": gap[k],
+                    "leader_speed": 10.5,
+                    "follower_length": "",
+                    "leader_length": "",
+                }
+            )
     pd.DataFrame(rows).to_csv(path, index=False)
 
 
@@ -196,8 +257,9 @@ def test_sumo_generator_tiny_run(tmp_path: Path) -> None:
     pytest.importorskip("libsumo")
     from koopsumo.sim.generator import GeneratorConfig, generate, scenario_dict
 
-    cfg = GeneratorConfig(seed=1, n_scenarios=1, duration=12.0, vehicles_per_scenario=3,
-                          out=str(tmp_path / "ev.parquet"))
+    cfg = GeneratorConfig(
+        seed=1, n_scenarios=1, duration=12.0, vehicles_per_scenario=3, out=str(tmp_path / "ev.parquet")
+    )
     assert scenario_dict(cfg, 0) == scenario_dict(cfg, 0)
     assert scenario_dict(cfg, 0) != scenario_dict(cfg, 1)
     ev = read_events(generate(cfg))

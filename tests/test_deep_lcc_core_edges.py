@@ -1,5 +1,6 @@
 """DeeP-LCC core: Hankel edge cases and the QP's data-independent parts, by hand
 (kills mutants of koopsumo/control/deep_lcc/core.py listed in docs/MUTATION.md)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -29,7 +30,7 @@ def test_core_matrices_by_hand() -> None:
     U = np.array([[ud[j + i] for j in range(ng)] for i in range(L)])
     np.testing.assert_array_equal(c.Up, U[:2])
     np.testing.assert_array_equal(c.Uf, U[2:])
-    Y = np.vstack([yd[i:i + ng].T for i in range(L)])  # rows (step, output)
+    Y = np.vstack([yd[i : i + ng].T for i in range(L)])  # rows (step, output)
     np.testing.assert_array_equal(c.Yp, Y[:4])
     np.testing.assert_array_equal(c.Yf, Y[4:])
     q = np.tile([1.5, 0.25], 3)

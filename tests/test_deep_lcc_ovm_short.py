@@ -1,5 +1,6 @@
 """DeeP-LCC's known answer in CI: the reference's OVM brake scenario, shortened (the
 full 7-8 min version is opt-in: tests/test_baselines_deep_lcc.py, KOOPSUMO_SLOW_TESTS=1)."""
+
 from __future__ import annotations
 
 import numpy as np

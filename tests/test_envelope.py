@@ -1,6 +1,7 @@
 """The MPCs' operating envelope (issue #13): spacing bounds by speed, leader prediction,
 stall counting, the safety filter's braking bound and intervention kinds, and full
 stops with restarts in SUMO."""
+
 from __future__ import annotations
 
 import math
@@ -76,16 +77,29 @@ def test_filter_respects_its_braking_bound_unless_a_collision_is_unavoidable() -
     assert kind == "gap_cap" and 15.0 - 0.96 <= v_out < 15.5
     s = f.summary()
     assert s["safety_interventions"] == 4
-    assert (s["safety_braking_cap"], s["safety_emergency"], s["safety_standstill_clip"], s["safety_gap_cap"]) == (1, 1, 1, 1)
+    assert (s["safety_braking_cap"], s["safety_emergency"], s["safety_standstill_clip"], s["safety_gap_cap"]) == (
+        1,
+        1,
+        1,
+        1,
+    )
 
 
 def _stop_and_go(ctl: str, preset: str, tmp_path) -> dict:
-    sc = scenario_from_dict({
-        "name": f"stop_{ctl}_{preset}", "seed": 3, "duration": 70, "initial_speed": 12,
-        "vehicles": {"order": [{"role": "cav"}, {"role": "hdv"}, {"role": "hdv"}, {"role": "cav"}, {"role": "hdv"}]},
-        "head": {"type": "brake", "v0": 12, "depth": 12, "t_start": 5, "decel": 2.5, "duration": 12, "accel": 1.0},
-        "controller": {"type": ctl, "params": {"preset": preset}},
-        "outputs": {"plots": False, "fcd": False, "parquet": False}})
+    sc = scenario_from_dict(
+        {
+            "name": f"stop_{ctl}_{preset}",
+            "seed": 3,
+            "duration": 70,
+            "initial_speed": 12,
+            "vehicles": {
+                "order": [{"role": "cav"}, {"role": "hdv"}, {"role": "hdv"}, {"role": "cav"}, {"role": "hdv"}]
+            },
+            "head": {"type": "brake", "v0": 12, "depth": 12, "t_start": 5, "decel": 2.5, "duration": 12, "accel": 1.0},
+            "controller": {"type": ctl, "params": {"preset": preset}},
+            "outputs": {"plots": False, "fcd": False, "parquet": False},
+        }
+    )
     return run_scenario(sc, tmp_path / f"{ctl}_{preset}", progress=False)
 
 

@@ -1,5 +1,6 @@
 """Evaluator and splits (issue 14, item 4): accounting, bad values, in-sample warning,
 group-aware splits in evaluation and training, transfer row, defaults, avg definition."""
+
 from __future__ import annotations
 
 import json
@@ -32,10 +33,21 @@ def _pair_rows(pid: str, seconds: float, seed: int, gap0: float = 20.0, dropouts
     keep = np.ones(n, bool)
     for j in range(dropouts):
         i0 = int((j + 1) * n / (dropouts + 1))
-        keep[i0:i0 + 10] = False
+        keep[i0 : i0 + 10] = False
     acc = np.gradient(v, 0.1)
-    return [{"pair_id": pid, "t": t[k], "follower_speed": v[k], "follower_accel": acc[k], "gap": h[k],
-             "leader_speed": vl[k], "follower_length": "", "leader_length": ""} for k in np.flatnonzero(keep)]
+    return [
+        {
+            "pair_id": pid,
+            "t": t[k],
+            "follower_speed": v[k],
+            "follower_accel": acc[k],
+            "gap": h[k],
+            "leader_speed": vl[k],
+            "follower_length": "",
+            "leader_length": "",
+        }
+        for k in np.flatnonzero(keep)
+    ]
 
 
 @pytest.fixture(scope="module")
@@ -105,8 +117,10 @@ def test_training_split_is_group_aware(field_csv: Path, tmp_path: Path) -> None:
     from koopsumo.models.training import prepare_data
 
     cfg_file = tmp_path / "t.yaml"
-    cfg_file.write_text(f"name: t\nvariant: MLP\ndata: {{type: field, path: {field_csv}, stride: 2}}\n"
-                        "training: {epochs: 1}\nout_dir: out\n")
+    cfg_file.write_text(
+        f"name: t\nvariant: MLP\ndata: {{type: field, path: {field_csv}, stride: 2}}\n"
+        "training: {epochs: 1}\nout_dir: out\n"
+    )
     parts, _, desc = prepare_data(load_run_config(cfg_file))
     g = event_groups(read_field_csv(field_csv))
     groups_of = {k: {g[p.event_ids[e]] for e in np.unique(p.event)} for k, p in parts.items()}
@@ -121,14 +135,25 @@ def _run(capsys: pytest.CaptureFixture, args: list[str]) -> tuple[int, str, str]
     return rc, out.out, out.err
 
 
-@pytest.mark.parametrize("bad", [["--max-windows", "0"], ["--max-windows", "-5"], ["--stride", "0"],
-                                 ["--calib-windows", "0"], ["--split-seed", "-1"], ["--max-events", "0"],
-                                 ["--calibrate-on", "nonsense"]])
-def test_impossible_values_one_line_exit_2(bad: list[str], field_csv: Path, tmp_path: Path,
-                                           capsys: pytest.CaptureFixture) -> None:
+@pytest.mark.parametrize(
+    "bad",
+    [
+        ["--max-windows", "0"],
+        ["--max-windows", "-5"],
+        ["--stride", "0"],
+        ["--calib-windows", "0"],
+        ["--split-seed", "-1"],
+        ["--max-events", "0"],
+        ["--calibrate-on", "nonsense"],
+    ],
+)
+def test_impossible_values_one_line_exit_2(
+    bad: list[str], field_csv: Path, tmp_path: Path, capsys: pytest.CaptureFixture
+) -> None:
     out = tmp_path / "o"
-    rc, _stdout, err = _run(capsys, ["--data", f"field:{field_csv}", "--models-dir", str(tmp_path),
-                                    "--out", str(out), "--no-plots", *bad])
+    rc, _stdout, err = _run(
+        capsys, ["--data", f"field:{field_csv}", "--models-dir", str(tmp_path), "--out", str(out), "--no-plots", *bad]
+    )
     assert rc == 2
     assert err.startswith("error: ") and len(err.strip().splitlines()) == 1
     assert "allowed" in err or "expected" in err
@@ -137,8 +162,18 @@ def test_impossible_values_one_line_exit_2(bad: list[str], field_csv: Path, tmp_
 
 def test_report_defaults_and_avg_definition(field_csv: Path, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     (tmp_path / "m").mkdir()
-    rc, stdout, err = _run(capsys, ["--data", f"field:{field_csv}", "--models-dir", str(tmp_path / "m"),
-                                    "--out", str(tmp_path / "o"), "--no-plots"])
+    rc, stdout, err = _run(
+        capsys,
+        [
+            "--data",
+            f"field:{field_csv}",
+            "--models-dir",
+            str(tmp_path / "m"),
+            "--out",
+            str(tmp_path / "o"),
+            "--no-plots",
+        ],
+    )
     assert rc == 0, err
     assert "rows read" in stdout and "not_following" in stdout and "pieces" in stdout
     assert "dropped" in stdout and "evaluated:" in stdout
@@ -151,14 +186,32 @@ def test_report_defaults_and_avg_definition(field_csv: Path, tmp_path: Path, cap
     assert "warning" not in stdout
 
 
-def test_cap_is_reported_split_all_warns_and_transfer_row(field_csv: Path, tmp_path: Path,
-                                                          capsys: pytest.CaptureFixture) -> None:
+def test_cap_is_reported_split_all_warns_and_transfer_row(
+    field_csv: Path, tmp_path: Path, capsys: pytest.CaptureFixture
+) -> None:
     other = tmp_path / "other.csv"
     pd.DataFrame([row for r in range(6) for row in _pair_rows(f"o{r}_v1-v2", 30.0, 50 + r, gap0=12.0)]).to_csv(other)
     (tmp_path / "m").mkdir()
-    rc, stdout, err = _run(capsys, ["--data", f"field:{field_csv}", "--models-dir", str(tmp_path / "m"),
-                                    "--out", str(tmp_path / "o"), "--no-plots", "--split", "all",
-                                    "--max-windows", "50", "--calibrate-on", f"field:{other}", "--max-events", "20"])
+    rc, stdout, err = _run(
+        capsys,
+        [
+            "--data",
+            f"field:{field_csv}",
+            "--models-dir",
+            str(tmp_path / "m"),
+            "--out",
+            str(tmp_path / "o"),
+            "--no-plots",
+            "--split",
+            "all",
+            "--max-windows",
+            "50",
+            "--calibrate-on",
+            f"field:{other}",
+            "--max-events",
+            "20",
+        ],
+    )
     assert rc == 0, err
     assert "warning: split=all" in stdout
     assert "dropped by --max-windows 50" in stdout and "subset of 20 of the split's" in stdout
@@ -177,15 +230,19 @@ def test_mix_source_split_per_source_and_capped_per_source(field_csv: Path, tmp_
     syn["event_id"] = [f"sumo:gen{int(e.split(':')[1]) // 3:04d}:{e.split(':')[1]}-0" for e in syn.event_id]
     write_events(syn, tmp_path / "gen.parquet")
     cfg_file = tmp_path / "mix.yaml"
-    cfg_file.write_text("name: t\nvariant: MLP\ndata:\n  type: mix\n  path: [sumo:gen.parquet, "
-                        f"'field:{field_csv}']\n  stride: 2\n  max_train_windows: 150\n"
-                        "training: {epochs: 1}\nout_dir: out\n")
+    cfg_file.write_text(
+        "name: t\nvariant: MLP\ndata:\n  type: mix\n  path: [sumo:gen.parquet, "
+        f"'field:{field_csv}']\n  stride: 2\n  max_train_windows: 150\n"
+        "training: {epochs: 1}\nout_dir: out\n"
+    )
     cfg = load_run_config(cfg_file)
     assert cfg.data.path[0] == f"sumo:{tmp_path / 'gen.parquet'}"  # resolved after the type
     parts, _, desc = prepare_data(cfg)
     assert desc["sources"]["sumo"]["train"] == 150 and desc["sources"]["field"]["train"] == 150
     alone = windows_by_split(read_field_csv(field_csv), seed=0, stride=2)[1]
-    field_test = {p.event_ids[e] for p in [parts["test"]] for e in np.unique(p.event) if p.event_ids[e].startswith("field:")}
+    field_test = {
+        p.event_ids[e] for p in [parts["test"]] for e in np.unique(p.event) if p.event_ids[e].startswith("field:")
+    }
     assert field_test == {alone["test"].event_ids[e] for e in np.unique(alone["test"].event)}
 
 

@@ -1,4 +1,5 @@
 """Own-scenario parts without SUMO: system finder, histories, CAV rule, classes, schema."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -102,17 +103,20 @@ def test_schema_sumo_section(tmp_path):
     assert again.sumo.cav.share == 0.2
 
 
-@pytest.mark.parametrize("data, message", [
-    ({"sumo": {"cav": {"vtype": "c"}}, "vehicles": {"count": 3}}, "vehicles: not allowed together with 'sumo'"),
-    ({"sumo": {"cav": {"vtype": "c"}}, "head": {"type": "constant"}}, "head: not allowed together"),
-    ({"duration": 10}, "vehicles: required key is missing"),
-    ({"sumo": {"cav": {"vtype": "c", "share": 0.1}}}, "sumo.cav:"),
-    ({"sumo": {"cav": {}}}, "give exactly one of 'vtype'"),
-    ({"sumo": {"cav": {"vtype": "c"}, "range": 3}}, "sumo.range: unknown key; allowed: additional, cav,"),
-    ({"sumo": {"cav": {"vtype": "c"}, "config": "nope.sumocfg"}}, "sumo.config: 'nope.sumocfg' does not exist"),
-    ({"sumo": {"cav": {"vtype": "c"}, "class_map": {"bus": "lorry"}}}, "sumo.class_map.bus"),
-    ({"sumo": {"cav": {"vtype": "c"}, "communication_range": -1}}, "sumo.communication_range: -1"),
-])
+@pytest.mark.parametrize(
+    "data, message",
+    [
+        ({"sumo": {"cav": {"vtype": "c"}}, "vehicles": {"count": 3}}, "vehicles: not allowed together with 'sumo'"),
+        ({"sumo": {"cav": {"vtype": "c"}}, "head": {"type": "constant"}}, "head: not allowed together"),
+        ({"duration": 10}, "vehicles: required key is missing"),
+        ({"sumo": {"cav": {"vtype": "c", "share": 0.1}}}, "sumo.cav:"),
+        ({"sumo": {"cav": {}}}, "give exactly one of 'vtype'"),
+        ({"sumo": {"cav": {"vtype": "c"}, "range": 3}}, "sumo.range: unknown key; allowed: additional, cav,"),
+        ({"sumo": {"cav": {"vtype": "c"}, "config": "nope.sumocfg"}}, "sumo.config: 'nope.sumocfg' does not exist"),
+        ({"sumo": {"cav": {"vtype": "c"}, "class_map": {"bus": "lorry"}}}, "sumo.class_map.bus"),
+        ({"sumo": {"cav": {"vtype": "c"}, "communication_range": -1}}, "sumo.communication_range: -1"),
+    ],
+)
 def test_schema_errors_are_one_line(data, message, tmp_path):
     with pytest.raises(ConfigError) as exc:
         scenario_from_dict(data, base_dir=tmp_path)

@@ -1,5 +1,6 @@
 """Own SUMO scenario, real libsumo: a 2-lane motorway with an on-ramp merge, built here
 with netconvert; cars, trucks, motorcycles (no model class) and CAVs (vType 'cav')."""
+
 from __future__ import annotations
 
 import json
@@ -40,32 +41,57 @@ def merge_net(tmp_path_factory) -> Path:
     d = tmp_path_factory.mktemp("merge_net")
     (d / "n.nod.xml").write_text(
         '<nodes><node id="A" x="0" y="0"/><node id="R" x="150" y="-60"/><node id="M" x="400" y="0"/>'
-        '<node id="E" x="650" y="0"/><node id="F" x="1100" y="0"/></nodes>')
+        '<node id="E" x="650" y="0"/><node id="F" x="1100" y="0"/></nodes>'
+    )
     (d / "n.edg.xml").write_text(
         '<edges><edge id="main_in" from="A" to="M" numLanes="2" speed="30"/>'
         '<edge id="ramp" from="R" to="M" numLanes="1" speed="25"/>'
         '<edge id="merge" from="M" to="E" numLanes="3" speed="30"/>'
-        '<edge id="main_out" from="E" to="F" numLanes="2" speed="30"/></edges>')
+        '<edge id="main_out" from="E" to="F" numLanes="2" speed="30"/></edges>'
+    )
     # the ramp feeds 'merge' lane 0, which ends: ramp traffic must change lanes
     (d / "n.con.xml").write_text(
         '<connections><connection from="main_in" to="merge" fromLane="0" toLane="1"/>'
         '<connection from="main_in" to="merge" fromLane="1" toLane="2"/>'
         '<connection from="ramp" to="merge" fromLane="0" toLane="0"/>'
         '<connection from="merge" to="main_out" fromLane="1" toLane="0"/>'
-        '<connection from="merge" to="main_out" fromLane="2" toLane="1"/></connections>')
-    res = subprocess.run([sumolib.checkBinary("netconvert"), "--node-files", str(d / "n.nod.xml"),
-                          "--edge-files", str(d / "n.edg.xml"), "--connection-files", str(d / "n.con.xml"),
-                          "-o", str(d / "merge.net.xml"), "--no-turnarounds", "true", "--no-warnings", "true"],
-                         capture_output=True, text=True)
+        '<connection from="merge" to="main_out" fromLane="2" toLane="1"/></connections>'
+    )
+    res = subprocess.run(
+        [
+            sumolib.checkBinary("netconvert"),
+            "--node-files",
+            str(d / "n.nod.xml"),
+            "--edge-files",
+            str(d / "n.edg.xml"),
+            "--connection-files",
+            str(d / "n.con.xml"),
+            "-o",
+            str(d / "merge.net.xml"),
+            "--no-turnarounds",
+            "true",
+            "--no-warnings",
+            "true",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert res.returncode == 0, res.stderr
     (d / "traffic.rou.xml").write_text(ROUTES)
     (d / "user.sumocfg").write_text(
         '<configuration><input><net-file value="merge.net.xml"/><route-files value="traffic.rou.xml"/></input>'
         '<time><begin value="0"/><end value="75"/><step-length value="1"/></time>'
-        '<output><tripinfo-output value="tripinfo.xml"/></output></configuration>')
-    (d / "run.yaml").write_text(yaml.safe_dump({
-        "name": "merge", "seed": 3, "sumo": {"config": "user.sumocfg", "cav": {"vtype": "cav"},
-                                            "communication_range": 150}}))
+        '<output><tripinfo-output value="tripinfo.xml"/></output></configuration>'
+    )
+    (d / "run.yaml").write_text(
+        yaml.safe_dump(
+            {
+                "name": "merge",
+                "seed": 3,
+                "sumo": {"config": "user.sumocfg", "cav": {"vtype": "cav"}, "communication_range": 150},
+            }
+        )
+    )
     return d
 
 
@@ -101,17 +127,41 @@ def run(request, merge_net, tmp_path_factory):
 
 def test_outputs_complete_and_sumocfg_opens_unchanged(run, merge_net):
     _, out, m = run
-    for f in ["trajectories.csv", "trajectories.parquet", "fcd.xml", "metrics.json", "timings.csv",
-              "systems.csv", "systems.png", "scenario.resolved.yaml", "run.sumocfg",
-              "inputs/merge.net.xml", "inputs/traffic.rou.xml", "tripinfo.xml"]:
+    for f in [
+        "trajectories.csv",
+        "trajectories.parquet",
+        "fcd.xml",
+        "metrics.json",
+        "timings.csv",
+        "systems.csv",
+        "systems.png",
+        "scenario.resolved.yaml",
+        "run.sumocfg",
+        "inputs/merge.net.xml",
+        "inputs/traffic.rou.xml",
+        "tripinfo.xml",
+    ]:
         assert (out / f).is_file(), f
     assert not (merge_net / "tripinfo.xml").exists()  # the user's outputs go to the run folder
     assert not any(p.name.startswith(".") for p in out.parent.iterdir())
     assert m["partial"] is False and m["steps"] == round(75 / 0.12)  # the config's end: 75 s
     # sumo opens the written config as is, from anywhere
-    res = subprocess.run([sumolib.checkBinary("sumo"), "-c", str(out / "run.sumocfg"), "--end", "3",
-                          "--no-step-log", "true", "--tripinfo-output", "/dev/null"],
-                         capture_output=True, text=True, cwd="/")
+    res = subprocess.run(
+        [
+            sumolib.checkBinary("sumo"),
+            "-c",
+            str(out / "run.sumocfg"),
+            "--end",
+            "3",
+            "--no-step-log",
+            "true",
+            "--tripinfo-output",
+            "/dev/null",
+        ],
+        capture_output=True,
+        text=True,
+        cwd="/",
+    )
     assert res.returncode == 0, res.stderr
     again = load_scenario(out / "scenario.resolved.yaml")
     assert again.sumo.config == str((merge_net / "user.sumocfg").resolve())
@@ -142,8 +192,14 @@ def test_controlled_cavs_obey_and_are_released(run):
         assert m["cav_takeovers"] == 0 and t["controlled"].sum() == 0
         return
     assert m["cav_takeovers"] > 0 and m["cav_releases"] > 0
-    assert set(m["cav_releases_by_reason"]) <= {"lane_change", "no_leader", "junction_or_lane_end",
-                                               "lane_filter", "left_network", "no_command"}
+    assert set(m["cav_releases_by_reason"]) <= {
+        "lane_change",
+        "no_leader",
+        "junction_or_lane_end",
+        "lane_filter",
+        "left_network",
+        "no_command",
+    }
     # speed mode 0: the speed at the next step is the applied command
     t = t.sort_values(["id", "t"])
     nxt = t.groupby("id")["speed"].shift(-1)
@@ -154,10 +210,18 @@ def test_controlled_cavs_obey_and_are_released(run):
 
 
 def test_net_and_routes_form_with_a_share_rule(merge_net, tmp_path):
-    sc = load_scenario(merge_net / "run.yaml", [
-        "sumo.config=null", "sumo.net=merge.net.xml", "sumo.routes=[traffic.rou.xml]",
-        "sumo.cav={share: 0.3, of_vtype: car, seed: 1}", "duration=20", "outputs.fcd=false",
-        "outputs.plots=false"])
+    sc = load_scenario(
+        merge_net / "run.yaml",
+        [
+            "sumo.config=null",
+            "sumo.net=merge.net.xml",
+            "sumo.routes=[traffic.rou.xml]",
+            "sumo.cav={share: 0.3, of_vtype: car, seed: 1}",
+            "duration=20",
+            "outputs.fcd=false",
+            "outputs.plots=false",
+        ],
+    )
     m = run_scenario(sc, tmp_path / "o", progress=False)
     assert m["steps"] == round(20 / 0.12) and m["partial"] is False
     t = pd.read_csv(tmp_path / "o" / "trajectories.csv")
@@ -190,8 +254,21 @@ def test_api_observations_are_head_first_chains(merge_net):
     from koopsumo.api import KoopsumoController
 
     RecordObs.seen = []
-    libsumo.start([sumolib.checkBinary("sumo"), "-c", str(merge_net / "user.sumocfg"), "--step-length", "0.12",
-                   "--no-step-log", "true", "--no-warnings", "true", "--tripinfo-output", "/dev/null"])
+    libsumo.start(
+        [
+            sumolib.checkBinary("sumo"),
+            "-c",
+            str(merge_net / "user.sumocfg"),
+            "--step-length",
+            "0.12",
+            "--no-step-log",
+            "true",
+            "--no-warnings",
+            "true",
+            "--tripinfo-output",
+            "/dev/null",
+        ]
+    )
     try:
         kc = KoopsumoController({"controller": {"type": "_record_obs"}, "sumo": {"cav": {"vtype": "cav"}}})
         for _ in range(300):
@@ -211,8 +288,21 @@ def test_api_observations_are_head_first_chains(merge_net):
 
 
 def test_own_loop_example_runs(tmp_path):
-    res = subprocess.run([sys.executable, str(ROOT / "experiments" / "own_loop_example.py"), "--duration", "30",
-                          "--controller", MPC, "--out", str(tmp_path)], capture_output=True, text=True, timeout=300)
+    res = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "experiments" / "own_loop_example.py"),
+            "--duration",
+            "30",
+            "--controller",
+            MPC,
+            "--out",
+            str(tmp_path),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert res.returncode == 0, res.stderr[-2000:]
     s = json.loads((tmp_path / "summary.json").read_text())
     assert s["collisions"] == 0 and s["systems_formed"] > 0 and s["speed_modes_after_release"] == [31]

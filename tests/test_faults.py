@@ -9,6 +9,7 @@ status, the ``partial`` flag, that no finished result is lost, that nothing is
 half-written, and that no process is left behind (every process the case starts
 carries a tag in its environment; /proc is searched for it).
 """
+
 from __future__ import annotations
 
 import json
@@ -29,8 +30,15 @@ ROOT = Path(__file__).resolve().parents[1]
 FAULTS = ROOT / "tests" / "faults"
 LARGE = ROOT / "sumo_scenarios" / "large.yaml"
 #: 8 vehicles, 2 CAVs, 4 s (33 steps), nothing but metrics and tables written
-TINY = {"duration": 4, "vehicles.count": 8, "vehicles.penetration": 0.25, "outputs.fcd": False,
-        "outputs.plots": False, "outputs.parquet": False, "controller.type": "_fault"}
+TINY = {
+    "duration": 4,
+    "vehicles.count": 8,
+    "vehicles.penetration": 0.25,
+    "outputs.fcd": False,
+    "outputs.plots": False,
+    "outputs.parquet": False,
+    "controller.type": "_fault",
+}
 SEEDS = [1, 2, 3, 4]
 COMPARED = ["v_std", "h_std", "min_gap", "mean_speed", "collisions", "safety_interventions", "fuel_l"]
 
@@ -79,8 +87,9 @@ def cli(module: str, args: list[str], fault: str | None = None, timeout: float =
     process left behind that holds it)."""
     tag = uuid.uuid4().hex
     with tempfile.TemporaryFile("w+") as err, tempfile.TemporaryFile("w+") as out:
-        proc = subprocess.Popen([sys.executable, "-m", module, *args], cwd=ROOT, env=_env(tag, fault),
-                                stdout=out, stderr=err, text=True)
+        proc = subprocess.Popen(
+            [sys.executable, "-m", module, *args], cwd=ROOT, env=_env(tag, fault), stdout=out, stderr=err, text=True
+        )
         rc = proc.wait(timeout=timeout)
         err.seek(0)
         return rc, err.read(), tag
@@ -111,8 +120,11 @@ def run_folders(out: Path) -> dict[str, dict]:
 
 def complete(out: Path) -> dict[str, tuple[int, dict]]:
     """run id -> (metrics.json mtime, metrics) of the complete runs."""
-    return {r: ((out / "runs" / r / "metrics.json").stat().st_mtime_ns, m)
-            for r, m in run_folders(out).items() if m["partial"] is False}
+    return {
+        r: ((out / "runs" / r / "metrics.json").stat().st_mtime_ns, m)
+        for r, m in run_folders(out).items()
+        if m["partial"] is False
+    }
 
 
 def table(out: Path) -> pd.DataFrame:
@@ -202,8 +214,9 @@ def test_sweep_parent_killed_leaves_no_worker(tmp_path):
     (30 s runs: with shorter ones the worker left behind before the fix did not show.)"""
     yml, out = sweep_file(tmp_path, duration=30), tmp_path / "out"
     flag = tmp_path / "seed4_running"
-    rc, err, tag = sweep(yml, out, f"seed=4,step=5,touch={flag};"
-                                   f"seed=3,step=15,wait={flag},signal=SIGKILL,target=parent")
+    rc, err, tag = sweep(
+        yml, out, f"seed=4,step=5,touch={flag};seed=3,step=15,wait={flag},signal=SIGKILL,target=parent"
+    )
     assert rc == -9, err
     assert none_left(tag) == []
     before = complete(out)
@@ -281,7 +294,9 @@ def test_corrupt_cache_entries_are_redone(tmp_path, reference):
     shutil.copytree(ref_out / "runs", out / "runs")
     folders = sorted(p for p in (out / "runs").iterdir() if not p.name.startswith("."))
     text = (folders[0] / "metrics.json").read_text()
-    for folder, bad in zip(folders, [text[: len(text) // 2].encode(), b"[1, 2]", b"\x00\xff\xfe garbage"], strict=False):
+    for folder, bad in zip(
+        folders, [text[: len(text) // 2].encode(), b"[1, 2]", b"\x00\xff\xfe garbage"], strict=False
+    ):
         (folder / "metrics.json").write_bytes(bad)
     rc, err, tag = sweep(yml, out)
     assert rc == 0, err

@@ -1,5 +1,6 @@
 """SUMO training-data generator (issue 14, item 1): 0-35 m/s with full stops and restarts,
 wide driver populations, several SUMO car-following models (real SUMO runs, short)."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -27,9 +28,17 @@ def test_vtype_line_switches_model_and_replaces_existing_attributes() -> None:
 
 
 def _cfg(**kw) -> GeneratorConfig:
-    base = dict(seed=2, n_scenarios=4, duration=40.0, vehicles_per_scenario=5, wide_drivers=True,
-                cf_mix={m: 1.0 for m in CF_MODELS}, head_mix={"stopgo": 1.0}, full_stop_share=1.0,
-                speed_range=(0.0, 35.0))
+    base = dict(
+        seed=2,
+        n_scenarios=4,
+        duration=40.0,
+        vehicles_per_scenario=5,
+        wide_drivers=True,
+        cf_mix={m: 1.0 for m in CF_MODELS},
+        head_mix={"stopgo": 1.0},
+        full_stop_share=1.0,
+        speed_range=(0.0, 35.0),
+    )
     return GeneratorConfig(**{**base, **kw})
 
 
@@ -56,10 +65,16 @@ def test_wide_generator_runs_every_model_and_full_stops(tmp_path: Path) -> None:
         scenario_parts(_cfg(cf_mix={"Wiedemann99": 1.0}), 0)
 
 
-@pytest.mark.parametrize("model,attr,values", [("W99", "cc1", (0.9, 2.0)), ("EIDM", "treaction", (0.0, 1.0)),
-                                               ("Krauss", "sigma", (0.0, 0.8)),
-                                               ("ACC", "gapClosingControlGainSpeed", (0.4, 1.2)),
-                                               ("ACC", "collisionAvoidanceGainSpace", (0.1, 0.4))])
+@pytest.mark.parametrize(
+    "model,attr,values",
+    [
+        ("W99", "cc1", (0.9, 2.0)),
+        ("EIDM", "treaction", (0.0, 1.0)),
+        ("Krauss", "sigma", (0.0, 0.8)),
+        ("ACC", "gapClosingControlGainSpeed", (0.4, 1.2)),
+        ("ACC", "collisionAvoidanceGainSpace", (0.1, 0.4)),
+    ],
+)
 def test_model_attributes_are_read_by_sumo(model: str, attr: str, values: tuple, tmp_path: Path) -> None:
     """Changing one model-specific attribute changes the simulated following: the names
     are ones SUMO reads (SUMO ignores unknown vType attributes silently)."""

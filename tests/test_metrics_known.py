@@ -5,6 +5,7 @@ code under test, and each case is built so that a plausible wrong formula (max f
 a median for a max, a sample std for the population std, the head included or not, a
 wrong time cut, counting braking steps instead of onsets) gives a different number.
 """
+
 from __future__ import annotations
 
 import math
@@ -82,9 +83,9 @@ def test_extremes_are_extremes() -> None:
 def test_min_ttc_only_where_closing_in() -> None:
     rows = [
         (0.0, "h", "head", 20.0, 0.0, math.nan, math.nan),
-        (0.0, "a", "hdv", 22.0, 0.0, 10.0, 20.0),   # closing at 2 m/s, gap 10 -> TTC 5 s
-        (0.0, "b", "hdv", 23.0, 0.0, 3.0, 22.0),    # closing at 1 m/s, gap 3 -> TTC 3 s
-        (0.0, "c", "hdv", 10.0, 0.0, 1.0, 23.0),    # opening: no TTC (gap/closing would be < 0)
+        (0.0, "a", "hdv", 22.0, 0.0, 10.0, 20.0),  # closing at 2 m/s, gap 10 -> TTC 5 s
+        (0.0, "b", "hdv", 23.0, 0.0, 3.0, 22.0),  # closing at 1 m/s, gap 3 -> TTC 3 s
+        (0.0, "c", "hdv", 10.0, 0.0, 1.0, 23.0),  # opening: no TTC (gap/closing would be < 0)
     ]
     m = trajectory_metrics(table(rows))
     assert m["min_ttc"] == pytest.approx(3.0)
@@ -107,7 +108,7 @@ def test_braking_counts_onsets_per_vehicle_and_cav() -> None:
     seq_a = [-10.0, -10.0, 0.0, -9.0, -7.0, -8.5]  # cav: emergency (<= -9) onsets at steps 0
     #   and 3 -> 2 (-9.0 exactly is SUMO's emergencyDecel: it counts; -8.5 does not);
     #   hard (<= -6): steps 0-1 one run, 3-5 one run -> 2
-    seq_b = [-6.5, 0.0, -6.0, -6.0, 0.0, -5.5]     # hdv: no emergency; hard onsets at 0 and 2
+    seq_b = [-6.5, 0.0, -6.0, -6.0, 0.0, -5.5]  # hdv: no emergency; hard onsets at 0 and 2
     #   -> 2 (-5.5 is not hard)
     rows = []
     for k in range(6):

@@ -23,6 +23,7 @@ columns of the learned-decoder AdapKoopnet, whose card values come from a heavy 
 a few windows (random 600-window subsets give 0.2..2.2 of the card); on the full split
 they agree too (docs/MUTATION.md gives the command).
 """
+
 from __future__ import annotations
 
 import json
@@ -68,8 +69,9 @@ def windows() -> Windows:
 def test_stored_windows_are_test_split_windows_of_the_generator(windows, tmp_path) -> None:
     cfg = _cfg()
     td = _card("AdapKoopnet-K")["training_data"]
-    all_ids = [f"sumo:gen{k:04d}:{f}-{f - 1}" for k in range(cfg.n_scenarios)
-               for f in range(1, cfg.vehicles_per_scenario + 1)]
+    all_ids = [
+        f"sumo:gen{k:04d}:{f}-{f - 1}" for k in range(cfg.n_scenarios) for f in range(1, cfg.vehicles_per_scenario + 1)
+    ]
     assert len(all_ids) == td["events"]["events"]
     test_ids = split_event_ids(all_ids, td["split_seed"])["test"]
     assert len(test_ids) == td["events_per_split"]["test"]

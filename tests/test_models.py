@@ -1,4 +1,5 @@
 """AdapKoopnet family: shapes, causality, variants, export/loader equivalence, errors."""
+
 from __future__ import annotations
 
 import json
@@ -104,8 +105,9 @@ def exported(tmp_path_factory: pytest.TempPathFactory) -> tuple[KoopmanNet, Norm
     m = small("AdapKoopnet")
     with torch.no_grad():  # make B and the non-unit scales matter
         m.B.weight.mul_(10)
-    out = save_model(m, tmp_path_factory.mktemp("models") / "tiny", {"variant": "AdapKoopnet",
-                                                                        "normalization": norm.to_dict()})
+    out = save_model(
+        m, tmp_path_factory.mktemp("models") / "tiny", {"variant": "AdapKoopnet", "normalization": norm.to_dict()}
+    )
     return m, norm, out, w
 
 
@@ -190,8 +192,9 @@ def test_other_linear_variants_export(tmp_path: Path, name: str) -> None:
     out = save_model(m, tmp_path / name, {"normalization": norm.to_dict()})
     for backend in ("numpy", "jit"):
         em = load_model(out, backend=backend)
-        np.testing.assert_allclose(em.predict(w.history(), w.v_leader()), predict_physical(m, norm, w),
-                                   rtol=1e-4, atol=1e-3)
+        np.testing.assert_allclose(
+            em.predict(w.history(), w.v_leader()), predict_physical(m, norm, w), rtol=1e-4, atol=1e-3
+        )
 
 
 def test_state_inclusive_variant_export(tmp_path: Path) -> None:
@@ -232,8 +235,7 @@ def test_kinematic_variant_export(tmp_path: Path) -> None:
     assert tuple(m.A.free.shape) == (29, 32) and tuple(m.B.free.shape) == (29, 1)
     with torch.no_grad():
         m.B.free.mul_(10)
-    out = save_model(m, tmp_path / "akk", {"variant": "AdapKoopnet-K", "normalization": norm.to_dict(),
-                                           "dt": 0.12})
+    out = save_model(m, tmp_path / "akk", {"variant": "AdapKoopnet-K", "normalization": norm.to_dict(), "dt": 0.12})
     ref = predict_physical(m, norm, w)
     dt = 0.12
     A_kin = np.zeros((3, 32))

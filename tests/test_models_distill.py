@@ -1,6 +1,7 @@
 """Distillation into the window-MLP encoder (AdapKoopnet-KD): the student keeps the
 teacher's Koopman part exactly, the closed-form F-step response equals the rollout,
 training lowers the distillation loss, and the export loads without torch backends."""
+
 from __future__ import annotations
 
 from dataclasses import replace
@@ -16,8 +17,9 @@ from koopsumo.models.distill import SHARED, _losses, horizon_weights, make_stude
 from koopsumo.models.koopnet import build_model  # noqa: E402
 from koopsumo.models.spec import VARIANTS  # noqa: E402
 
-NORM = Normalizer(np.array([20.0, 30.0, 0.1, 0.0, 4.6]), np.array([8.0, 15.0, 1.0, 0.5, 1.0]),
-                  np.array([15.0, 8.0, 1.0]), 8.0)
+NORM = Normalizer(
+    np.array([20.0, 30.0, 0.1, 0.0, 4.6]), np.array([8.0, 15.0, 1.0, 0.5, 1.0]), np.array([15.0, 8.0, 1.0]), 8.0
+)
 
 
 def _teacher():

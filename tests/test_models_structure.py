@@ -1,6 +1,7 @@
 """Model room structure: one encoder declaration that every backend follows, specs and
 runtime without torch, model lookup (shipped names, user paths first), portable cards,
 no import cycles inside koopsumo/models."""
+
 from __future__ import annotations
 
 import ast
@@ -54,8 +55,9 @@ def test_numpy_and_fast_encoders_read_exactly_the_layout(name, tmp_path):
     from koopsumo.models.loader import load_model, read_weights
 
     m = _small(name)
-    norm = Normalizer(np.array([20.0, 30.0, 0.1, 0.0, 4.6]), np.array([8.0, 15.0, 1.0, 0.5, 1.0]),
-                      np.array([15.0, 8.0, 1.0]), 8.0)
+    norm = Normalizer(
+        np.array([20.0, 30.0, 0.1, 0.0, 4.6]), np.array([8.0, 15.0, 1.0, 0.5, 1.0]), np.array([15.0, 8.0, 1.0]), 8.0
+    )
     m.set_normalization(norm.x_mean, norm.x_std, norm.es_scale)
     path = save_model(m, tmp_path / name, {"normalization": norm.to_dict()})
     loaded = load_model(path, backend="numpy")
@@ -154,6 +156,7 @@ def test_lookup_error_lists_shipped_names(tmp_path, monkeypatch):
 
 def test_shipped_cards_carry_no_machine_paths():
     for card in sorted((ROOT / "trained_models").glob("*/card.json")):
+
         def walk(o, where, card=card):
             if isinstance(o, dict):
                 for k, v in o.items():
@@ -163,6 +166,7 @@ def test_shipped_cards_carry_no_machine_paths():
                     walk(v, where)
             elif isinstance(o, str):
                 assert not o.startswith(("/", "~")) and ":\\" not in o, (card, where, o)
+
         walk(json.loads(card.read_text()), card.parent.name)
 
 
@@ -173,8 +177,11 @@ def test_save_model_writes_portable_paths(tmp_path):
 
     norm = Normalizer(np.zeros(5), np.ones(5), np.ones(3), 1.0)
     data = tmp_path / "cache" / "events.parquet"
-    card = {"normalization": norm.to_dict(), "training_data": {"path": str(data), "more": ["/elsewhere/x.csv"]},
-            "training": {"init_from": str(tmp_path / "trained_models" / "AdapKoopnet")}}
+    card = {
+        "normalization": norm.to_dict(),
+        "training_data": {"path": str(data), "more": ["/elsewhere/x.csv"]},
+        "training": {"init_from": str(tmp_path / "trained_models" / "AdapKoopnet")},
+    }
     out = save_model(_small("Koopnet"), tmp_path / "trained_models" / "K", card)
     got = read_card(out)
     assert got["training_data"] == {"path": "cache/events.parquet", "more": ["x.csv"]}
@@ -194,7 +201,9 @@ def _imports(path: Path, pkg: str) -> set[str]:
 
 
 def test_models_package_has_no_import_cycle():
-    files = {f"koopsumo.models.{p.stem}": p for p in (ROOT / "koopsumo" / "models").glob("*.py") if p.stem != "__init__"}
+    files = {
+        f"koopsumo.models.{p.stem}": p for p in (ROOT / "koopsumo" / "models").glob("*.py") if p.stem != "__init__"
+    }
     graph = {m: {d for d in _imports(p, "koopsumo.models.") if d in files and d != m} for m, p in files.items()}
     state: dict[str, int] = {}
 
@@ -212,7 +221,9 @@ def test_models_package_has_no_import_cycle():
 
 
 def test_specs_and_loader_import_without_torch():
-    code = ("import sys\nimport koopsumo.models.spec, koopsumo.models.layout, koopsumo.models.loader, "
-            "koopsumo.models.lookup, koopsumo.models.config\nprint('torch' in sys.modules)")
+    code = (
+        "import sys\nimport koopsumo.models.spec, koopsumo.models.layout, koopsumo.models.loader, "
+        "koopsumo.models.lookup, koopsumo.models.config\nprint('torch' in sys.modules)"
+    )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0 and r.stdout.strip() == "False", r.stderr[-1000:]

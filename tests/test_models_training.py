@@ -1,4 +1,5 @@
 """One-epoch CPU training smoke test on a tiny config, resume, config validation."""
+
 from __future__ import annotations
 
 import json
@@ -21,11 +22,19 @@ torch.set_num_threads(1)  # robust on a shared, oversubscribed CPU
 def _config(tmp: Path, **over: object) -> Path:
     write_events(synthetic_events(12, 70), tmp / "events.parquet")
     cfg = {
-        "name": "tiny", "variant": "AdapKoopnet",
+        "name": "tiny",
+        "variant": "AdapKoopnet",
         "model": {"d_model": 16, "d_att": 4, "n_heads": 2},
-        "data": {"type": "events", "path": "events.parquet", "stride": 2, "max_train_windows": 64, "max_eval_windows": 64},
+        "data": {
+            "type": "events",
+            "path": "events.parquet",
+            "stride": 2,
+            "max_train_windows": 64,
+            "max_eval_windows": 64,
+        },
         "training": {"epochs": 1, "lr": 1e-3, "batch_size": 32, "seed": 0},
-        "out_dir": "models", "work_dir": "work",
+        "out_dir": "models",
+        "work_dir": "work",
     }
     cfg.update(over)
     p = tmp / "train.yaml"
@@ -59,12 +68,15 @@ def test_seeded_training_is_reproducible(tmp_path: Path) -> None:
     assert a["training"]["log"][0]["L_P"] == pytest.approx(b["training"]["log"][0]["L_P"], rel=1e-6)
 
 
-@pytest.mark.parametrize("over, msg", [
-    ({"variant": "BigKoop"}, "unknown variant"),
-    ({"bogus": 1}, "bogus"),
-    ({"training": {"epochs": 0}}, "epochs"),
-    ({"data": {"type": "ftp", "path": "x"}}, "data.type"),
-])
+@pytest.mark.parametrize(
+    "over, msg",
+    [
+        ({"variant": "BigKoop"}, "unknown variant"),
+        ({"bogus": 1}, "bogus"),
+        ({"training": {"epochs": 0}}, "epochs"),
+        ({"data": {"type": "ftp", "path": "x"}}, "data.type"),
+    ],
+)
 def test_config_validation(tmp_path: Path, over: dict, msg: str) -> None:
     with pytest.raises(ConfigError, match=msg):
         load_run_config(_config(tmp_path, **over))

@@ -5,6 +5,7 @@ every vehicle and a of every CAV at every step, bounded as documented; the matri
 CSC (what OSQP keeps the pattern of); the warm-start shift moves each time-major block
 by k steps; the jerks come out time-major.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -39,7 +40,7 @@ def test_qp_objective_is_the_cost_with_slacks() -> None:
         assert np.isclose(0.5 * x @ P @ x + q @ x + c0, prob.cost(x, free, v_ref), rtol=1e-9)
     # the slack penalty by hand: rho * |s|^2, independent of U
     x = np.zeros(prob.nx)
-    x[prob.nu:] = 0.5
+    x[prob.nu :] = 0.5
     assert np.isclose(prob.cost(x, free, v_ref) - c0, W.slack * 0.25 * prob.ns, rtol=1e-12)
 
 
@@ -66,11 +67,11 @@ def test_matrices_are_csc_with_one_row_per_constraint() -> None:
     assert prob.P.shape == (prob.nx, prob.nx) and prob.nx == prob.nu + prob.ns
     _, l, u = prob.vectors(np.zeros(N * prob.pred.ny), np.zeros(2), *prob.state_bounds(np.full(4, 40.0)))
     assert prob.m == prob.A.shape[0] == len(l) == len(u) == prob.ns + prob.nu
-    assert np.all(u[prob.ns:] == BOUNDS.u_max) and np.all(l[prob.ns:] == BOUNDS.u_min)
+    assert np.all(u[prob.ns :] == BOUNDS.u_max) and np.all(l[prob.ns :] == BOUNDS.u_min)
     # soft rows: Gamma_c U + I s; jerk rows: I U
     A = prob.A.toarray()
-    np.testing.assert_array_equal(A[:prob.ns, prob.nu:], np.eye(prob.ns))
-    np.testing.assert_array_equal(A[prob.ns:, :prob.nu], np.eye(prob.nu))
+    np.testing.assert_array_equal(A[: prob.ns, prob.nu :], np.eye(prob.ns))
+    np.testing.assert_array_equal(A[prob.ns :, : prob.nu], np.eye(prob.nu))
     assert sp.issparse(prob.P) and np.all(sp.tril(prob.P, -1).toarray() == 0)
 
 
@@ -100,7 +101,7 @@ def test_jerks_are_time_major() -> None:
     U = prob.jerks(x)
     assert U.shape == (N, prob.pred.G)
     assert U[2, 1] == 2 * prob.pred.G + 1 and U[0, 0] == 0
-    np.testing.assert_array_equal(prob.slacks(x), x[prob.nu:])
+    np.testing.assert_array_equal(prob.slacks(x), x[prob.nu :])
 
 
 def _first_jerk(weights: MpcWeights) -> tuple[float, float]:
@@ -111,8 +112,7 @@ def _first_jerk(weights: MpcWeights) -> tuple[float, float]:
 
     z = np.zeros((1, 1))
     pred = CondensedPredictor(("cav",), z, z, np.zeros((3, 1)), DT, N)
-    prob = MpcProblem(pred, weights, MpcBounds(h_min=20.0, h_max=150.0, a_min=-6.0, a_max=6.0,
-                                               u_min=-6.0, u_max=6.0))
+    prob = MpcProblem(pred, weights, MpcBounds(h_min=20.0, h_max=150.0, a_min=-6.0, a_max=6.0, u_min=-6.0, u_max=6.0))
     free = pred.free_response(np.array([[21.0, 25.0, 0.0]]), np.zeros((0, 1)), 20.0)
     q, l, u = prob.vectors(free, np.array([26.0]), *prob.state_bounds(np.array([150.0])))
     qp = make_qp("osqp")

@@ -1,5 +1,6 @@
 """Network metrics from SUMO's own outputs (tripinfo + emissions device, edgeData), real
 libsumo runs: the generated road and an own network (a merge built here with netconvert)."""
+
 from __future__ import annotations
 
 import json
@@ -17,9 +18,17 @@ from koopsumo.netmetrics import read_tripinfo, write_network_metrics
 from koopsumo.runtime import run_scenario
 
 SMALL = {
-    "name": "nm_small", "seed": 7, "duration": 30,
-    "vehicles": {"order": [{"role": "cav", "type": "car"}, {"role": "hdv", "type": "car"},
-                           {"role": "hdv", "type": "truck"}, {"role": "hdv", "type": "car"}]},
+    "name": "nm_small",
+    "seed": 7,
+    "duration": 30,
+    "vehicles": {
+        "order": [
+            {"role": "cav", "type": "car"},
+            {"role": "hdv", "type": "car"},
+            {"role": "hdv", "type": "truck"},
+            {"role": "hdv", "type": "car"},
+        ]
+    },
     "head": {"type": "sinusoid", "v0": 25, "amplitude": 5, "omega": 0.1667, "t_start": 4.8},
     "outputs": {"plots": False},
 }
@@ -34,8 +43,14 @@ def _run_small(tmp_path: Path, controller: str) -> tuple[Path, dict]:
 @pytest.mark.parametrize("controller", ["none", "lti_mpc"])
 def test_generated_road_has_network_metrics(tmp_path, controller):
     out, m = _run_small(tmp_path, controller)
-    for f in ("tripinfo.xml", "edgedata.xml", "network_metrics.json",
-              "network_vehicles.csv", "network_edges.csv", "network_edges_t.csv"):
+    for f in (
+        "tripinfo.xml",
+        "edgedata.xml",
+        "network_metrics.json",
+        "network_vehicles.csv",
+        "network_edges.csv",
+        "network_edges_t.csv",
+    ):
         assert (out / f).is_file(), f
     nm = json.loads((out / "network_metrics.json").read_text())
     veh = pd.read_csv(out / "network_vehicles.csv")
@@ -78,28 +93,55 @@ MERGE_ROUTES = """<routes>
 @pytest.fixture(scope="module")
 def merge_dir(tmp_path_factory) -> Path:
     d = tmp_path_factory.mktemp("nm_merge")
-    (d / "n.nod.xml").write_text('<nodes><node id="A" x="0" y="0"/><node id="R" x="150" y="-50"/>'
-                                 '<node id="M" x="350" y="0"/><node id="E" x="800" y="0"/>'
-                                 '<node id="F" x="1000" y="0"/></nodes>')
-    (d / "n.edg.xml").write_text('<edges><edge id="up" from="A" to="M" numLanes="2" speed="30"/>'
-                                 '<edge id="ramp" from="R" to="M" numLanes="1" speed="25"/>'
-                                 '<edge id="merge" from="M" to="E" numLanes="2" speed="30"/>'
-                                 '<edge id="down" from="E" to="F" numLanes="2" speed="30"/></edges>')
-    res = subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(d / "n.nod.xml"), "-e", str(d / "n.edg.xml"),
-                          "-o", str(d / "m.net.xml"), "--no-turnarounds", "true", "--no-warnings", "true"],
-                         capture_output=True, text=True)
+    (d / "n.nod.xml").write_text(
+        '<nodes><node id="A" x="0" y="0"/><node id="R" x="150" y="-50"/>'
+        '<node id="M" x="350" y="0"/><node id="E" x="800" y="0"/>'
+        '<node id="F" x="1000" y="0"/></nodes>'
+    )
+    (d / "n.edg.xml").write_text(
+        '<edges><edge id="up" from="A" to="M" numLanes="2" speed="30"/>'
+        '<edge id="ramp" from="R" to="M" numLanes="1" speed="25"/>'
+        '<edge id="merge" from="M" to="E" numLanes="2" speed="30"/>'
+        '<edge id="down" from="E" to="F" numLanes="2" speed="30"/></edges>'
+    )
+    res = subprocess.run(
+        [
+            sumolib.checkBinary("netconvert"),
+            "-n",
+            str(d / "n.nod.xml"),
+            "-e",
+            str(d / "n.edg.xml"),
+            "-o",
+            str(d / "m.net.xml"),
+            "--no-turnarounds",
+            "true",
+            "--no-warnings",
+            "true",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert res.returncode == 0, res.stderr
     (d / "t.rou.xml").write_text(MERGE_ROUTES)
     # a user additional (an induction loop) that must keep working beside the metrics' own
-    (d / "det.add.xml").write_text('<additional><inductionLoop id="d0" lane="down_0" pos="50" period="30" '
-                                   'file="loops.xml"/></additional>')
+    (d / "det.add.xml").write_text(
+        '<additional><inductionLoop id="d0" lane="down_0" pos="50" period="30" file="loops.xml"/></additional>'
+    )
     (d / "user.sumocfg").write_text(
         '<configuration><input><net-file value="m.net.xml"/><route-files value="t.rou.xml"/>'
         '<additional-files value="det.add.xml"/></input><time><begin value="0"/><end value="70"/></time>'
-        '<output><tripinfo-output value="trips.xml"/></output></configuration>')
-    (d / "run.yaml").write_text(yaml.safe_dump({
-        "name": "nm_merge", "seed": 3, "outputs": {"plots": False, "fcd": False},
-        "sumo": {"config": "user.sumocfg", "cav": {"vtype": "cav"}, "warmup": 10}}))
+        '<output><tripinfo-output value="trips.xml"/></output></configuration>'
+    )
+    (d / "run.yaml").write_text(
+        yaml.safe_dump(
+            {
+                "name": "nm_merge",
+                "seed": 3,
+                "outputs": {"plots": False, "fcd": False},
+                "sumo": {"config": "user.sumocfg", "cav": {"vtype": "cav"}, "warmup": 10},
+            }
+        )
+    )
     return d
 
 
@@ -121,8 +163,9 @@ def test_own_network_metrics_by_role_and_edge(merge_dir, tmp_path, controller):
     fin = veh[(veh["finished"] == 1) & (veh["depart"] >= 10.0)]
     assert m["net_travel_time_mean_s"] == pytest.approx(fin["travel_time_s"].mean())
     assert m["net_delay_mean_s"] == pytest.approx(fin["time_loss_s"].mean())
-    assert m["net_throughput_veh_h"] == pytest.approx(((veh["arrival"] >= 10.0).sum()) / (m["duration_s"] - 10.0) * 3600,
-                                                      rel=0.01)
+    assert m["net_throughput_veh_h"] == pytest.approx(
+        ((veh["arrival"] >= 10.0).sum()) / (m["duration_s"] - 10.0) * 3600, rel=0.01
+    )
     edges = pd.read_csv(out / "network_edges.csv")
     assert {"up", "ramp", "merge", "down"} <= set(edges["edge"])
     assert (edges["flow_veh_h"] > 0).all() and (edges["density_veh_km"] > 0).all()
@@ -131,7 +174,9 @@ def test_own_network_metrics_by_role_and_edge(merge_dir, tmp_path, controller):
     # the window's values aggregate SUMO's intervals consistently: flow = density x speed
     np.testing.assert_allclose(edges["flow_veh_h"], edges["density_veh_km"] * edges["speed_m_s"] * 3.6, rtol=5e-3)
     win = series[series["begin"] >= 10.0 - 1e-6]
-    assert edges.set_index("edge")["sampled_s"].to_dict() == pytest.approx(win.groupby("edge")["sampled_s"].sum().to_dict())
+    assert edges.set_index("edge")["sampled_s"].to_dict() == pytest.approx(
+        win.groupby("edge")["sampled_s"].sum().to_dict()
+    )
     assert edges["begin"].min() >= 10.0 - 1e-6
     t = pd.read_csv(out / "trajectories.csv")
     cav = t[(t["role"] == "cav") & (t["t"] >= 10.0 - 1e-9)]
@@ -143,8 +188,10 @@ def test_own_network_metrics_by_role_and_edge(merge_dir, tmp_path, controller):
 
 
 def test_broken_outputs_give_notes_not_errors(tmp_path):
-    (tmp_path / "tripinfo.xml").write_text('<tripinfos><tripinfo id="a" depart="0" arrival="5" duration="5" '
-                                           'routeLength="100" timeLoss="1" waitingCount="0"/><tripinfo id="b" dep')
+    (tmp_path / "tripinfo.xml").write_text(
+        '<tripinfos><tripinfo id="a" depart="0" arrival="5" duration="5" '
+        'routeLength="100" timeLoss="1" waitingCount="0"/><tripinfo id="b" dep'
+    )
     traj = pd.DataFrame({"t": [0.0, 0.12], "id": ["a", "a"], "role": ["hdv", "hdv"], "type": ["car", "car"]})
     head = write_network_metrics(tmp_path, traj, 0.0, 10.0)
     nm = json.loads((tmp_path / "network_metrics.json").read_text())

@@ -4,6 +4,7 @@ Tolerances: encoder states within 1e-4 of max |s| (float32 kernels in another or
 free response within 1e-9 relative (float64, other summation order); QP backends
 within 2e-3 m/s^3 on the jerks (OSQP stops at eps 1e-4, not at the exact optimum).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -23,7 +24,10 @@ def _histories(n: int, seed: int = 0) -> np.ndarray:
     return rng.normal([20.0, 35.0, 0.0, 0.0, 5.0], [4.0, 8.0, 1.0, 0.4, 2.5], size=(n, 31, 5))
 
 
-@pytest.fixture(scope="module", params=["AdapKoopnet", "S-AdapKoopnet", "Koopnet", "AdapKoopnet-SI", "AdapKoopnet-K", "AdapKoopnet-KD"])
+@pytest.fixture(
+    scope="module",
+    params=["AdapKoopnet", "S-AdapKoopnet", "Koopnet", "AdapKoopnet-SI", "AdapKoopnet-K", "AdapKoopnet-KD"],
+)
 def export_dir(request, tmp_path_factory):
     from koopsumo.data.windows import Normalizer
     from koopsumo.models.export import save_model
@@ -31,8 +35,9 @@ def export_dir(request, tmp_path_factory):
     from koopsumo.models.spec import VARIANTS
 
     torch.manual_seed(1)
-    norm = Normalizer(np.array([20.0, 30.0, 0.1, 0.0, 4.6]), np.array([8.0, 15.0, 1.0, 0.5, 1.0]),
-                      np.array([15.0, 8.0, 1.0]), 8.0)
+    norm = Normalizer(
+        np.array([20.0, 30.0, 0.1, 0.0, 4.6]), np.array([8.0, 15.0, 1.0, 0.5, 1.0]), np.array([15.0, 8.0, 1.0]), 8.0
+    )
     out = tmp_path_factory.mktemp("m") / request.param
     m = build_model(VARIANTS[request.param]).eval()
     m.set_normalization(norm.x_mean, norm.x_std, norm.es_scale)  # no-op except state-inclusive
@@ -73,10 +78,17 @@ def _blocks(d: int, seed: int):
     return A, 0.1 * rng.standard_normal((d, 1)), rng.standard_normal((3, d))
 
 
-@pytest.mark.parametrize("kinds, held", [
-    ("c", [0]), ("h", [0]), ("chhhhchtht", [0]), ("chhchhhhhhhhhhhhchh", [0, 3, 16]),
-    ("cccc", [0, 2]), ("c" + "h" * 25, [0]),  # deeper than the horizon: the band cuts off
-])
+@pytest.mark.parametrize(
+    "kinds, held",
+    [
+        ("c", [0]),
+        ("h", [0]),
+        ("chhhhchtht", [0]),
+        ("chhchhhhhhhhhhhhchh", [0, 3, 16]),
+        ("cccc", [0, 2]),
+        ("c" + "h" * 25, [0]),  # deeper than the horizon: the band cuts off
+    ],
+)
 def test_free_response_map_equals_rollout(kinds, held):
     kinds = ["cav" if k == "c" else "hdv" for k in kinds]
     A, B, C = _blocks(6, seed=len(kinds))
@@ -132,7 +144,8 @@ def test_slsqp_reference_agrees_with_osqp():
     from pathlib import Path
 
     spec = importlib.util.spec_from_file_location(
-        "bench_performance", Path(__file__).resolve().parents[1] / "experiments" / "bench_performance.py")
+        "bench_performance", Path(__file__).resolve().parents[1] / "experiments" / "bench_performance.py"
+    )
     bp = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(bp)
     prob, q, l, u = _mpc_qp()
@@ -155,8 +168,9 @@ def test_controller_fast_backend_same_commands(tmp_path):
     from koopsumo.models.spec import VARIANTS
 
     torch.manual_seed(2)
-    norm = Normalizer(np.array([20.0, 30.0, 0.0, 0.0, 4.6]), np.array([8.0, 15.0, 1.0, 0.5, 1.0]),
-                      np.array([15.0, 8.0, 1.0]), 8.0)
+    norm = Normalizer(
+        np.array([20.0, 30.0, 0.0, 0.0, 4.6]), np.array([8.0, 15.0, 1.0, 0.5, 1.0]), np.array([15.0, 8.0, 1.0]), 8.0
+    )
     path = save_model(build_model(VARIANTS["S-AdapKoopnet"]).eval(), tmp_path / "S", {"normalization": norm.to_dict()})
     obs = make_obs("chhhchth")
     cmds = {}

@@ -1,4 +1,5 @@
 """Condensed predictor (paper Eq. 25-31) against step-by-step rollouts."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -25,9 +26,11 @@ def reference_rollout(kinds, A, B, C, cav_x, hdv_s, v0, U):
     ci = hi = 0
     for k in kinds:
         if k == "cav":
-            states.append(np.array(cav_x[ci], float)); ci += 1
+            states.append(np.array(cav_x[ci], float))
+            ci += 1
         else:
-            states.append(np.array(hdv_s[hi], float)); hi += 1
+            states.append(np.array(hdv_s[hi], float))
+            hi += 1
     out = np.zeros((N, len(kinds), 3))
     Uk = np.asarray(U).reshape(N, G)
     for t in range(N):
@@ -36,7 +39,8 @@ def reference_rollout(kinds, A, B, C, cav_x, hdv_s, v0, U):
         for i, (k, s) in enumerate(zip(kinds, states, strict=False)):
             vl = v0 if i == 0 else speeds[i - 1]
             if k == "cav":
-                new.append(Ac @ s + Bc[:, 0] * Uk[t, g] + Ec[:, 0] * vl); g += 1
+                new.append(Ac @ s + Bc[:, 0] * Uk[t, g] + Ec[:, 0] * vl)
+                g += 1
             else:
                 new.append(A @ s + B[:, 0] * vl)
         states = new
@@ -47,11 +51,11 @@ def reference_rollout(kinds, A, B, C, cav_x, hdv_s, v0, U):
 
 COMPOSITIONS = [
     ("cav",),
-    ("cav", "hdv", "hdv", "hdv"),        # HDV behind CAV, HDV behind HDV
-    ("cav", "cav", "hdv"),               # CAV behind CAV
+    ("cav", "hdv", "hdv", "hdv"),  # HDV behind CAV, HDV behind HDV
+    ("cav", "cav", "hdv"),  # CAV behind CAV
     ("cav", "hdv", "cav", "hdv", "hdv"),  # CAV behind HDV
-    ("hdv", "cav", "hdv"),               # HDV first (behind the held leader)
-    ("hdv", "hdv"),                      # no input at all
+    ("hdv", "cav", "hdv"),  # HDV first (behind the held leader)
+    ("hdv", "hdv"),  # no input at all
 ]
 
 
@@ -72,7 +76,7 @@ def test_condensed_equals_rollouts(kinds):
     A_S, B_S, C_S, w = pred.stacked()
     S = pred.pack_state(cav_x, hdv_s)
     for k in range(N):
-        S = A_S @ S + B_S @ U[k * pred.G:(k + 1) * pred.G] + w[:, 0] * v0
+        S = A_S @ S + B_S @ U[k * pred.G : (k + 1) * pred.G] + w[:, 0] * v0
         np.testing.assert_allclose(C_S @ S, es[k].reshape(-1), rtol=1e-10, atol=1e-9)
     # and through Phi S + Gamma U + psi v0 (Eq. 31)
     full = pred.phi() @ pred.pack_state(cav_x, hdv_s) + pred.gamma @ U + pred.psi_unit[:, 0] * v0
@@ -95,8 +99,8 @@ def test_gamma_is_causal_and_block_toeplitz():
     pred = CondensedPredictor(("cav", "hdv", "cav", "hdv"), A, B, C, DT, N)
     G, ny = pred.G, pred.ny
     for k in range(N):  # output step k+1 does not depend on inputs at steps > k
-        assert np.all(pred.gamma[k * ny:(k + 1) * ny, (k + 1) * G:] == 0.0)
-    np.testing.assert_allclose(pred.gamma[ny:2 * ny, G:2 * G], pred.gamma[:ny, :G])
+        assert np.all(pred.gamma[k * ny : (k + 1) * ny, (k + 1) * G :] == 0.0)
+    np.testing.assert_allclose(pred.gamma[ny : 2 * ny, G : 2 * G], pred.gamma[:ny, :G])
     # the first HDV (behind CAV 0) does not respond to CAV 1's input (causality along the chain)
     assert np.all(pred.gamma[:, 1::G].reshape(N, pred.n, 3, N)[:, 1] == 0.0)
 
@@ -147,21 +151,24 @@ def test_cut_chain_is_the_union_of_its_subsystems():
     for g, (part, start) in enumerate(zip(parts, held, strict=False)):
         sub = CondensedPredictor(part, A, B, C, DT, N)
         nh = sub.nh
-        e = sub.predict(cav_x[g:g + 1], hdv_s[hi:hi + nh], v0[g], U.reshape(N, 3)[:, g])
-        np.testing.assert_allclose(es[:, start:start + len(part)], e, atol=1e-10)
+        e = sub.predict(cav_x[g : g + 1], hdv_s[hi : hi + nh], v0[g], U.reshape(N, 3)[:, g])
+        np.testing.assert_allclose(es[:, start : start + len(part)], e, atol=1e-10)
         hi += nh
     A_S, B_S, C_S, w = whole.stacked()
     S = whole.pack_state(cav_x, hdv_s)
     for k in range(N):
-        S = A_S @ S + B_S @ U[k * 3:(k + 1) * 3] + w @ v0
+        S = A_S @ S + B_S @ U[k * 3 : (k + 1) * 3] + w @ v0
     np.testing.assert_allclose(C_S @ S, es[-1].reshape(-1), atol=1e-9)
 
 
-@pytest.mark.parametrize("comm, part, expect", [
-    ("full", "none", [([3, 4, 5, 6, 7], 2)]),
-    ("full", "per_cav", [([3, 4], 2), ([5, 6, 7], 4)]),
-    ("follower_only", "none", [([3, 4], 2), ([5, 6], 4)]),
-])
+@pytest.mark.parametrize(
+    "comm, part, expect",
+    [
+        ("full", "none", [([3, 4, 5, 6, 7], 2)]),
+        ("full", "per_cav", [([3, 4], 2), ([5, 6, 7], 4)]),
+        ("follower_only", "none", [([3, 4], 2), ([5, 6], 4)]),
+    ],
+)
 def test_split_systems_leaves_out_front_hdvs(comm, part, expect):
     from koopsumo.predictor.systems import split_systems
 

@@ -1,4 +1,5 @@
 """The condensed QP (paper Eq. 29-33) against independent solvers; warm starting."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -34,7 +35,8 @@ def affine_map(A, B, C, cav_x, hdv_s, v0, G):
     f0 = reference_rollout(KINDS, A, B, C, cav_x, hdv_s, v0, np.zeros(N * G)).reshape(-1)
     J = np.empty((f0.size, N * G))
     for j in range(N * G):
-        e = np.zeros(N * G); e[j] = 1.0
+        e = np.zeros(N * G)
+        e[j] = 1.0
         J[:, j] = reference_rollout(KINDS, A, B, C, cav_x, hdv_s, v0, e).reshape(-1) - f0
     return f0, J
 
@@ -45,9 +47,13 @@ def weighted_ls(pred, f0, J, v_ref, w: MpcWeights):
     for k in range(1, N + 1):
         for i, kind in enumerate(KINDS):
             if kind == "cav":
-                rows.append(pred.row(k, i, 1)); refs.append(v_ref[list(pred.cav_idx).index(i)]); wts.append(w.q_cav_v)
+                rows.append(pred.row(k, i, 1))
+                refs.append(v_ref[list(pred.cav_idx).index(i)])
+                wts.append(w.q_cav_v)
             else:
-                rows.append(pred.row(k, i, 2)); refs.append(0.0); wts.append(w.q_hdv_dv)
+                rows.append(pred.row(k, i, 2))
+                refs.append(0.0)
+                wts.append(w.q_hdv_dv)
     sw = np.sqrt(np.array(wts))[:, None]
     M = np.vstack([sw * J[rows], np.sqrt(w.r_u) * np.eye(J.shape[1])])
     b = np.concatenate([sw[:, 0] * (np.array(refs) - f0[rows]), np.zeros(J.shape[1])])
@@ -117,8 +123,8 @@ def test_soft_state_constraint_gives_solution_and_active_slack():
 
 
 def _unpack(pred, S):
-    cav = np.array([S[o:o + 3] for o, c in zip(pred.offsets, pred.is_cav, strict=False) if c])
-    hdv = np.array([S[o:o + pred.d] for o, c in zip(pred.offsets, pred.is_cav, strict=False) if not c])
+    cav = np.array([S[o : o + 3] for o, c in zip(pred.offsets, pred.is_cav, strict=False) if c])
+    hdv = np.array([S[o : o + pred.d] for o, c in zip(pred.offsets, pred.is_cav, strict=False) if not c])
     return cav, hdv
 
 
@@ -146,7 +152,7 @@ def test_warm_start_reduces_iterations():
             qp.update(q=q, l=l, u=u)
             if mode == "warm" and prev is not None:
                 U = prev[: prob.nu].reshape(N, pred.G)
-                qp.warm_start(x=np.concatenate([U[1:], U[-1:]]).reshape(-1).tolist() + list(prev[prob.nu:]))
+                qp.warm_start(x=np.concatenate([U[1:], U[-1:]]).reshape(-1).tolist() + list(prev[prob.nu :]))
             res = qp.solve()
             assert res.ok
             total += res.iterations
@@ -164,7 +170,7 @@ def test_shift_index_moves_plans_one_step():
     ix, iy = prob.shift_index(1)
     U = x[: prob.nu].reshape(N, pred.G)
     np.testing.assert_array_equal(x[ix][: prob.nu].reshape(N, pred.G), np.vstack([U[1:], U[-1:]]))
-    S = x[prob.nu:].reshape(N, prob.n_groups)
-    np.testing.assert_array_equal(x[ix][prob.nu:].reshape(N, -1), np.vstack([S[1:], S[-1:]]))
-    Yu = y[prob.ns:].reshape(N, pred.G)
-    np.testing.assert_array_equal(y[iy][prob.ns:].reshape(N, -1), np.vstack([Yu[1:], Yu[-1:]]))
+    S = x[prob.nu :].reshape(N, prob.n_groups)
+    np.testing.assert_array_equal(x[ix][prob.nu :].reshape(N, -1), np.vstack([S[1:], S[-1:]]))
+    Yu = y[prob.ns :].reshape(N, pred.G)
+    np.testing.assert_array_equal(y[iy][prob.ns :].reshape(N, -1), np.vstack([Yu[1:], Yu[-1:]]))

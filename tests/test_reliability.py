@@ -3,6 +3,7 @@
 Each test fails when its protection (the controller guard, the safety filter, the
 early-end handling, the atomic outputs) is removed.
 """
+
 from __future__ import annotations
 
 import json
@@ -65,9 +66,20 @@ class Rammer(ZeroTimingMixin):
 
 
 def _small(tmp_path, **over):
-    data = {"name": "rel", "duration": 30, "vehicles": {"order": [
-        {"role": "cav"}, {"role": "hdv"}, {"role": "hdv", "type": "truck"}, {"role": "cav"}, {"role": "hdv"}]},
-        "outputs": QUIET}
+    data = {
+        "name": "rel",
+        "duration": 30,
+        "vehicles": {
+            "order": [
+                {"role": "cav"},
+                {"role": "hdv"},
+                {"role": "hdv", "type": "truck"},
+                {"role": "cav"},
+                {"role": "hdv"},
+            ]
+        },
+        "outputs": QUIET,
+    }
     data.update(over)
     return scenario_from_dict(data, tmp_path)
 
@@ -149,13 +161,36 @@ def test_simulation_ending_early_is_marked_partial(tmp_path):
 
 
 # ---- input faults: random scenario documents never end in a traceback ------------------
-KEYS = ["name", "seed", "dt", "duration", "initial_speed", "road", "vtypes", "vehicles", "head",
-        "controller", "safety", "outputs", "bogus"]
-scalars = st.one_of(st.none(), st.booleans(), st.integers(-1000, 100000), st.floats(allow_nan=True),
-                    st.text(max_size=8))
-values = st.recursive(scalars, lambda c: st.one_of(st.lists(c, max_size=3),
-                                                      st.dictionaries(st.sampled_from(KEYS + ["type", "count", "order", "penetration", "placement", "length", "a", "file"]), c, max_size=4)),
-                      max_leaves=8)
+KEYS = [
+    "name",
+    "seed",
+    "dt",
+    "duration",
+    "initial_speed",
+    "road",
+    "vtypes",
+    "vehicles",
+    "head",
+    "controller",
+    "safety",
+    "outputs",
+    "bogus",
+]
+scalars = st.one_of(
+    st.none(), st.booleans(), st.integers(-1000, 100000), st.floats(allow_nan=True), st.text(max_size=8)
+)
+values = st.recursive(
+    scalars,
+    lambda c: st.one_of(
+        st.lists(c, max_size=3),
+        st.dictionaries(
+            st.sampled_from(KEYS + ["type", "count", "order", "penetration", "placement", "length", "a", "file"]),
+            c,
+            max_size=4,
+        ),
+    ),
+    max_leaves=8,
+)
 
 
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -168,9 +203,13 @@ def test_random_scenarios_never_traceback(tmp_path_factory, doc):
 
 
 @settings(max_examples=60, deadline=None)
-@given(st.dictionaries(st.sampled_from(["count", "penetration", "truck_share", "placement", "deployed", "seed"]),
-                       st.one_of(st.integers(-5, 60), st.floats(-1, 2, allow_nan=False), st.sampled_from(["front", "rear", "x"])),
-                       min_size=1))
+@given(
+    st.dictionaries(
+        st.sampled_from(["count", "penetration", "truck_share", "placement", "deployed", "seed"]),
+        st.one_of(st.integers(-5, 60), st.floats(-1, 2, allow_nan=False), st.sampled_from(["front", "rear", "x"])),
+        min_size=1,
+    )
+)
 def test_random_vehicle_blocks(tmp_path_factory, vehicles):
     try:
         sc = scenario_from_dict({"vehicles": vehicles, "duration": 10})
@@ -228,9 +267,14 @@ def test_own_network_broken_file_is_a_clear_error(tmp_path):
     """A user's truncated network: one-line error, not a crash of the process."""
     (tmp_path / "my.net.xml").write_text("<net version='1.20'><edge id='a'")
     (tmp_path / "my.rou.xml").write_text("<routes></routes>")
-    sc = scenario_from_dict({"name": "own", "duration": 10,
-                             "sumo": {"net": "my.net.xml", "routes": ["my.rou.xml"], "cav": {"vtype": "cav"}}},
-                            tmp_path)
+    sc = scenario_from_dict(
+        {
+            "name": "own",
+            "duration": 10,
+            "sumo": {"net": "my.net.xml", "routes": ["my.rou.xml"], "cav": {"vtype": "cav"}},
+        },
+        tmp_path,
+    )
     with pytest.raises(KoopsumoError) as ei:
         run_scenario(sc, tmp_path / "out", progress=False)
     assert "\n" not in str(ei.value)
@@ -275,9 +319,14 @@ def test_badly_wrong_model_never_unsafe(tmp_path, which):
 def test_out_of_distribution_drivers_stay_safe(tmp_path):
     """Trucks and a very different driver behind CAVs (the model saw IDM cars/trucks
     around the paper's values): may control worse, never unsafe."""
-    order = [{"role": "cav"}, {"role": "hdv", "type": "truck", "idm": {"T": 2.6, "a": 0.5, "s0": 4.0}},
-             {"role": "hdv", "idm": {"T": 0.6, "a": 2.5, "b": 1.5}}, {"role": "cav"},
-             {"role": "hdv", "type": "truck"}, {"role": "hdv", "type": "truck"}]
+    order = [
+        {"role": "cav"},
+        {"role": "hdv", "type": "truck", "idm": {"T": 2.6, "a": 0.5, "s0": 4.0}},
+        {"role": "hdv", "idm": {"T": 0.6, "a": 2.5, "b": 1.5}},
+        {"role": "cav"},
+        {"role": "hdv", "type": "truck"},
+        {"role": "hdv", "type": "truck"},
+    ]
     sc = _small(tmp_path, controller={"type": "adapkooppc"}, duration=40, vehicles={"order": order})
     m = run_scenario(sc, tmp_path / "o", progress=False)
     assert m["partial"] is False and m["collisions"] == 0 and m["emergency_brakes_cav"] == 0

@@ -1,5 +1,6 @@
 """Comparison report (python -m koopsumo.report) on real runs and a real sweep; the page
 is opened in headless Chromium, which must decode every figure."""
+
 from __future__ import annotations
 
 import io
@@ -32,40 +33,75 @@ def folders(tmp_path_factory) -> dict[str, Path]:
     d = tmp_path_factory.mktemp("report")
     out = {}
     for ctl in ("none", "lti_mpc"):
-        sc = load_scenario(ROOT / "sumo_scenarios" / "small.yaml",
-                           ["duration=20", f"controller.type={ctl}", "outputs.fcd=false", "outputs.plots=false"])
+        sc = load_scenario(
+            ROOT / "sumo_scenarios" / "small.yaml",
+            ["duration=20", f"controller.type={ctl}", "outputs.fcd=false", "outputs.plots=false"],
+        )
         out[ctl] = d / f"small_{ctl}"
         run_scenario(sc, out[ctl], progress=False)
-    sc = load_scenario(ROOT / "sumo_scenarios" / "bottleneck" / "bottleneck.yaml",
-                       ["duration=60", "sumo.warmup=10", "outputs.parquet=false"])
+    sc = load_scenario(
+        ROOT / "sumo_scenarios" / "bottleneck" / "bottleneck.yaml",
+        ["duration=60", "sumo.warmup=10", "outputs.parquet=false"],
+    )
     out["net"] = d / "bottleneck"
     run_scenario(sc, out["net"], progress=False)
-    spec = {"name": "tiny", "base": str(ROOT / "sumo_scenarios" / "large.yaml"),
-            "set": {"duration": 10, "vehicles.count": 8, "outputs.fcd": False, "outputs.plots": False},
-            "cases": [{"label": "none", "controller.type": "none"}, {"label": "lti", "controller.type": "lti_mpc"}],
-            "grid": {"vehicles.penetration": [0.0, 0.25], "seed": [1, 2]}}
+    spec = {
+        "name": "tiny",
+        "base": str(ROOT / "sumo_scenarios" / "large.yaml"),
+        "set": {"duration": 10, "vehicles.count": 8, "outputs.fcd": False, "outputs.plots": False},
+        "cases": [{"label": "none", "controller.type": "none"}, {"label": "lti", "controller.type": "lti_mpc"}],
+        "grid": {"vehicles.penetration": [0.0, 0.25], "seed": [1, 2]},
+    }
     out["sweep"] = d / "sweep"
     run_sweep(expand_sweep(spec, out=str(out["sweep"]), workers=1), progress=False)
     return out
 
 
 def _browser(html: Path, *args: str) -> str:
-    res = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--virtual-time-budget=10000",
-                          *args, html.resolve().as_uri()], capture_output=True, text=True, timeout=120)
+    res = subprocess.run(
+        [
+            CHROMIUM,
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--virtual-time-budget=10000",
+            *args,
+            html.resolve().as_uri(),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     return res.stdout
 
 
 def test_report_is_self_contained_and_has_every_section(folders, tmp_path):
     out = tmp_path / "r" / "report.html"
-    rc = main([str(folders["none"]), str(folders["lti_mpc"]), str(folders["net"]), str(folders["sweep"]),
-               "--baseline", str(folders["none"]), "--out", str(out)])
+    rc = main(
+        [
+            str(folders["none"]),
+            str(folders["lti_mpc"]),
+            str(folders["net"]),
+            str(folders["sweep"]),
+            "--baseline",
+            str(folders["none"]),
+            "--out",
+            str(out),
+        ]
+    )
     assert rc == 0
     text = out.read_text()
     assert not re.search(r'(src|href)="(https?:|//|file:)', text) and "<link" not in text  # no external assets
     imgs = re.findall(r'<img alt="([^"]+)" src="data:image/png;base64,', text)
     # time-space, speed std, evolution, edge heat map (runs); curves, time-space, heat map? (sweep)
-    assert {"time-space diagrams", "per-vehicle speed std", "speed and gap evolution",
-            "edge speeds bottleneck", "sweep sweep curves", "sweep sweep time-space"} <= set(imgs)
+    assert {
+        "time-space diagrams",
+        "per-vehicle speed std",
+        "speed and gap evolution",
+        "edge speeds bottleneck",
+        "sweep sweep curves",
+        "sweep sweep time-space",
+    } <= set(imgs)
     head = pd.read_csv(tmp_path / "r" / "report_headline.csv")
     base = head[head["run"] == "small_none"]
     assert base["delta_pct"].isna().all() and len(base) >= 10
@@ -79,7 +115,7 @@ def test_report_is_self_contained_and_has_every_section(folders, tmp_path):
     res = pd.read_csv(folders["sweep"] / "results.csv")
     ref = res[res["label"] == "none"].groupby("seed")["v_std"].mean()
     lti = res[(res["label"] == "lti") & (res["vehicles.penetration"] == 0.25)]
-    want = ((lti["v_std"].to_numpy() - ref[lti["seed"]].to_numpy()) / ref[lti["seed"]].to_numpy() * 100)
+    want = (lti["v_std"].to_numpy() - ref[lti["seed"]].to_numpy()) / ref[lti["seed"]].to_numpy() * 100
     got = sw[(sw["label"] == "lti") & (sw["vehicles.penetration"] == 0.25)].iloc[0]
     assert got["v_std_delta_pct"] == pytest.approx(want.mean(), abs=1e-3)
     assert got["v_std_delta_pct_std"] == pytest.approx(want.std(ddof=1), abs=1e-3)

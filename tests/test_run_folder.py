@@ -3,6 +3,7 @@
 Each refusal is checked through the CLI (exit status 2, one line on stderr) and on
 disk (the folder and its neighbours exactly as before, no staging folder left).
 """
+
 from __future__ import annotations
 
 import json
@@ -15,8 +16,19 @@ from koopsumo.run import main
 
 ROOT = Path(__file__).resolve().parents[1]
 SMALL = str(ROOT / "sumo_scenarios" / "small.yaml")
-QUICK = ["--quiet", "--set", "controller.type=none", "--set", "duration=2", "--set", "outputs.plots=false",
-         "--set", "outputs.fcd=false", "--set", "outputs.parquet=false"]
+QUICK = [
+    "--quiet",
+    "--set",
+    "controller.type=none",
+    "--set",
+    "duration=2",
+    "--set",
+    "outputs.plots=false",
+    "--set",
+    "outputs.fcd=false",
+    "--set",
+    "outputs.parquet=false",
+]
 
 
 def snapshot(folder: Path) -> dict[str, bytes | None]:

@@ -8,6 +8,7 @@ driving tau seconds and then braking at b must stop within the predicted gap min
 margin plus the leader's own braking distance at b:
     v_safe * tau + v_safe^2 / (2 b) = (h' - min_gap) + v_l^2 / (2 b),  h' = h + dt (v_l - v).
 """
+
 from __future__ import annotations
 
 import math
@@ -141,10 +142,10 @@ def test_filter_many_uses_each_vehicles_own_leader_and_reports_kinds() -> None:
 
 def test_counts_are_one_kind_per_changed_command() -> None:
     f = SafetyFilter()
-    f.filter_kind(30.0, 20.0, math.inf, math.nan, DT)   # accel_cap
-    f.filter_kind(10.0, 20.0, math.inf, math.nan, DT)   # braking_cap
-    f.filter_kind(20.5, 20.0, 5.0, 19.5, DT)            # gap_cap
-    f.filter_kind(20.3, 20.0, 60.0, 20.0, DT)           # untouched
+    f.filter_kind(30.0, 20.0, math.inf, math.nan, DT)  # accel_cap
+    f.filter_kind(10.0, 20.0, math.inf, math.nan, DT)  # braking_cap
+    f.filter_kind(20.5, 20.0, 5.0, 19.5, DT)  # gap_cap
+    f.filter_kind(20.3, 20.0, 60.0, 20.0, DT)  # untouched
     s = f.summary()
     assert s["safety_interventions"] == 3
     assert (s["safety_accel_cap"], s["safety_braking_cap"], s["safety_gap_cap"]) == (1, 1, 1)
@@ -196,8 +197,15 @@ def test_summary_names() -> None:
     assert f.last_kinds == {}
     f.filter_kind(math.nan, 20.0, 60.0, 20.0, DT)
     s = f.summary()
-    assert set(s) == {"safety_interventions", "safety_nonfinite_commands", "safety_standstill_clip",
-                      "safety_accel_cap", "safety_braking_cap", "safety_gap_cap", "safety_emergency"}
+    assert set(s) == {
+        "safety_interventions",
+        "safety_nonfinite_commands",
+        "safety_standstill_clip",
+        "safety_accel_cap",
+        "safety_braking_cap",
+        "safety_gap_cap",
+        "safety_emergency",
+    }
     assert s["safety_nonfinite_commands"] == 1 and s["safety_interventions"] == 1
 
 

@@ -3,6 +3,7 @@ controllers, penetrations, placements and seeds, under a hard brake to 5 m/s and
 
 Short runs (45 s simulated) on a 15-vehicle mixed platoon; the brake starts at 5 s.
 """
+
 from __future__ import annotations
 
 import pytest
@@ -27,11 +28,17 @@ CASES = [
 
 @pytest.mark.parametrize("controller,pen,placement,seed", CASES)
 def test_no_collision_under_hard_brake(tmp_path, controller, pen, placement, seed):
-    sc = scenario_from_dict({
-        "name": f"brake_{controller}", "seed": seed, "duration": 45 if controller != "deep_lcc" else 30,
-        "vehicles": {"count": 15, "truck_share": 0.2, "penetration": pen, "placement": placement},
-        "head": BRAKE, "controller": {"type": controller},
-        "outputs": {"plots": False, "fcd": False, "parquet": False}})
+    sc = scenario_from_dict(
+        {
+            "name": f"brake_{controller}",
+            "seed": seed,
+            "duration": 45 if controller != "deep_lcc" else 30,
+            "vehicles": {"count": 15, "truck_share": 0.2, "penetration": pen, "placement": placement},
+            "head": BRAKE,
+            "controller": {"type": controller},
+            "outputs": {"plots": False, "fcd": False, "parquet": False},
+        }
+    )
     m = run_scenario(sc, tmp_path / "run", progress=False)
     assert m["partial"] is False
     assert m["collisions"] == 0

@@ -5,6 +5,7 @@ controller's ``act``, from SUMO's step), so each case is deterministic. Each tes
 fails when the guard catches the signal as a controller error, or when the loop lets
 a swallowed signal pass.
 """
+
 from __future__ import annotations
 
 import json
@@ -64,8 +65,13 @@ def _reset_sent():
 
 
 def platoon(tmp_path: Path, **over):
-    data = {"name": "sig", "duration": 6, "vehicles": {"order": [{"role": "cav"}, {"role": "hdv"}]},
-            "outputs": QUIET, **over}
+    data = {
+        "name": "sig",
+        "duration": 6,
+        "vehicles": {"order": [{"role": "cav"}, {"role": "hdv"}]},
+        "outputs": QUIET,
+        **over,
+    }
     return scenario_from_dict(data, tmp_path)
 
 
@@ -75,22 +81,40 @@ def own_net(tmp_path_factory) -> Path:
     d = tmp_path_factory.mktemp("road")
     (d / "n.nod.xml").write_text('<nodes><node id="A" x="0" y="0"/><node id="B" x="1500" y="0"/></nodes>')
     (d / "n.edg.xml").write_text('<edges><edge id="ab" from="A" to="B" numLanes="1" speed="30"/></edges>')
-    res = subprocess.run([sumolib.checkBinary("netconvert"), "--node-files", str(d / "n.nod.xml"),
-                          "--edge-files", str(d / "n.edg.xml"), "-o", str(d / "road.net.xml"),
-                          "--no-warnings", "true"], capture_output=True, text=True)
+    res = subprocess.run(
+        [
+            sumolib.checkBinary("netconvert"),
+            "--node-files",
+            str(d / "n.nod.xml"),
+            "--edge-files",
+            str(d / "n.edg.xml"),
+            "-o",
+            str(d / "road.net.xml"),
+            "--no-warnings",
+            "true",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert res.returncode == 0, res.stderr
     (d / "road.rou.xml").write_text(
         '<routes><vType id="car" carFollowModel="IDM" length="4.24" minGap="8.16" tau="1.13"/>'
         '<vType id="cav" carFollowModel="IDM" length="4.24" minGap="8.16" tau="1.13"/>'
         '<vTypeDistribution id="mix" vTypes="car cav" probabilities="0.6 0.4"/>'
         '<flow id="f" type="mix" begin="0" end="20" vehsPerHour="1800" from="ab" to="ab" departSpeed="max"/>'
-        '</routes>')
+        "</routes>"
+    )
     return d
 
 
 def network(own_net: Path, **over):
-    data = {"name": "sig-net", "duration": 12, "outputs": QUIET,
-            "sumo": {"net": "road.net.xml", "routes": ["road.rou.xml"], "cav": {"vtype": "cav"}}, **over}
+    data = {
+        "name": "sig-net",
+        "duration": 12,
+        "outputs": QUIET,
+        "sumo": {"net": "road.net.xml", "routes": ["road.rou.xml"], "cav": {"vtype": "cav"}},
+        **over,
+    }
     return scenario_from_dict(data, own_net)
 
 
@@ -154,9 +178,17 @@ def test_signal_on_own_network_in_controller_and_in_step(own_net, tmp_path, monk
 
 def test_cli_exit_status_of_an_interrupted_run(tmp_path, capsys):
     path = tmp_path / "s.yaml"
-    path.write_text(yaml.safe_dump({"name": "sig", "duration": 6, "outputs": QUIET,
-                                    "vehicles": {"order": [{"role": "cav"}, {"role": "hdv"}]},
-                                    "controller": {"type": "_test_signal_self"}}))
+    path.write_text(
+        yaml.safe_dump(
+            {
+                "name": "sig",
+                "duration": 6,
+                "outputs": QUIET,
+                "vehicles": {"order": [{"role": "cav"}, {"role": "hdv"}]},
+                "controller": {"type": "_test_signal_self"},
+            }
+        )
+    )
     assert main([str(path), "--out", str(tmp_path / "o"), "--quiet"]) == 143
     assert "partial" in capsys.readouterr().err
     assert json.loads((tmp_path / "o" / "metrics.json").read_text())["partial"] is True
@@ -165,10 +197,21 @@ def test_cli_exit_status_of_an_interrupted_run(tmp_path, capsys):
 def test_own_network_warmup_not_shorter_than_duration_is_refused(own_net, tmp_path, capsys):
     for dur, warm in ((10, 10), (5, 20)):
         path = tmp_path / f"w{dur}.yaml"
-        path.write_text(yaml.safe_dump({"name": "w", "duration": dur, "outputs": QUIET,
-                                        "sumo": {"net": str(own_net / "road.net.xml"),
-                                                 "routes": [str(own_net / "road.rou.xml")],
-                                                 "cav": {"vtype": "cav"}, "warmup": warm}}))
+        path.write_text(
+            yaml.safe_dump(
+                {
+                    "name": "w",
+                    "duration": dur,
+                    "outputs": QUIET,
+                    "sumo": {
+                        "net": str(own_net / "road.net.xml"),
+                        "routes": [str(own_net / "road.rou.xml")],
+                        "cav": {"vtype": "cav"},
+                        "warmup": warm,
+                    },
+                }
+            )
+        )
         assert main([str(path), "--out", str(tmp_path / "o"), "--quiet"]) == 2
         err = capsys.readouterr().err.strip()
         assert err.startswith("error: sumo.warmup") and "\n" not in err
@@ -177,8 +220,19 @@ def test_own_network_warmup_not_shorter_than_duration_is_refused(own_net, tmp_pa
 
 def test_run_shorter_than_the_disturbance_start_writes_a_valid_run(tmp_path, capsys):
     out = tmp_path / "o"
-    code = main([str(Path(__file__).resolve().parents[1] / "sumo_scenarios" / "small.yaml"), "--out", str(out),
-                 "--set", "duration=3", "--set", "controller.type=none", "--set", "outputs.plots=false"])
+    code = main(
+        [
+            str(Path(__file__).resolve().parents[1] / "sumo_scenarios" / "small.yaml"),
+            "--out",
+            str(out),
+            "--set",
+            "duration=3",
+            "--set",
+            "controller.type=none",
+            "--set",
+            "outputs.plots=false",
+        ]
+    )
     captured = capsys.readouterr()
     assert code == 0, captured.err
     assert "v_std n/a" in captured.out and "Traceback" not in captured.err
@@ -191,7 +245,7 @@ def test_run_shorter_than_the_disturbance_start_writes_a_valid_run(tmp_path, cap
 #: test: sends the signal named by KOOPSUMO_TEST_SIGNAL to the process itself when the
 #: simulation reaches KOOPSUMO_TEST_SIGNAL_AT [s], from inside SUMO's step or the
 #: controller (KOOPSUMO_TEST_SIGNAL_IN = step / act)
-HOOK = '''
+HOOK = """
 import os, signal
 from koopsumo.runtime import pool
 from koopsumo.sim import session
@@ -219,23 +273,47 @@ else:
         _maybe(obs.t)
         return _act(self, obs)
     pool.ControllerGuard.act = act
-'''
+"""
 
 
-@pytest.mark.parametrize("sig,where,controller", [("SIGTERM", "act", "basic_mpc"), ("SIGTERM", "step", "none"),
-                                                  ("SIGINT", "step", "basic_mpc")])
+@pytest.mark.parametrize(
+    "sig,where,controller",
+    [("SIGTERM", "act", "basic_mpc"), ("SIGTERM", "step", "none"), ("SIGINT", "step", "basic_mpc")],
+)
 def test_cli_signalled_at_a_chosen_step(tmp_path, sig, where, controller):
     import sys
 
     (tmp_path / "hook").mkdir()
     (tmp_path / "hook" / "sitecustomize.py").write_text(HOOK)
     out = tmp_path / "run"
-    env = {**os.environ, "PYTHONPATH": str(tmp_path / "hook"), "KOOPSUMO_TEST_SIGNAL": sig,
-           "KOOPSUMO_TEST_SIGNAL_AT": "2.4", "KOOPSUMO_TEST_SIGNAL_IN": where}
+    env = {
+        **os.environ,
+        "PYTHONPATH": str(tmp_path / "hook"),
+        "KOOPSUMO_TEST_SIGNAL": sig,
+        "KOOPSUMO_TEST_SIGNAL_AT": "2.4",
+        "KOOPSUMO_TEST_SIGNAL_IN": where,
+    }
     root = Path(__file__).resolve().parents[1]
-    res = subprocess.run([sys.executable, "-m", "koopsumo.run", "sumo_scenarios/small.yaml", "--out", str(out),
-                          "--quiet", "--set", f"controller.type={controller}", "--set", "duration=20"],
-                         cwd=root, env=env, capture_output=True, text=True, timeout=300)
+    res = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "koopsumo.run",
+            "sumo_scenarios/small.yaml",
+            "--out",
+            str(out),
+            "--quiet",
+            "--set",
+            f"controller.type={controller}",
+            "--set",
+            "duration=20",
+        ],
+        cwd=root,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert res.returncode == 128 + getattr(signal, sig), res.stderr[-2000:]
     assert "Traceback" not in res.stderr
     m = json.loads((out / "metrics.json").read_text())
@@ -261,8 +339,16 @@ def test_signal_before_the_run_starts_writes_nothing(tmp_path, capsys, monkeypat
 
     monkeypatch.setattr(sources.PlatoonSource, "prepare", prepare)
     path = tmp_path / "s.yaml"
-    path.write_text(yaml.safe_dump({"name": "early", "duration": 6, "outputs": QUIET,
-                                    "vehicles": {"order": [{"role": "cav"}, {"role": "hdv"}]}}))
+    path.write_text(
+        yaml.safe_dump(
+            {
+                "name": "early",
+                "duration": 6,
+                "outputs": QUIET,
+                "vehicles": {"order": [{"role": "cav"}, {"role": "hdv"}]},
+            }
+        )
+    )
     assert main([str(path), "--out", str(tmp_path / "o"), "--quiet"]) == 143
     err = capsys.readouterr().err.strip()
     assert "SIGTERM" in err and "nothing written" in err and "\n" not in err

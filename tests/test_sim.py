@@ -1,4 +1,5 @@
 """The real SUMO: IDM physics, string stability, determinism, output consistency."""
+
 from __future__ import annotations
 
 import json
@@ -27,9 +28,19 @@ def small_run(tmp_path_factory):
 
 def test_outputs_complete(small_run):
     _, out, m = small_run
-    for f in ["trajectories.csv", "trajectories.parquet", "fcd.xml", "metrics.json", "timings.csv",
-              "scenario.resolved.yaml", "time_space.png", "evolution.png", "run.sumocfg", "net.net.xml",
-              "routes.rou.xml"]:
+    for f in [
+        "trajectories.csv",
+        "trajectories.parquet",
+        "fcd.xml",
+        "metrics.json",
+        "timings.csv",
+        "scenario.resolved.yaml",
+        "time_space.png",
+        "evolution.png",
+        "run.sumocfg",
+        "net.net.xml",
+        "routes.rou.xml",
+    ]:
         assert (out / f).is_file(), f
     assert not any(p.name.startswith(".") for p in out.parent.iterdir())
     assert m["partial"] is False and m["collisions"] == 0
@@ -68,17 +79,25 @@ def test_csv_fcd_metrics_agree(small_run):
     assert m["v_std"] == pytest.approx(after["speed"].std(ddof=0), rel=1e-4)
     assert m["h_std"] == pytest.approx(after["gap"].std(ddof=0), rel=1e-4)
     # FCD speed of one vehicle equals the CSV at the same state (FCD labels it one step earlier)
-    f = {float(s.get("time")): float(v.get("speed")) for s in steps for v in s.findall("vehicle")
-         if v.get("id") == "car_3"}
+    f = {
+        float(s.get("time")): float(v.get("speed"))
+        for s in steps
+        for v in s.findall("vehicle")
+        if v.get("id") == "car_3"
+    }
     c = csv[csv["id"] == "car_3"].set_index("t")["speed"]
     matched = [abs(f[round(tt - sc.dt, 2)] - c[tt]) for tt in c.index[5:50] if round(tt - sc.dt, 2) in f]
     assert matched and max(matched) < 1e-4
 
 
 def test_same_seed_identical(tmp_path):
-    data = {"name": "det", "seed": 3, "duration": 15,
-            "vehicles": {"count": 12, "penetration": 0.25, "truck_share": 0.3, "placement": "random"},
-            "outputs": {"plots": False, "fcd": False, "parquet": False}}
+    data = {
+        "name": "det",
+        "seed": 3,
+        "duration": 15,
+        "vehicles": {"count": 12, "penetration": 0.25, "truck_share": 0.3, "placement": "random"},
+        "outputs": {"plots": False, "fcd": False, "parquet": False},
+    }
     a = run_scenario(scenario_from_dict(data), tmp_path / "a", progress=False)
     b = run_scenario(scenario_from_dict(data), tmp_path / "b", progress=False)
     ta = pd.read_csv(tmp_path / "a" / "trajectories.csv")
@@ -124,10 +143,15 @@ def test_string_stability_matches_linear_theory(tmp_path, omega):
     """
     period = 2 * np.pi / omega
     n = 6
-    sc = scenario_from_dict({
-        "name": "ss", "duration": 12 * period, "vehicles": {"count": n},
-        "head": {"type": "sinusoid", "v0": 25, "amplitude": 0.3, "omega": omega, "t_start": 0},
-        "outputs": {"plots": False, "fcd": False, "parquet": True}})
+    sc = scenario_from_dict(
+        {
+            "name": "ss",
+            "duration": 12 * period,
+            "vehicles": {"count": n},
+            "head": {"type": "sinusoid", "v0": 25, "amplitude": 0.3, "omega": omega, "t_start": 0},
+            "outputs": {"plots": False, "fcd": False, "parquet": True},
+        }
+    )
     run_scenario(sc, tmp_path / "ss", progress=False)
     t = pd.read_parquet(tmp_path / "ss" / "trajectories.parquet")
     t0 = 7 * period  # transient gone

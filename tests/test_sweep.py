@@ -1,4 +1,5 @@
 """Sweeps: grid expansion, validation, parallel runs, the table, resume, failures, Dask."""
+
 from __future__ import annotations
 
 import json
@@ -19,13 +20,16 @@ from koopsumo.sweeps.spec import expand_sweep
 
 ROOT = Path(__file__).resolve().parents[1]
 #: 8 vehicles, no FCD, no plots: a run takes well under a second of wall time
-TINY = {"duration": 10, "vehicles.count": 8, "vehicles.truck_share": 0.25,
-        "outputs.fcd": False, "outputs.plots": False}
+TINY = {"duration": 10, "vehicles.count": 8, "vehicles.truck_share": 0.25, "outputs.fcd": False, "outputs.plots": False}
 
 
 def _spec(**kw) -> dict:
-    spec = {"name": "t", "base": str(ROOT / "sumo_scenarios" / "large.yaml"), "set": dict(TINY),
-            "grid": {"vehicles.penetration": [0.0, 0.25], "seed": [1, 2]}}
+    spec = {
+        "name": "t",
+        "base": str(ROOT / "sumo_scenarios" / "large.yaml"),
+        "set": dict(TINY),
+        "grid": {"vehicles.penetration": [0.0, 0.25], "seed": [1, 2]},
+    }
     spec.update(kw)
     return spec
 
@@ -37,8 +41,7 @@ def _write(tmp_path: Path, spec: dict) -> Path:
 
 
 def test_grid_and_cases_expand_and_names_are_stable(tmp_path):
-    spec = _spec(cases=[{"label": "a", "vehicles.placement": "front"},
-                        {"label": "b", "vehicles.placement": "rear"}])
+    spec = _spec(cases=[{"label": "a", "vehicles.placement": "front"}, {"label": "b", "vehicles.placement": "rear"}])
     sw = expand_sweep(spec, out=str(tmp_path), check_controllers=False)
     assert len(sw.tasks) == 8
     assert sw.param_keys == ["label", "vehicles.placement", "vehicles.penetration", "seed"]
@@ -54,9 +57,24 @@ def test_sweep_runs_and_writes_one_table(tmp_path):
     sw = expand_sweep(_spec(), out=str(tmp_path / "out"), workers=2)
     df = run_sweep(sw, progress=False)
     assert list(df["status"]) == ["ok"] * 4
-    for col in ["run_id", "vehicles.penetration", "seed", "v_std", "h_std", "max_abs_accel", "min_gap",
-                "collisions", "safety_interventions", "solver_failures", "ctrl_total_median_ms",
-                "ctrl_total_p99_ms", "ctrl_total_mean_ms", "wall_s", "error", "out_dir"]:
+    for col in [
+        "run_id",
+        "vehicles.penetration",
+        "seed",
+        "v_std",
+        "h_std",
+        "max_abs_accel",
+        "min_gap",
+        "collisions",
+        "safety_interventions",
+        "solver_failures",
+        "ctrl_total_median_ms",
+        "ctrl_total_p99_ms",
+        "ctrl_total_mean_ms",
+        "wall_s",
+        "error",
+        "out_dir",
+    ]:
         assert col in df.columns, col
     assert df["v_std"].notna().all() and (df["collisions"] == 0).all()
     assert list(df["n_cav"]) == [0, 0, 2, 2]
@@ -71,8 +89,12 @@ def test_sweep_runs_and_writes_one_table(tmp_path):
 def test_resume_skips_finished_and_redoes_partial(tmp_path):
     runs = tmp_path / "runs"
     # a first sweep over part of the grid: its runs land in the folders the full sweep uses
-    first = expand_sweep(_spec(grid={"vehicles.penetration": [0.0], "seed": [1, 2]}),
-                         out=str(tmp_path / "a"), runs_dir=str(runs), workers=2)
+    first = expand_sweep(
+        _spec(grid={"vehicles.penetration": [0.0], "seed": [1, 2]}),
+        out=str(tmp_path / "a"),
+        runs_dir=str(runs),
+        workers=2,
+    )
     run_sweep(first, progress=False)
     done = {t.run_id: (runs / t.run_id / "metrics.json").stat().st_mtime_ns for t in first.tasks}
     full = expand_sweep(_spec(), out=str(tmp_path / "b"), runs_dir=str(runs), workers=2)
@@ -103,8 +125,11 @@ def test_killed_sweep_resumes_where_it_stopped(tmp_path):
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
-    finished = {p.parent.name: p.stat().st_mtime_ns for p in (out / "runs").glob("*/metrics.json")
-                if json.loads(p.read_text())["partial"] is False}
+    finished = {
+        p.parent.name: p.stat().st_mtime_ns
+        for p in (out / "runs").glob("*/metrics.json")
+        if json.loads(p.read_text())["partial"] is False
+    }
     assert 1 <= len(finished) < 4
     status = pd.read_csv(out / "results.csv").set_index("run_id")["status"]
     assert set(status[status != "not_run"].index) >= set(finished)
@@ -117,8 +142,7 @@ def test_killed_sweep_resumes_where_it_stopped(tmp_path):
 
 
 def test_failed_run_is_recorded_and_others_go_on(tmp_path):
-    spec = _spec(grid={"seed": [1]}, cases=[{"label": "good"},
-                                            {"label": "bad", "controller.params": {"bogus": 1}}])
+    spec = _spec(grid={"seed": [1]}, cases=[{"label": "good"}, {"label": "bad", "controller.params": {"bogus": 1}}])
     sw = expand_sweep(spec, out=str(tmp_path), workers=2, check_controllers=False)
     df = run_sweep(sw, progress=False).set_index("label")
     assert df.loc["good", "status"] == "ok" and df.loc["good", "v_std"] > 0
@@ -127,19 +151,28 @@ def test_failed_run_is_recorded_and_others_go_on(tmp_path):
     assert pd.isna(df.loc["bad", "v_std"])
 
 
-@pytest.mark.parametrize("patch,needle", [
-    ({"gird": {}}, "sweep.gird: unknown key; allowed:"),
-    ({"grid": {"vehicles.penetraton": [0.1]}}, "vehicles.penetraton: unknown key"),
-    ({"grid": {"vehicles.penetration": [0.1, 1.5]}}, "sweep run 1 (vehicles.penetration=1.5): vehicles.penetration: 1.5"),
-    ({"grid": {"seed": []}}, "sweep.grid.seed: empty list"),
-    ({"grid": {"seed": 3}}, "sweep.grid.seed"),
-    ({"grid": {"bad key": [1]}}, "is not a dotted scenario key"),
-    ({"base": "nope.yaml"}, "sweep.base: 'nope.yaml' does not exist"),
-    ({"grid": {"seed": [1]}, "cases": [{"controller.type": "warp_drive"}]}, "unknown controller 'warp_drive'"),
-    ({"grid": {"seed": [1]}, "cases": [{"controller.params": {"x": 1}}]}, "unknown key for 'none'; allowed: preset"),
-    ({"grid": {"seed": [1, 1]}}, "same scenario as run 0"),
-    ({"workers": 0}, "sweep.workers: 0"),
-])
+@pytest.mark.parametrize(
+    "patch,needle",
+    [
+        ({"gird": {}}, "sweep.gird: unknown key; allowed:"),
+        ({"grid": {"vehicles.penetraton": [0.1]}}, "vehicles.penetraton: unknown key"),
+        (
+            {"grid": {"vehicles.penetration": [0.1, 1.5]}},
+            "sweep run 1 (vehicles.penetration=1.5): vehicles.penetration: 1.5",
+        ),
+        ({"grid": {"seed": []}}, "sweep.grid.seed: empty list"),
+        ({"grid": {"seed": 3}}, "sweep.grid.seed"),
+        ({"grid": {"bad key": [1]}}, "is not a dotted scenario key"),
+        ({"base": "nope.yaml"}, "sweep.base: 'nope.yaml' does not exist"),
+        ({"grid": {"seed": [1]}, "cases": [{"controller.type": "warp_drive"}]}, "unknown controller 'warp_drive'"),
+        (
+            {"grid": {"seed": [1]}, "cases": [{"controller.params": {"x": 1}}]},
+            "unknown key for 'none'; allowed: preset",
+        ),
+        ({"grid": {"seed": [1, 1]}}, "same scenario as run 0"),
+        ({"workers": 0}, "sweep.workers: 0"),
+    ],
+)
 def test_bad_sweep_yaml_is_one_line_exit_2(tmp_path, capsys, patch, needle):
     path = _write(tmp_path, _spec(**patch))
     out = tmp_path / "out"
@@ -188,8 +221,10 @@ def test_local_workers_run_single_threaded(monkeypatch):
 def test_run_hash_follows_the_files_a_scenario_names(tmp_path):
     trace = tmp_path / "lead.csv"
     trace.write_text("t,speed\n0,25\n100,25\n")
-    spec = {"base": {"vehicles": {"count": 3}, "duration": 10,
-                     "head": {"type": "trace", "file": "lead.csv"}}, "grid": {"seed": [1]}}
+    spec = {
+        "base": {"vehicles": {"count": 3}, "duration": 10, "head": {"type": "trace", "file": "lead.csv"}},
+        "grid": {"seed": [1]},
+    }
     first = expand_sweep(spec, tmp_path, out=str(tmp_path / "o"), check_controllers=False).tasks[0]
     trace.write_text("t,speed\n0,25\n100,20\n")  # the same name, other data
     second = expand_sweep(spec, tmp_path, out=str(tmp_path / "o"), check_controllers=False).tasks[0]

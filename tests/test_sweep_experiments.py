@@ -1,4 +1,5 @@
 """The shipped sweep YAMLs validate, and an experiment script runs end to end (--quick)."""
+
 from __future__ import annotations
 
 import subprocess
@@ -31,8 +32,19 @@ def test_trace_is_the_documented_openacc_window():
 
 @pytest.mark.slow
 def test_penetration_experiment_quick(tmp_path):
-    cmd = [sys.executable, str(ROOT / "experiments" / "fig11_penetration.py"), "--quick", "--duration", "6",
-           "--controller", "none", "--workers", "2", "--root", str(tmp_path)]
+    cmd = [
+        sys.executable,
+        str(ROOT / "experiments" / "fig11_penetration.py"),
+        "--quick",
+        "--duration",
+        "6",
+        "--controller",
+        "none",
+        "--workers",
+        "2",
+        "--root",
+        str(tmp_path),
+    ]
     res = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=240)
     assert res.returncode == 0, res.stderr[-2000:]
     d = tmp_path / "fig11_penetration"

@@ -6,6 +6,7 @@ mutation of issue #19 that no basic_mpc test caught) and holding the current spe
 The baseline tests show that a closed-loop property of each real controller fails
 for them.
 """
+
 from __future__ import annotations
 
 from typing import Any

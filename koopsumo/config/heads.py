@@ -6,6 +6,7 @@ its fields and a ``profile(sc)`` that returns a :class:`Profile`, decorate it wi
 ``@register``, and add a test; the scenario schema, its error messages and the
 simulation pick it up from :data:`HEADS`.
 """
+
 from __future__ import annotations
 
 import math
@@ -102,8 +103,7 @@ class ConstantHead(HeadSpec):
 class Brake(Profile):
     """Brake by ``depth`` at ``decel``, hold ``duration``, recover at ``accel``."""
 
-    def __init__(self, v0: float, depth: float, t_start: float, decel: float, duration: float,
-                 accel: float) -> None:
+    def __init__(self, v0: float, depth: float, t_start: float, decel: float, duration: float, accel: float) -> None:
         self.v0, self.depth, self.t0 = v0, depth, t_start
         self.decel, self.hold, self.accel = decel, duration, accel
         self.t1 = t_start + depth / decel
@@ -182,12 +182,15 @@ def load_trace(path: Path) -> tuple[np.ndarray, np.ndarray]:
     try:
         df = pd.read_csv(path)
     except Exception as exc:  # pandas raises many types for a broken CSV
-        raise _trace_error(path, f"is not a readable CSV ({type(exc).__name__}); "
-                                 "allowed: a CSV with columns t, speed") from None
+        raise _trace_error(
+            path, f"is not a readable CSV ({type(exc).__name__}); allowed: a CSV with columns t, speed"
+        ) from None
     missing = {"t", "speed"} - set(df.columns)
     if missing:
-        raise _trace_error(path, f"lacks column(s) {sorted(missing)}; allowed: a CSV with columns t, speed "
-                                 f"(has {list(df.columns)[:6]})")
+        raise _trace_error(
+            path,
+            f"lacks column(s) {sorted(missing)}; allowed: a CSV with columns t, speed (has {list(df.columns)[:6]})",
+        )
     t = pd.to_numeric(df["t"], errors="coerce").to_numpy(float)
     v = pd.to_numeric(df["speed"], errors="coerce").to_numpy(float)
     if len(t) < 2:
@@ -216,8 +219,10 @@ class TraceHead(HeadSpec):
     type: Literal["trace"]
     file: str
     time_offset: float = Field(0.0, description="trace time that maps to t = 0 [s]")
-    allow_jump: bool = Field(False, description="accept a first speed more than 1 m/s from initial_speed "
-                                                "(the head then jumps to it in one step)")
+    allow_jump: bool = Field(
+        False,
+        description="accept a first speed more than 1 m/s from initial_speed (the head then jumps to it in one step)",
+    )
 
     def profile(self, sc: Any) -> Profile:
         t, v = load_trace(sc.resolve_path(self.file))
@@ -232,7 +237,8 @@ class TraceHead(HeadSpec):
             raise ConfigError(
                 f"head.file: the trace starts at {v0:.2f} m/s but initial_speed is {float(sc.initial_speed):g} m/s, "
                 f"so the head would jump by {abs(v0 - float(sc.initial_speed)):.1f} m/s in one step; allowed: "
-                f"initial_speed within {MAX_JUMP:g} m/s of it, initial_speed: auto, or head.allow_jump: true")
+                f"initial_speed within {MAX_JUMP:g} m/s of it, initial_speed: auto, or head.allow_jump: true"
+            )
 
 
 # ---- random accelerations ----------------------------------------------------------
@@ -240,8 +246,17 @@ class RandomAccel(Profile):
     """Piecewise-constant random acceleration drawn every ``hold`` s from U[-amax, amax],
     seeded; where the speed would leave [vmin, vmax] the acceleration changes sign."""
 
-    def __init__(self, v0: float, amax: float, hold: float, vmin: float, vmax: float, seed: int,
-                 dt: float = 0.02, horizon: float = 4000.0) -> None:
+    def __init__(
+        self,
+        v0: float,
+        amax: float,
+        hold: float,
+        vmin: float,
+        vmax: float,
+        seed: int,
+        dt: float = 0.02,
+        horizon: float = 4000.0,
+    ) -> None:
         rng = np.random.default_rng(seed)
         n = int(horizon / dt) + 1
         per_hold = max(1, int(round(hold / dt)))
@@ -277,8 +292,15 @@ class RandomHead(HeadSpec):
     seed: int | None = None
 
     def profile(self, sc: Any) -> Profile:
-        return RandomAccel(self.v0, self.amax, self.hold, self.vmin, self.vmax,
-                           sc.seed if self.seed is None else self.seed, horizon=sc.duration + 10.0)
+        return RandomAccel(
+            self.v0,
+            self.amax,
+            self.hold,
+            self.vmin,
+            self.vmax,
+            sc.seed if self.seed is None else self.seed,
+            horizon=sc.duration + 10.0,
+        )
 
 
 #: the ``head`` section: one of the registered head types, chosen by ``type``

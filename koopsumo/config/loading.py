@@ -5,6 +5,7 @@ Paths (a trace file, a model) resolve against the YAML file's folder. Every erro
 :class:`koopsumo.errors.ConfigError` whose one-line message names the key, the value
 and what is allowed.
 """
+
 from __future__ import annotations
 
 import re
@@ -55,8 +56,11 @@ _MEMBER_TAG = re.compile(r"^(float|int|str|bool|none|literal\[.*\]|function-.*|c
 
 def _format_error(exc: ValidationError) -> str:
     err = exc.errors()[0]
-    loc = tuple(str(p) if not isinstance(p, int) else p for p in err["loc"]
-                if isinstance(p, int) or not _MEMBER_TAG.match(str(p)))
+    loc = tuple(
+        str(p) if not isinstance(p, int) else p
+        for p in err["loc"]
+        if isinstance(p, int) or not _MEMBER_TAG.match(str(p))
+    )
     key = ".".join(str(p) for p in loc) or "scenario"
     val = err.get("input")
     shown = repr(val) if not isinstance(val, dict) or len(repr(val)) < 80 else "{...}"
@@ -135,8 +139,10 @@ class _UniqueKeyLoader(yaml.SafeLoader):
             key = self.construct_object(key_node, deep=True)
             line = key_node.start_mark.line + 1
             if isinstance(key, (str, int, float, bool)) and key in seen:
-                raise _DuplicateKey(f"line {line}: duplicate key {key!r} (first at line {seen[key]}); "
-                                    "allowed: each key once per mapping")
+                raise _DuplicateKey(
+                    f"line {line}: duplicate key {key!r} (first at line {seen[key]}); "
+                    "allowed: each key once per mapping"
+                )
             seen.setdefault(key, line) if isinstance(key, (str, int, float, bool)) else None
         return super().construct_mapping(node, deep=deep)
 
@@ -170,8 +176,10 @@ def load_scenario(path: str | Path, overrides: list[str] | None = None) -> Scena
     p = resolve_scenario(path)
     if not p.is_file():
         names = ", ".join(n for n in shipped_scenarios() if "/" not in n)
-        raise ConfigError(f"scenario file: {str(path)!r} does not exist; allowed: a path to a .yaml file "
-                          f"or a shipped scenario name ({names})")
+        raise ConfigError(
+            f"scenario file: {str(path)!r} does not exist; allowed: a path to a .yaml file "
+            f"or a shipped scenario name ({names})"
+        )
     data = read_yaml(p, "scenario file")
     if data is None:
         data = {}
@@ -187,8 +195,10 @@ def check_scenario(sc: Scenario) -> None:
         _check_sumo(sc)
         return
     if sc.vehicles is None:
-        raise ConfigError("vehicles: required key is missing; allowed: a vehicles section, or a sumo section "
-                          "for your own SUMO network")
+        raise ConfigError(
+            "vehicles: required key is missing; allowed: a vehicles section, or a sumo section "
+            "for your own SUMO network"
+        )
     v = sc.vehicles
     if v.count is not None and v.deployed is not None:
         m = int(round(v.penetration * v.count))
@@ -199,7 +209,8 @@ def check_scenario(sc: Scenario) -> None:
     if sc.road.length != "auto" and need + 50.0 > float(sc.road.length):
         raise ConfigError(
             f"road.length: {sc.road.length} is shorter than the platoon ({need:.0f} m + 50 m margin); "
-            f"allowed: > {need + 50:.0f} or 'auto'")
+            f"allowed: > {need + 50:.0f} or 'auto'"
+        )
     if sc.dt > sc.duration:
         raise ConfigError(f"dt: {sc.dt} is longer than duration {sc.duration}; allowed: dt < duration")
 
@@ -208,18 +219,26 @@ def _check_sumo(sc: Scenario) -> None:
     """A ``sumo`` scenario: no generated-road keys, input files exist."""
     clash = [k for k in GENERATED_ONLY if k in sc.model_fields_set]
     if clash:
-        raise ConfigError(f"{clash[0]}: not allowed together with 'sumo' (your own network); "
-                          f"allowed: remove {clash[0]!r} or the sumo section")
+        raise ConfigError(
+            f"{clash[0]}: not allowed together with 'sumo' (your own network); "
+            f"allowed: remove {clash[0]!r} or the sumo section"
+        )
     s = sc.sumo
     assert s is not None, "_check_sumo runs for a scenario with a 'sumo' section"
     if s.config is not None and s.net is not None:
         raise ConfigError("sumo.net: not allowed together with sumo.config; allowed: config, or net + routes")
-    for key, paths in (("config", [s.config] if s.config else []), ("net", [s.net] if s.net else []),
-                       ("routes", s.routes), ("additional", s.additional)):
+    for key, paths in (
+        ("config", [s.config] if s.config else []),
+        ("net", [s.net] if s.net else []),
+        ("routes", s.routes),
+        ("additional", s.additional),
+    ):
         for p in paths:
             if not sc.resolve_path(p).is_file():
-                raise ConfigError(f"sumo.{key}: {p!r} does not exist (resolved against {sc.base_dir}); "
-                                  "allowed: a path to an existing file")
+                raise ConfigError(
+                    f"sumo.{key}: {p!r} does not exist (resolved against {sc.base_dir}); "
+                    "allowed: a path to an existing file"
+                )
     if sc.dt > sc.duration:
         raise ConfigError(f"dt: {sc.dt} is longer than duration {sc.duration}; allowed: dt < duration")
 

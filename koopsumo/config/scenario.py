@@ -16,6 +16,7 @@ A scenario YAML has these top-level keys (all but ``vehicles`` optional)::
     outputs: {dir: ..., fcd: true, parquet: true, plots: true}
     sumo: {...}                 # your own SUMO network instead of the generated road
 """
+
 from __future__ import annotations
 
 import math
@@ -37,7 +38,8 @@ class Scenario(Strict):
     dt: float = Field(0.12, gt=0, le=1.0)
     duration: float = Field(180.0, gt=0, le=86400)
     initial_speed: Annotated[float, Field(ge=0)] | Literal["auto"] = Field(
-        25.0, description="[m/s]; auto: the head's speed at t = 0 (e.g. a trace's first speed)")
+        25.0, description="[m/s]; auto: the head's speed at t = 0 (e.g. a trace's first speed)"
+    )
     road: Road = Field(default_factory=Road)
     vtypes: VTypes = Field(default_factory=VTypes)
     vehicles: Vehicles | None = None  # required unless 'sumo' is given
@@ -121,16 +123,20 @@ def resolve_platoon(sc: Scenario) -> list[ResolvedVehicle]:
     if v.deployed is not None:
         cav_idx = [i for i, s in enumerate(specs) if s[0] == "cav"]
         rng = np.random.default_rng((sc.seed if v.seed is None else v.seed) + 1)
-        keep = set(rng.choice(cav_idx, size=min(v.deployed, len(cav_idx)), replace=False).tolist()) if cav_idx else set()
-        specs = [("hdv", t, o) if (r == "cav" and i not in keep) else (r, t, o)
-                 for i, (r, t, o) in enumerate(specs)]
+        keep = (
+            set(rng.choice(cav_idx, size=min(v.deployed, len(cav_idx)), replace=False).tolist()) if cav_idx else set()
+        )
+        specs = [("hdv", t, o) if (r == "cav" and i not in keep) else (r, t, o) for i, (r, t, o) in enumerate(specs)]
     out = []
     for i, (role, typ, ov) in enumerate(specs, start=1):
         base = getattr(sc.vtypes, typ)
         custom = ov is not None and any(x is not None for x in ov.model_dump().values())
         idm = base.model_copy(update={k: x for k, x in (ov.model_dump() if ov else {}).items() if x is not None})
-        out.append(ResolvedVehicle(index=i, vid=f"{'cav' if role == 'cav' else typ}_{i}", role=role,
-                                   type=typ, idm=idm, custom=custom))
+        out.append(
+            ResolvedVehicle(
+                index=i, vid=f"{'cav' if role == 'cav' else typ}_{i}", role=role, type=typ, idm=idm, custom=custom
+            )
+        )
     return out
 
 
@@ -142,6 +148,7 @@ def platoon_length(sc: Scenario) -> float:
         if not math.isfinite(g):
             raise ConfigError(
                 f"initial_speed: {sc.initial_speed} has no IDM equilibrium for vehicle {rv.index} "
-                f"({rv.type}, v0={rv.idm.v0}); allowed: initial_speed < v0 of every vehicle")
+                f"({rv.type}, v0={rv.idm.v0}); allowed: initial_speed < v0 of every vehicle"
+            )
         total += g + rv.idm.length
     return total

@@ -1,6 +1,7 @@
 """Scenario sections other than the head and the vehicle types: the platoon
 (``vehicles``), ``controller``, ``safety``, ``road``, ``outputs`` and ``sumo`` (your own
 SUMO network)."""
+
 from __future__ import annotations
 
 from typing import Any, Literal
@@ -31,7 +32,11 @@ class Vehicles(Strict):
     placement: Placement = "random"
     first_cav: bool = Field(True, description="random placement: the first vehicle behind the head is a CAV")
     seed: int | None = Field(None, description="arrangement seed (default: the scenario seed)")
-    deployed: int | None = Field(None, ge=0, description="run the controller on only this many CAVs, drawn at random; the others drive as car HDVs")
+    deployed: int | None = Field(
+        None,
+        ge=0,
+        description="run the controller on only this many CAVs, drawn at random; the others drive as car HDVs",
+    )
 
     @model_validator(mode="after")
     def _one_form(self) -> Vehicles:
@@ -85,8 +90,9 @@ class CavRule(Strict):
     share: float | None = Field(None, ge=0, le=1, description="share of the vehicles of of_vtype that are CAVs [-]")
     of_vtype: list[str] | None = Field(None, description="vType id(s) the share is drawn from (default: all)")
     seed: int | None = Field(None, description="seed of the share draw (default: the scenario seed)")
-    allow_none: bool = Field(False, description="allow vtype / of_vtype ids that no vType of the network has "
-                                                "(the run may then have no CAV)")
+    allow_none: bool = Field(
+        False, description="allow vtype / of_vtype ids that no vType of the network has (the run may then have no CAV)"
+    )
 
     _lists = field_validator("vtype", "of_vtype", mode="before")(_as_list)
 
@@ -116,7 +122,8 @@ class SumoSpec(Strict):
     lookahead: float = Field(150.0, gt=0, description="largest gap to a CAV's leader (the system's head) [m]")
     lanes: list[str] | None = Field(None, description="lane or edge ids where CAVs are controlled (default: all)")
     class_map: dict[str, Literal["car", "truck"]] = Field(
-        default_factory=dict, description="vType id or vClass -> model class, on top of the defaults")
+        default_factory=dict, description="vType id or vClass -> model class, on top of the defaults"
+    )
     rejoin_hold: float = Field(1.0, ge=0, description="a CAV that changed lanes is left to SUMO this long [s]")
     warmup: float = Field(0.0, ge=0, description="metrics use t >= begin + warmup [s]")
     copy_inputs: bool = Field(True, description="copy net/routes/additionals into the output folder")

@@ -9,6 +9,7 @@ The scenarios live in the project's top-level ``sumo_scenarios/`` folder; the wh
 them as package data under ``koopsumo/scenarios/`` (setup.py copies them), found through
 :mod:`importlib.resources`.
 """
+
 from __future__ import annotations
 
 from importlib import resources
@@ -46,6 +47,6 @@ def resolve_scenario(path: str | Path) -> Path:
         return p
     key = p.as_posix()
     for prefix in (f"{SCENARIOS_DIR}/", "./"):
-        key = key[len(prefix):] if key.startswith(prefix) else key
+        key = key[len(prefix) :] if key.startswith(prefix) else key
     key = key[:-5] if key.endswith(".yaml") else key
     return shipped_scenarios().get(key, p)

@@ -3,6 +3,7 @@ truck, and the IDM equilibrium gap.
 
 Gap ``s`` is bumper to bumper [m]; speeds [m/s]; accelerations [m/s^2].
 """
+
 from __future__ import annotations
 
 from pydantic import BaseModel, ConfigDict, Field
@@ -50,5 +51,3 @@ TRUCK = IDMParams(a=1.5, b=4.0, s0=9.66, T=1.72, v0=54.25, delta=4.0, length=11.
 class VTypes(Strict):
     car: IDMParams = CAR
     truck: IDMParams = TRUCK
-
-

@@ -4,6 +4,7 @@ Every controller (``none``, ``basic_mpc``, ``lti_mpc``, ``deep_lcc``, ``adapkoop
 sees the same :class:`Observation` and returns speed commands for the CAVs, which the
 session passes through the safety filter and applies with ``vehicle.setSpeed``.
 """
+
 from __future__ import annotations
 
 from typing import Any, Protocol, runtime_checkable
@@ -45,8 +46,7 @@ class ZeroTimingMixin:
     _last: dict[str, float]
 
     def stats(self) -> dict[str, float]:
-        return dict(getattr(self, "_last", {"encode_ms": 0.0, "assemble_ms": 0.0,
-                                            "solve_ms": 0.0, "total_ms": 0.0}))
+        return dict(getattr(self, "_last", {"encode_ms": 0.0, "assemble_ms": 0.0, "solve_ms": 0.0, "total_ms": 0.0}))
 
     def summary(self) -> dict[str, Any]:
         return {}

@@ -19,6 +19,7 @@ paper's fixed 20 <= h <= 150 m, the leader held at its current speed, no safety 
 The first jerk gives the speed command (``kinematics.command_speed``). One QP per CAV,
 set up once per run; each step updates q, l, u.
 """
+
 from __future__ import annotations
 
 import time
@@ -42,7 +43,9 @@ class BasicMpcSettings(EnvelopeSettings):
     """Parameters of ``basic_mpc`` (paper Table 3 values)."""
 
     PRESETS: ClassVar[dict[str, dict[str, Any]]] = {
-        "default": {}, "paper": {"gap_bounds": "paper", "leader": "hold", "safety_row": False}}
+        "default": {},
+        "paper": {"gap_bounds": "paper", "leader": "hold", "safety_row": False},
+    }
 
     horizon: int = Field(10, gt=0, description="N_P [steps]")
     q_cav_v: float = Field(10.0, gt=0, description="speed tracking weight")
@@ -89,9 +92,12 @@ class BasicMpc:
             c = self.cfg
             idm = self._type_idm.get(vtype, self._type_idm["car"])
             lines = None if self.policy.fixed else self.policy.lines([idm])
-            prob = MpcProblem(self.pred, MpcWeights(q_cav_v=c.q_cav_v, r_u=c.r_u, slack=c.slack),
-                              MpcBounds(h_min=c.h_min, h_max=c.h_max, a_min=c.a_min, a_max=c.a_max,
-                                        u_min=c.u_min, u_max=c.u_max), lines)
+            prob = MpcProblem(
+                self.pred,
+                MpcWeights(q_cav_v=c.q_cav_v, r_u=c.r_u, slack=c.slack),
+                MpcBounds(h_min=c.h_min, h_max=c.h_max, a_min=c.a_min, a_max=c.a_max, u_min=c.u_min, u_max=c.u_max),
+                lines,
+            )
             lo, hi = prob.state_bounds(np.array([c.v_max]))
             self._probs[vtype] = (prob, lo, hi)
         return self._probs[vtype]
@@ -110,8 +116,9 @@ class BasicMpc:
         for i in obs.cav_indices:
             self._qp(obs.ids[i], self._problem(obs.vtype[i])[0])
 
-    def _vectors(self, obs: Observation, i: int, prob: MpcProblem, lo: np.ndarray, hi: np.ndarray,
-                 guess: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _vectors(
+        self, obs: Observation, i: int, prob: MpcProblem, lo: np.ndarray, hi: np.ndarray, guess: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """q, l, u of CAV ``i``: free response behind its (predicted) leader."""
         c, N, dt = self.cfg, self.cfg.horizon, self.dt
         v_l = float(obs.speed[i - 1])
@@ -158,22 +165,38 @@ class BasicMpc:
             self.clipped += int(v_cmd < 0)
             out[vid] = max(0.0, v_cmd)
         c = obs.cav_indices
-        self.stall.update([obs.ids[i] for i in c], obs.speed[c], obs.speed[c - 1], obs.gap[c],
-                          np.array([self._problem(obs.vtype[i])[1][0] for i in c]))
+        self.stall.update(
+            [obs.ids[i] for i in c],
+            obs.speed[c],
+            obs.speed[c - 1],
+            obs.gap[c],
+            np.array([self._problem(obs.vtype[i])[1][0] for i in c]),
+        )
         self.steps += 1
         self.slack_steps += slack
         total = (time.perf_counter() - t0) * 1e3
-        self._last = {**timings(0.0, assemble, solve_ms, total), "solver_status": status,
-                      "iterations": iters, "solver_failed": failed, "slack_active": slack}
+        self._last = {
+            **timings(0.0, assemble, solve_ms, total),
+            "solver_status": status,
+            "iterations": iters,
+            "solver_failed": failed,
+            "slack_active": slack,
+        }
         return out
 
     def stats(self) -> dict[str, Any]:
         return dict(self._last)
 
     def summary(self) -> dict[str, Any]:
-        return {"solver_failures": self.failures, "slack_steps": self.slack_steps, "controller_steps": self.steps,
-                "negative_commands_clipped": self.clipped, "basic_mpc_preset": self.cfg.preset,
-                **self.stall.summary()}
+        return {
+            "solver_failures": self.failures,
+            "slack_steps": self.slack_steps,
+            "controller_steps": self.steps,
+            "negative_commands_clipped": self.clipped,
+            "basic_mpc_preset": self.cfg.preset,
+            **self.stall.summary(),
+        }
+
 
 #: this module is the built-in controller of its name (koopsumo.control.registry)
 CONTROLLER = "BasicMpc"

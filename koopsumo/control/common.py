@@ -6,6 +6,7 @@ it weights are y(k) .. y(k+N-1). ``u(j)`` is the CAV acceleration realised over
 (j, j+1] [m/s^2], which SUMO reports at j+1 (``Observation.history[..., 3]``); it is the
 commanded one unless the safety filter changed it.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -24,9 +25,11 @@ def past_window(obs: Observation, t_ini: int) -> tuple[np.ndarray, np.ndarray, n
     """
     H = obs.history
     if H.shape[1] < t_ini + 1:
-        raise ConfigError(f"controller.params.t_ini: {t_ini} needs {t_ini + 1} history steps, "
-                          f"the observation keeps {H.shape[1]}; allowed: <= {H.shape[1] - 1}")
-    past = H[:, -t_ini - 1:-1]
+        raise ConfigError(
+            f"controller.params.t_ini: {t_ini} needs {t_ini + 1} history steps, "
+            f"the observation keeps {H.shape[1]}; allowed: <= {H.shape[1] - 1}"
+        )
+    past = H[:, -t_ini - 1 : -1]
     nxt = H[:, -t_ini:]
     return past[:, :, 0], past[:, :, 1], nxt[:, :, 3], nxt[:, :, 0]
 

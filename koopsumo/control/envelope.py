@@ -24,6 +24,7 @@
   above its standstill bound; counted once per episode and reported as ``stalls`` and
   ``stall_time_s`` in the controller summary (metrics.json). A stall is a failed run.
 """
+
 from __future__ import annotations
 
 import math
@@ -63,8 +64,12 @@ class SpacingPolicy:
             if self.fixed:
                 out[i] = (self.h_min, 0.0, self.h_max, 0.0)
             else:
-                out[i] = (max(self.floor, self.lo_s0 * s0), self.lo_T * T,
-                          max(self.floor + 1.0, self.hi_s0 * s0), self.hi_T * T)
+                out[i] = (
+                    max(self.floor, self.lo_s0 * s0),
+                    self.lo_T * T,
+                    max(self.floor + 1.0, self.hi_s0 * s0),
+                    self.hi_T * T,
+                )
         return out
 
     def bounds_at(self, lines: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -112,12 +117,14 @@ class StallMonitor:
         self._counted.clear()
         self.stalls, self.stall_time = 0, 0.0
 
-    def update(self, ids: Sequence[str], v: np.ndarray, v_leader: np.ndarray, gap: np.ndarray,
-               h_stop: np.ndarray) -> None:
+    def update(
+        self, ids: Sequence[str], v: np.ndarray, v_leader: np.ndarray, gap: np.ndarray, h_stop: np.ndarray
+    ) -> None:
         """One step for the controlled vehicles ``ids`` (arrays aligned with ids)."""
         for j, vid in enumerate(ids):
-            stuck = (v[j] < self.v_stop and v_leader[j] > self.v_move
-                     and math.isfinite(gap[j]) and gap[j] > h_stop[j] + 2.0)
+            stuck = (
+                v[j] < self.v_stop and v_leader[j] > self.v_move and math.isfinite(gap[j]) and gap[j] > h_stop[j] + 2.0
+            )
             if not stuck:
                 self._t.pop(vid, None)
                 self._counted.discard(vid)
@@ -139,8 +146,16 @@ def policy_from(cfg: Any) -> SpacingPolicy:
     ``h_min``/``h_max`` or ``s_min``/``s_max`` for the paper's fixed bounds)."""
     lo = getattr(cfg, "h_min", getattr(cfg, "s_min", 20.0))
     hi = getattr(cfg, "h_max", getattr(cfg, "s_max", 150.0))
-    return SpacingPolicy(preset=cfg.gap_bounds, lo_s0=cfg.gap_lo_s0, lo_T=cfg.gap_lo_T, hi_s0=cfg.gap_hi_s0,
-                         hi_T=cfg.gap_hi_T, floor=cfg.gap_floor, h_min=lo, h_max=hi)
+    return SpacingPolicy(
+        preset=cfg.gap_bounds,
+        lo_s0=cfg.gap_lo_s0,
+        lo_T=cfg.gap_lo_T,
+        hi_s0=cfg.gap_hi_s0,
+        hi_T=cfg.gap_hi_T,
+        floor=cfg.gap_floor,
+        h_min=lo,
+        h_max=hi,
+    )
 
 
 def filter_params(scenario: Any) -> tuple[float, float, float]:

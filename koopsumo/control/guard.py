@@ -7,6 +7,7 @@ derive from ``BaseException`` and pass through, so a SIGTERM or Ctrl-C that arri
 while the controller computes ends the run (marked partial) instead of becoming a
 "controller error" that the fallback papers over.
 """
+
 from __future__ import annotations
 
 from typing import Any
@@ -32,8 +33,12 @@ class ControllerGuard:
         """(commands per CAV id [m/s], the controller's stats) for one observation."""
         cavs = [vid for vid, c in zip(obs.ids, obs.is_cav, strict=False) if c]
         fallback = {vid: float("nan") for vid in cavs}
-        finite = (np.all(np.isfinite(obs.speed)) and np.all(np.isfinite(obs.gap[1:]))
-                  and np.all(np.isfinite(obs.accel)) and np.all(np.isfinite(obs.history[1:])))
+        finite = (
+            np.all(np.isfinite(obs.speed))
+            and np.all(np.isfinite(obs.gap[1:]))
+            and np.all(np.isfinite(obs.accel))
+            and np.all(np.isfinite(obs.history[1:]))
+        )
         if not finite:
             self.counts["nonfinite_observations"] += 1
             self._note(f"non-finite observation at t={obs.t:.2f} s")

@@ -36,6 +36,7 @@ spacing bounds [5, 40] m belong to its OVM at 15 m/s; with the paper's IDMs the
 equilibrium gap at 25 m/s is 41.6 m (car), so the ``paper`` preset uses the paper's
 CAV gap bounds (Table 3: 20 <= h <= 150 m), shared with adapkooppc.
 """
+
 from __future__ import annotations
 
 import time
@@ -98,8 +99,12 @@ class LtiMpc:
         Ad, Bd, _ = euler(A, B, H, self.dt)
         _, T = lifted(Ad, Bd, self.C, N)
         kinds = [("h", 0.0)] if self.policy.fixed else [("lo", 1), ("hi", 3)]
-        spec = [(k, j, (0.0 if c == 0.0 else self.lines[j, int(c)]), kd)
-                for k in range(N) for kd, c in kinds for j in range(m)]
+        spec = [
+            (k, j, (0.0 if c == 0.0 else self.lines[j, int(c)]), kd)
+            for k in range(N)
+            for kd, c in kinds
+            for j in range(m)
+        ]
         s_rows = np.array([k * (n + m) + n + j for k, j, _, _ in spec], dtype=int)
         v_rows = np.array([k * (n + m) + self.cav[j] for k, j, _, _ in spec], dtype=int)
         coef = np.array([c for _, _, c, _ in spec])
@@ -112,14 +117,29 @@ class LtiMpc:
         self.ns = int(keep.sum()) if self._soft else 0
         nv = N * m
         mask_s = np.abs(comb[keep]) > 0
-        A_mask = np.vstack([np.hstack([np.eye(nv, dtype=bool), np.zeros((nv, self.ns), bool)]),
-                            np.hstack([mask_s, np.eye(len(mask_s), self.ns, dtype=bool)])])
-        self.qp = DenseQP(p["qp_backend"], **({"eps_abs": p["eps_abs"], "eps_rel": p["eps_rel"],
-                                                "max_iter": p["max_iter"]}
-                                               if p["qp_backend"] == "osqp" else {}))
+        A_mask = np.vstack(
+            [
+                np.hstack([np.eye(nv, dtype=bool), np.zeros((nv, self.ns), bool)]),
+                np.hstack([mask_s, np.eye(len(mask_s), self.ns, dtype=bool)]),
+            ]
+        )
+        self.qp = DenseQP(
+            p["qp_backend"],
+            **(
+                {"eps_abs": p["eps_abs"], "eps_rel": p["eps_rel"], "max_iter": p["max_iter"]}
+                if p["qp_backend"] == "osqp"
+                else {}
+            ),
+        )
         P, A_qp = self._matrices(T)
-        self.qp.setup(P, np.zeros(nv + self.ns), A_qp, np.full(A_qp.shape[0], -np.inf),
-                      np.full(A_qp.shape[0], np.inf), A_mask=A_mask)
+        self.qp.setup(
+            P,
+            np.zeros(nv + self.ns),
+            A_qp,
+            np.full(A_qp.shape[0], -np.inf),
+            np.full(A_qp.shape[0], np.inf),
+            A_mask=A_mask,
+        )
         self._plan = None
 
     def _matrices(self, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -141,8 +161,9 @@ class LtiMpc:
         self.stall.reset()
         self.failures = self.steps = self.clipped = self.slack_steps = 0
 
-    def _model(self, obs: Observation, is_cav: np.ndarray, v_star: float
-               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def _model(
+        self, obs: Observation, is_cav: np.ndarray, v_star: float
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """s* (n,) and the Euler matrices Ad, Bd, Hd of the platoon linearised at v*."""
         lin = []
         for i in range(1, self.n + 1):
@@ -153,8 +174,9 @@ class LtiMpc:
         Ad, Bd, Hd = euler(A, B, H, self.dt)
         return lin_a[:, 0], Ad, Bd, Hd
 
-    def _estimate(self, obs: Observation, v_star: float, s_star: np.ndarray, Ad: np.ndarray,
-                  W: np.ndarray) -> np.ndarray:
+    def _estimate(
+        self, obs: Observation, v_star: float, s_star: np.ndarray, Ad: np.ndarray, W: np.ndarray
+    ) -> np.ndarray:
         """x(k) by least squares on the observability matrix from samples k-Tini..k-1."""
         Tini, cav = self.p["t_ini"], self.cav
         v, h, a_next, _ = past_window(obs, Tini)
@@ -168,8 +190,9 @@ class LtiMpc:
         state: np.ndarray = x
         return state
 
-    def _bounds(self, free: np.ndarray, y_bar: np.ndarray, eps: np.ndarray, v_star: float,
-                s_star_cav: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _bounds(
+        self, free: np.ndarray, y_bar: np.ndarray, eps: np.ndarray, v_star: float, s_star_cav: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Bounds of the spacing rows (in the row's error units) for this step."""
         p, j = self.p, self.s_cav
         f_s = free[self.s_rows] - self.coef * free[self.v_rows]
@@ -218,27 +241,36 @@ class LtiMpc:
         s_lo, s_hi = self._bounds(free, y_bar, eps, v_star, s_star[cav])
         nv = N * m
         q = np.concatenate([2.0 * T_N.T @ (Qd * free), np.zeros(self.ns)])
-        self.qp.update(q=q, l=np.concatenate([np.full(nv, p["u_min"]), s_lo]),
-                       u=np.concatenate([np.full(nv, p["u_max"]), s_hi]), P=P, A=A_qp)
+        self.qp.update(
+            q=q,
+            l=np.concatenate([np.full(nv, p["u_min"]), s_lo]),
+            u=np.concatenate([np.full(nv, p["u_max"]), s_hi]),
+            P=P,
+            A=A_qp,
+        )
         self.qp.warm_start(x=np.concatenate([guess.reshape(-1), np.zeros(self.ns)]))
         t3 = time.perf_counter()
         res = self.qp.solve()
         out = self._apply(obs, res, guess, free, T_N)
         t4 = time.perf_counter()
-        self._last = {**timings((t2 - t1) * 1e3, (t1 - t0 + t3 - t2) * 1e3, res.solve_ms,
-                                (t4 - t0) * 1e3),
-                      "solver_status": res.status, "iterations": res.iterations,
-                      "solver_failed": int(not res.ok), "v_star": v_star}
+        self._last = {
+            **timings((t2 - t1) * 1e3, (t1 - t0 + t3 - t2) * 1e3, res.solve_ms, (t4 - t0) * 1e3),
+            "solver_status": res.status,
+            "iterations": res.iterations,
+            "solver_failed": int(not res.ok),
+            "v_star": v_star,
+        }
         return out
 
-    def _apply(self, obs: Observation, res: Any, guess: np.ndarray, free: np.ndarray,
-               T_N: np.ndarray) -> dict[str, float]:
+    def _apply(
+        self, obs: Observation, res: Any, guess: np.ndarray, free: np.ndarray, T_N: np.ndarray
+    ) -> dict[str, float]:
         """Commands from the solution (or the shifted plan); counters; stalls."""
         p, N, m, dt, cav = self.p, self.p["horizon"], self.m, self.dt, self.cav
         self.steps += 1
         if res.ok:
             plan = res.x[: N * m].reshape(N, m)
-            self.slack_steps += int(self.ns > 0 and np.max(np.abs(res.x[N * m:])) > 1e-2)
+            self.slack_steps += int(self.ns > 0 and np.max(np.abs(res.x[N * m :])) > 1e-2)
         else:
             self.failures += 1
             plan = guess
@@ -255,9 +287,15 @@ class LtiMpc:
         return dict(self._last)
 
     def summary(self) -> dict[str, Any]:
-        return {"solver_failures": self.failures, "controller_steps": self.steps,
-                "slack_steps": self.slack_steps, "negative_commands_clipped": self.clipped,
-                "lti_mpc_preset": self.cfg.preset, **self.stall.summary()}
+        return {
+            "solver_failures": self.failures,
+            "controller_steps": self.steps,
+            "slack_steps": self.slack_steps,
+            "negative_commands_clipped": self.clipped,
+            "lti_mpc_preset": self.cfg.preset,
+            **self.stall.summary(),
+        }
+
 
 #: this module is the built-in controller of its name (koopsumo.control.registry)
 CONTROLLER = "LtiMpc"

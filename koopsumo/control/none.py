@@ -1,4 +1,5 @@
 """Controller ``none``: CAV slots are driven by SUMO's car IDM (0 % control)."""
+
 from __future__ import annotations
 
 from typing import Any, ClassVar, Literal
@@ -28,6 +29,7 @@ class NoControl(ZeroTimingMixin):
 
     def act(self, obs: Observation) -> dict[str, float]:
         return {}
+
 
 #: this module is the built-in controller of its name (koopsumo.control.registry)
 CONTROLLER = "NoControl"

@@ -10,6 +10,7 @@ validated against it, unknown keys refused. Adding a built-in controller: one mo
 contract test (tests/test_controller_contract.py) runs over every name in
 :func:`available`.
 """
+
 from __future__ import annotations
 
 import ast
@@ -36,9 +37,14 @@ def _marker(path: Path) -> str | None:
     except (OSError, SyntaxError):
         return None
     for node in tree.body:
-        if (isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name)
-                and node.targets[0].id == MARKER and isinstance(node.value, ast.Constant)
-                and isinstance(node.value.value, str)):
+        if (
+            isinstance(node, ast.Assign)
+            and len(node.targets) == 1
+            and isinstance(node.targets[0], ast.Name)
+            and node.targets[0].id == MARKER
+            and isinstance(node.value, ast.Constant)
+            and isinstance(node.value.value, str)
+        ):
             return node.value.value
     return None
 
@@ -88,18 +94,24 @@ def resolve(name: str) -> Callable[..., Any]:
         return _RUNTIME[name]
     target = BUILTIN.get(name, name)
     if ":" not in target:
-        raise ConfigError(f"controller.type: unknown controller {name!r}; allowed: "
-                          f"{', '.join(available())} or package.module:ClassName")
+        raise ConfigError(
+            f"controller.type: unknown controller {name!r}; allowed: "
+            f"{', '.join(available())} or package.module:ClassName"
+        )
     mod_name, _, attr = target.partition(":")
     try:
         mod = importlib.import_module(mod_name)
     except ImportError as exc:
-        raise ConfigError(f"controller.type: {name!r}: cannot import {mod_name!r} ({exc}); "
-                          "allowed: an importable package.module:ClassName") from None
+        raise ConfigError(
+            f"controller.type: {name!r}: cannot import {mod_name!r} ({exc}); "
+            "allowed: an importable package.module:ClassName"
+        ) from None
     obj: object = getattr(mod, attr, None)
     if obj is None or not callable(obj):
-        raise ConfigError(f"controller.type: {name!r}: {mod_name!r} has no class {attr!r}; "
-                          "allowed: an importable package.module:ClassName")
+        raise ConfigError(
+            f"controller.type: {name!r}: {mod_name!r} has no class {attr!r}; "
+            "allowed: an importable package.module:ClassName"
+        )
     return obj
 
 

@@ -22,6 +22,7 @@ kind (the strongest: nonfinite, emergency, gap_cap, braking_cap, accel_cap,
 standstill_clip). ``summary()`` gives the totals by kind for metrics.json, and
 ``last_kinds`` the kind per vehicle of the last ``filter_many`` call.
 """
+
 from __future__ import annotations
 
 import math
@@ -35,8 +36,15 @@ EMERGENCY_MARGIN = 0.5
 
 
 class SafetyFilter:
-    def __init__(self, b_safe: float = 4.0, min_gap: float = 2.0, reaction: float = 0.12,
-                 a_max: float = 6.0, a_min: float = -8.0, enabled: bool = True) -> None:
+    def __init__(
+        self,
+        b_safe: float = 4.0,
+        min_gap: float = 2.0,
+        reaction: float = 0.12,
+        a_max: float = 6.0,
+        a_min: float = -8.0,
+        enabled: bool = True,
+    ) -> None:
         self.b, self.margin, self.tau = b_safe, min_gap, reaction
         self.a_max, self.a_min, self.enabled = a_max, a_min, enabled
         self.counts = {k: 0 for k in KINDS}
@@ -75,8 +83,7 @@ class SafetyFilter:
         out, kind = self.filter_kind(v_cmd, v, gap, v_leader, dt)
         return out, kind is not None
 
-    def filter_kind(self, v_cmd: float, v: float, gap: float, v_leader: float, dt: float
-                    ) -> tuple[float, str | None]:
+    def filter_kind(self, v_cmd: float, v: float, gap: float, v_leader: float, dt: float) -> tuple[float, str | None]:
         """Return (applied speed, intervention kind or None)."""
         v_safe = self.safe_speed(gap, v_leader, v, dt)
         v_brake = max(0.0, v + self.a_min * dt)
@@ -107,22 +114,21 @@ class SafetyFilter:
         self.counts[kind] += 1
         return out, kind
 
-    def filter_many(self, commands: dict[str, float], idx: dict[str, int], speed: np.ndarray,
-                    gap: np.ndarray, dt: float) -> dict[str, float]:
+    def filter_many(
+        self, commands: dict[str, float], idx: dict[str, int], speed: np.ndarray, gap: np.ndarray, dt: float
+    ) -> dict[str, float]:
         """Filter the commands of several vehicles of one chain (head at index 0)."""
         out: dict[str, float] = {}
         self.last_kinds = {}
         for vid, v_cmd in commands.items():
             i = idx[vid]
-            out[vid], kind = self.filter_kind(float(v_cmd), float(speed[i]), float(gap[i]),
-                                              float(speed[i - 1]), dt)
+            out[vid], kind = self.filter_kind(float(v_cmd), float(speed[i]), float(gap[i]), float(speed[i - 1]), dt)
             if kind is not None:
                 self.last_kinds[vid] = kind
         return out
 
     def summary(self) -> dict[str, Any]:
         """Totals for metrics.json: ``safety_interventions`` and one count per kind."""
-        out: dict[str, Any] = {"safety_interventions": self.interventions,
-                               "safety_nonfinite_commands": self.nonfinite}
+        out: dict[str, Any] = {"safety_interventions": self.interventions, "safety_nonfinite_commands": self.nonfinite}
         out.update({f"safety_{k}": int(v) for k, v in self.counts.items() if k != "nonfinite"})
         return out

@@ -5,6 +5,7 @@ controller is made (:func:`parse_settings`, called by the controllers' construct
 Errors are one line (:class:`~koopsumo.errors.ConfigError`) naming the key, the value
 and what is allowed; an unknown key names every allowed key.
 """
+
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
@@ -20,17 +21,26 @@ __all__ = ["ControllerSettings", "EnvelopeSettings", "PresetSettings", "check_or
 class ControllerSettings(BaseModel):
     """Base of every controller's settings: strict types, unknown keys refused."""
 
-    model_config = ConfigDict(extra="forbid", strict=True, validate_default=True, frozen=True,
-                              allow_inf_nan=False)
+    model_config = ConfigDict(extra="forbid", strict=True, validate_default=True, frozen=True, allow_inf_nan=False)
 
 
 S = TypeVar("S", bound=BaseModel)
 
 
-_TYPE_WORDS = {"int_type": "an integer", "int_from_float": "an integer", "float_type": "a finite number",
-               "finite_number": "a finite number", "bool_type": "true, false", "string_type": "a string"}
-_BOUND_WORDS = {"greater_than": ("gt", ">"), "greater_than_equal": ("ge", ">="),
-                "less_than": ("lt", "<"), "less_than_equal": ("le", "<=")}
+_TYPE_WORDS = {
+    "int_type": "an integer",
+    "int_from_float": "an integer",
+    "float_type": "a finite number",
+    "finite_number": "a finite number",
+    "bool_type": "true, false",
+    "string_type": "a string",
+}
+_BOUND_WORDS = {
+    "greater_than": ("gt", ">"),
+    "greater_than_equal": ("ge", ">="),
+    "less_than": ("lt", "<"),
+    "less_than_equal": ("le", "<="),
+}
 
 
 def _allowed(errors: Sequence[Mapping[str, Any]]) -> str:
@@ -64,8 +74,10 @@ def parse_settings(model: type[S], name: str, params: Mapping[str, Any] | BaseMo
     if unknown and not model.model_fields:
         raise ConfigError(f"controller.params.{unknown[0]}: unknown key; {name!r} takes no parameters; allowed: {{}}")
     if unknown:
-        raise ConfigError(f"controller.params.{unknown[0]}: unknown key for {name!r}; "
-                          f"allowed: {', '.join(sorted(model.model_fields)) or '(none)'}")
+        raise ConfigError(
+            f"controller.params.{unknown[0]}: unknown key for {name!r}; "
+            f"allowed: {', '.join(sorted(model.model_fields)) or '(none)'}"
+        )
     for key, val in data.items():  # strict mode refuses int for float: allow it, not bool
         ann = model.model_fields[key].annotation
         if isinstance(val, int) and not isinstance(val, bool) and _wants_float(ann):
@@ -78,8 +90,9 @@ def parse_settings(model: type[S], name: str, params: Mapping[str, Any] | BaseMo
         if not key:  # a model-level check (e.g. one bound against another)
             raise ConfigError(f"controller.params: {_allowed(errs[:1])} (controller {name!r})") from None
         same = [e for e in errs if e.get("loc") and str(e["loc"][0]) == key]
-        raise ConfigError(f"controller.params.{key}: {data.get(key)!r} is not allowed for {name!r}; "
-                          f"allowed: {_allowed(same)}") from None
+        raise ConfigError(
+            f"controller.params.{key}: {data.get(key)!r} is not allowed for {name!r}; allowed: {_allowed(same)}"
+        ) from None
 
 
 def _wants_float(ann: Any) -> bool:
@@ -94,8 +107,7 @@ def check_order(name: str, s: BaseModel, *pairs: tuple[str, str]) -> None:
     for lo, hi in pairs:
         a, b = getattr(s, lo), getattr(s, hi)
         if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not a < b:
-            raise ConfigError(f"controller.params.{lo}: {a!r} is not allowed for {name!r}; "
-                              f"allowed: < {hi} ({b!r})")
+            raise ConfigError(f"controller.params.{lo}: {a!r} is not allowed for {name!r}; allowed: < {hi} ({b!r})")
 
 
 class PresetSettings(ControllerSettings):
@@ -137,7 +149,9 @@ class LccSettings(EnvelopeSettings):
     in seconds at dt = 0.12 s."""
 
     PRESETS: ClassVar[dict[str, dict[str, Any]]] = {
-        "default": {}, "paper": {"gap_bounds": "paper", "leader": "hold", "safety_row": False, "soft": False}}
+        "default": {},
+        "paper": {"gap_bounds": "paper", "leader": "hold", "safety_row": False, "soft": False},
+    }
 
     t_ini: int = Field(8, gt=0, description="past samples [steps]")
     horizon: int = Field(21, gt=0, description="N [steps]")

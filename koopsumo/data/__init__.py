@@ -1,2 +1,3 @@
 """Trajectory data: readers (HighD, field CSV), car-following events, windows."""
+
 from __future__ import annotations

@@ -26,6 +26,7 @@ A driver is one SUMO car-following model with its own parameters:
 The stop-and-go head (:func:`stopgo_trace`) cruises, brakes to a FULL STOP, stands, and
 restarts, several times, at speeds up to the configured maximum.
 """
+
 from __future__ import annotations
 
 import re
@@ -45,8 +46,9 @@ def _loguniform(rng: np.random.Generator, lo: float, hi: float) -> float:
     return float(np.exp(rng.uniform(np.log(lo), np.log(hi))))
 
 
-def sample_idm(rng: np.random.Generator, base: dict[str, float], typ: str, spread: float,
-               wide: bool, v_init: float) -> dict[str, float]:
+def sample_idm(
+    rng: np.random.Generator, base: dict[str, float], typ: str, spread: float, wide: bool, v_init: float
+) -> dict[str, float]:
     """IDM-type parameters a, b, s0, T, v0 of one driver (v0 >= v_init + 3 m/s)."""
     if wide:
         p = {k: _loguniform(rng, *WIDE_RANGES[typ][k]) for k in ("a", "b", "s0", "T", "v0")}
@@ -62,17 +64,35 @@ def model_attributes(rng: np.random.Generator, model: str, idm: dict[str, float]
     if model == "IDM":
         return {}
     if model == "EIDM":
-        return {"treaction": u(0.2, 1.0), "jerkmax": u(2.0, 5.0), "sigmaleader": u(0.0, 0.03),
-                "sigmagap": u(0.0, 0.1), "sigmaerror": u(0.0, 0.05)}
+        return {
+            "treaction": u(0.2, 1.0),
+            "jerkmax": u(2.0, 5.0),
+            "sigmaleader": u(0.0, 0.03),
+            "sigmagap": u(0.0, 0.1),
+            "sigmaerror": u(0.0, 0.05),
+        }
     if model == "Krauss":
         return {"sigma": u(0.0, 0.5)}
     if model == "W99":
         cc4 = u(0.1, 0.5)
-        return {"cc1": idm["T"], "cc2": u(2.0, 8.0), "cc3": u(-15.0, -6.0), "cc4": -cc4, "cc5": cc4,
-                "cc6": u(4.0, 11.0), "cc7": u(0.1, 0.4), "cc8": u(1.5, 3.5), "cc9": u(1.0, 2.0)}
+        return {
+            "cc1": idm["T"],
+            "cc2": u(2.0, 8.0),
+            "cc3": u(-15.0, -6.0),
+            "cc4": -cc4,
+            "cc5": cc4,
+            "cc6": u(4.0, 11.0),
+            "cc7": u(0.1, 0.4),
+            "cc8": u(1.5, 3.5),
+            "cc9": u(1.0, 2.0),
+        }
     if model == "ACC":
-        return {"gapClosingControlGainSpeed": u(0.5, 1.0), "gapClosingControlGainSpace": u(0.02, 0.1),
-                "collisionAvoidanceGainSpeed": u(0.5, 1.2), "collisionAvoidanceGainSpace": u(0.1, 0.4)}
+        return {
+            "gapClosingControlGainSpeed": u(0.5, 1.0),
+            "gapClosingControlGainSpace": u(0.02, 0.1),
+            "collisionAvoidanceGainSpeed": u(0.5, 1.2),
+            "collisionAvoidanceGainSpace": u(0.1, 0.4),
+        }
     raise ValueError(f"car-following model {model!r}; allowed: {', '.join(CF_MODELS)}")
 
 
@@ -93,8 +113,9 @@ def vtype_line(line: str, model: str, attrs: dict[str, float]) -> str:
     return line.replace('carFollowModel="IDM"', f'carFollowModel="{model}"{extra}', 1)
 
 
-def stopgo_trace(rng: np.random.Generator, duration: float, vmax: float, dt: float = 0.1
-                 ) -> tuple[np.ndarray, np.ndarray]:
+def stopgo_trace(
+    rng: np.random.Generator, duration: float, vmax: float, dt: float = 0.1
+) -> tuple[np.ndarray, np.ndarray]:
     """Stop-and-go head speeds: cruise, then a full stop (or a new speed), stand, restart.
 
     Returns (t [s], v [m/s]) on a ``dt`` grid over ``duration + 10`` s.
@@ -105,21 +126,21 @@ def stopgo_trace(rng: np.random.Generator, duration: float, vmax: float, dt: flo
     k = 0
     while k < n:
         hold = int(rng.uniform(3.0, 15.0) / dt)
-        v[k:k + hold] = cur
+        v[k : k + hold] = cur
         k += hold
         stop = rng.random() < 0.6
         target = 0.0 if stop else float(rng.uniform(2.0, vmax))
         rate = rng.uniform(1.0, 3.5) if target < cur else rng.uniform(0.6, 2.5)
         steps = max(1, int(abs(target - cur) / rate / dt))
-        v[k:k + steps] = np.linspace(cur, target, steps + 1)[1:][: max(0, n - k)]
+        v[k : k + steps] = np.linspace(cur, target, steps + 1)[1:][: max(0, n - k)]
         k += steps
         cur = target
         if stop:
             stand = int(rng.uniform(0.5, 12.0) / dt)
-            v[k:k + stand] = 0.0
+            v[k : k + stand] = 0.0
             k += stand
             cur = float(rng.uniform(3.0, vmax))
             steps = max(1, int(cur / rng.uniform(0.6, 2.5) / dt))
-            v[k:k + steps] = np.linspace(0.0, cur, steps + 1)[1:][: max(0, n - k)]
+            v[k : k + steps] = np.linspace(0.0, cur, steps + 1)[1:][: max(0, n - k)]
             k += steps
     return np.arange(n) * dt, np.clip(v, 0.0, vmax)

@@ -23,6 +23,7 @@ Rows of one event are consecutive and sorted by ``t``. Helpers here validate the
 format, resample irregular or faster series onto the ``dt`` grid, and split events
 at invalid samples.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -34,8 +35,16 @@ from koopsumo import DT
 from koopsumo.errors import DataError
 
 EVENT_COLUMNS: tuple[str, ...] = (
-    "event_id", "t", "v", "a", "h", "v_leader", "length", "leader_length",
-    "vtype", "leader_vtype",
+    "event_id",
+    "t",
+    "v",
+    "a",
+    "h",
+    "v_leader",
+    "length",
+    "leader_length",
+    "vtype",
+    "leader_vtype",
 )
 NUMERIC_COLUMNS: tuple[str, ...] = ("t", "v", "a", "h", "v_leader", "length", "leader_length")
 #: default length of a car when a source gives none [m] (a typical mid-size car)
@@ -74,8 +83,9 @@ def event_lengths(df: pd.DataFrame) -> pd.Series:
     return df.groupby("event_id", sort=False).size()
 
 
-def resample_series(t: np.ndarray, values: dict[str, np.ndarray], dt: float = DT
-                    ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+def resample_series(
+    t: np.ndarray, values: dict[str, np.ndarray], dt: float = DT
+) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """Linearly interpolate series onto ``t0 + k * dt`` inside ``[t[0], t[-1]]``.
 
     Args:

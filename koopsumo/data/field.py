@@ -50,8 +50,8 @@ def _csv_files(path: Path) -> list[Path]:
     return [path]
 
 
-def read_field_csv(path: str | Path | list[str] | list[Path] | list[str | Path], dt: float = DT, max_gap_m: float = 80.0,
-                   max_time_gap_s: float = 4.0, min_duration_s: float = 10.0,
+def read_field_csv(path: str | Path | list[str] | list[Path] | list[str | Path], dt: float = DT,
+                   max_gap_m: float = 80.0, max_time_gap_s: float = 4.0, min_duration_s: float = 10.0,
                    default_length_m: float = DEFAULT_CAR_LENGTH_M,
                    max_rows: int | None = None) -> pd.DataFrame:
     """Read one or more field CSVs (or folders) into the event format.

@@ -17,6 +17,7 @@ test score is partly in-sample. A *group* is a set of events that stay in one sp
 first ':' of the group), so that a data set split alone and the same data set inside
 a mix get the same split.
 """
+
 from __future__ import annotations
 
 import re
@@ -117,8 +118,12 @@ def _assign(names: list[str], w: np.ndarray, seed: int, fractions: tuple[float, 
     return out
 
 
-def split_groups(groups: dict[str, str], seed: int, weights: dict[str, float] | None = None,
-                 fractions: tuple[float, float, float] = (0.7, 0.1, 0.2)) -> dict[str, set[str]]:
+def split_groups(
+    groups: dict[str, str],
+    seed: int,
+    weights: dict[str, float] | None = None,
+    fractions: tuple[float, float, float] = (0.7, 0.1, 0.2),
+) -> dict[str, set[str]]:
     """Whole groups to train/val/test (7:1:2 of the weight, default: steps per event).
 
     Args:

@@ -1,4 +1,5 @@
 """Load events from a configured source (registry, not an if/elif chain)."""
+
 from __future__ import annotations
 
 from collections.abc import Callable
@@ -40,8 +41,10 @@ def _mix(path: str | list[str]) -> pd.DataFrame:
     for item in items:
         kind, sep, raw = str(item).partition(":")
         if not sep or kind == "mix" or kind not in SOURCES:
-            raise ConfigError(f"data.path item {item!r}: expected TYPE:PATH with TYPE one of "
-                              f"{', '.join(k for k in SOURCES if k != 'mix')}")
+            raise ConfigError(
+                f"data.path item {item!r}: expected TYPE:PATH with TYPE one of "
+                f"{', '.join(k for k in SOURCES if k != 'mix')}"
+            )
         parts = raw.split(",")
         ev = SOURCES[kind](parts[0] if len(parts) == 1 else parts)
         groups.update(ev.attrs.get("groups") or {})
@@ -55,7 +58,11 @@ def _mix(path: str | list[str]) -> pd.DataFrame:
 
 
 SOURCES: dict[str, Callable[[str | list[str]], pd.DataFrame]] = {
-    "sumo": _events, "events": _events, "highd": _highd, "field": _field, "mix": _mix,
+    "sumo": _events,
+    "events": _events,
+    "highd": _highd,
+    "field": _field,
+    "mix": _mix,
 }
 
 

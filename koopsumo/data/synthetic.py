@@ -3,6 +3,7 @@
 A leader with a sinusoidal speed and a follower obeying a linear law
 a = 0.5 (v_leader - v) + 0.05 (h - 30), integrated at dt = 0.12 s (explicit Euler).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -25,7 +26,20 @@ def synthetic_events(n_events: int = 12, n_steps: int = 80, seed: int = 0) -> pd
             a = 0.5 * (vl[k - 1] - v[k - 1]) + 0.05 * (h[k - 1] - 30)
             v[k] = v[k - 1] + 0.12 * a
             h[k] = h[k - 1] + 0.12 * (vl[k - 1] - v[k - 1])
-        frames.append(pd.DataFrame({"event_id": f"syn:{e}", "t": t, "v": v, "a": np.gradient(v, 0.12), "h": h,
-                                    "v_leader": vl, "length": 4.5, "leader_length": 4.5,
-                                    "vtype": "car", "leader_vtype": "car"}))
+        frames.append(
+            pd.DataFrame(
+                {
+                    "event_id": f"syn:{e}",
+                    "t": t,
+                    "v": v,
+                    "a": np.gradient(v, 0.12),
+                    "h": h,
+                    "v_leader": vl,
+                    "length": 4.5,
+                    "leader_length": 4.5,
+                    "vtype": "car",
+                    "leader_vtype": "car",
+                }
+            )
+        )
     return validate_events(pd.concat(frames, ignore_index=True))

@@ -15,6 +15,7 @@ mean and std; the explicit state and the leader speed by SCALE ONLY (no offset),
 that the Koopman blocks stay exactly linear in physical units after folding the
 scales into B and C (see :mod:`koopsumo.models.export`).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -63,11 +64,11 @@ class Windows:
 
     def es(self) -> np.ndarray:
         """shape (n, F + 1, 3): es(T + f) = [h, v, dv], f = 0..F [m, m/s, m/s]."""
-        return self.seq[:, self.P - 1:][:, :, list(ES_INDEX)]
+        return self.seq[:, self.P - 1 :][:, :, list(ES_INDEX)]
 
     def v_leader(self) -> np.ndarray:
         """shape (n, F): leader speed v_leader(T + f), f = 0..F-1 [m/s] (Koopman input)."""
-        s = self.seq[:, self.P - 1: self.P - 1 + self.F]
+        s = self.seq[:, self.P - 1 : self.P - 1 + self.F]
         return s[:, :, 0] + s[:, :, 2]
 
 
@@ -76,16 +77,22 @@ def event_arrays(events: pd.DataFrame) -> tuple[list[str], list[np.ndarray]]:
     ids: list[str] = []
     arrs: list[np.ndarray] = []
     for eid, g in events.groupby("event_id", sort=False):
-        x = np.stack([g["v"].to_numpy(), g["h"].to_numpy(),
-                      g["v_leader"].to_numpy() - g["v"].to_numpy(),
-                      g["a"].to_numpy(), g["length"].to_numpy()], axis=1)
+        x = np.stack(
+            [
+                g["v"].to_numpy(),
+                g["h"].to_numpy(),
+                g["v_leader"].to_numpy() - g["v"].to_numpy(),
+                g["a"].to_numpy(),
+                g["length"].to_numpy(),
+            ],
+            axis=1,
+        )
         ids.append(str(eid))
         arrs.append(x.astype(np.float32))
     return ids, arrs
 
 
-def build_windows(events: pd.DataFrame, P: int = P_HISTORY, F: int = F_HORIZON,
-                  stride: int = 1) -> Windows:
+def build_windows(events: pd.DataFrame, P: int = P_HISTORY, F: int = F_HORIZON, stride: int = 1) -> Windows:
     """Cut every event into samples of P + F steps, one every ``stride`` steps.
 
     Events shorter than P + F steps give no sample.
@@ -105,12 +112,12 @@ def build_windows(events: pd.DataFrame, P: int = P_HISTORY, F: int = F_HORIZON,
         starts.append(st)
     if not seqs:
         return Windows(np.zeros((0, L, 5), np.float32), np.zeros(0, int), np.zeros(0, int), ids, P, F)
-    return Windows(np.ascontiguousarray(np.concatenate(seqs)), np.concatenate(evs),
-                   np.concatenate(starts), ids, P, F)
+    return Windows(np.ascontiguousarray(np.concatenate(seqs)), np.concatenate(evs), np.concatenate(starts), ids, P, F)
 
 
-def split_event_ids(event_ids: list[str], seed: int,
-                    fractions: tuple[float, float, float] = (0.7, 0.1, 0.2)) -> dict[str, set[str]]:
+def split_event_ids(
+    event_ids: list[str], seed: int, fractions: tuple[float, float, float] = (0.7, 0.1, 0.2)
+) -> dict[str, set[str]]:
     """Assign whole events to train/val/test by a seeded permutation (7:1:2 default).
 
     The assignment depends only on the sorted set of ids and the seed, so the same
@@ -126,7 +133,7 @@ def split_event_ids(event_ids: list[str], seed: int,
     if n >= 3:
         n_tr = min(max(n_tr, 1), n - 2)
         n_va = min(max(n_va, 1), n - n_tr - 1)
-    parts = (perm[:n_tr], perm[n_tr:n_tr + n_va], perm[n_tr + n_va:])
+    parts = (perm[:n_tr], perm[n_tr : n_tr + n_va], perm[n_tr + n_va :])
     return {name: {ids[i] for i in p} for name, p in zip(SPLITS, parts, strict=False)}
 
 
@@ -176,14 +183,22 @@ class Normalizer:
         return cls(x.mean(axis=0), std, es_scale, vl_scale)
 
     def to_dict(self) -> dict[str, list[float] | float]:
-        return {"x_mean": [float(v) for v in self.x_mean], "x_std": [float(v) for v in self.x_std],
-                "es_scale": [float(v) for v in self.es_scale], "vl_scale": float(self.vl_scale)}
+        return {
+            "x_mean": [float(v) for v in self.x_mean],
+            "x_std": [float(v) for v in self.x_std],
+            "es_scale": [float(v) for v in self.es_scale],
+            "vl_scale": float(self.vl_scale),
+        }
 
     @classmethod
     def from_dict(cls, d: dict) -> Normalizer:
         try:
-            n = cls(np.asarray(d["x_mean"], np.float64), np.asarray(d["x_std"], np.float64),
-                    np.asarray(d["es_scale"], np.float64), float(d["vl_scale"]))
+            n = cls(
+                np.asarray(d["x_mean"], np.float64),
+                np.asarray(d["x_std"], np.float64),
+                np.asarray(d["es_scale"], np.float64),
+                float(d["vl_scale"]),
+            )
         except (KeyError, TypeError, ValueError) as exc:
             raise DataError(f"normalisation block malformed ({exc}); needs x_mean, x_std, es_scale, vl_scale") from exc
         if n.x_mean.shape != (5,) or n.x_std.shape != (5,) or n.es_scale.shape != (3,):

@@ -7,6 +7,7 @@ Every ``import`` / ``from ... import`` statement counts, also those inside funct
 under ``if TYPE_CHECKING:``, because a cycle hidden in a function is still a cycle: the
 two modules cannot be understood, tested or moved apart. Relative imports are resolved.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -21,8 +22,7 @@ MAX_FUNCTION_LINES = 60
 
 #: layers, bottom first; a module may import only from its own layer or below
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("koopsumo", "koopsumo.errors", "koopsumo.observation", "koopsumo.idm", "koopsumo.threads",
-     "koopsumo.procs"),
+    ("koopsumo", "koopsumo.errors", "koopsumo.observation", "koopsumo.idm", "koopsumo.threads", "koopsumo.procs"),
     ("koopsumo.metrics", "koopsumo.netmetrics", "koopsumo.plots"),  # pure functions of tables/files
     ("koopsumo.config",),
     ("koopsumo.data",),
@@ -32,8 +32,16 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("koopsumo.sim",),
     ("koopsumo.runtime",),
     ("koopsumo.api", "koopsumo.sweeps", "koopsumo.report"),
-    ("koopsumo.run", "koopsumo.sweep", "koopsumo.train", "koopsumo.evaluate", "koopsumo.generate",
-     "koopsumo.cli", "koopsumo.devtools", "koopsumo.__main__"),
+    (
+        "koopsumo.run",
+        "koopsumo.sweep",
+        "koopsumo.train",
+        "koopsumo.evaluate",
+        "koopsumo.generate",
+        "koopsumo.cli",
+        "koopsumo.devtools",
+        "koopsumo.__main__",
+    ),
 )
 
 
@@ -179,8 +187,13 @@ def size_findings(root: Path) -> list[Finding]:
             if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
                 length = (node.end_lineno or node.lineno) - node.lineno + 1
                 if length > MAX_FUNCTION_LINES:
-                    out.append(Finding("function-size", f"{rel}:{node.lineno} {node.name}",
-                                       f"{length} lines > {MAX_FUNCTION_LINES}"))
+                    out.append(
+                        Finding(
+                            "function-size",
+                            f"{rel}:{node.lineno} {node.name}",
+                            f"{length} lines > {MAX_FUNCTION_LINES}",
+                        )
+                    )
     return out
 
 
@@ -191,8 +204,9 @@ def check(root: Path) -> list[Finding]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m koopsumo.devtools.architecture",
-                                 description="import cycles, layers, file and function size")
+    ap = argparse.ArgumentParser(
+        prog="python -m koopsumo.devtools.architecture", description="import cycles, layers, file and function size"
+    )
     ap.add_argument("--root", default=str(Path(__file__).resolve().parents[1]), help="package folder")
     args = ap.parse_args(argv)
     found = check(Path(args.root))

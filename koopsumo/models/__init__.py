@@ -5,4 +5,5 @@ torch modules and training (torch), export, and the runtime loader (numpy only).
 an encoder without importing torch; :func:`koopsumo.models.lookup.resolve_model` finds
 a model folder by name or path.
 """
+
 from __future__ import annotations

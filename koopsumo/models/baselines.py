@@ -5,6 +5,7 @@ do, so that the comparison is fair; both predict es(T + f) = [h, v, dv] (scaled)
 the current es(T) plus a learned increment. Same ``predict``/``loss_terms`` interface
 as :class:`koopsumo.models.koopnet.KoopmanNet` (loss: L_P only).
 """
+
 from __future__ import annotations
 
 import torch
@@ -16,12 +17,14 @@ from koopsumo.models.spec import ModelSpec
 class _DirectPredictor(nn.Module):
     spec: ModelSpec
 
-    def predict(self, xn: torch.Tensor, es0: torch.Tensor, vl: torch.Tensor,
-                scenario_probs: torch.Tensor | None = None) -> torch.Tensor:
+    def predict(
+        self, xn: torch.Tensor, es0: torch.Tensor, vl: torch.Tensor, scenario_probs: torch.Tensor | None = None
+    ) -> torch.Tensor:
         raise NotImplementedError
 
-    def loss_terms(self, xw: torch.Tensor, es_t: torch.Tensor, vl: torch.Tensor,
-                   lc_windows: int | None) -> dict[str, torch.Tensor]:
+    def loss_terms(
+        self, xw: torch.Tensor, es_t: torch.Tensor, vl: torch.Tensor, lc_windows: int | None
+    ) -> dict[str, torch.Tensor]:
         pred = self.predict(xw[:, : self.spec.P], es_t[:, 0], vl)
         return {"L_P": ((pred - es_t[:, 1:]) ** 2).mean()}
 
@@ -34,11 +37,19 @@ class MlpPredictor(_DirectPredictor):
         self.spec = spec = spec.resolved()
         n_in = spec.P * 5 + spec.F + 3
         D = spec.d_model
-        self.net = nn.Sequential(nn.Linear(n_in, D), nn.ReLU(), nn.Linear(D, D), nn.ReLU(),
-                                 nn.Linear(D, D), nn.ReLU(), nn.Linear(D, spec.F * 3))
+        self.net = nn.Sequential(
+            nn.Linear(n_in, D),
+            nn.ReLU(),
+            nn.Linear(D, D),
+            nn.ReLU(),
+            nn.Linear(D, D),
+            nn.ReLU(),
+            nn.Linear(D, spec.F * 3),
+        )
 
-    def predict(self, xn: torch.Tensor, es0: torch.Tensor, vl: torch.Tensor,
-                scenario_probs: torch.Tensor | None = None) -> torch.Tensor:
+    def predict(
+        self, xn: torch.Tensor, es0: torch.Tensor, vl: torch.Tensor, scenario_probs: torch.Tensor | None = None
+    ) -> torch.Tensor:
         z = torch.cat([xn.flatten(1), vl, es0], dim=1)
         return es0[:, None, :] + self.net(z).view(-1, self.spec.F, 3)
 
@@ -54,8 +65,9 @@ class LstmEncDec(_DirectPredictor):
         self.dec = nn.LSTM(4, D, batch_first=True)
         self.out = nn.Linear(D, 3)
 
-    def predict(self, xn: torch.Tensor, es0: torch.Tensor, vl: torch.Tensor,
-                scenario_probs: torch.Tensor | None = None) -> torch.Tensor:
+    def predict(
+        self, xn: torch.Tensor, es0: torch.Tensor, vl: torch.Tensor, scenario_probs: torch.Tensor | None = None
+    ) -> torch.Tensor:
         _, state = self.enc(xn)
         z = torch.cat([vl.unsqueeze(-1), es0[:, None, :].expand(-1, vl.shape[1], -1)], dim=-1)
         y, _ = self.dec(z, state)

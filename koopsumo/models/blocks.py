@@ -3,6 +3,7 @@
 Shapes: n batch, L tokens (= P history steps), D model dimension, H heads,
 d_att per-head attention dimension, K latent scenarios.
 """
+
 from __future__ import annotations
 
 import math
@@ -64,8 +65,9 @@ class ScenarioRecognition(nn.Module):
     offset (initialised at zero). Returns (probs (n, K), context H_TC (n, L, D)).
     """
 
-    def __init__(self, d_model: int, n_heads: int, d_att: int, d_ffn: int, dropout: float,
-                 n_pos: int, n_scenarios: int) -> None:
+    def __init__(
+        self, d_model: int, n_heads: int, d_att: int, d_ffn: int, dropout: float, n_pos: int, n_scenarios: int
+    ) -> None:
         super().__init__()
         self.se_fixed: torch.Tensor  # a buffer
         self.register_buffer("se_fixed", sinusoidal_encoding(n_pos + 1, d_model)[n_pos], persistent=False)

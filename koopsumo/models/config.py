@@ -10,6 +10,7 @@ Example::
 
 Relative paths resolve against the YAML file's folder.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -131,7 +132,9 @@ def load_run_config(path: str | Path, overrides: dict[str, Any] | None = None) -
     res = _resolve_item if d.type == "mix" else _resolve
     d.path = [res(base, p) for p in d.path] if isinstance(d.path, list) else res(base, d.path)
     cfg.out_dir = _resolve(base, cfg.out_dir)
-    cfg.work_dir = _resolve(base, cfg.work_dir) if cfg.work_dir else str(Path(cfg.out_dir).parent / "runs" / "train" / cfg.name)
+    cfg.work_dir = (
+        _resolve(base, cfg.work_dir) if cfg.work_dir else str(Path(cfg.out_dir).parent / "runs" / "train" / cfg.name)
+    )
     if cfg.training.init_from:
         cfg.training.init_from = _resolve(base, cfg.training.init_from)
     return cfg

@@ -186,7 +186,8 @@ def distill(teacher_dir: str, config: str, out: str, train_windows: int, epochs:
         "training": {"method": "distillation: L_D (teacher's F-step predictions) + L_P (true F-step "
                                "es), A, B, C frozen", "horizon_weights": "relative" if relative else "uniform",
                      "loss": f"{ld_weight:g} L_D + L_P",
-                     "input_noise_std": None if noise is None else dict(zip("v h dv a l".split(), map(float, noise), strict=False)),
+                     "input_noise_std": None if noise is None else dict(zip("v h dv a l".split(), map(float, noise),
+                                                                            strict=False)),
                      "train_windows": len(parts["train"]), "epochs": epochs,
                      "lr": lr, "lr_decay": decay, "batch_size": batch, "seed": seed, "threads": torch.get_num_threads(),
                      "seconds": time.perf_counter() - t0, "log": log},

@@ -17,6 +17,7 @@ Float32 throughout. Results equal the other backends to float tolerance
 (``tests/test_performance_equivalence.py``). Thread count: never changed here; on a
 shared machine pin one thread (two OpenMP threads on an oversubscribed CPU spin-wait).
 """
+
 from __future__ import annotations
 
 from typing import Any
@@ -55,8 +56,9 @@ class FastEncoder:
             w[ite.name] = self._dense(ite, (mean, std))
             for att in lay.attention:
                 for part in att.parts():
-                    w[part.name] = self._dense(part) if isinstance(part, Dense) else tuple(
-                        self._t(a) for a in self._read(part))
+                    w[part.name] = (
+                        self._dense(part) if isinstance(part, Dense) else tuple(self._t(a) for a in self._read(part))
+                    )
             te = sinusoidal_encoding(lay.P + 1, lay.d_model)
             w["te"] = self._t(te[: lay.P])
             se = te[lay.P] + self._read(dsr_se)[0]  # special token (D,)

@@ -48,6 +48,7 @@ All tensors here are normalised (see :mod:`koopsumo.data.windows`): encoder inpu
 mean/std, explicit state es = [h, v, dv] and leader speed by scale only. The Koopman
 evolution s(t+1) = A s(t) + B v_leader(t) and the decoder es = C s are bias-free.
 """
+
 from __future__ import annotations
 
 import torch
@@ -78,7 +79,7 @@ class RowFixedLinear(nn.Module):
     def __init__(self, d_in: int, d_out: int, n_fixed: int) -> None:
         super().__init__()
         self.register_buffer("fixed", torch.zeros(n_fixed, d_in))
-        self.free = nn.Parameter(torch.empty(d_out - n_fixed, d_in).uniform_(-d_in ** -0.5, d_in ** -0.5))
+        self.free = nn.Parameter(torch.empty(d_out - n_fixed, d_in).uniform_(-(d_in**-0.5), d_in**-0.5))
 
     @property
     def weight(self) -> torch.Tensor:
@@ -128,7 +129,9 @@ class KoopmanNet(nn.Module):
         if self.kinematic and not self.state_in:
             raise ValueError("kinematic_rows needs state_in_koopman=True")
         if self.state_in and (not spec.linear_decoder or spec.d_koop <= len(ES_INDEX) + self.kinematic):
-            raise ValueError(f"state_in_koopman needs linear_decoder=True and d_koop > {len(ES_INDEX) + self.kinematic}")
+            raise ValueError(
+                f"state_in_koopman needs linear_decoder=True and d_koop > {len(ES_INDEX) + self.kinematic}"
+            )
         self._build_encoder(encoder_layout(spec), spec.dropout)
         d = spec.d_koop
         if self.kinematic:
@@ -138,14 +141,14 @@ class KoopmanNet(nn.Module):
             with torch.no_grad():
                 a_lin.fixed.copy_(torch.from_numpy(a_fix).float())
                 b_lin.fixed.copy_(torch.from_numpy(b_fix).float())  # x vl_scale in set_normalization
-                a_lin.free.copy_(0.98 * torch.eye(d)[3:] + 0.01 * torch.randn(d - 3, d) / d ** 0.5)
+                a_lin.free.copy_(0.98 * torch.eye(d)[3:] + 0.01 * torch.randn(d - 3, d) / d**0.5)
             # L_E weights: 1 / [es_scale, std(a)] on the physical entries, 1 on g
             self.register_buffer("le_w", torch.ones(d))
         else:
             self.A = nn.Linear(d, d, bias=False)
             self.B = nn.Linear(1, d, bias=False)
             with torch.no_grad():  # start near a stable identity so long rollouts stay bounded
-                self.A.weight.copy_(0.98 * torch.eye(d) + 0.01 * torch.randn(d, d) / d ** 0.5)
+                self.A.weight.copy_(0.98 * torch.eye(d) + 0.01 * torch.randn(d, d) / d**0.5)
         if self.kinematic:
             self.C = ScaledSelector(d)
         elif self.state_in:
@@ -168,8 +171,9 @@ class KoopmanNet(nn.Module):
             dti, dsr = lay.attention
             self.ite = InputTemporalEmbedding(lay.ite.n_in, lay.d_model, lay.P)
             self.dti = AttentionLayer(dti.d_model, dti.n_heads, dti.d_att, dti.d_ffn, 0.0)
-            self.dsr = ScenarioRecognition(dsr.d_model, dsr.n_heads, dsr.d_att, dsr.d_ffn, 0.0,
-                                           lay.P, lay.dsr_head.n_out)
+            self.dsr = ScenarioRecognition(
+                dsr.d_model, dsr.n_heads, dsr.d_att, dsr.d_ffn, 0.0, lay.P, lay.dsr_head.n_out
+            )
             self.dcse = CharacteristicExtraction(lay.d_model, lay.dcse_wfc.shape[1])
         if lay.es_in:
             # es_scaled = xn[es] * es_in_w + es_in_b = es_raw / es_scale (kinematic: the raw
@@ -212,8 +216,9 @@ class KoopmanNet(nn.Module):
         es = xn[:, -1, list(self.state_idx)] * self.es_in_w + self.es_in_b
         return torch.cat([es, g], dim=-1)
 
-    def encode(self, xn: torch.Tensor, scenario_probs: torch.Tensor | None = None
-               ) -> tuple[torch.Tensor, torch.Tensor | None]:
+    def encode(
+        self, xn: torch.Tensor, scenario_probs: torch.Tensor | None = None
+    ) -> tuple[torch.Tensor, torch.Tensor | None]:
         """Koopman state from one history window.
 
         Args:
@@ -242,18 +247,20 @@ class KoopmanNet(nn.Module):
         """s(T+f) for f = 1..F from s0 (n, d) and scaled leader speeds vl (n, F). -> (n, F, d)."""
         out, s = [], s0
         for f in range(vl.shape[1]):
-            s = self.A(s) + self.B(vl[:, f:f + 1])
+            s = self.A(s) + self.B(vl[:, f : f + 1])
             out.append(s)
         return torch.stack(out, dim=1)
 
-    def predict(self, xn: torch.Tensor, es0: torch.Tensor, vl: torch.Tensor,
-                scenario_probs: torch.Tensor | None = None) -> torch.Tensor:
+    def predict(
+        self, xn: torch.Tensor, es0: torch.Tensor, vl: torch.Tensor, scenario_probs: torch.Tensor | None = None
+    ) -> torch.Tensor:
         """Scaled es predictions (n, F, 3) from the history window ending at T."""
         s0, _ = self.encode(xn, scenario_probs)
         return self.decode(self.rollout(s0, vl))
 
-    def loss_terms(self, xw: torch.Tensor, es_t: torch.Tensor, vl: torch.Tensor,
-                   lc_windows: int | None) -> dict[str, torch.Tensor]:
+    def loss_terms(
+        self, xw: torch.Tensor, es_t: torch.Tensor, vl: torch.Tensor, lc_windows: int | None
+    ) -> dict[str, torch.Tensor]:
         """L_C, L_P, L_E (Eq. 18-20) for a batch.
 
         Args:
@@ -280,7 +287,7 @@ class KoopmanNet(nn.Module):
         e = s_pred[:, -1] - s_all[:, -1]
         if self.kinematic:  # physical h, v, dv, a -> scaled, so that no unit dominates
             e = e * self.le_w
-        l_e = (e ** 2).mean()
+        l_e = (e**2).mean()
         if self.state_in:  # C = [I, 0] and s[:3] = es(T): L_C is identically 0
             return {"L_P": l_p, "L_E": l_e}
         l_c = ((self.decode(s_all) - es_t[:, fs]) ** 2).mean()
@@ -294,5 +301,8 @@ TorchPredictor = KoopmanNet | MlpPredictor | LstmEncDec
 def build_model(spec: ModelSpec) -> TorchPredictor:
     """The torch module for a spec (Koopman family or a baseline)."""
     kinds: dict[str, type[KoopmanNet] | type[MlpPredictor] | type[LstmEncDec]] = {
-        "koopman": KoopmanNet, "mlp": MlpPredictor, "lstm": LstmEncDec}
+        "koopman": KoopmanNet,
+        "mlp": MlpPredictor,
+        "lstm": LstmEncDec,
+    }
     return kinds[spec.kind](spec)

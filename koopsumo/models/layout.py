@@ -18,6 +18,7 @@ k state entries copied from the input, d Koopman dimension):
 - ``fuse`` Dense(n_in -> 2 (d - k)), GLU;
 - state-inclusive only: ``es_in_w``, ``es_in_b`` (k,).
 """
+
 from __future__ import annotations
 
 from collections.abc import Iterator
@@ -172,7 +173,8 @@ def encoder_layout(spec: Any) -> EncoderLayout:
         raise ValueError(f"encoder {encoder!r}; allowed: {', '.join(ENCODERS)}")
     idx = tuple(state_index(spec))
     ese = (Dense("ese.net.0", 3, D, "relu"),) + tuple(
-        Dense(f"ese.net.{2 + 3 * i}", D, D, "tanh") for i in range(int(g("ese_layers"))))
+        Dense(f"ese.net.{2 + 3 * i}", D, D, "tanh") for i in range(int(g("ese_layers")))
+    )
     es_in = (Tensor("es_in_w", (len(idx),)), Tensor("es_in_b", (len(idx),))) if idx else ()
     common = dict(encoder=encoder, P=P, d_model=D, d_koop=d, state_idx=idx, es_in=es_in)
     n_g = d - len(idx)
@@ -184,7 +186,12 @@ def encoder_layout(spec: Any) -> EncoderLayout:
         return EncoderLayout(ese=ese, fuse=Dense("fuse.lin", D, 2 * n_g, "glu"), **common)
     H, da, Fh, K = int(g("n_heads")), int(g("d_att")), int(g("d_ffn")), int(g("n_scenarios"))
     return EncoderLayout(
-        ese=ese, fuse=Dense("fuse.lin", 2 * D, 2 * n_g, "glu"), ite=Dense("ite.lin", 5, D, "relu"),
+        ese=ese,
+        fuse=Dense("fuse.lin", 2 * D, 2 * n_g, "glu"),
+        ite=Dense("ite.lin", 5, D, "relu"),
         attention=(Attention("dti", D, H, da, Fh), Attention("dsr.layer", D, H, da, Fh)),
-        dsr_se=Tensor("dsr.se", (D,)), dsr_head=Dense("dsr.head", D, K, "softmax"),
-        dcse_wfc=Tensor("dcse.w_fc", (D, K)), **common)
+        dsr_se=Tensor("dsr.se", (D,)),
+        dsr_head=Dense("dsr.head", D, K, "softmax"),
+        dcse_wfc=Tensor("dcse.w_fc", (D, K)),
+        **common,
+    )

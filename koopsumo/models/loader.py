@@ -18,6 +18,7 @@ Encoder backends (same outputs to float tolerance, checked by tests):
 
 The torch backends are imported only when asked for (:mod:`koopsumo.models.torch_backends`).
 """
+
 from __future__ import annotations
 
 import json
@@ -56,8 +57,10 @@ def read_card(path: str | Path) -> dict[str, Any]:
         except (TypeError, ValueError):
             arr = np.array([np.nan])
         if not np.all(np.isfinite(arr)) or (key.endswith(("std", "scale")) and np.any(arr <= 0)):
-            raise DataError(f"model {Path(path)}: {CARD_FILE} normalization.{key} = {val} is not allowed; "
-                            "allowed: finite numbers (std and scale > 0)")
+            raise DataError(
+                f"model {Path(path)}: {CARD_FILE} normalization.{key} = {val} is not allowed; "
+                "allowed: finite numbers (std and scale > 0)"
+            )
     return card
 
 
@@ -86,8 +89,10 @@ class ExportedModel:
         path = Path(path)
         card = read_card(path)
         if not card.get("linear_koopman", False):
-            raise DataError(f"model {path}: {card.get('variant', '?')} has no linear decoder; only the "
-                            "linear-decoder Koopman variants (e.g. AdapKoopnet, AdapKoopnet-K) export A, B, C")
+            raise DataError(
+                f"model {path}: {card.get('variant', '?')} has no linear decoder; only the "
+                "linear-decoder Koopman variants (e.g. AdapKoopnet, AdapKoopnet-K) export A, B, C"
+            )
         if backend not in BACKENDS:
             raise DataError(f"load_model: backend {backend!r}; allowed: {', '.join(BACKENDS)}")
         backend = "numpy" if backend == "auto" else backend
@@ -130,8 +135,9 @@ class ExportedModel:
         (n, K) forces the scenario mix (Fig. 8)."""
         return self.encode_with_probs(x, scenario_probs)[0]
 
-    def encode_with_probs(self, x: np.ndarray, scenario_probs: np.ndarray | None = None
-                          ) -> tuple[np.ndarray, np.ndarray | None]:
+    def encode_with_probs(
+        self, x: np.ndarray, scenario_probs: np.ndarray | None = None
+    ) -> tuple[np.ndarray, np.ndarray | None]:
         """As :meth:`encode`, also returning scenario probabilities (n, K) (None without DSR)."""
         if self._torch_enc is not None and (scenario_probs is None or self.backend == "torch"):
             return self._torch_enc(x, self._check(x), scenario_probs)
@@ -147,7 +153,7 @@ class ExportedModel:
         vl = np.asarray(v_leader, np.float64)
         out = np.empty((s.shape[0], vl.shape[1], 3))
         for f in range(vl.shape[1]):
-            s = s @ self.A.T + vl[:, f:f + 1] @ self.B.T
+            s = s @ self.A.T + vl[:, f : f + 1] @ self.B.T
             out[:, f] = s @ self.C.T
         return out
 

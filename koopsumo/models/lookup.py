@@ -15,6 +15,7 @@
 
 Errors are one-line :class:`~koopsumo.errors.ConfigError` messages listing the shipped names.
 """
+
 from __future__ import annotations
 
 from collections.abc import Iterable

@@ -1,4 +1,5 @@
 """Batched prediction in physical units and the paper's Table 2 metrics."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -24,8 +25,14 @@ def to_tensors(w: Windows, norm: Normalizer) -> tuple[torch.Tensor, torch.Tensor
     return torch.from_numpy(xw), torch.from_numpy(es_t), torch.from_numpy(vl)
 
 
-def predict_physical(model: TorchPredictor, norm: Normalizer, w: Windows, batch_size: int = 1024,
-                     scenario_probs: np.ndarray | None = None, device: str = "cpu") -> np.ndarray:
+def predict_physical(
+    model: TorchPredictor,
+    norm: Normalizer,
+    w: Windows,
+    batch_size: int = 1024,
+    scenario_probs: np.ndarray | None = None,
+    device: str = "cpu",
+) -> np.ndarray:
     """es predictions (n, F, 3) = [h m, v m/s, dv m/s] at T+1..T+F for every window."""
     model.eval()
     P = w.P
@@ -65,4 +72,4 @@ def table_row(pred: np.ndarray, true: np.ndarray) -> dict[str, float]:
 
 def true_future(w: Windows) -> np.ndarray:
     """(n, F, 3) true es at T+1..T+F [h, v, dv]."""
-    return w.seq[:, w.P:][:, :, list(ES_INDEX)].astype(np.float64)
+    return w.seq[:, w.P :][:, :, list(ES_INDEX)].astype(np.float64)

@@ -6,6 +6,7 @@ card's spec (the same declaration the torch module is built from), in float32. T
 is the runtime's default backend: loading a model and running the controller import
 no torch. Tests check that it gives the torch module's s to float tolerance.
 """
+
 from __future__ import annotations
 
 import math
@@ -45,7 +46,7 @@ class NumpyEncoder:
         self._w = {k: v for k, v in weights.items()}
         self._p: dict[str, Any] = {}
         for block in lay.blocks():
-            for part in (block.parts() if isinstance(block, Attention) else (block,)):
+            for part in block.parts() if isinstance(block, Attention) else (block,):
                 self._p[part.name] = self._take(part)
         if lay.adaptive:
             _, dsr_se, _, _ = lay.adaptive_blocks()
@@ -83,8 +84,7 @@ class NumpyEncoder:
         x = self._norm(self._dense(self._dense(x, blk.ffn1), blk.ffn2) + x, blk.ln2)
         return x.reshape(n, L, D)
 
-    def _characteristics(self, xn: np.ndarray, scenario_probs: np.ndarray | None
-                         ) -> tuple[np.ndarray, np.ndarray]:
+    def _characteristics(self, xn: np.ndarray, scenario_probs: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
         """ITE -> DTI -> DSR -> DCSE (Eq. 9-14): (dc (n, D), probs (n, K))."""
         lay = self.layout
         ite, _, dsr_head, dcse_wfc = lay.adaptive_blocks()
@@ -103,8 +103,9 @@ class NumpyEncoder:
         a = _softmax(score, axis=-1)
         return (a[:, None, :] @ h_tc)[:, 0], probs
 
-    def __call__(self, xn: np.ndarray, scenario_probs: np.ndarray | None = None
-                 ) -> tuple[np.ndarray, np.ndarray | None]:
+    def __call__(
+        self, xn: np.ndarray, scenario_probs: np.ndarray | None = None
+    ) -> tuple[np.ndarray, np.ndarray | None]:
         """s (n, d) float32 and scenario probabilities (n, K) (None without DSR)."""
         lay = self.layout
         xn = np.asarray(xn, np.float32)

@@ -1,5 +1,6 @@
 """Figures of paper Section 5: RMSE per step (5a), predicted vs true (5b),
 scenario clusters (6) and scenario override (8). Matplotlib, Agg backend, PNG."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -24,7 +25,14 @@ def plot_rmse_per_step(per_step: pd.DataFrame, path: Path) -> None:
         name, q = col.rsplit(":", 1)
         ax = axes[0] if q == "v" else axes[1]
         lw, c = (2.5, "red") if name.startswith("AdapKoopnet") else (1.2, None)
-        ax.plot(t, per_step[col], label=name, lw=lw, color=c, ls="--" if name in ("Constant speed", "IDM (calibrated)") else "-")
+        ax.plot(
+            t,
+            per_step[col],
+            label=name,
+            lw=lw,
+            color=c,
+            ls="--" if name in ("Constant speed", "IDM (calibrated)") else "-",
+        )
     axes[0].set(xlabel="prediction time [s]", ylabel="velocity RMSE [m/s]")
     axes[1].set(xlabel="prediction time [s]", ylabel="gap RMSE [m]")
     axes[0].legend(fontsize=7)
@@ -54,7 +62,7 @@ def scenario_probs(model: KoopmanNet, norm: Normalizer, w: Windows, batch: int =
     model.eval()
     with torch.inference_mode():
         for i in range(0, len(w), batch):
-            probs = model.encode(xw[i:i + batch, : w.P])[1]
+            probs = model.encode(xw[i : i + batch, : w.P])[1]
             assert probs is not None, "scenario probabilities need an adaptive (DSR) model"
             out.append(probs.numpy())
     return np.concatenate(out)

@@ -4,6 +4,7 @@ Both get the same inputs as the Koopman models: the follower's state at T and th
 leader's speeds over the horizon (which the gap update uses). The gap is integrated
 with the trapezoidal rule: h(t+1) = h(t) + dt ((vl(t) + vl(t+1)) - (v(t) + v(t+1))) / 2.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -20,7 +21,7 @@ IDM_HI = np.array([5.0, 10.0, 15.0, 4.0, 60.0])
 
 def _leader(w: Windows) -> np.ndarray:
     """(n, F + 1) leader speeds v_leader(T + f), f = 0..F [m/s]."""
-    s = w.seq[:, w.P - 1:].astype(np.float64)
+    s = w.seq[:, w.P - 1 :].astype(np.float64)
     return s[:, :, 0] + s[:, :, 2]
 
 
@@ -51,8 +52,7 @@ def idm_rollout(params: np.ndarray, w: Windows, dt: float = DT, delta: float = 4
     return out
 
 
-def calibrate_idm(w: Windows, max_windows: int = 4000, seed: int = 0, dt: float = DT
-                  ) -> tuple[np.ndarray, dict]:
+def calibrate_idm(w: Windows, max_windows: int = 4000, seed: int = 0, dt: float = DT) -> tuple[np.ndarray, dict]:
     """Least-squares IDM on the 15-step rollout of (a subset of) training windows.
 
     Residuals: speed and gap errors over all horizon steps, each divided by its
@@ -60,14 +60,20 @@ def calibrate_idm(w: Windows, max_windows: int = 4000, seed: int = 0, dt: float 
     """
     if len(w) > max_windows:
         w = w.subset(np.sort(np.random.default_rng(seed).choice(len(w), max_windows, replace=False)))
-    true = w.seq[:, w.P:].astype(np.float64)
+    true = w.seq[:, w.P :].astype(np.float64)
     sv, sh = max(true[:, :, 0].std(), 0.1), max(true[:, :, 1].std(), 0.1)
 
     def resid(p: np.ndarray) -> np.ndarray:
         pred = idm_rollout(p, w, dt)
-        return np.concatenate([((pred[:, :, 1] - true[:, :, 0]) / sv).ravel(),
-                               ((pred[:, :, 0] - true[:, :, 1]) / sh).ravel()])
+        return np.concatenate(
+            [((pred[:, :, 1] - true[:, :, 0]) / sv).ravel(), ((pred[:, :, 0] - true[:, :, 1]) / sh).ravel()]
+        )
 
     res = least_squares(resid, IDM_X0, bounds=(IDM_LO, IDM_HI), x_scale=IDM_X0, max_nfev=200)
-    return res.x, {"params": dict(zip(IDM_NAMES, map(float, res.x), strict=False)), "windows": len(w),
-                   "cost": float(res.cost), "success": bool(res.success), "delta": 4.0}
+    return res.x, {
+        "params": dict(zip(IDM_NAMES, map(float, res.x), strict=False)),
+        "windows": len(w),
+        "cost": float(res.cost),
+        "success": bool(res.success),
+        "delta": 4.0,
+    }

@@ -18,6 +18,7 @@ from here. The variants (paper Section 3.4, Table 1, plus documented departures)
   the flattened normalised window in place of the attention encoder
   (``AdapKoopnet-KD``, distilled from AdapKoopnet-K; :mod:`koopsumo.models.distill`).
 """
+
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, fields
@@ -109,8 +110,15 @@ VARIANTS: dict[str, ModelSpec] = {
     "AdapKoopnet-K": ModelSpec(state_in_koopman=True, kinematic_rows=True),
     # not in the paper: AdapKoopnet-K's state and A, B, C, window-MLP encoder (distilled
     # from AdapKoopnet-K by koopsumo.models.distill; d_model is the MLP width)
-    "AdapKoopnet-KD": ModelSpec(state_in_koopman=True, kinematic_rows=True, encoder="window_mlp",
-                                adaptive=False, d_model=128, d_koop=128, mlp_layers=2),
+    "AdapKoopnet-KD": ModelSpec(
+        state_in_koopman=True,
+        kinematic_rows=True,
+        encoder="window_mlp",
+        adaptive=False,
+        d_model=128,
+        d_koop=128,
+        mlp_layers=2,
+    ),
 }
 #: former names still accepted in training configs (renamed for clarity)
 ALIASES = {"AdapKoopnet-S": "AdapKoopnet-SI"}
@@ -133,9 +141,9 @@ def kinematic_rows(d: int, dt: float = 0.12) -> tuple[np.ndarray, np.ndarray]:
     """The fixed h, v, dv rows of the kinematic variant in PHYSICAL units: A (3, d),
     B (3, 1) float64 (state [h, v, dv, a, g...], input v_leader m/s, leader speed held)."""
     A = np.zeros((3, d))
-    A[0, 0], A[0, 1] = 1.0, -dt          # h'  = h - dt v + dt v_l
-    A[1, 1], A[1, 3] = 1.0, dt           # v'  = v + dt a
-    A[2, 1], A[2, 3] = -1.0, -dt         # dv' = -v - dt a + v_l
+    A[0, 0], A[0, 1] = 1.0, -dt  # h'  = h - dt v + dt v_l
+    A[1, 1], A[1, 3] = 1.0, dt  # v'  = v + dt a
+    A[2, 1], A[2, 3] = -1.0, -dt  # dv' = -v - dt a + v_l
     B = np.array([[dt], [0.0], [1.0]])
     return A, B
 
@@ -159,7 +167,8 @@ STATE_INCLUSIVE_NOTE = (
     "GLU-fused features (d - 3)], decoder C = [I_3, 0] fixed (not trained; physical C = "
     "[diag(es_scale), 0]), A and B learned and bias-free; loss L_P + L_E (L_C is identically 0). "
     "A standard deep-Koopman choice (state-inclusive observables), made so that the linear "
-    "decoder reconstructs h, v, dv exactly and training shapes A, B for the MPC.")
+    "decoder reconstructs h, v, dv exactly and training shapes A, B for the MPC."
+)
 
 #: card.json note for the physics-structured (kinematic-rows) model (written by training)
 KINEMATIC_NOTE = (
@@ -169,4 +178,5 @@ KINEMATIC_NOTE = (
     "v' = v + dt a, dv' = v_l - v - dt a, leader speed held), the rows for a and g are learned, "
     "linear and bias-free; C = [I_3, 0] fixed (physical). Loss L_P + L_E (L_C is identically 0). "
     "Made because learned A/B splits were not identifiable from smooth data and gave a "
-    "physically wrong leader-speed response for the MPC.")
+    "physically wrong leader-speed response for the MPC."
+)

@@ -1,5 +1,6 @@
 """Torch encoder backends of a loaded model (``torch``, ``jit``, ``fast``) and the torch
 module rebuilt from card + weights. Imported only when one of them is asked for."""
+
 from __future__ import annotations
 
 import warnings

@@ -191,7 +191,8 @@ def _card(cfg: RunConfig, norm: Normalizer, data_desc: dict[str, Any], state: di
                      "train_seconds_this_session": seconds, "log": state["log"],
                      "note": (f"budget training on a shared 2-core CPU: {n_train} windows x "
                               f"{state['epoch']} epochs, batch {tc.batch_size}, lr {tc.lr:g} decayed "
-                              f"x{tc.lr_decay:g} per epoch, L_C on {tc.lc_windows if tc.lc_windows is not None else 'all'}"
+                              f"x{tc.lr_decay:g} per epoch, "
+                              f"L_C on {tc.lc_windows if tc.lc_windows is not None else 'all'}"
                               " random + the two end windows; the paper's lr 1e-5 over 25 epochs "
                               "(batch 256) was not affordable here")},
         "test_metrics": {"split": "test", "windows": test_windows, **metrics},

@@ -53,6 +53,7 @@ back to the trained row where the data carry no information. Bounds:
 
 Units SI; states as the exported model's (physical ``s``).
 """
+
 from __future__ import annotations
 
 import re
@@ -148,14 +149,16 @@ class DriverAdapter:
         self.A, self.B = np.asarray(A, np.float64), np.asarray(B, np.float64)
         self.dt, self.cfg = float(dt), cfg or AdaptConfig()
         if not is_physics_structured(self.A, self.B, self.dt):
-            raise ConfigError("adapt: needs a physics-structured model (s = [h, v, dv, a, g], fixed kinematic "
-                              "rows, e.g. AdapKoopnet-K); allowed: adapt: false for other models")
+            raise ConfigError(
+                "adapt: needs a physics-structured model (s = [h, v, dv, a, g], fixed kinematic "
+                "rows, e.g. AdapKoopnet-K); allowed: adapt: false for other models"
+            )
         self.g_row = self.A[ROW, 4:].copy()
         self.trained = np.array([self.A[ROW, 0], self.A[ROW, 1], self.B[ROW, 0], 1.0, 0.0])
         self.theta0 = self.trained.copy()
         self.p = float(self.A[ROW, 3] if self.cfg.persistence is None else self.cfg.persistence)
         sc = np.asarray(self.cfg.scales, np.float64)
-        self.L0 = self.cfg.prior_samples * np.diag(sc ** 2)
+        self.L0 = self.cfg.prior_samples * np.diag(sc**2)
         self.half_width = np.asarray(self.cfg.max_change, np.float64)
         self.rho_bound = max(float(np.max(np.abs(np.linalg.eigvals(self.A)))), 1.0) + self.cfg.rho_margin
         self.drivers: dict[str, _Driver] = {}
@@ -166,8 +169,10 @@ class DriverAdapter:
         if not params.get("adapt", False):
             return None
         if params.get("reencode_every", 1) != 1:
-            raise ConfigError("controller.params.adapt: needs reencode_every: 1 (every state measured); "
-                              "allowed: adapt: false or reencode_every: 1")
+            raise ConfigError(
+                "controller.params.adapt: needs reencode_every: 1 (every state measured); "
+                "allowed: adapt: false or reencode_every: 1"
+            )
         return cls(A, B, dt)
 
     # ---- regression ------------------------------------------------------------------
@@ -212,7 +217,7 @@ class DriverAdapter:
         sigma = max(np.sqrt(drv.sigma2), cfg.min_sigma)
         w = 1.0 / (drv.n + 1) if drv.n < cfg.warmup else 1.0 - cfg.forgetting
         # winsorised running scale: every sample moves it, none by more than the gate
-        drv.sigma2 = (1 - w) * drv.sigma2 + w * min(res ** 2, (cfg.outlier_sigma * sigma) ** 2)
+        drv.sigma2 = (1 - w) * drv.sigma2 + w * min(res**2, (cfg.outlier_sigma * sigma) ** 2)
         if drv.n >= cfg.warmup and abs(res) > cfg.outlier_sigma * sigma:
             drv.rejected += 1
             return False
@@ -291,8 +296,11 @@ class DriverAdapter:
             del self.drivers[vid]
 
     def stats(self) -> dict[str, int]:
-        return {"drivers": len(self.drivers), "samples": sum(d.n for d in self.drivers.values()),
-                "rejected": sum(d.rejected for d in self.drivers.values())}
+        return {
+            "drivers": len(self.drivers),
+            "samples": sum(d.n for d in self.drivers.values()),
+            "rejected": sum(d.rejected for d in self.drivers.values()),
+        }
 
 
 # ---- the evaluator's online protocol ----------------------------------------------------------
@@ -305,9 +313,15 @@ def driver_key(event_id: str) -> str:
     return event_id
 
 
-def online_predictions(model: Any, w: Any, steps: Any, cfg: AdaptConfig | None = None,
-                       batch: int = 2048, states: np.ndarray | None = None,
-                       every: int = 25) -> tuple[np.ndarray, dict[str, Any]]:
+def online_predictions(
+    model: Any,
+    w: Any,
+    steps: Any,
+    cfg: AdaptConfig | None = None,
+    batch: int = 2048,
+    states: np.ndarray | None = None,
+    every: int = 25,
+) -> tuple[np.ndarray, dict[str, Any]]:
     """Predictions (n, F, 3) [h, v, dv] of windows ``w``, each by the model adapted only on
     its driver's data before the window (online protocol).
 
@@ -336,8 +350,11 @@ def online_predictions(model: Any, w: Any, steps: Any, cfg: AdaptConfig | None =
         if states is not None:
             s_all = states[idx]
         else:
-            s_all = np.concatenate([model.encode(steps.history()[idx[i:i + batch]])
-                                    for i in range(0, len(idx), batch)]) if len(idx) else np.zeros((0, model.A.shape[0]))
+            s_all = (
+                np.concatenate([model.encode(steps.history()[idx[i : i + batch]]) for i in range(0, len(idx), batch)])
+                if len(idx)
+                else np.zeros((0, model.A.shape[0]))
+            )
         drv = driver_key(steps.event_ids[k])
         if prev is None or drv != driver_key(steps.event_ids[prev]):
             refreshes.append(None)  # a new driver: the trained row until his first refresh

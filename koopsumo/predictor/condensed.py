@@ -35,6 +35,7 @@ Output layout: ES is (N_P, n, 3) per step and vehicle, rows ``[h, v, a]`` for a 
 and ``[h, v, dv]`` for an HDV (units m, m/s, m/s^2 or m/s); flattened row
 ``k * 3n + 3 i + r`` for step k+1.
 """
+
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
@@ -66,8 +67,16 @@ class CondensedPredictor:
         cav_idx, hdv_idx: positions of CAVs / HDVs in ``kinds``.
     """
 
-    def __init__(self, kinds: Sequence[str], A: np.ndarray, B: np.ndarray, C: np.ndarray,
-                 dt: float, horizon: int = 10, held: Sequence[int] = (0,)) -> None:
+    def __init__(
+        self,
+        kinds: Sequence[str],
+        A: np.ndarray,
+        B: np.ndarray,
+        C: np.ndarray,
+        dt: float,
+        horizon: int = 10,
+        held: Sequence[int] = (0,),
+    ) -> None:
         self.kinds = tuple(kinds)
         bad = [k for k in self.kinds if k not in KINDS]
         if bad or not self.kinds:
@@ -78,8 +87,10 @@ class CondensedPredictor:
         self.per_vehicle = A.ndim == 3
         lead = (nh,) if self.per_vehicle else ()
         if A.shape != lead + (d, d) or B.shape != lead + (d, 1) or C.shape != (3, d):
-            raise DataError(f"Koopman blocks: A {A.shape}, B {B.shape}, C {C.shape}; "
-                            f"expected (d, d), (d, 1), (3, d), or per HDV ({nh}, d, d), ({nh}, d, 1), (3, d)")
+            raise DataError(
+                f"Koopman blocks: A {A.shape}, B {B.shape}, C {C.shape}; "
+                f"expected (d, d), (d, 1), (3, d), or per HDV ({nh}, d, d), ({nh}, d, 1), (3, d)"
+            )
         if horizon < 1:
             raise DataError(f"horizon: {horizon}; allowed: >= 1")
         self.A, self.B, self.C, self.d = A, B, C, d
@@ -118,8 +129,7 @@ class CondensedPredictor:
             v[self.hdv_idx] = (self._Cv @ hdv.reshape(self.d, -1)).reshape(self.nh, m)
         return v
 
-    def _step(self, cav: np.ndarray, hdv: np.ndarray, v0: np.ndarray
-              ) -> tuple[np.ndarray, np.ndarray]:
+    def _step(self, cav: np.ndarray, hdv: np.ndarray, v0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(S, v0) -> A_S S + w v0 without input; v0 (n_held, m) held leader speeds."""
         v = self._speeds(cav, hdv)
         vl = np.empty_like(v)
@@ -177,7 +187,7 @@ class CondensedPredictor:
             marks.append(self._output(cav, hdv).reshape(ny, G))
         for k in range(N):  # output step k+1
             for j in range(k + 1):  # input step j
-                gamma[k * ny:(k + 1) * ny, j * G:(j + 1) * G] = marks[k - j]
+                gamma[k * ny : (k + 1) * ny, j * G : (j + 1) * G] = marks[k - j]
         return gamma
 
     def _build_psi(self) -> np.ndarray:
@@ -198,9 +208,11 @@ class CondensedPredictor:
             from koopsumo.predictor.free_response import FreeResponseMap
 
             self._free_map = FreeResponseMap(self)
-        return self._free_map(np.asarray(cav_x, float).reshape(self.G, 3),
-                              np.asarray(hdv_s, float).reshape(self.nh, self.d),
-                              np.asarray(v0, float).reshape(len(self.held)))
+        return self._free_map(
+            np.asarray(cav_x, float).reshape(self.G, 3),
+            np.asarray(hdv_s, float).reshape(self.nh, self.d),
+            np.asarray(v0, float).reshape(len(self.held)),
+        )
 
     def leader_response(self) -> np.ndarray:
         """(N ny, n_held N) response of ES to a 1 m/s change of each held leader's speed at
@@ -252,9 +264,9 @@ class CondensedPredictor:
         for i in range(self.n):
             o, j = self.offsets[i], self._slot[i]
             if self.is_cav[i]:
-                S[o:o + 3] = cav_x[j]
+                S[o : o + 3] = cav_x[j]
             else:
-                S[o:o + self.d] = hdv_s[j]
+                S[o : o + self.d] = hdv_s[j]
         return S
 
     def phi(self) -> np.ndarray:
@@ -265,9 +277,9 @@ class CondensedPredictor:
         for i in range(self.n):
             o, j = self.offsets[i], self._slot[i]
             if self.is_cav[i]:
-                cav[:, j] = eye[o:o + 3]
+                cav[:, j] = eye[o : o + 3]
             else:
-                hdv[:, j] = eye[o:o + self.d]
+                hdv[:, j] = eye[o : o + self.d]
         return self._rollout(cav, hdv, np.zeros((len(self.held), self.nS))).reshape(self.N * self.ny, self.nS)
 
     def stacked(self) -> tuple[sp.csr_matrix, sp.csr_matrix, sp.csr_matrix, np.ndarray]:
@@ -286,9 +298,9 @@ class CondensedPredictor:
             into = B_i  # how the leader speed enters vehicle i
             if i in held:
                 o = self.offsets[i]
-                w[o:o + into.shape[0], held[i]] = into[:, 0]
+                w[o : o + into.shape[0], held[i]] = into[:, 0]
             else:
-                out_v = (np.array([[0.0, 1.0, 0.0]]) if self.is_cav[i - 1] else self._Cv[None, :])
+                out_v = np.array([[0.0, 1.0, 0.0]]) if self.is_cav[i - 1] else self._Cv[None, :]
                 rows[i][i - 1] = into @ out_v
             if cav:
                 bcol[i][self._slot[i]] = Bcav
@@ -296,6 +308,7 @@ class CondensedPredictor:
         for i in range(self.n):  # give empty blocks their shape for sp.bmat
             if bcol[i][0] is None and self.G:
                 bcol[i][0] = sp.csr_matrix((size[i], 1))
+
         def sparse(blocks: list[list]) -> sp.csr_matrix:
             # sparse blocks: sp.bmat would read a 1x1 grid of ndarrays as a 4-D array
             return sp.bmat([[None if b is None else sp.csr_matrix(b) for b in r] for r in blocks], format="csr")

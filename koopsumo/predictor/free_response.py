@@ -23,6 +23,7 @@ Exact in exact arithmetic; against the step-by-step rollout
 (:meth:`CondensedPredictor.free_response_rollout`) the difference is float rounding
 (``tests/test_performance_equivalence.py``, rtol 1e-9).
 """
+
 from __future__ import annotations
 
 from typing import Any
@@ -43,12 +44,11 @@ def _powers(A: np.ndarray, left: np.ndarray, n: int) -> np.ndarray:
     return out
 
 
-
 def _toeplitz(h: np.ndarray, N: int) -> np.ndarray:
     """T[k, j] = h[k-1-j] for j < k; rows k = 0..N, columns j = 0..N."""
     T = np.zeros((N + 1, N + 1))
     for k in range(1, N + 1):
-        T[k, :k] = h[k - 1::-1][:k]
+        T[k, :k] = h[k - 1 :: -1][:k]
     return T
 
 
@@ -56,6 +56,7 @@ def _selector(i: int, c: int, ks: np.ndarray, N: int, nz: int) -> sp.csr_matrix:
     """Rows picking channel ``c`` of vehicle ``i`` at steps ``ks`` from the flat (vehicle, k, channel) vector."""
     cols = (i * (N + 1) + ks) * 3 + c
     return sp.csr_matrix((np.ones(len(ks)), (np.arange(len(ks)), cols)), shape=(len(ks), nz))
+
 
 class FreeResponseMap:
     """Per-composition map of :meth:`CondensedPredictor.free_response` (see module doc).
@@ -92,8 +93,9 @@ class FreeResponseMap:
         for i in range(n):
             T = T_cav if pred.is_cav[i] else T_hdv[pred._slot[i] if pred.per_vehicle else 0]
             if i in held:
-                vl = sp.csr_matrix((np.ones(N + 1), (np.arange(N + 1), np.full(N + 1, nY + held[i]))),
-                                   shape=(N + 1, nz))
+                vl = sp.csr_matrix(
+                    (np.ones(N + 1), (np.arange(N + 1), np.full(N + 1, nY + held[i]))), shape=(N + 1, nz)
+                )
             else:
                 vl = v_prev
             chans = []
@@ -108,8 +110,9 @@ class FreeResponseMap:
             blocks.append(blk[order])
         # ES flat order is (k, vehicle, channel): gather per-vehicle blocks accordingly
         stacked = sp.vstack(blocks, format="csr")  # rows (vehicle, k, channel)
-        perm = (np.arange(n)[None, :, None] * (3 * N) + np.arange(N)[:, None, None] * 3
-                + np.arange(3)[None, None, :]).reshape(-1)
+        perm = (
+            np.arange(n)[None, :, None] * (3 * N) + np.arange(N)[:, None, None] * 3 + np.arange(3)[None, None, :]
+        ).reshape(-1)
         M = stacked[perm].tocsr()
         M.eliminate_zeros()
         self.M = M
@@ -134,6 +137,6 @@ class FreeResponseMap:
             Y[self._is_cav] = (cav_x @ self.O_cav.T).reshape(self.G, N + 1, 3)
         z = self._z
         z[: self._nY] = Y.reshape(-1)
-        z[self._nY:] = v0
+        z[self._nY :] = v0
         es: np.ndarray = self.M @ z
         return es

@@ -11,6 +11,7 @@ acceleration [m/s^2]) with the jerk ``u`` [m/s^3] as input and the leader's spee
 The paper's Eq. 22 writes the first row with the position p; the gap form is the same
 chain written relative to the leader, which is what the constraints (h_min <= h) need.
 """
+
 from __future__ import annotations
 
 import numpy as np

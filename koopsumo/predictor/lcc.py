@@ -21,6 +21,7 @@ CAV input ``u`` = acceleration [m/s^2]; external input ``eps = v_0 - v*`` (head)
 Unlike the reference, vehicle 1 gets the CAV block when it is a CAV, and the head's
 error enters vehicle 1's rows (1 in s~_1, alpha3 in v~_1 for an HDV).
 """
+
 from __future__ import annotations
 
 from collections.abc import Sequence
@@ -28,8 +29,9 @@ from collections.abc import Sequence
 import numpy as np
 
 
-def lcc_continuous(is_cav: Sequence[bool] | np.ndarray, alphas: np.ndarray
-                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def lcc_continuous(
+    is_cav: Sequence[bool] | np.ndarray, alphas: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Continuous-time LCC matrices ``dx/dt = A x + B u + H eps``.
 
     Args:
@@ -60,8 +62,7 @@ def lcc_continuous(is_cav: Sequence[bool] | np.ndarray, alphas: np.ndarray
     return A, B, H
 
 
-def euler(A: np.ndarray, B: np.ndarray, H: np.ndarray, dt: float
-          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def euler(A: np.ndarray, B: np.ndarray, H: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Forward Euler: ``A_d = I + dt A``, ``B_d = dt B``, ``H_d = dt H``."""
     return np.eye(A.shape[0]) + dt * A, dt * B, dt * H
 
@@ -77,8 +78,7 @@ def output_matrix(is_cav: Sequence[bool] | np.ndarray) -> np.ndarray:
     return C
 
 
-def lifted(Ad: np.ndarray, Bd: np.ndarray, C: np.ndarray, steps: int
-           ) -> tuple[np.ndarray, np.ndarray]:
+def lifted(Ad: np.ndarray, Bd: np.ndarray, C: np.ndarray, steps: int) -> tuple[np.ndarray, np.ndarray]:
     """Observability and Toeplitz matrices over ``steps`` samples.
 
     ``Y = O x(0) + T W`` with ``Y = [y(0); ..; y(steps-1)]``, ``W = [w(0); ..]`` the
@@ -93,11 +93,11 @@ def lifted(Ad: np.ndarray, Bd: np.ndarray, C: np.ndarray, steps: int
     marks = []  # C A^k B
     CA = C.copy()
     for k in range(steps):
-        O[k * p:(k + 1) * p] = CA
+        O[k * p : (k + 1) * p] = CA
         marks.append(CA @ Bd)
         CA = CA @ Ad
     T = np.zeros((steps * p, steps * nw))
     for k in range(1, steps):
         for j in range(k):
-            T[k * p:(k + 1) * p, j * nw:(j + 1) * nw] = marks[k - 1 - j]
+            T[k * p : (k + 1) * p, j * nw : (j + 1) * nw] = marks[k - 1 - j]
     return O, T

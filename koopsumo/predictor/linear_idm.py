@@ -13,6 +13,7 @@ be exercised, and its closed loop compared, independently of training:
 with the IDM's partial derivatives a_h, a_v, a_l at the equilibrium (h*, v*). The
 decoder reads ``[h, v, v_l_prev - v]`` (dv one step late). Units SI.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -40,10 +41,14 @@ class LinearIdmKoopman:
         a_v = (f(h_eq, v_eq + eps, v_eq) - f(h_eq, v_eq - eps, v_eq)) / (2 * eps)
         a_l = (f(h_eq, v_eq, v_eq + eps) - f(h_eq, v_eq, v_eq - eps)) / (2 * eps)
         self.coeffs = (a_h, a_v, a_l)
-        self.A = np.array([[1.0, -dt, 0.0, 0.0],
-                           [dt * a_h, 1.0 + dt * a_v, 0.0, -dt * (a_h * h_eq + a_v * v_eq + a_l * v_eq)],
-                           [0.0, 0.0, 0.0, 0.0],
-                           [0.0, 0.0, 0.0, 1.0]])
+        self.A = np.array(
+            [
+                [1.0, -dt, 0.0, 0.0],
+                [dt * a_h, 1.0 + dt * a_v, 0.0, -dt * (a_h * h_eq + a_v * v_eq + a_l * v_eq)],
+                [0.0, 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, 1.0],
+            ]
+        )
         self.B = np.array([[dt], [dt * a_l], [1.0], [0.0]])
         self.C = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, -1.0, 1.0, 0.0]])
         self.d, self.P, self.F, self.dt = 4, int(P), 15, float(dt)

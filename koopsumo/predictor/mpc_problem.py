@@ -21,6 +21,7 @@ changes q, l, u only. ``rho`` is quadratic on a free slack, so a violation costs
 ``rho s^2`` per row and step: with rho = 1e4 against weights of order 10, 1 m or 1 m/s of
 violation at one step costs as much as ~10 m/s of speed error held over the horizon.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -73,8 +74,14 @@ class MpcProblem:
         cav_gap_rows: (N, G) constraint rows of the CAVs' lower gap bound per step.
     """
 
-    def __init__(self, pred: CondensedPredictor, weights: MpcWeights, bounds: MpcBounds,
-                 gap_lines: np.ndarray | None = None, desired: np.ndarray | None = None) -> None:
+    def __init__(
+        self,
+        pred: CondensedPredictor,
+        weights: MpcWeights,
+        bounds: MpcBounds,
+        gap_lines: np.ndarray | None = None,
+        desired: np.ndarray | None = None,
+    ) -> None:
         self.pred, self.w, self.b = pred, weights, bounds
         N, n, G = pred.N, pred.n, pred.G
         self.nu = N * G
@@ -84,8 +91,9 @@ class MpcProblem:
         if self.gap_lines is None:
             groups = [(i, 0, 0.0, "h") for i in range(n)]
         else:
-            groups = ([(i, 0, self.gap_lines[i, 1], "lo") for i in range(n)]
-                      + [(i, 0, self.gap_lines[i, 3], "hi") for i in range(n)])
+            groups = [(i, 0, self.gap_lines[i, 1], "lo") for i in range(n)] + [
+                (i, 0, self.gap_lines[i, 3], "hi") for i in range(n)
+            ]
         groups += [(i, 1, 0.0, "v") for i in range(n)] + [(int(i), 2, 0.0, "a") for i in pred.cav_idx]
         self.groups = groups
         self.n_groups = len(groups)  # constraint rows per step
@@ -98,8 +106,9 @@ class MpcProblem:
         self._con_kind = np.tile([g[3] for g in groups], N)
         self._con_veh = np.tile([g[0] for g in groups], N)
         lo_grp = {g[0]: j for j, g in enumerate(groups) if g[3] in ("h", "lo")}
-        self.cav_gap_rows = np.array([[k * self.n_groups + lo_grp[int(i)] for i in pred.cav_idx]
-                                      for k in range(N)], dtype=int).reshape(N, G)
+        self.cav_gap_rows = np.array(
+            [[k * self.n_groups + lo_grp[int(i)] for i in pred.cav_idx] for k in range(N)], dtype=int
+        ).reshape(N, G)
         self._build_matrices()
 
     def _cost_rows(self, desired: np.ndarray | None) -> None:
@@ -111,9 +120,11 @@ class MpcProblem:
         for k in range(1, N + 1):
             for i in range(n):
                 if pred.is_cav[i]:
-                    cost_rows.append(pred.row(k, i, 1)); cost_w.append(w.q_cav_v)
+                    cost_rows.append(pred.row(k, i, 1))
+                    cost_w.append(w.q_cav_v)
                 else:
-                    cost_rows.append(pred.row(k, i, 2)); cost_w.append(w.q_hdv_dv)
+                    cost_rows.append(pred.row(k, i, 2))
+                    cost_w.append(w.q_hdv_dv)
         self.cost_rows = np.array(cost_rows, dtype=int)
         cav_of = np.full(n, -1)
         cav_of[pred.cav_idx] = np.arange(pred.G)
@@ -178,8 +189,7 @@ class MpcProblem:
         hi[is_v] = np.asarray(v_max, float)[veh[is_v]]
         return lo, hi
 
-    def planned_speeds(self, free: np.ndarray, U: np.ndarray, v_held: np.ndarray
-                       ) -> tuple[np.ndarray, np.ndarray]:
+    def planned_speeds(self, free: np.ndarray, U: np.ndarray, v_held: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Speeds of each CAV and of its leader (N, G) over steps 1..N for the jerks U
         (N G,); ``v_held`` (N,) the system's held leader at those steps [m/s]."""
         pred = self.pred
@@ -209,8 +219,9 @@ class MpcProblem:
             f = f - self._con_coef * free[self._con_vrows]
         return f
 
-    def vectors(self, free: np.ndarray, v_ref: np.ndarray, lo: np.ndarray, hi: np.ndarray,
-                gap_target: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def vectors(
+        self, free: np.ndarray, v_ref: np.ndarray, lo: np.ndarray, hi: np.ndarray, gap_target: np.ndarray | None = None
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """q, l, u for this step.
 
         Args:
@@ -228,8 +239,11 @@ class MpcProblem:
             s0 = self._gap_s0 if gap_target is None else np.tile(np.asarray(gap_target, float), self.pred.N)
             err = np.concatenate([err, free[self._gap_h] - self._gap_T * free[self._gap_v] - s0])
         f_con = self.constrained(free)
-        return (np.concatenate([self._M @ err, self._zeros_s]),
-                np.concatenate([lo - f_con, self._u_lo]), np.concatenate([hi - f_con, self._u_hi]))
+        return (
+            np.concatenate([self._M @ err, self._zeros_s]),
+            np.concatenate([lo - f_con, self._u_lo]),
+            np.concatenate([hi - f_con, self._u_hi]),
+        )
 
     def shift_index(self, k: int) -> tuple[np.ndarray, np.ndarray]:
         """Gather indices that move x and y ``k`` steps ahead in time (last step repeated).
@@ -253,7 +267,7 @@ class MpcProblem:
 
     def slacks(self, x: np.ndarray) -> np.ndarray:
         """The slack part of a solution (ns,) [m, m/s, m/s^2 by group]."""
-        return x[self.nu:]
+        return x[self.nu :]
 
     def jerks(self, x: np.ndarray) -> np.ndarray:
         """U reshaped (N, G) [m/s^3]."""
@@ -268,5 +282,6 @@ class MpcProblem:
         if len(self._gap_h):
             err = np.concatenate([err, es[self._gap_h] - self._gap_T * es[self._gap_v] - self._gap_s0])
         s = self.slacks(x)
-        return float(np.sum(self.cost_w * err ** 2) + self.w.r_u * np.sum(x[: self.nu] ** 2)
-                     + self.w.slack * np.sum(s ** 2))
+        return float(
+            np.sum(self.cost_w * err**2) + self.w.r_u * np.sum(x[: self.nu] ** 2) + self.w.slack * np.sum(s**2)
+        )

@@ -4,6 +4,7 @@ A chain is head (index 0) + vehicles 1..n behind it. HDVs ahead of the first CAV
 not controllable and belong to no system: they reach the first system only through
 its leader's (held) speed.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -12,8 +13,9 @@ COMMUNICATION = ("full", "follower_only")
 PARTITION = ("none", "per_cav")
 
 
-def split_systems(is_cav: np.ndarray, communication: str = "full", partition: str = "none"
-                  ) -> list[tuple[np.ndarray, int]]:
+def split_systems(
+    is_cav: np.ndarray, communication: str = "full", partition: str = "none"
+) -> list[tuple[np.ndarray, int]]:
     """Controlled systems of a chain as (member positions, leader position).
 
     Args:
@@ -31,8 +33,7 @@ def split_systems(is_cav: np.ndarray, communication: str = "full", partition: st
     if not cavs:
         return []
     if communication == "follower_only":
-        return [(np.array([c] + ([c + 1] if c + 1 <= n and not is_cav[c + 1] else [])), c - 1)
-                for c in cavs]
+        return [(np.array([c] + ([c + 1] if c + 1 <= n and not is_cav[c + 1] else [])), c - 1) for c in cavs]
     if partition == "per_cav":
         ends = cavs[1:] + [n + 1]
         return [(np.arange(c, e), c - 1) for c, e in zip(cavs, ends, strict=False)]

@@ -1,4 +1,5 @@
 """``python -m koopsumo.report``."""
+
 import sys
 
 from koopsumo.report.cli import main

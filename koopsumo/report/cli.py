@@ -10,6 +10,7 @@ Writes one self-contained HTML page and its tables as CSV beside it
   against the baseline case (``none``), metric-versus-CAV-share curves with min-max
   bands, and time-space diagrams of one run per case at the largest share.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -39,10 +40,14 @@ def runs_section(runs: list[Run], baseline: Run, csv_path: Path) -> str:
     tab = headline_table(runs, baseline)
     _write(csv_path, tab.to_csv(index=False, float_format="%.6g"))
     shown = runs[:MAX_RUNS_PER_FIGURE]
-    parts = [f"<h2>Runs</h2><p class=\"note\">Baseline: <b>{esc(baseline.name)}</b>. Changes in % of the "
-             f"baseline (green: better, red: worse). Table as CSV: {esc(csv_path.name)}. Metric definitions: "
-             "docs/OUTPUTS.md.</p>", headline_html(tab, baseline.name),
-             "<h3>Time-space diagrams (colour = speed)</h3>", img(time_space(shown), "time-space diagrams")]
+    parts = [
+        f'<h2>Runs</h2><p class="note">Baseline: <b>{esc(baseline.name)}</b>. Changes in % of the '
+        f"baseline (green: better, red: worse). Table as CSV: {esc(csv_path.name)}. Metric definitions: "
+        "docs/OUTPUTS.md.</p>",
+        headline_html(tab, baseline.name),
+        "<h3>Time-space diagrams (colour = speed)</h3>",
+        img(time_space(shown), "time-space diagrams"),
+    ]
     parts += ["<h3>Speed std per vehicle</h3>", img(speed_std_along(shown), "per-vehicle speed std")]
     parts += ["<h3>Speed and gap over time</h3>", img(evolution(shown[:4]), "speed and gap evolution")]
     heat = [(r, edge_heatmap(r)) for r in shown if r.own_network]
@@ -78,25 +83,31 @@ def sweep_section(sweep_dir: Path, csv_path: Path) -> str:
     df = read_sweep(sweep_dir)
     name = sweep_dir.name
     if not len(df):
-        return f"<h2>Sweep {esc(name)}</h2><p class=\"note\">No finished runs in results.csv.</p>"
+        return f'<h2>Sweep {esc(name)}</h2><p class="note">No finished runs in results.csv.</p>'
     share, group = sweep_axes(df)
     tab = sweep_table(df, share, group)
     _write(csv_path, tab.to_csv(index=False, float_format="%.6g"))
     keys = [group] + ([share] if share else [])
-    parts = [f"<h2>Sweep {esc(name)}</h2><p class=\"note\">{len(df)} finished runs; mean ± std over the runs "
-             f"of each {esc(group)}{' and ' + esc(share) if share else ''} (seeds); below it, the change against "
-             f"the baseline case <b>none</b> where present (paired: each run against the baseline run of its own "
-             f"seed; mean ± std over the seeds). Table as CSV: {esc(csv_path.name)}.</p>",
-             sweep_html(tab, keys, list(SWEEP_METRICS))]
+    parts = [
+        f'<h2>Sweep {esc(name)}</h2><p class="note">{len(df)} finished runs; mean ± std over the runs '
+        f"of each {esc(group)}{' and ' + esc(share) if share else ''} (seeds); below it, the change against "
+        f"the baseline case <b>none</b> where present (paired: each run against the baseline run of its own "
+        f"seed; mean ± std over the seeds). Table as CSV: {esc(csv_path.name)}.</p>",
+        sweep_html(tab, keys, list(SWEEP_METRICS)),
+    ]
     if share is not None:
-        parts += ["<h3>Metrics against CAV share (mean, band: min-max over seeds)</h3>",
-                  img(sweep_curves(df, share, group, list(SWEEP_METRICS)), f"sweep {name} curves")]
+        parts += [
+            "<h3>Metrics against CAV share (mean, band: min-max over seeds)</h3>",
+            img(sweep_curves(df, share, group, list(SWEEP_METRICS)), f"sweep {name} curves"),
+        ]
     else:
         parts.append('<p class="note">No CAV-share column (vehicles.penetration, sumo.cav.share): no curves.</p>')
     ex = _example_runs(sweep_dir, df, share, group)
     if ex:
-        parts += ["<h3>Time-space diagrams, one run per case at its largest CAV share</h3>",
-                  img(time_space(ex), f"sweep {name} time-space")]
+        parts += [
+            "<h3>Time-space diagrams, one run per case at its largest CAV share</h3>",
+            img(time_space(ex), f"sweep {name} time-space"),
+        ]
         heat = [(r, edge_heatmap(r)) for r in ex if r.own_network]
         parts += [img(h, f"edge speeds {r.name}") for r, h in heat if h is not None]
     return "\n".join(parts)

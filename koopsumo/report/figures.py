@@ -3,6 +3,7 @@
 Speeds are coloured with :data:`koopsumo.plots.SPEED_CMAP` (red = slow, green = fast)
 on one colour scale across the runs of a figure, so that colours compare.
 """
+
 from __future__ import annotations
 
 import io
@@ -56,11 +57,12 @@ def time_space(runs: list[Run]) -> bytes:
     fig, axes = _grid(len(runs), w=6.0, h=4.3, ncols=min(3, len(runs)))
     lc = None
     for ax, run, (d, title) in zip(axes.flat, runs, data, strict=False):
-        lc = draw_time_space(ax, d["t"], d["x"], d["speed"], d["id"], vmin=vmin, vmax=vmax,
-                             lw=0.6 if run.own_network else 1.1)
+        lc = draw_time_space(
+            ax, d["t"], d["x"], d["speed"], d["id"], vmin=vmin, vmax=vmax, lw=0.6 if run.own_network else 1.1
+        )
         ax.set_title(title, fontsize=9)
     if lc is not None:
-        fig.colorbar(lc, ax=list(axes.flat[:len(runs)]), label="speed [m/s]", shrink=0.9)
+        fig.colorbar(lc, ax=list(axes.flat[: len(runs)]), label="speed [m/s]", shrink=0.9)
     return _png(fig)
 
 
@@ -106,8 +108,10 @@ def evolution(runs: list[Run]) -> bytes:
             if tr["id"].nunique() <= 60:
                 for _vid, g in tr.groupby("id", sort=False):
                     role = g["role"].iloc[0]
-                    style = {"head": dict(color="goldenrod", lw=1.6, ls="--"),
-                             "cav": dict(color="tab:blue", lw=1.5)}.get(role, dict(color="0.6", lw=0.7))
+                    style = {
+                        "head": dict(color="goldenrod", lw=1.6, ls="--"),
+                        "cav": dict(color="tab:blue", lw=1.5),
+                    }.get(role, dict(color="0.6", lw=0.7))
                     ax.plot(g["t"], g[col], **style)
             else:
                 q = tr.groupby("t")[col].quantile([0.1, 0.5, 0.9]).unstack()
@@ -136,8 +140,14 @@ def edge_heatmap(run: Run) -> bytes | None:
     fig, ax = plt.subplots(figsize=(10, 1.2 + 0.28 * len(edges)))
     begins = piv.columns.to_numpy(float)
     step = float(np.median(np.diff(begins))) if len(begins) > 1 else 1.0
-    im = ax.imshow(piv.to_numpy(float), aspect="auto", cmap=SPEED_CMAP, vmin=0.0,
-                   extent=(begins.min(), begins.max() + step, len(edges) - 0.5, -0.5), interpolation="nearest")
+    im = ax.imshow(
+        piv.to_numpy(float),
+        aspect="auto",
+        cmap=SPEED_CMAP,
+        vmin=0.0,
+        extent=(begins.min(), begins.max() + step, len(edges) - 0.5, -0.5),
+        interpolation="nearest",
+    )
     ax.set_yticks(range(len(edges)))
     ax.set_yticklabels(edges, fontsize=7)
     ax.set_xlabel("time [s]")
@@ -163,7 +173,7 @@ def sweep_curves(df: pd.DataFrame, share: str, group: str, metrics: list[tuple[s
                 ax.axhline(st["mean"].iloc[0], ls="--", color="k", lw=1, label=f"{name} ({x[0]:g} %)")
                 ax.axhspan(st["min"].iloc[0], st["max"].iloc[0], color="k", alpha=0.08)
                 continue
-            line, = ax.plot(x, st["mean"], marker="o", label=str(name))
+            (line,) = ax.plot(x, st["mean"], marker="o", label=str(name))
             ax.fill_between(x, st["min"], st["max"], color=line.get_color(), alpha=0.15)
         ax.set_xlim(lo_x * 100 - 2, hi_x * 100 + 2)
         ax.set_xlabel("CAV share [%]")

@@ -2,6 +2,7 @@
 external assets. A small script marks ``<body data-figures="ok">`` once every image has
 decoded (naturalWidth > 0), ``"broken"`` when one failed, so a headless browser can check
 that the page draws every figure."""
+
 from __future__ import annotations
 
 import base64
@@ -34,8 +35,19 @@ window.addEventListener('load',koopsumoCheckFigures);
 """
 
 #: metrics where a lower value is better (for colouring the change against the baseline)
-LOWER_IS_BETTER = ("v_std", "h_std", "travel_time", "delay", "stops", "fuel", "co2", "collisions",
-                   "interventions", "max_abs_accel", "ctrl_")
+LOWER_IS_BETTER = (
+    "v_std",
+    "h_std",
+    "travel_time",
+    "delay",
+    "stops",
+    "fuel",
+    "co2",
+    "collisions",
+    "interventions",
+    "max_abs_accel",
+    "ctrl_",
+)
 #: metrics where a higher value is better
 HIGHER_IS_BETTER = ("throughput", "mean_speed", "edge_speed", "trip_speed")
 
@@ -86,10 +98,10 @@ def headline_html(tab: pd.DataFrame, baseline: str) -> str:
             extra = f' <span class="{_delta_class(metric, d)}">({d:+.1f} %)</span>' if d is not None else ""
             cells.append(f"<td>{fmt(row['value'])}{extra}</td>")
         first = g.iloc[0]
-        rows.append(f'<tr><td class="l">{esc(first["label"])}</td><td class="l">{esc(first["unit"])}</td>'
-                    f'{"".join(cells)}</tr>')
-    return (f'<table><tr><th class="l">metric</th><th class="l">unit</th>{head}</tr>'
-            + "".join(rows) + "</table>")
+        rows.append(
+            f'<tr><td class="l">{esc(first["label"])}</td><td class="l">{esc(first["unit"])}</td>{"".join(cells)}</tr>'
+        )
+    return f'<table><tr><th class="l">metric</th><th class="l">unit</th>{head}</tr>' + "".join(rows) + "</table>"
 
 
 def sweep_html(tab: pd.DataFrame, keys: list[str], metrics: list[tuple[str, str]]) -> str:
@@ -114,6 +126,8 @@ def sweep_html(tab: pd.DataFrame, keys: list[str], metrics: list[tuple[str, str]
 
 
 def page(title: str, sections: list[str]) -> str:
-    return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-            f"<title>{esc(title)}</title><style>{STYLE}</style></head>\n<body data-figures=\"pending\">\n"
-            f"<h1>{esc(title)}</h1>\n" + "\n".join(sections) + f"\n<script>{SCRIPT}</script>\n</body></html>\n")
+    return (
+        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+        f'<title>{esc(title)}</title><style>{STYLE}</style></head>\n<body data-figures="pending">\n'
+        f"<h1>{esc(title)}</h1>\n" + "\n".join(sections) + f"\n<script>{SCRIPT}</script>\n</body></html>\n"
+    )

@@ -6,6 +6,7 @@ trajectories.csv, and the network metrics' files. A sweep folder has results.csv
 diagram: the edge sequence of the vehicle that drove the longest way through the
 network, with positions measured along it from the net's edge lengths.
 """
+
 from __future__ import annotations
 
 import json
@@ -77,8 +78,10 @@ def read_run(path: Path) -> Run:
     """A run folder; DataError when it has no metrics.json."""
     path = Path(path)
     if not (path / "metrics.json").is_file():
-        raise DataError(f"{path}: not a run folder (no metrics.json); allowed: a folder written by "
-                        "'python -m koopsumo.run' or a sweep folder with results.csv")
+        raise DataError(
+            f"{path}: not a run folder (no metrics.json); allowed: a folder written by "
+            "'python -m koopsumo.run' or a sweep folder with results.csv"
+        )
     metrics = read_json(path / "metrics.json")
     run = Run(path=path, name=path.name, metrics=metrics, traj=read_trajectories(path))
     if (path / "network_metrics.json").is_file():

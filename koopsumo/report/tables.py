@@ -1,6 +1,7 @@
 """The report's tables: headline metrics of runs against a baseline run, and the sweep
 summary (mean, std, min, max over seeds per group and CAV share) against the baseline
 group. Both are written as CSV beside the HTML."""
+
 from __future__ import annotations
 
 import math
@@ -65,11 +66,21 @@ def headline_table(runs: list[Run], baseline: Run) -> pd.DataFrame:
         for r in runs:
             v = _num(flat_metrics(r.metrics).get(key))
             b = _num(base.get(key))
-            rows.append({"metric": key, "label": label, "unit": unit, "run": r.name,
-                         "controller": r.metrics.get("controller"), "value": v, "baseline": b,
-                         "delta_pct": None if r is baseline else delta_pct(v, b)})
-    return pd.DataFrame(rows, columns=["metric", "label", "unit", "run", "controller", "value", "baseline",
-                                       "delta_pct"])
+            rows.append(
+                {
+                    "metric": key,
+                    "label": label,
+                    "unit": unit,
+                    "run": r.name,
+                    "controller": r.metrics.get("controller"),
+                    "value": v,
+                    "baseline": b,
+                    "delta_pct": None if r is baseline else delta_pct(v, b),
+                }
+            )
+    return pd.DataFrame(
+        rows, columns=["metric", "label", "unit", "run", "controller", "value", "baseline", "delta_pct"]
+    )
 
 
 #: metrics of the sweep summary and curves: (results.csv column, label with unit)

@@ -12,6 +12,7 @@ vehicle gone, or a signal (SIGTERM / SIGINT, see :mod:`koopsumo.runtime.signals`
 signal's name is ``interrupted_by``). A failure before the first recorded step is
 raised instead, with nothing written.
 """
+
 from __future__ import annotations
 
 import tempfile
@@ -63,14 +64,20 @@ def _steps(source: Any, rec: Recorder, sig: SignalState, bar: Any, on_step: Step
             break
 
 
-def run_loop(source: Any, rec: Recorder, sig: SignalState, progress: bool | None = None,
-             on_step: StepHook | None = None) -> str | None:
+def run_loop(
+    source: Any, rec: Recorder, sig: SignalState, progress: bool | None = None, on_step: StepHook | None = None
+) -> str | None:
     """Run the prepared ``source`` for its steps into ``rec``; the reason the run ended
     early, or None. Raises what went wrong before the first recorded step (except a
     signal, which always gives a partial run)."""
     sc = source.sc
-    bar = tqdm(total=source.n_steps, desc=f"{sc.name} [{sc.controller.type}]", unit="step",
-               disable=(not progress) if progress is not None else None, leave=False)
+    bar = tqdm(
+        total=source.n_steps,
+        desc=f"{sc.name} [{sc.controller.type}]",
+        unit="step",
+        disable=(not progress) if progress is not None else None,
+        leave=False,
+    )
     try:
         with source:
             _steps(source, rec, sig, bar, on_step)
@@ -89,8 +96,9 @@ def run_loop(source: Any, rec: Recorder, sig: SignalState, progress: bool | None
     return None
 
 
-def run_scenario(sc: Any, out_dir: Path | None = None, progress: bool | None = None, gui: bool = False,
-                 overwrite: bool = True) -> dict[str, Any]:
+def run_scenario(
+    sc: Any, out_dir: Path | None = None, progress: bool | None = None, gui: bool = False, overwrite: bool = True
+) -> dict[str, Any]:
     """Run ``sc``; write its outputs into ``out_dir``; return metrics.json's content
     (plus ``out_dir``).
 
@@ -119,8 +127,16 @@ def run_scenario(sc: Any, out_dir: Path | None = None, progress: bool | None = N
     return m
 
 
-def _finish(sc: Any, source: Any, rec: Recorder, stage: Path, out_dir: Path, wall: float,
-            error: str | None, signal_name: str | None) -> dict[str, Any]:
+def _finish(
+    sc: Any,
+    source: Any,
+    rec: Recorder,
+    stage: Path,
+    out_dir: Path,
+    wall: float,
+    error: str | None,
+    signal_name: str | None,
+) -> dict[str, Any]:
     """metrics, files, and the staging folder moved into place (or discarded)."""
     traj, timings = rec.trajectories(), rec.timings()
     m = run_metrics(sc, source, rec, traj, timings, wall, error, signal_name)
@@ -129,8 +145,9 @@ def _finish(sc: Any, source: Any, rec: Recorder, stage: Path, out_dir: Path, wal
         move_into_place(stage, out_dir)
     except OSError as exc:  # a full disk, a folder taken away: no half-written run
         discard_stage(stage)
-        raise KoopsumoError(f"the outputs could not be written to {str(out_dir)!r}: "
-                            f"{exc.strerror or exc}; nothing was written") from None
+        raise KoopsumoError(
+            f"the outputs could not be written to {str(out_dir)!r}: {exc.strerror or exc}; nothing was written"
+        ) from None
     except BaseException:
         discard_stage(stage)
         raise
@@ -157,8 +174,7 @@ class SimResult:
         return int(self.source.sim.collisions)
 
 
-def simulate(sc: Any, controller: Any = None, on_step: StepHook | None = None,
-             folder: Path | None = None) -> SimResult:
+def simulate(sc: Any, controller: Any = None, on_step: StepHook | None = None, folder: Path | None = None) -> SimResult:
     """Run ``sc`` through the step loop without writing outputs.
 
     Args:

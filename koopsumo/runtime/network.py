@@ -13,6 +13,7 @@ the command exactly; the safety filter in ``act`` keeps it safe) and gets
 its system: lane change, no leader, lane end, junction ahead, end of route) is released
 with ``setSpeed(-1)`` and its previous speed mode, i.e. SUMO drives it again.
 """
+
 from __future__ import annotations
 
 from typing import Any
@@ -37,8 +38,7 @@ class NetworkControl:
 
     def __init__(self, sc: Any, params: dict[str, Any] | None = None, controller: Any = None) -> None:
         self.sc, self.dt = sc, float(sc.dt)
-        self.reader = TrafficReader(sc.sumo, sc.seed, {"car": sc.vtypes.car.length,
-                                                       "truck": sc.vtypes.truck.length})
+        self.reader = TrafficReader(sc.sumo, sc.seed, {"car": sc.vtypes.car.length, "truck": sc.vtypes.truck.length})
         self.pool = ControllerPool(sc, params, controller)  # ConfigError now, before anything runs
         self.params = self.pool.params
         self.drives = self.pool.drives
@@ -49,8 +49,13 @@ class NetworkControl:
         self._systems: list[LocalSystem] = []
         self._prev: dict[str, tuple[str, ...]] = {}
         self.state: TrafficState | None = None
-        self.counts = {"systems_formed": 0, "systems_dissolved": 0, "system_membership_changes": 0,
-                       "cav_takeovers": 0, "cav_releases": 0}
+        self.counts = {
+            "systems_formed": 0,
+            "systems_dissolved": 0,
+            "system_membership_changes": 0,
+            "cav_takeovers": 0,
+            "cav_releases": 0,
+        }
         self.releases_by_reason: dict[str, int] = {}
         self.formed_now = self.dissolved_now = 0
 
@@ -63,8 +68,10 @@ class NetworkControl:
         if self._t is None:
             step = float(traci.simulation.getDeltaT())
             if abs(step - self.dt) > 1e-9:
-                raise SimulationError(f"SUMO runs step-length {step} s but the scenario's dt is {self.dt} s; "
-                                      f"allowed: start SUMO with --step-length {self.dt}")
+                raise SimulationError(
+                    f"SUMO runs step-length {step} s but the scenario's dt is {self.dt} s; "
+                    f"allowed: start SUMO with --step-length {self.dt}"
+                )
         self._t = t
         self.state = self.reader.read(traci)
         self._systems = self.reader.systems(self.state, self.dt)
@@ -80,7 +87,8 @@ class NetworkControl:
         self.counts["systems_formed"] += self.formed_now
         self.counts["systems_dissolved"] += self.dissolved_now
         self.counts["system_membership_changes"] += sum(
-            1 for k, ids in now.items() if k in self._prev and self._prev[k] != ids)
+            1 for k, ids in now.items() if k in self._prev and self._prev[k] != ids
+        )
         self.pool.retire(gone)
         self._prev = now
 
@@ -141,19 +149,28 @@ class NetworkControl:
         (counters summed over all controller instances), class fallbacks."""
         ctrl = self.pool.controller_summary()
         r = self.reader
-        return {**self.counts, "controllers_created": self.pool.controllers_created, **self.guard.summary(),
-                "cav_releases_by_reason": dict(self.releases_by_reason),
-                "lane_changes": r.lane_changes, "lane_changes_cav": r.lane_changes_cav,
-                "vehicles_seen": r.n_seen, "cavs_seen": r.n_cav,
-                "class_fallbacks": {k: dict(v) for k, v in r.fallbacks.items()},
-                "solver_failures": int(ctrl.pop("solver_failures", 0)), "controller_summary": ctrl}
+        return {
+            **self.counts,
+            "controllers_created": self.pool.controllers_created,
+            **self.guard.summary(),
+            "cav_releases_by_reason": dict(self.releases_by_reason),
+            "lane_changes": r.lane_changes,
+            "lane_changes_cav": r.lane_changes_cav,
+            "vehicles_seen": r.n_seen,
+            "cavs_seen": r.n_cav,
+            "class_fallbacks": {k: dict(v) for k, v in r.fallbacks.items()},
+            "solver_failures": int(ctrl.pop("solver_failures", 0)),
+            "controller_summary": ctrl,
+        }
 
     def warnings(self) -> list[str]:
         """Human-readable warnings (vehicles without a trained model class, ...)."""
         out = []
         for key, v in self.reader.fallbacks.items():
             vclass, vtype = key.split("/", 1)
-            out.append(f"vClass {vclass!r} (vType {vtype!r}, length {v['length']:.2f} m) has no trained "
-                       f"model class: {v['n']} vehicle(s) treated as the nearest type by length, "
-                       f"{v['as']!r}; set sumo.class_map to choose")
+            out.append(
+                f"vClass {vclass!r} (vType {vtype!r}, length {v['length']:.2f} m) has no trained "
+                f"model class: {v['n']} vehicle(s) treated as the nearest type by length, "
+                f"{v['as']!r}; set sumo.class_map to choose"
+            )
         return out

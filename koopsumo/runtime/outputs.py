@@ -19,6 +19,7 @@ place with one rename; an earlier run folder is exchanged with it atomically
 (``renameat2(RENAME_EXCHANGE)`` on Linux; elsewhere two renames) and then deleted.
 A killed run therefore never leaves a folder that looks complete.
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -103,27 +104,35 @@ def check_out_dir(out_dir: Path, overwrite: bool) -> None:
     shown = str(out_dir)
     cwd = Path(os.getcwd())
     if out == out.parent or out == cwd or out in cwd.parents:
-        raise ConfigError(f"output folder {shown!r} is the current folder or contains it; "
-                          "allowed: a new folder, e.g. results/<name>")
+        raise ConfigError(
+            f"output folder {shown!r} is the current folder or contains it; allowed: a new folder, e.g. results/<name>"
+        )
     if out.is_symlink():
         raise ConfigError(f"output folder {shown!r} is a symbolic link; allowed: a real folder")
     if out.exists():
         if not out.is_dir():
-            raise ConfigError(f"output folder {shown!r} is an existing file; allowed: a new folder, "
-                              "or an earlier koopsumo run folder with --overwrite")
+            raise ConfigError(
+                f"output folder {shown!r} is an existing file; allowed: a new folder, "
+                "or an earlier koopsumo run folder with --overwrite"
+            )
         if is_run_folder(out):
             if not overwrite:
-                raise ConfigError(f"output folder {shown!r} holds an earlier koopsumo run; allowed: "
-                                  "--overwrite to replace it, or another output folder")
+                raise ConfigError(
+                    f"output folder {shown!r} holds an earlier koopsumo run; allowed: "
+                    "--overwrite to replace it, or another output folder"
+                )
         elif any(out.iterdir()):
-            raise ConfigError(f"output folder {shown!r} is not empty and is not a koopsumo run folder; "
-                              "nothing was changed; allowed: a new or empty folder")
+            raise ConfigError(
+                f"output folder {shown!r} is not empty and is not a koopsumo run folder; "
+                "nothing was changed; allowed: a new or empty folder"
+            )
         return
     for up in out.parents:
         if up.exists():
             if not up.is_dir():
-                raise ConfigError(f"output folder {shown!r} is under {str(up)!r}, which is a file; "
-                                  "allowed: a folder in a folder")
+                raise ConfigError(
+                    f"output folder {shown!r} is under {str(up)!r}, which is a file; allowed: a folder in a folder"
+                )
             break
 
 
@@ -150,8 +159,9 @@ def create_stage(out_dir: Path) -> Path:
                 p.rmdir()
             except OSError:
                 pass
-        raise ConfigError(f"output folder {str(out_dir)!r} cannot be created: {exc.strerror or exc}; "
-                          "allowed: a writable place") from None
+        raise ConfigError(
+            f"output folder {str(out_dir)!r} cannot be created: {exc.strerror or exc}; allowed: a writable place"
+        ) from None
     return stage
 
 

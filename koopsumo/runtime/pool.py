@@ -11,6 +11,7 @@ generated platoon (one system) and a user's network (one system per CAV group):
   (a controller fault gives the safety filter's fallback, counted);
 - the :class:`~koopsumo.control.safety.SafetyFilter` turns commands into applied speeds.
 """
+
 from __future__ import annotations
 
 import inspect

@@ -6,6 +6,7 @@ network, or leave the generated road). A step is appended whole: :meth:`Recorder
 checks every column before it stores any, so the tables never disagree on the number
 of steps (``steps`` in metrics.json is the number of rows of timings.csv).
 """
+
 from __future__ import annotations
 
 from typing import Any

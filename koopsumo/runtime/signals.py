@@ -15,6 +15,7 @@ outputs) the handler only records: a row is either appended whole or not at all,
 outputs are finished (with ``partial: true``) rather than cut. The exit status of an
 interrupted CLI run is ``128 + signal number`` (130 for SIGINT, 143 for SIGTERM).
 """
+
 from __future__ import annotations
 
 import contextlib

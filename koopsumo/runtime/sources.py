@@ -16,6 +16,7 @@ and gives the loop (:func:`koopsumo.runtime.loop.run_loop`) the same few steps:
 - :class:`NetworkSource`: your own SUMO scenario (``sumo:`` section): local systems per
   lane (:mod:`koopsumo.sim.systems`), found anew every step.
 """
+
 from __future__ import annotations
 
 import logging
@@ -36,8 +37,22 @@ from koopsumo.sim.session import SumoSession
 from koopsumo.sim.systems import TrafficState
 
 log = logging.getLogger("koopsumo")
-PLATOON_COLUMNS = ["t", "id", "role", "type", "pos", "speed", "accel", "gap", "leader", "leader_speed",
-                   "command", "applied", "fuel_mg_s", "co2_mg_s"]
+PLATOON_COLUMNS = [
+    "t",
+    "id",
+    "role",
+    "type",
+    "pos",
+    "speed",
+    "accel",
+    "gap",
+    "leader",
+    "leader_speed",
+    "command",
+    "applied",
+    "fuel_mg_s",
+    "co2_mg_s",
+]
 NETWORK_COLUMNS = ["t", "id", "role", "type", "speed", "accel", "gap", "leader_speed", "fuel_mg_s", "co2_mg_s"]
 
 
@@ -109,21 +124,36 @@ class PlatoonSource(_Source):
             raise EndedEarly(f"no vehicle left in the simulation at t={self.sim.time:.2f} s")
         return False
 
-    def record(self, rec: Recorder, systems: list[System], applied: dict[str, float],
-               extras: tuple[np.ndarray, np.ndarray], act_ms: float, sumo_ms: float) -> None:
+    def record(
+        self,
+        rec: Recorder,
+        systems: list[System],
+        applied: dict[str, float],
+        extras: tuple[np.ndarray, np.ndarray],
+        act_ms: float,
+        sumo_ms: float,
+    ) -> None:
         obs = systems[0].obs
         n, ids = len(obs.ids), list(obs.ids)
         raw = self.pool.last_raw
         lead_speed = np.full(n, np.nan)
         lead_speed[1:] = obs.speed[:-1]
-        cols = {"t": np.full(n, round(obs.t, 6)), "id": np.array(ids, dtype=object),
-                "role": np.array([self.role[v] for v in ids], dtype=object),
-                "type": np.array([self.vtype[v] for v in ids], dtype=object),
-                "pos": obs.pos, "speed": obs.speed, "accel": obs.accel, "gap": obs.gap,
-                "leader": np.array([""] + ids[:-1], dtype=object), "leader_speed": lead_speed,
-                "command": np.array([raw.get(v, np.nan) for v in ids], dtype=float),
-                "applied": np.array([applied.get(v, np.nan) for v in ids], dtype=float),
-                "fuel_mg_s": extras[0], "co2_mg_s": extras[1]}
+        cols = {
+            "t": np.full(n, round(obs.t, 6)),
+            "id": np.array(ids, dtype=object),
+            "role": np.array([self.role[v] for v in ids], dtype=object),
+            "type": np.array([self.vtype[v] for v in ids], dtype=object),
+            "pos": obs.pos,
+            "speed": obs.speed,
+            "accel": obs.accel,
+            "gap": obs.gap,
+            "leader": np.array([""] + ids[:-1], dtype=object),
+            "leader_speed": lead_speed,
+            "command": np.array([raw.get(v, np.nan) for v in ids], dtype=float),
+            "applied": np.array([applied.get(v, np.nan) for v in ids], dtype=float),
+            "fuel_mg_s": extras[0],
+            "co2_mg_s": extras[1],
+        }
         st = dict(self.pool.last_system_stats[0]) if self.pool.last_system_stats else {}
         st.setdefault("total_ms", act_ms)
         safety = st.pop("safety_interventions", 0)
@@ -144,8 +174,13 @@ class PlatoonSource(_Source):
 
     def metrics(self, traj: pd.DataFrame, timings: pd.DataFrame) -> dict[str, Any]:
         m = trajectory_metrics(traj, float(getattr(self.sc.head, "t_start", 0.0)))
-        m.update({"n_vehicles": len(self.sim.all_ids) - 1, "n_cav": int(self.sim.is_cav_all.sum()),
-                  "duration_s": float(traj["t"].max()) if len(traj) else 0.0})
+        m.update(
+            {
+                "n_vehicles": len(self.sim.all_ids) - 1,
+                "n_cav": int(self.sim.is_cav_all.sum()),
+                "duration_s": float(traj["t"].max()) if len(traj) else 0.0,
+            }
+        )
         return m
 
     def summary(self, rec: Recorder) -> dict[str, Any]:
@@ -210,8 +245,15 @@ class NetworkSource(_Source):
     def finished(self) -> bool:
         return self.sim.finished()
 
-    def record(self, rec: Recorder, systems: list[Any], applied: dict[str, float],
-               extras: dict[str, np.ndarray], act_ms: float, sumo_ms: float) -> None:
+    def record(
+        self,
+        rec: Recorder,
+        systems: list[Any],
+        applied: dict[str, float],
+        extras: dict[str, np.ndarray],
+        act_ms: float,
+        sumo_ms: float,
+    ) -> None:
         kc, st = self.control, self._state()
         n = len(st.ids)
         sys_key = np.full(n, "", dtype=object)
@@ -228,36 +270,58 @@ class NetworkSource(_Source):
         lead, info = st.leader, kc.reader.info
         ids = np.array(st.ids + [""], dtype=object)
         cols = {
-            "t": np.full(n, round(st.t, 6)), "id": np.array(st.ids, dtype=object),
+            "t": np.full(n, round(st.t, 6)),
+            "id": np.array(st.ids, dtype=object),
             "role": np.where(st.is_cav, "cav", "hdv"),
-            "type": [info[v].model_class for v in st.ids], "vtype": [info[v].sumo_type for v in st.ids],
-            "vclass": [info[v].vclass for v in st.ids], "lane": st.lane, "pos": st.lane_pos,
-            "x": extras["x"], "y": extras["y"], "speed": st.speed, "accel": st.accel, "gap": st.gap,
+            "type": [info[v].model_class for v in st.ids],
+            "vtype": [info[v].sumo_type for v in st.ids],
+            "vclass": [info[v].vclass for v in st.ids],
+            "lane": st.lane,
+            "pos": st.lane_pos,
+            "x": extras["x"],
+            "y": extras["y"],
+            "speed": st.speed,
+            "accel": st.accel,
+            "gap": st.gap,
             "leader": ids[np.where(lead >= 0, lead, n)],
             "leader_speed": np.where(lead >= 0, st.speed[np.maximum(lead, 0)], np.nan),
-            "system": sys_key, "system_role": sys_role,
+            "system": sys_key,
+            "system_role": sys_role,
             "controlled": np.array([v in applied for v in st.ids], dtype=np.int8),
             "command": np.array([kc.last_raw.get(v, np.nan) for v in st.ids], dtype=float),
             "applied": np.array([applied.get(v, np.nan) for v in st.ids], dtype=float),
-            "fuel_mg_s": extras["fuel_mg_s"], "co2_mg_s": extras["co2_mg_s"],
+            "fuel_mg_s": extras["fuel_mg_s"],
+            "co2_mg_s": extras["co2_mg_s"],
         }
         stats = kc.last_stats
-        timing = {"t": st.t, **{k: float(stats.get(k, 0.0)) for k in TIMING_KEYS}, "act_ms": act_ms,
-                  "sumo_ms": sumo_ms, **{k: int(stats.get(k, 0)) for k in
-                                          ("solver_failed", "slack_active", "fallback", "safety_interventions")},
-                  "n_systems": len(systems), "n_vehicles": n}
+        timing = {
+            "t": st.t,
+            **{k: float(stats.get(k, 0.0)) for k in TIMING_KEYS},
+            "act_ms": act_ms,
+            "sumo_ms": sumo_ms,
+            **{k: int(stats.get(k, 0)) for k in ("solver_failed", "slack_active", "fallback", "safety_interventions")},
+            "n_systems": len(systems),
+            "n_vehicles": n,
+        }
         rec.add(cols, timing, systems=self._systems_row(systems))
 
     def _systems_row(self, systems: list[Any]) -> dict[str, Any]:
         kc, st = self.control, self._state()
         sizes = [len(s.members) - 1 for s in systems]
         return {
-            "t": st.t, "n_vehicles": len(st.ids), "n_cav": int(st.is_cav.sum()),
-            "n_cav_eligible": int(st.eligible.sum()), "n_systems": len(systems),
-            "n_in_systems": int(sum(sizes)), "n_cav_in_systems": int(sum(int(s.obs.is_cav.sum()) for s in systems)),
+            "t": st.t,
+            "n_vehicles": len(st.ids),
+            "n_cav": int(st.is_cav.sum()),
+            "n_cav_eligible": int(st.eligible.sum()),
+            "n_systems": len(systems),
+            "n_in_systems": int(sum(sizes)),
+            "n_cav_in_systems": int(sum(int(s.obs.is_cav.sum()) for s in systems)),
             "n_multi_cav_systems": int(sum(int(s.obs.is_cav.sum()) > 1 for s in systems)),
-            "mean_system_size": float(np.mean(sizes)) if sizes else 0.0, "n_controlled": len(kc.controlled),
-            "formed": kc.formed_now, "dissolved": kc.dissolved_now}
+            "mean_system_size": float(np.mean(sizes)) if sizes else 0.0,
+            "n_controlled": len(kc.controlled),
+            "formed": kc.formed_now,
+            "dissolved": kc.dissolved_now,
+        }
 
     # ---- run summary -----------------------------------------------------------------
     def fuel_rows(self, traj: pd.DataFrame) -> pd.Series:
@@ -268,27 +332,36 @@ class NetworkSource(_Source):
         m = trajectory_metrics(traj, t_from)
         after = traj[traj["t"] >= t_from - 1e-9]
         per = after.groupby("id")["speed"].std(ddof=0)
-        m.update({
-            "v_std_mean_per_vehicle": float(per.mean()) if len(per) else None,
-            "accel_std": float(after["accel"].std(ddof=0)) if len(after) else None,
-            "emergency_stops_sumo": int(self.sim.emergency_stops),
-            "source": "sumo", "sumocfg": "run.sumocfg", "begin_s": self.begin, "metrics_from_s": t_from,
-            "n_vehicles": int(traj["id"].nunique()) if len(traj) else 0,
-            "n_cav": int(traj.loc[traj["role"] == "cav", "id"].nunique()) if len(traj) else 0,
-            "departed": int(self.sim.departed), "arrived": int(self.sim.arrived),
-            "duration_s": float(traj["t"].max() - self.begin) if len(traj) else 0.0,
-        })
+        m.update(
+            {
+                "v_std_mean_per_vehicle": float(per.mean()) if len(per) else None,
+                "accel_std": float(after["accel"].std(ddof=0)) if len(after) else None,
+                "emergency_stops_sumo": int(self.sim.emergency_stops),
+                "source": "sumo",
+                "sumocfg": "run.sumocfg",
+                "begin_s": self.begin,
+                "metrics_from_s": t_from,
+                "n_vehicles": int(traj["id"].nunique()) if len(traj) else 0,
+                "n_cav": int(traj.loc[traj["role"] == "cav", "id"].nunique()) if len(traj) else 0,
+                "departed": int(self.sim.departed),
+                "arrived": int(self.sim.arrived),
+                "duration_s": float(traj["t"].max() - self.begin) if len(traj) else 0.0,
+            }
+        )
         return m
 
     def summary(self, rec: Recorder) -> dict[str, Any]:
         summ = self.control.summary()
         sysdf = rec.table("systems")
         busy = sysdf["n_systems"] > 0 if len(sysdf) else pd.Series(dtype=bool)
-        return {"solver_failures": summ.pop("solver_failures"),
-                "n_systems_max": int(sysdf["n_systems"].max()) if len(sysdf) else 0,
-                "n_systems_mean": float(sysdf["n_systems"].mean()) if len(sysdf) else 0.0,
-                "mean_system_size": float(sysdf.loc[busy, "mean_system_size"].mean()) if busy.any() else 0.0,
-                **summ, "warnings": self.files.warnings + self.control.warnings()}
+        return {
+            "solver_failures": summ.pop("solver_failures"),
+            "n_systems_max": int(sysdf["n_systems"].max()) if len(sysdf) else 0,
+            "n_systems_mean": float(sysdf["n_systems"].mean()) if len(sysdf) else 0.0,
+            "mean_system_size": float(sysdf.loc[busy, "mean_system_size"].mean()) if busy.any() else 0.0,
+            **summ,
+            "warnings": self.files.warnings + self.control.warnings(),
+        }
 
     def resolved_duration(self) -> float | None:
         return self.files.duration

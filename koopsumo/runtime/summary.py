@@ -5,6 +5,7 @@ plots); the rest is here: safety, fuel / CO2, controller timings, events, the ru
 status (``partial``, ``error``, ``interrupted_by``), ``steps`` (the number of rows of
 timings.csv), wall time. File writing goes through :mod:`koopsumo.runtime.outputs`.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -21,27 +22,42 @@ from koopsumo.runtime.outputs import FUEL_DENSITY_G_PER_L, atomic_write_text, wr
 from koopsumo.runtime.recorder import Recorder
 
 
-def run_metrics(sc: Any, source: Any, rec: Recorder, traj: pd.DataFrame, timings: pd.DataFrame,
-                wall: float, error: str | None, signal_name: str | None) -> dict[str, Any]:
+def run_metrics(
+    sc: Any,
+    source: Any,
+    rec: Recorder,
+    traj: pd.DataFrame,
+    timings: pd.DataFrame,
+    wall: float,
+    error: str | None,
+    signal_name: str | None,
+) -> dict[str, Any]:
     """metrics.json's content (docs/DESIGN.md names; more keys freely)."""
     sim, safety = source.sim, source.pool.safety
     m = source.metrics(traj, timings)
     counted = traj[source.fuel_rows(traj)] if len(traj) else traj
     steps = len(timings)
-    m.update({
-        "collisions": int(sim.collisions), "teleports": int(sim.teleports),
-        "safety_interventions": int(safety.interventions),
-        "safety_nonfinite_commands": int(safety.nonfinite),
-        "fuel_l": float(np.nansum(counted["fuel_mg_s"]) * sc.dt / 1e3 / FUEL_DENSITY_G_PER_L) if len(traj) else 0.0,
-        "co2_g": float(np.nansum(counted["co2_mg_s"]) * sc.dt / 1e3) if len(traj) else 0.0,
-        "controller_ms": timing_summary(timings),
-        "events": sim.events[:1000], "n_events": len(sim.events),
-        "partial": error is not None, "error": error, "interrupted_by": signal_name,
-        "controller": sc.controller.type,
-        "steps": steps, "wall_s": wall,
-        "real_time_factor": (steps * sc.dt) / wall if wall > 0 else None,
-        "sumo_ms_median": float(np.median(timings["sumo_ms"])) if steps else None,
-    })
+    m.update(
+        {
+            "collisions": int(sim.collisions),
+            "teleports": int(sim.teleports),
+            "safety_interventions": int(safety.interventions),
+            "safety_nonfinite_commands": int(safety.nonfinite),
+            "fuel_l": float(np.nansum(counted["fuel_mg_s"]) * sc.dt / 1e3 / FUEL_DENSITY_G_PER_L) if len(traj) else 0.0,
+            "co2_g": float(np.nansum(counted["co2_mg_s"]) * sc.dt / 1e3) if len(traj) else 0.0,
+            "controller_ms": timing_summary(timings),
+            "events": sim.events[:1000],
+            "n_events": len(sim.events),
+            "partial": error is not None,
+            "error": error,
+            "interrupted_by": signal_name,
+            "controller": sc.controller.type,
+            "steps": steps,
+            "wall_s": wall,
+            "real_time_factor": (steps * sc.dt) / wall if wall > 0 else None,
+            "sumo_ms_median": float(np.median(timings["sumo_ms"])) if steps else None,
+        }
+    )
     if steps and "slack_active" in timings:
         m["slack_active_steps"] = int((timings["slack_active"].astype(float) > 0).sum())
     m.update(safety.summary())  # interventions by kind
@@ -49,8 +65,9 @@ def run_metrics(sc: Any, source: Any, rec: Recorder, traj: pd.DataFrame, timings
     return m
 
 
-def write_run(stage: Path, sc: Any, source: Any, rec: Recorder, traj: pd.DataFrame, timings: pd.DataFrame,
-              m: dict[str, Any]) -> None:
+def write_run(
+    stage: Path, sc: Any, source: Any, rec: Recorder, traj: pd.DataFrame, timings: pd.DataFrame, m: dict[str, Any]
+) -> None:
     """Every output file of the run into ``stage``; metrics.json (with the extra
     writers' keys) last."""
     write_table(traj, stage / "trajectories.csv")

@@ -6,6 +6,7 @@ a SUMO session; the controller launches it in a child process with
 ``python -m koopsumo.sim.excitation SPEC.json OUT.npz`` (:func:`main`) and caches
 the result.
 """
+
 from __future__ import annotations
 
 import json
@@ -42,11 +43,19 @@ class _Sequence(Profile):
 def collect(spec: dict[str, Any], folder: Path) -> dict[str, np.ndarray]:
     """Run the collection in this process (it starts its own libsumo simulation)."""
     T, dt, v_star = spec["T"], spec["dt"], spec["v_star"]
-    sc = scenario_from_dict({
-        "name": "deep_lcc_data", "seed": spec["seed"], "dt": dt, "duration": (T + 2) * dt,
-        "initial_speed": v_star, "vtypes": spec["vtypes"], "vehicles": {"order": spec["order"]},
-        "head": {"type": "constant", "v0": v_star},
-        "outputs": {"fcd": False, "parquet": False, "plots": False}})
+    sc = scenario_from_dict(
+        {
+            "name": "deep_lcc_data",
+            "seed": spec["seed"],
+            "dt": dt,
+            "duration": (T + 2) * dt,
+            "initial_speed": v_star,
+            "vtypes": spec["vtypes"],
+            "vehicles": {"order": spec["order"]},
+            "head": {"type": "constant", "v0": v_star},
+            "outputs": {"fcd": False, "parquet": False, "plots": False},
+        }
+    )
     rng = np.random.default_rng(spec["seed"])
     platoon = sc.platoon()
     is_cav = np.array([False] + [rv.role == "cav" for rv in platoon])

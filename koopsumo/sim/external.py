@@ -18,6 +18,7 @@ so ``sumo-gui -c run.sumocfg`` replays the same traffic without koopsumo (the CA
 then drive by their SUMO model, as with controller ``none``). The run itself adds the
 FCD output on the command line only.
 """
+
 from __future__ import annotations
 
 import shutil
@@ -63,8 +64,11 @@ def read_sumocfg(path: Path) -> dict[str, str]:
 def _split(value: str | None, base: Path) -> list[Path]:
     if not value:
         return []
-    return [(base / p.strip()) if not Path(p.strip()).is_absolute() else Path(p.strip())
-            for p in value.split(",") if p.strip()]
+    return [
+        (base / p.strip()) if not Path(p.strip()).is_absolute() else Path(p.strip())
+        for p in value.split(",")
+        if p.strip()
+    ]
 
 
 def _time(value: str | None, key: str, default: float | None) -> float | None:
@@ -112,8 +116,9 @@ def input_files(sc: Scenario) -> tuple[dict[str, str], Path | None, dict[str, li
     files = {
         "net": [sc.resolve_path(spec.net).resolve()] if spec.net else _split(opts.get("net-file"), base),
         "routes": [sc.resolve_path(p).resolve() for p in spec.routes] or _split(opts.get("route-files"), base),
-        "additional": ([sc.resolve_path(p).resolve() for p in spec.additional]
-                       or _split(opts.get("additional-files"), base)),
+        "additional": (
+            [sc.resolve_path(p).resolve() for p in spec.additional] or _split(opts.get("additional-files"), base)
+        ),
     }
     if not files["net"]:
         raise ConfigError(f"sumo.config: {spec.config!r} names no net-file; allowed: a config with <net-file>")
@@ -140,9 +145,11 @@ def run_window(sc: Scenario, opts: dict[str, str] | None = None) -> tuple[float,
     else:
         duration = float(end - begin)
     if sumo_spec(sc).warmup >= duration:
-        raise ConfigError(f"sumo.warmup: {sumo_spec(sc).warmup:g} s is not shorter than the run's duration "
-                          f"{duration:g} s, so no step would count for the metrics; allowed: warmup < duration "
-                          f"(set duration, or the config's end)")
+        raise ConfigError(
+            f"sumo.warmup: {sumo_spec(sc).warmup:g} s is not shorter than the run's duration "
+            f"{duration:g} s, so no step would count for the metrics; allowed: warmup < duration "
+            f"(set duration, or the config's end)"
+        )
     return begin, duration
 
 
@@ -166,10 +173,27 @@ def prepare_run_files(sc: Scenario, folder: Path) -> RunFiles:
         argv += ["--route-files", ",".join(str(p) for p in files["routes"])]
     if files["additional"]:
         argv += ["--additional-files", ",".join(str(p) for p in files["additional"])]
-    argv += ["--step-length", f"{sc.dt}", "--seed", str(sc.seed), "--begin", f"{begin}",
-             "--end", f"{begin + duration + sc.dt:.3f}", "--collision.action", sc.outputs.collision_action,
-             "--collision.mingap-factor", "0", "--default.action-step-length", f"{sc.dt}",
-             *sumo_spec(sc).options, "--save-configuration", str(out_cfg), "--save-configuration.relative", "true"]
+    argv += [
+        "--step-length",
+        f"{sc.dt}",
+        "--seed",
+        str(sc.seed),
+        "--begin",
+        f"{begin}",
+        "--end",
+        f"{begin + duration + sc.dt:.3f}",
+        "--collision.action",
+        sc.outputs.collision_action,
+        "--collision.mingap-factor",
+        "0",
+        "--default.action-step-length",
+        f"{sc.dt}",
+        *sumo_spec(sc).options,
+        "--save-configuration",
+        str(out_cfg),
+        "--save-configuration.relative",
+        "true",
+    ]
     res = subprocess.run(argv, capture_output=True, text=True, cwd=str(folder))
     if res.returncode != 0 or not out_cfg.is_file():
         raise SimulationError(f"SUMO rejected the configuration: {sumo_error(res.stderr, res.stdout, res.returncode)}")
@@ -227,15 +251,27 @@ class ExternalSession(LibsumoLifecycle):
 
         self.traci = libsumo
         binary = sumolib.checkBinary("sumo-gui" if self.gui else "sumo")
-        cmd = [binary, "-c", str(self.files.sumocfg), "--no-step-log", "true", "--duration-log.disable", "true",
-               "--no-warnings", "true"]
+        cmd = [
+            binary,
+            "-c",
+            str(self.files.sumocfg),
+            "--no-step-log",
+            "true",
+            "--duration-log.disable",
+            "true",
+            "--no-warnings",
+            "true",
+        ]
         if self.fcd_path is not None:
             cmd += ["--fcd-output", str(self.fcd_path), "--fcd-output.acceleration", "true", "--precision", "6"]
         if self.gui:
             cmd += ["--start", "true", "--quit-on-end", "true"]
         cmd += netmetrics.sumo_output_options(
-            self.files.sumocfg.parent, self.files.begin + sumo_spec(self.sc).warmup, self.files.begin + self.files.duration,
-            additional=config_additional(self.files.sumocfg))
+            self.files.sumocfg.parent,
+            self.files.begin + sumo_spec(self.sc).warmup,
+            self.files.begin + self.files.duration,
+            additional=config_additional(self.files.sumocfg),
+        )
         # the user's files are loaded once in a subprocess first: libsumo crashes the whole
         # process on some broken inputs
         start_libsumo(cmd, self.files.sumocfg, [])
@@ -259,6 +295,9 @@ class ExternalSession(LibsumoLifecycle):
         """Per-vehicle x, y [m], fuel [mg/s], CO2 [mg/s] at the current step."""
         v = self.traci.vehicle
         xy = np.array([v.getPosition(i) for i in ids]).reshape(-1, 2)
-        return {"x": xy[:, 0], "y": xy[:, 1],
-                "fuel_mg_s": np.array([v.getFuelConsumption(i) for i in ids]),
-                "co2_mg_s": np.array([v.getCO2Emission(i) for i in ids])}
+        return {
+            "x": xy[:, 0],
+            "y": xy[:, 1],
+            "fuel_mg_s": np.array([v.getFuelConsumption(i) for i in ids]),
+            "co2_mg_s": np.array([v.getCO2Emission(i) for i in ids]),
+        }

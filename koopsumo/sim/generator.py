@@ -23,6 +23,7 @@ seeded noise. Output: an events parquet
 (:mod:`koopsumo.data.events`) plus ``<out>.json`` with the config and a summary.
 Seeded: the same YAML gives the same file.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -72,18 +73,36 @@ def _head(rng: np.random.Generator, kind: str, cfg: GeneratorConfig, seed: int) 
     if kind == "sinusoid":
         v0 = max(v0, 4.0)
         period = float(np.exp(rng.uniform(np.log(12.0), np.log(125.0))))
-        return {"type": "sinusoid", "v0": v0, "amplitude": float(rng.uniform(0.5, max(0.6, min(6.0, v0 - 0.5)))),
-                "omega": 2 * math.pi / period, "t_start": float(rng.uniform(2.0, 10.0))}
+        return {
+            "type": "sinusoid",
+            "v0": v0,
+            "amplitude": float(rng.uniform(0.5, max(0.6, min(6.0, v0 - 0.5)))),
+            "omega": 2 * math.pi / period,
+            "t_start": float(rng.uniform(2.0, 10.0)),
+        }
     if kind == "brake":
         v0 = max(v0, 4.0)
         # no draw when no full stops are asked for: older configs keep their random stream
         full = cfg.full_stop_share > 0 and rng.random() < cfg.full_stop_share
-        return {"type": "brake", "v0": v0, "depth": v0 if full else float(rng.uniform(3.0, v0 - 1.0)),
-                "t_start": float(rng.uniform(5.0, 25.0)), "decel": float(rng.uniform(1.0, 4.0)),
-                "duration": float(rng.uniform(0.0, 10.0)), "accel": float(rng.uniform(0.5, 2.0))}
+        return {
+            "type": "brake",
+            "v0": v0,
+            "depth": v0 if full else float(rng.uniform(3.0, v0 - 1.0)),
+            "t_start": float(rng.uniform(5.0, 25.0)),
+            "decel": float(rng.uniform(1.0, 4.0)),
+            "duration": float(rng.uniform(0.0, 10.0)),
+            "accel": float(rng.uniform(0.5, 2.0)),
+        }
     if kind == "random":
-        return {"type": "random", "v0": v0, "amax": float(rng.uniform(0.3, 1.5)),
-                "hold": float(rng.uniform(1.0, 6.0)), "vmin": min(3.0, lo), "vmax": max(33.0, hi), "seed": seed}
+        return {
+            "type": "random",
+            "v0": v0,
+            "amax": float(rng.uniform(0.3, 1.5)),
+            "hold": float(rng.uniform(1.0, 6.0)),
+            "vmin": min(3.0, lo),
+            "vmax": max(33.0, hi),
+            "seed": seed,
+        }
     if kind == "stopgo":
         return {"type": "trace", "file": "stopgo_head.csv", "seed": seed}
     raise ConfigError(f"head_mix: unknown head type {kind!r}; allowed: sinusoid, brake, random, stopgo")
@@ -120,10 +139,17 @@ def scenario_parts(cfg: GeneratorConfig, k: int) -> tuple[dict[str, Any], dict[s
         model = models[0] if len(models) == 1 else models[int(rng.choice(len(models), p=q / q.sum()))]
         extras["cf"][f"{typ}_{i + 1}"] = (model, model_attributes(rng, model, idm))
         order.append({"type": typ, "role": "hdv", "idm": idm})
-    data = {"name": f"gen{k:04d}", "seed": int(cfg.seed * 100003 + k), "dt": cfg.dt,
-            "duration": cfg.duration, "initial_speed": v_init, "vehicles": {"order": order},
-            "head": head, "controller": {"type": "none"},
-            "outputs": {"fcd": False, "parquet": False, "plots": False}}
+    data = {
+        "name": f"gen{k:04d}",
+        "seed": int(cfg.seed * 100003 + k),
+        "dt": cfg.dt,
+        "duration": cfg.duration,
+        "initial_speed": v_init,
+        "vehicles": {"order": order},
+        "head": head,
+        "controller": {"type": "none"},
+        "outputs": {"fcd": False, "parquet": False, "plots": False},
+    }
     return data, extras
 
 
@@ -177,15 +203,25 @@ def run_scenario(data: dict[str, Any], folder: Path, extras: dict[str, Any] | No
             sim.step()
         vtypes = sim.vtype_all
     if not rows["t"]:
-        return pd.DataFrame(columns=["event_id", "t", "v", "a", "h", "v_leader", "length", "leader_length",
-                                     "vtype", "leader_vtype"])
+        return pd.DataFrame(
+            columns=["event_id", "t", "v", "a", "h", "v_leader", "length", "leader_length", "vtype", "leader_vtype"]
+        )
     cat = {k: np.concatenate(v) for k, v in rows.items()}
     follower, leader = cat["slot"] // 1000, cat["slot"] % 1000
-    df = pd.DataFrame({
-        "event_id": [f"sumo:{sc.name}:{f}-{l}" for f, l in zip(follower, leader, strict=False)],
-        "t": cat["t"], "v": cat["v"], "a": cat["a"], "h": cat["h"], "v_leader": cat["vl"],
-        "length": slot_len[follower], "leader_length": slot_len[leader],
-        "vtype": [vtypes[f] for f in follower], "leader_vtype": [vtypes[l] for l in leader]})
+    df = pd.DataFrame(
+        {
+            "event_id": [f"sumo:{sc.name}:{f}-{l}" for f, l in zip(follower, leader, strict=False)],
+            "t": cat["t"],
+            "v": cat["v"],
+            "a": cat["a"],
+            "h": cat["h"],
+            "v_leader": cat["vl"],
+            "length": slot_len[follower],
+            "leader_length": slot_len[leader],
+            "vtype": [vtypes[f] for f in follower],
+            "leader_vtype": [vtypes[l] for l in leader],
+        }
+    )
     df = df.sort_values(["event_id", "t"], kind="stable")
     df["t"] = df["t"] - df.groupby("event_id")["t"].transform("min")
     return df.reset_index(drop=True)
@@ -206,8 +242,11 @@ def generate(cfg: GeneratorConfig, base: Path = Path(".")) -> Path:
             frames.append(run_scenario(data, folder, extras))
     ev = pd.concat(frames, ignore_index=True)
     write_events(ev, out)
-    meta = {"config": cfg.model_dump(), "summary": summarize_events(ev, cfg.dt),
-            "command": "python -m koopsumo.sim.generator " + " ".join(sys.argv[1:])}
+    meta = {
+        "config": cfg.model_dump(),
+        "summary": summarize_events(ev, cfg.dt),
+        "command": "python -m koopsumo.sim.generator " + " ".join(sys.argv[1:]),
+    }
     out.with_suffix(".json").write_text(json.dumps(meta, indent=2))
     return out
 

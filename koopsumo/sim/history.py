@@ -4,6 +4,7 @@ Both SUMO sessions (the generated road, :mod:`koopsumo.sim.session`, and the use
 network, :mod:`koopsumo.sim.systems`) keep their per-vehicle histories here; what they
 put in a row (e.g. the gap of a vehicle without a leader) is theirs to decide.
 """
+
 from __future__ import annotations
 
 import numpy as np

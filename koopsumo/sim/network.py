@@ -9,6 +9,7 @@ and no speed deviation, so that SUMO's IDM is the textbook IDM with s = the
 bumper-to-bumper gap. The platoon is inserted at the IDM equilibrium gap for the
 initial speed, head first, with ``insertionChecks="none"``.
 """
+
 from __future__ import annotations
 
 import gzip
@@ -37,9 +38,11 @@ class SumoFiles:
 
 
 def _vtype_xml(tid: str, p: IDMParams, color: str) -> str:
-    return (f'    <vType id={quoteattr(tid)} carFollowModel="IDM" accel="{p.a}" decel="{p.b}" '
-            f'emergencyDecel="9" minGap="{p.s0}" tau="{p.T}" maxSpeed="{p.v0}" delta="{p.delta}" '
-            f'length="{p.length}" speedFactor="1" speedDev="0" sigma="0" color="{color}"/>\n')
+    return (
+        f'    <vType id={quoteattr(tid)} carFollowModel="IDM" accel="{p.a}" decel="{p.b}" '
+        f'emergencyDecel="9" minGap="{p.s0}" tau="{p.T}" maxSpeed="{p.v0}" delta="{p.delta}" '
+        f'length="{p.length}" speedFactor="1" speedDev="0" sigma="0" color="{color}"/>\n'
+    )
 
 
 def write_network(folder: Path, length_m: float, speed_limit: float) -> Path:
@@ -48,15 +51,26 @@ def write_network(folder: Path, length_m: float, speed_limit: float) -> Path:
     nod = folder / "road.nod.xml"
     edg = folder / "road.edg.xml"
     net = folder / "net.net.xml"
-    nod.write_text('<nodes>\n  <node id="A" x="0" y="0"/>\n'
-                   f'  <node id="B" x="{length_m:.2f}" y="0"/>\n</nodes>\n')
-    edg.write_text(f'<edges>\n  <edge id="{EDGE_ID}" from="A" to="B" numLanes="1" '
-                   f'speed="{speed_limit}"/>\n</edges>\n')
-    cmd = [sumolib.checkBinary("netconvert"), "--node-files", str(nod), "--edge-files", str(edg),
-           "--output-file", str(net), "--no-turnarounds", "true", "--no-warnings", "true"]
+    nod.write_text(f'<nodes>\n  <node id="A" x="0" y="0"/>\n  <node id="B" x="{length_m:.2f}" y="0"/>\n</nodes>\n')
+    edg.write_text(f'<edges>\n  <edge id="{EDGE_ID}" from="A" to="B" numLanes="1" speed="{speed_limit}"/>\n</edges>\n')
+    cmd = [
+        sumolib.checkBinary("netconvert"),
+        "--node-files",
+        str(nod),
+        "--edge-files",
+        str(edg),
+        "--output-file",
+        str(net),
+        "--no-turnarounds",
+        "true",
+        "--no-warnings",
+        "true",
+    ]
     res = subprocess.run(cmd, capture_output=True, text=True)
     if res.returncode != 0 or not net.is_file():
-        raise SimulationError(f"netconvert failed: {res.stderr.strip().splitlines()[-1] if res.stderr else res.returncode}")
+        raise SimulationError(
+            f"netconvert failed: {res.stderr.strip().splitlines()[-1] if res.stderr else res.returncode}"
+        )
     nod.unlink()
     edg.unlink()
     return net
@@ -79,19 +93,23 @@ def write_routes(sc: Scenario, folder: Path) -> Path:
     platoon = sc.platoon()
     head_pos, pos = initial_positions(sc)
     colors = {"cav": "0,120,255", "car": "200,200,200", "truck": "255,150,0", "head": "255,255,0"}
-    lines = ["<routes>\n",
-             _vtype_xml("head", sc.vtypes.car.model_copy(update={"v0": max(sc.vtypes.car.v0, 80.0)}), colors["head"]),
-             _vtype_xml("car", sc.vtypes.car, colors["car"]),
-             _vtype_xml("truck", sc.vtypes.truck, colors["truck"]),
-             _vtype_xml("cav", sc.vtypes.car, colors["cav"]),
-             _vtype_xml("cav_truck", sc.vtypes.truck, colors["cav"])]
+    lines = [
+        "<routes>\n",
+        _vtype_xml("head", sc.vtypes.car.model_copy(update={"v0": max(sc.vtypes.car.v0, 80.0)}), colors["head"]),
+        _vtype_xml("car", sc.vtypes.car, colors["car"]),
+        _vtype_xml("truck", sc.vtypes.truck, colors["truck"]),
+        _vtype_xml("cav", sc.vtypes.car, colors["cav"]),
+        _vtype_xml("cav_truck", sc.vtypes.truck, colors["cav"]),
+    ]
     for rv in platoon:
         if rv.custom:
             lines.append(_vtype_xml(f"vt_{rv.vid}", rv.idm, colors["cav" if rv.role == "cav" else rv.type]))
     lines.append(f'    <route id="r0" edges="{EDGE_ID}"/>\n')
     v0 = sc.initial_speed
-    lines.append(f'    <vehicle id="{HEAD_ID}" type="head" route="r0" depart="0" departLane="0" '
-                 f'departPos="{head_pos:.4f}" departSpeed="{v0}" insertionChecks="none"/>\n')
+    lines.append(
+        f'    <vehicle id="{HEAD_ID}" type="head" route="r0" depart="0" departLane="0" '
+        f'departPos="{head_pos:.4f}" departSpeed="{v0}" insertionChecks="none"/>\n'
+    )
     for rv, p in zip(platoon, pos, strict=False):
         if rv.custom:
             tid = f"vt_{rv.vid}"
@@ -99,8 +117,10 @@ def write_routes(sc: Scenario, folder: Path) -> Path:
             tid = "cav" if rv.type == "car" else "cav_truck"
         else:
             tid = rv.type
-        lines.append(f'    <vehicle id="{rv.vid}" type="{tid}" route="r0" depart="0" departLane="0" '
-                     f'departPos="{p:.4f}" departSpeed="{v0}" insertionChecks="none"/>\n')
+        lines.append(
+            f'    <vehicle id="{rv.vid}" type="{tid}" route="r0" depart="0" departLane="0" '
+            f'departPos="{p:.4f}" departSpeed="{v0}" insertionChecks="none"/>\n'
+        )
     lines.append("</routes>\n")
     path = folder / "routes.rou.xml"
     path.write_text("".join(lines))
@@ -109,10 +129,22 @@ def write_routes(sc: Scenario, folder: Path) -> Path:
 
 def sumo_options(sc: Scenario) -> list[str]:
     """Options shared by the run and the written .sumocfg (each value its own token)."""
-    return ["--step-length", f"{sc.dt}", "--seed", str(sc.seed),
-            "--collision.action", sc.outputs.collision_action,
-            "--collision.mingap-factor", "0", "--collision.check-junctions", "true",
-            "--time-to-teleport", "-1", "--default.action-step-length", f"{sc.dt}"]
+    return [
+        "--step-length",
+        f"{sc.dt}",
+        "--seed",
+        str(sc.seed),
+        "--collision.action",
+        sc.outputs.collision_action,
+        "--collision.mingap-factor",
+        "0",
+        "--collision.check-junctions",
+        "true",
+        "--time-to-teleport",
+        "-1",
+        "--default.action-step-length",
+        f"{sc.dt}",
+    ]
 
 
 def write_sumocfg(folder: Path, net: Path, routes: Path, sc: Scenario) -> Path:
@@ -147,8 +179,14 @@ def build_scenario_files(sc: Scenario, folder: Path) -> SumoFiles:
 
 # ---- names in your own network --------------------------------------------------------
 #: vType ids SUMO defines itself (a vehicle given no type is a DEFAULT_VEHTYPE)
-SUMO_DEFAULT_VTYPES = ("DEFAULT_VEHTYPE", "DEFAULT_PEDTYPE", "DEFAULT_BIKETYPE", "DEFAULT_CONTAINERTYPE",
-                       "DEFAULT_TAXITYPE", "DEFAULT_RAILTYPE")
+SUMO_DEFAULT_VTYPES = (
+    "DEFAULT_VEHTYPE",
+    "DEFAULT_PEDTYPE",
+    "DEFAULT_BIKETYPE",
+    "DEFAULT_CONTAINERTYPE",
+    "DEFAULT_TAXITYPE",
+    "DEFAULT_RAILTYPE",
+)
 
 
 def _elements(paths: list[Path], tags: tuple[str, ...]) -> list[tuple[str, dict[str, str]]] | None:
@@ -181,10 +219,15 @@ def _check_vtypes(rule: Any, files: dict[str, list[Path]]) -> None:
     for key, name in named:
         if name in types or name in SUMO_DEFAULT_VTYPES:
             continue
-        what = (f"{name!r} is a vTypeDistribution (its vehicles carry its members' vType ids)" if name in dists
-                else f"no vType {name!r} in the route or additional files")
-        raise ConfigError(f"sumo.cav.{key}: {what}; allowed: {', '.join(types[:12]) or '(none defined)'}"
-                          f"{' ...' if len(types) > 12 else ''}, or sumo.cav.allow_none: true")
+        what = (
+            f"{name!r} is a vTypeDistribution (its vehicles carry its members' vType ids)"
+            if name in dists
+            else f"no vType {name!r} in the route or additional files"
+        )
+        raise ConfigError(
+            f"sumo.cav.{key}: {what}; allowed: {', '.join(types[:12]) or '(none defined)'}"
+            f"{' ...' if len(types) > 12 else ''}, or sumo.cav.allow_none: true"
+        )
 
 
 def _check_lanes(lanes: list[str], net: list[Path]) -> None:
@@ -195,8 +238,10 @@ def _check_lanes(lanes: list[str], net: list[Path]) -> None:
     known = {a["id"] for _, a in els if "id" in a}
     for name in lanes:
         if name not in known:
-            raise ConfigError(f"sumo.lanes: {name!r} is no lane or edge of the network; allowed: lane or edge ids, "
-                              f"e.g. {', '.join(edges[:3] + [f'{e}_0' for e in edges[:2]])}")
+            raise ConfigError(
+                f"sumo.lanes: {name!r} is no lane or edge of the network; allowed: lane or edge ids, "
+                f"e.g. {', '.join(edges[:3] + [f'{e}_0' for e in edges[:2]])}"
+            )
 
 
 def check_network_names(spec: Any, files: dict[str, list[Path]]) -> None:

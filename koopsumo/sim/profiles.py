@@ -3,6 +3,7 @@
 The profiles live beside their schema in :mod:`koopsumo.config.heads` (one registry of
 head types); this module builds the one a scenario names.
 """
+
 from __future__ import annotations
 
 from koopsumo.config import Scenario

@@ -9,6 +9,7 @@
 
 libsumo runs one simulation per process (docs/DESIGN.md); parallel runs use processes.
 """
+
 from __future__ import annotations
 
 import itertools
@@ -39,8 +40,8 @@ def sumo_error(stderr: str, stdout: str = "", returncode: int | None = None) -> 
     lines = [ln.rstrip() for ln in f"{stderr or ''}\n{stdout or ''}".splitlines() if ln.strip()]
     for i, ln in enumerate(lines):
         if ln.startswith("Error:"):
-            parts = [ln[len("Error:"):].strip()]
-            for nxt in lines[i + 1:]:
+            parts = [ln[len("Error:") :].strip()]
+            for nxt in lines[i + 1 :]:
                 if not nxt.startswith((" ", "\t")):
                     break
                 parts.append(nxt.strip())
@@ -75,8 +76,20 @@ def preflight(sumocfg: Path, options: list[str]) -> None:
     as a truncated network file; a separate process turns that into a clear error, with
     SUMO's own reason (:func:`sumo_error`).
     """
-    cmd = [sumolib.checkBinary("sumo"), "-c", str(sumocfg), *options, "--end", _config_begin(sumocfg, options),
-           "--no-step-log", "true", "--duration-log.disable", "true", "--no-warnings", "true"]
+    cmd = [
+        sumolib.checkBinary("sumo"),
+        "-c",
+        str(sumocfg),
+        *options,
+        "--end",
+        _config_begin(sumocfg, options),
+        "--no-step-log",
+        "true",
+        "--duration-log.disable",
+        "true",
+        "--no-warnings",
+        "true",
+    ]
     try:
         res = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     except (OSError, subprocess.TimeoutExpired) as exc:
@@ -132,8 +145,9 @@ class LibsumoLifecycle:
             for c in sim.getCollisions():
                 self.collisions += 1
                 self.collided_ids.update([c.collider, c.victim])
-                self.events.append({"t": self.time, "event": "collision", "id": c.collider,
-                                    "victim": c.victim, "type": c.type})
+                self.events.append(
+                    {"t": self.time, "event": "collision", "id": c.collider, "victim": c.victim, "type": c.type}
+                )
         tp = sim.getStartingTeleportNumber()
         if tp:
             self.teleports += tp
@@ -152,8 +166,9 @@ class SumoSession(LibsumoLifecycle):
         gui: run sumo-gui instead of sumo (needs a display).
     """
 
-    def __init__(self, sc: Scenario, folder: Path, fcd_path: Path | None = None,
-                 history: int = P_HISTORY, gui: bool = False) -> None:
+    def __init__(
+        self, sc: Scenario, folder: Path, fcd_path: Path | None = None, history: int = P_HISTORY, gui: bool = False
+    ) -> None:
         self.sc = sc
         self.folder = Path(folder)
         self.fcd_path = fcd_path
@@ -186,11 +201,20 @@ class SumoSession(LibsumoLifecycle):
         self.traci = libsumo
         self.files = self.build_files()
         binary = sumolib.checkBinary("sumo-gui" if self.gui else "sumo")
-        cmd = [binary, "-c", str(self.files.sumocfg), "--no-step-log", "true",
-               "--duration-log.disable", "true", "--no-warnings", "true", *sumo_options(self.sc)]
+        cmd = [
+            binary,
+            "-c",
+            str(self.files.sumocfg),
+            "--no-step-log",
+            "true",
+            "--duration-log.disable",
+            "true",
+            "--no-warnings",
+            "true",
+            *sumo_options(self.sc),
+        ]
         if self.fcd_path is not None:
-            cmd += ["--fcd-output", str(self.fcd_path), "--fcd-output.acceleration", "true",
-                    "--precision", "6"]
+            cmd += ["--fcd-output", str(self.fcd_path), "--fcd-output.acceleration", "true", "--precision", "6"]
         if self.gui:
             cmd += ["--start", "true", "--quit-on-end", "true"]
         cmd += netmetrics.sumo_output_options(self.folder, 0.0, self.sc.duration + self.dt)
@@ -202,8 +226,10 @@ class SumoSession(LibsumoLifecycle):
         present = set(libsumo.vehicle.getIDList())
         missing = [v for v in self.all_ids if v not in present]
         if missing:
-            raise SimulationError(f"{len(missing)} vehicle(s) did not depart (first: {missing[0]}); "
-                                  "check the road length and insertion positions")
+            raise SimulationError(
+                f"{len(missing)} vehicle(s) did not depart (first: {missing[0]}); "
+                "check the road length and insertion positions"
+            )
         libsumo.vehicle.setSpeedMode(HEAD_ID, SPEED_MODE_EXACT)
         self._set_head_speed(self.profile.speed(self.time))
         return self
@@ -246,10 +272,22 @@ class SumoSession(LibsumoLifecycle):
         feat = np.stack([speed, gap, dv, accel, length], axis=1)
         h = self.bank.get(self.bank.update(ids, feat))  # first sight fills the buffer
         return Observation(
-            t=self.time, dt=self.dt, ids=ids, is_cav=self.is_cav_all[slots].copy(),
-            vtype=[self.vtype_all[s] for s in slots], length=length, pos=pos, speed=speed,
-            accel=accel, gap=gap, dv=dv, history=h, speed_history=h[:, :, 0],
-            idm=[self.idm_all[s] for s in slots], lane_id=LANE_ID)
+            t=self.time,
+            dt=self.dt,
+            ids=ids,
+            is_cav=self.is_cav_all[slots].copy(),
+            vtype=[self.vtype_all[s] for s in slots],
+            length=length,
+            pos=pos,
+            speed=speed,
+            accel=accel,
+            gap=gap,
+            dv=dv,
+            history=h,
+            speed_history=h[:, :, 0],
+            idm=[self.idm_all[s] for s in slots],
+            lane_id=LANE_ID,
+        )
 
     def apply(self, speeds: dict[str, float]) -> None:
         """Command next-step speeds [m/s] (only vehicles under control)."""
@@ -278,5 +316,4 @@ class SumoSession(LibsumoLifecycle):
     def fuel_co2(self, ids: list[str]) -> tuple[np.ndarray, np.ndarray]:
         """Per-vehicle fuel [mg/s] and CO2 [mg/s] at the current step (SUMO's model)."""
         v = self.traci.vehicle
-        return (np.array([v.getFuelConsumption(i) for i in ids]),
-                np.array([v.getCO2Emission(i) for i in ids]))
+        return (np.array([v.getFuelConsumption(i) for i in ids]), np.array([v.getCO2Emission(i) for i in ids]))

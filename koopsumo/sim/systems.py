@@ -27,6 +27,7 @@ id (kept across lane changes, deleted when the vehicle leaves), and builds one
 :class:`~koopsumo.observation.Observation` per system (histories in the one
 :class:`~koopsumo.sim.history.HistoryBank`).
 """
+
 from __future__ import annotations
 
 import math
@@ -41,8 +42,14 @@ from koopsumo.observation import Observation
 from koopsumo.sim.history import HistoryBank
 
 #: SUMO vClass -> model class; other classes fall back to the class of nearest length
-DEFAULT_CLASS_MAP: dict[str, str] = {"passenger": "car", "truck": "truck", "trailer": "truck",
-                                     "bus": "truck", "coach": "truck", "delivery": "truck"}
+DEFAULT_CLASS_MAP: dict[str, str] = {
+    "passenger": "car",
+    "truck": "truck",
+    "trailer": "truck",
+    "bus": "truck",
+    "coach": "truck",
+    "delivery": "truck",
+}
 #: a CAV whose lane ends for its route within max(GUARD_MIN_M, GUARD_S * v) [m] is left
 #: to SUMO's lane changer, as is one that approaches a traffic light or a link without
 #: priority that close: speed mode 0 would ignore both
@@ -94,8 +101,9 @@ class LocalSystem:
         return [v for v, c in zip(self.obs.ids, self.obs.is_cav, strict=False) if c]
 
 
-def find_systems(leader: np.ndarray, gap: np.ndarray, length: np.ndarray, lane: list[str],
-                 eligible: np.ndarray, comm_range: float) -> list[list[int]]:
+def find_systems(
+    leader: np.ndarray, gap: np.ndarray, length: np.ndarray, lane: list[str], eligible: np.ndarray, comm_range: float
+) -> list[list[int]]:
     """Partition the leader graph into local systems.
 
     Args:
@@ -141,8 +149,15 @@ def find_systems(leader: np.ndarray, gap: np.ndarray, length: np.ndarray, lane: 
     return systems
 
 
-def _covered(c: int, leader: np.ndarray, follower: np.ndarray, gap: np.ndarray, length: np.ndarray,
-             eligible: np.ndarray, comm_range: float) -> bool:
+def _covered(
+    c: int,
+    leader: np.ndarray,
+    follower: np.ndarray,
+    gap: np.ndarray,
+    length: np.ndarray,
+    eligible: np.ndarray,
+    comm_range: float,
+) -> bool:
     """Is CAV c within range behind an eligible CAV ahead (through follower links)?"""
     d, cur, seen = float(gap[c]), c, {c}
     while True:
@@ -224,8 +239,15 @@ class TrafficReader:
         typ, vclass, length = tv.getTypeID(vid), tv.getVehicleClass(vid), float(tv.getLength(vid))
         cls, mapped = self.model_class(typ, vclass, length)
         cav = self.is_cav(vid, typ)
-        idm = {"a": float(tv.getAccel(vid)), "b": float(tv.getDecel(vid)), "s0": float(tv.getMinGap(vid)),
-               "T": float(tv.getTau(vid)), "v0": float(tv.getMaxSpeed(vid)), "delta": 4.0, "length": length}
+        idm = {
+            "a": float(tv.getAccel(vid)),
+            "b": float(tv.getDecel(vid)),
+            "s0": float(tv.getMinGap(vid)),
+            "T": float(tv.getTau(vid)),
+            "v0": float(tv.getMaxSpeed(vid)),
+            "delta": 4.0,
+            "length": length,
+        }
         if vid not in self._seen:  # a teleported vehicle may come back
             self._seen.add(vid)
             self.n_cav += int(cav)
@@ -268,8 +290,7 @@ class TrafficReader:
         h = np.where(has, np.minimum(np.nan_to_num(gap, nan=look), look), look)
         dv = np.where(has, speed[np.maximum(leader, 0)] - speed, 0.0)
         self._slots = self.bank.update(ids, np.stack([speed, h, dv, accel, length], axis=1))
-        st = TrafficState(t, ids, speed, accel, lanes, pos, leader, gap, length, is_cav,
-                          np.zeros(n, dtype=bool))
+        st = TrafficState(t, ids, speed, accel, lanes, pos, leader, gap, length, is_cav, np.zeros(n, dtype=bool))
         self._eligibility(traci, st, look)
         return st
 
@@ -278,8 +299,12 @@ class TrafficReader:
         for i, (vid, lane) in enumerate(zip(st.ids, st.lane, strict=False)):
             prev = self._lane.get(vid)
             self._lane[vid] = lane
-            if prev is not None and prev != lane and not lane.startswith(":") \
-                    and prev.rsplit("_", 1)[0] == lane.rsplit("_", 1)[0]:
+            if (
+                prev is not None
+                and prev != lane
+                and not lane.startswith(":")
+                and prev.rsplit("_", 1)[0] == lane.rsplit("_", 1)[0]
+            ):
                 self.lane_changes += 1
                 if st.is_cav[i]:
                     self.lane_changes_cav += 1
@@ -296,7 +321,9 @@ class TrafficReader:
                 st.status[vid] = "lane_filter"
             elif st.leader[i] < 0 or st.gap[i] > look:
                 st.status[vid] = "no_leader"
-            elif not lane.startswith(":") and self._guarded(traci, vid, lane, float(st.lane_pos[i]), float(st.speed[i])):
+            elif not lane.startswith(":") and self._guarded(
+                traci, vid, lane, float(st.lane_pos[i]), float(st.speed[i])
+            ):
                 st.status[vid] = "junction_or_lane_end"
             else:
                 st.status[vid] = "eligible"
@@ -326,8 +353,9 @@ class TrafficReader:
     def systems(self, st: TrafficState, dt: float) -> list[LocalSystem]:
         """The local systems of this step, one Observation each (head first)."""
         out = []
-        for members in find_systems(st.leader, st.gap, st.length, st.lane, st.eligible,
-                                    float(self.spec.communication_range)):
+        for members in find_systems(
+            st.leader, st.gap, st.length, st.lane, st.eligible, float(self.spec.communication_range)
+        ):
             out.append(LocalSystem(st.ids[members[1]], self._observation(st, members, dt), members))
         return out
 
@@ -347,6 +375,19 @@ class TrafficReader:
         is_cav[0] = False
         hist = self.bank.get(self._slots[idx])
         return Observation(
-            t=st.t, dt=dt, ids=ids, is_cav=is_cav, vtype=[self.info[v].model_class for v in ids],
-            length=length, pos=pos, speed=speed, accel=st.accel[idx], gap=gap, dv=dv, history=hist,
-            speed_history=hist[:, :, 0], idm=[dict(self.info[v].idm) for v in ids], lane_id=st.lane[m[1]])
+            t=st.t,
+            dt=dt,
+            ids=ids,
+            is_cav=is_cav,
+            vtype=[self.info[v].model_class for v in ids],
+            length=length,
+            pos=pos,
+            speed=speed,
+            accel=st.accel[idx],
+            gap=gap,
+            dv=dv,
+            history=hist,
+            speed_history=hist[:, :, 0],
+            idm=[dict(self.info[v].idm) for v in ids],
+            lane_id=st.lane[m[1]],
+        )

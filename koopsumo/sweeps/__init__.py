@@ -4,4 +4,5 @@
 (one run per task), :mod:`~koopsumo.sweeps.engines` (local processes, Dask),
 :mod:`~koopsumo.sweeps.results` (rows, table). The CLI is :mod:`koopsumo.sweep`.
 """
+
 from __future__ import annotations

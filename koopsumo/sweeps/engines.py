@@ -15,6 +15,7 @@ Threads: local workers set ``OMP_NUM_THREADS`` (and MKL/OpenBLAS) to 1 unless se
 (:func:`koopsumo.sweeps.worker.init_local_worker`); Dask's nanny does the same for its
 workers by default (``distributed.nanny.pre-spawn-environ``).
 """
+
 from __future__ import annotations
 
 import multiprocessing as mp
@@ -74,11 +75,16 @@ def run_local(tasks: list[RunTask], workers: int, on_row: RowCallback) -> None:
         todo = left
 
 
-def _pool_round(ctx: Any, stop: Any, started: Any, todo: list[RunTask], workers: int, on_row: RowCallback,
-                deaths: dict[int, int]) -> list[RunTask]:
+def _pool_round(
+    ctx: Any, stop: Any, started: Any, todo: list[RunTask], workers: int, on_row: RowCallback, deaths: dict[int, int]
+) -> list[RunTask]:
     """One process pool over ``todo``; returns the tasks to run again (a worker died)."""
-    pool = ProcessPoolExecutor(max_workers=max(1, min(workers, len(todo))), mp_context=ctx,
-                               initializer=init_local_worker, initargs=(stop, started, os.getpid()))
+    pool = ProcessPoolExecutor(
+        max_workers=max(1, min(workers, len(todo))),
+        mp_context=ctx,
+        initializer=init_local_worker,
+        initargs=(stop, started, os.getpid()),
+    )
     retry: list[RunTask] = []
     try:
         futures = {pool.submit(execute_task, t): t for t in todo}
@@ -115,8 +121,7 @@ def _row_of(fut: Future, task: RunTask, started: Any, deaths: dict[int, int]) ->
         mark_partial(Path(task.out_dir), "interrupted: a worker process of the sweep died during this run")
         deaths[task.index] = deaths.get(task.index, 0) + 1
         if deaths[task.index] >= MAX_WORKER_DEATHS:
-            return make_row(task, "failed", error=f"worker process died {deaths[task.index]} times "
-                                                  f"({one_line(exc)})")
+            return make_row(task, "failed", error=f"worker process died {deaths[task.index]} times ({one_line(exc)})")
         return None
     except Exception as exc:  # e.g. a result that failed to unpickle
         return make_row(task, "failed", error=one_line(exc))
@@ -164,23 +169,31 @@ def run_dask(tasks: list[RunTask], workers: int, on_row: RowCallback, scheduler:
     try:
         from dask.distributed import Client, LocalCluster, as_completed
     except ImportError:
-        raise KoopsumoError("--engine dask: dask.distributed is not installed; "
-                            "allowed: pip install 'koopsumo[cluster]', or --engine local") from None
+        raise KoopsumoError(
+            "--engine dask: dask.distributed is not installed; "
+            "allowed: pip install 'koopsumo[cluster]', or --engine local"
+        ) from None
     cluster = None
     if scheduler:
         try:
             client = Client(scheduler, timeout="20s")
         except (OSError, TimeoutError) as exc:
-            raise KoopsumoError(f"--scheduler: cannot connect to {scheduler!r} ({one_line(exc)}); "
-                                "allowed: the address a running dask scheduler prints") from None
+            raise KoopsumoError(
+                f"--scheduler: cannot connect to {scheduler!r} ({one_line(exc)}); "
+                "allowed: the address a running dask scheduler prints"
+            ) from None
     else:
-        cluster = LocalCluster(n_workers=max(1, min(workers, len(tasks))), threads_per_worker=1,
-                               processes=True, dashboard_address=None, silence_logs=40)
+        cluster = LocalCluster(
+            n_workers=max(1, min(workers, len(tasks))),
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=None,
+            silence_logs=40,
+        )
         client = Client(cluster)
     futures = []
     try:
-        futures = [client.submit(execute_task, t, key=f"koopsumo-{t.run_hash}-{t.index}", pure=False)
-                   for t in tasks]
+        futures = [client.submit(execute_task, t, key=f"koopsumo-{t.run_hash}-{t.index}", pure=False) for t in tasks]
         by_key = {f.key: t for f, t in zip(futures, tasks, strict=False)}
         for fut in as_completed(futures):
             task = by_key[fut.key]

@@ -15,6 +15,7 @@ line), the sweep's varied parameters under their dotted keys, then the metrics:
   ``teleports``, ``partial``; further scalar entries of metrics.json (controller
   summaries) follow; ``out_dir`` last.
 """
+
 from __future__ import annotations
 
 import json
@@ -29,12 +30,37 @@ from koopsumo.errors import KoopsumoError
 from koopsumo.sweeps.spec import RunTask
 
 METRIC_COLUMNS = (
-    "v_std", "h_std", "max_abs_accel", "min_gap", "min_ttc", "mean_speed", "collisions",
-    "emergency_brakes", "safety_interventions", "solver_failures", "fuel_l", "co2_g",
-    "ctrl_total_median_ms", "ctrl_total_p99_ms", "ctrl_total_mean_ms", "act_mean_ms", "act_p99_ms",
-    "ctrl_encode_median_ms", "ctrl_encode_p99_ms", "ctrl_assemble_median_ms", "ctrl_assemble_p99_ms",
-    "ctrl_solve_median_ms", "ctrl_solve_p99_ms",
-    "wall_s", "real_time_factor", "steps", "duration_s", "n_vehicles", "n_cav", "teleports", "partial",
+    "v_std",
+    "h_std",
+    "max_abs_accel",
+    "min_gap",
+    "min_ttc",
+    "mean_speed",
+    "collisions",
+    "emergency_brakes",
+    "safety_interventions",
+    "solver_failures",
+    "fuel_l",
+    "co2_g",
+    "ctrl_total_median_ms",
+    "ctrl_total_p99_ms",
+    "ctrl_total_mean_ms",
+    "act_mean_ms",
+    "act_p99_ms",
+    "ctrl_encode_median_ms",
+    "ctrl_encode_p99_ms",
+    "ctrl_assemble_median_ms",
+    "ctrl_assemble_p99_ms",
+    "ctrl_solve_median_ms",
+    "ctrl_solve_p99_ms",
+    "wall_s",
+    "real_time_factor",
+    "steps",
+    "duration_s",
+    "n_vehicles",
+    "n_cav",
+    "teleports",
+    "partial",
 )
 #: metrics.json entries that are not one number per run
 _SKIP = {"controller_ms", "events", "v_std_per_vehicle", "vehicle_order", "out_dir", "error"}
@@ -108,8 +134,13 @@ def _scalar(v: Any) -> bool:
     return v is None or isinstance(v, (bool, int, float, str))
 
 
-def make_row(task: RunTask, status: str, metrics: dict[str, Any] | None = None,
-             run_dir: Path | None = None, error: str | None = None) -> dict[str, Any]:
+def make_row(
+    task: RunTask,
+    status: str,
+    metrics: dict[str, Any] | None = None,
+    run_dir: Path | None = None,
+    error: str | None = None,
+) -> dict[str, Any]:
     """The table row of one run."""
     row: dict[str, Any] = {"run_id": task.run_id, "status": status, "error": error}
     for k, v in task.params.items():
@@ -177,7 +208,9 @@ def write_table(df: pd.DataFrame, out: Path, stem: str = "results") -> list[Path
         written.append(out / f"{stem}.parquet")
     except OSError as exc:
         tmp.unlink(missing_ok=True)
-        raise TableWriteError(f"cannot write the results table in {str(out)!r} ({exc.strerror or exc}); "
-                              "finished runs are kept in their folders: free space and run the same "
-                              "command to resume") from None
+        raise TableWriteError(
+            f"cannot write the results table in {str(out)!r} ({exc.strerror or exc}); "
+            "finished runs are kept in their folders: free space and run the same "
+            "command to resume"
+        ) from None
     return written

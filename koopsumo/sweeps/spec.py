@@ -269,8 +269,8 @@ def scenario_hash(sc: Any, base_dir: str | Path) -> str:
 
 
 def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str | None = None,
-                 runs_dir: str | None = None, workers: int | None = None, engine: str | None = None, scheduler: str | None = None,
-                 check_controllers: bool = True) -> Sweep:
+                 runs_dir: str | None = None, workers: int | None = None, engine: str | None = None,
+                 scheduler: str | None = None, check_controllers: bool = True) -> Sweep:
     """Validate a sweep mapping and every run's scenario; return the expanded :class:`Sweep`.
 
     Raises ConfigError (one line) before anything runs or is written.

@@ -8,6 +8,7 @@ A run that is in progress when the sweep is stopped (SIGTERM, Ctrl-C) is written
 partial, whatever the run itself made of the signal (:func:`execute_task`), so a
 resumed sweep redoes it instead of caching it.
 """
+
 from __future__ import annotations
 
 import copy
@@ -28,8 +29,10 @@ _STOP: Any = None
 #: shared byte array: the worker sets ``[task.index] = 1`` when it starts a task
 _STARTED: Any = None
 INTERRUPTED = "interrupted: the sweep was stopped during this run"
-FILES_CHANGED = ("a file or folder this run names (model, trace) changed after the sweep started; "
-                 "run the sweep again to use the new contents")
+FILES_CHANGED = (
+    "a file or folder this run names (model, trace) changed after the sweep started; "
+    "run the sweep again to use the new contents"
+)
 
 
 def _stopped() -> bool:

@@ -21,6 +21,7 @@ the order they act:
 
 The trigger is a step count, so each fault lands at the same point of its run.
 """
+
 from __future__ import annotations
 
 import os

@@ -144,7 +144,8 @@ class AdapKoopPC:
         steps (C and the encoder stay); caches are dropped and rebuilt on next act."""
         A, B = np.asarray(A, np.float64), np.asarray(B, np.float64)
         if A.shape != self.A.shape or B.shape != self.B.shape or not (np.isfinite(A).all() and np.isfinite(B).all()):
-            raise DataError(f"set_hdv_blocks: A {A.shape}, B {B.shape}; expected {self.A.shape}, {self.B.shape}, finite")
+            raise DataError(f"set_hdv_blocks: A {A.shape}, B {B.shape}; "
+                            f"expected {self.A.shape}, {self.B.shape}, finite")
         self.A, self.B = A, B
         self._predictors.clear()
         self._chains.clear()

@@ -1,4 +1,5 @@
 """AdapKoopPC's per-step encoding of the HDVs and its plan diagnostics (numpy only)."""
+
 from __future__ import annotations
 
 from typing import Any
@@ -9,9 +10,18 @@ from koopsumo.errors import DataError
 from koopsumo.observation import Observation
 
 
-def encode_chain(model: Any, obs: Observation, hdv_pos: np.ndarray, A: np.ndarray, B: np.ndarray, P: int,
-                 every: int, step: int, s_prev: np.ndarray | None, vl_prev: np.ndarray
-                 ) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+def encode_chain(
+    model: Any,
+    obs: Observation,
+    hdv_pos: np.ndarray,
+    A: np.ndarray,
+    B: np.ndarray,
+    P: int,
+    every: int,
+    step: int,
+    s_prev: np.ndarray | None,
+    vl_prev: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
     """Koopman states (nh, d) of the chain's HDVs, one batched encoder call.
 
     With ``every = k > 1`` only every k-th HDV (round robin) is encoded from its
@@ -42,8 +52,9 @@ def encode_chain(model: Any, obs: Observation, hdv_pos: np.ndarray, A: np.ndarra
     return s, s_prev, vl_prev
 
 
-def planned_states(systems: list[Any], last_free: np.ndarray | None, last_ids: list[str], N: int
-                   ) -> dict[str, np.ndarray]:
+def planned_states(
+    systems: list[Any], last_free: np.ndarray | None, last_ids: list[str], N: int
+) -> dict[str, np.ndarray]:
     """Planned prediction per vehicle id of the last step: (N, 3) rows [h, v, a] (CAV)
     or [h, v, dv] (HDV), for systems whose last solve succeeded."""
     out: dict[str, np.ndarray] = {}

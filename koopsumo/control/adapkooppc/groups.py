@@ -5,6 +5,7 @@ the set of systems solved in one QP call: one system, or (``batch_systems``) all
 them as one block-diagonal QP. The systems share no variable and no constraint, so
 the optimum is each system's own; one call saves the per-call overhead.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -58,17 +59,31 @@ class Group:
 
 def empty_stats() -> dict[str, Any]:
     """Per-step stats before anything was solved (the Controller protocol's keys)."""
-    return {"encode_ms": 0.0, "assemble_ms": 0.0, "solve_ms": 0.0, "total_ms": 0.0,
-            "solver_status": "none", "iterations": 0, "slack_active": 0, "slack_max": 0.0,
-            "solver_failed": 0, "n_systems": 0}
+    return {
+        "encode_ms": 0.0,
+        "assemble_ms": 0.0,
+        "solve_ms": 0.0,
+        "total_ms": 0.0,
+        "solver_status": "none",
+        "iterations": 0,
+        "slack_active": 0,
+        "slack_max": 0.0,
+        "solver_failed": 0,
+        "n_systems": 0,
+    }
 
 
 def solver_settings(cfg: dict[str, Any]) -> dict[str, Any]:
     """Backend settings from the controller's settings (OSQP names)."""
     if cfg["solver"] != "osqp":
         return {}
-    out = {"eps_abs": cfg["eps_abs"], "eps_rel": cfg["eps_rel"], "max_iter": cfg["max_iter"],
-           "warm_starting": cfg["warm_start"], "check_termination": cfg["check_termination"]}
+    out = {
+        "eps_abs": cfg["eps_abs"],
+        "eps_rel": cfg["eps_rel"],
+        "max_iter": cfg["max_iter"],
+        "warm_starting": cfg["warm_start"],
+        "check_termination": cfg["check_termination"],
+    }
     if cfg["time_limit"] > 0:
         out["time_limit"] = cfg["time_limit"]
     return out
@@ -91,8 +106,14 @@ def make_group(systems: list[System], cfg: dict[str, Any]) -> Group:
     return Group(systems=systems, qp=qp, q=np.zeros(x0), l=np.zeros(y0), u=np.zeros(y0))
 
 
-def load_group(grp: Group, free: np.ndarray, v_ref_all: np.ndarray, warm_start: bool,
-               lo_of: dict[int, np.ndarray] | None = None, gap_all: np.ndarray | None = None) -> None:
+def load_group(
+    grp: Group,
+    free: np.ndarray,
+    v_ref_all: np.ndarray,
+    warm_start: bool,
+    lo_of: dict[int, np.ndarray] | None = None,
+    gap_all: np.ndarray | None = None,
+) -> None:
     """q, l, u of a group's systems from the chain's free response; warm start.
 
     Args:

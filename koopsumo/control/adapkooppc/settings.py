@@ -5,6 +5,7 @@ Every parameter (``controller.params``) with its default; all are validated with
 Defaults are the paper's (Table 3), except ``v_max: auto`` (see
 :mod:`koopsumo.control.adapkooppc.controller`) and the solver settings.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -30,8 +31,14 @@ LINEAR_IDM = "linear_idm"
 
 #: ``preset: paper``: the paper's setup exactly (Table 3 bounds, leader held at its
 #: current speed, reference = mean leader speed over N_P, no gap term, no safety row)
-PAPER = {"gap_bounds": "paper", "leader": "hold", "safety_row": False, "v_ref_window": 0, "v_ref_tau": 0.0,
-         "q_cav_h": 0.0}
+PAPER = {
+    "gap_bounds": "paper",
+    "leader": "hold",
+    "safety_row": False,
+    "v_ref_window": 0,
+    "v_ref_tau": 0.0,
+    "q_cav_h": 0.0,
+}
 
 
 class AdapKoopPCSettings(EnvelopeSettings):
@@ -39,8 +46,11 @@ class AdapKoopPCSettings(EnvelopeSettings):
 
     PRESETS: ClassVar[dict[str, dict[str, Any]]] = {"default": {}, "paper": PAPER}
 
-    model: str = Field(DEFAULT_MODEL, min_length=1,
-                       description="trained_models/<name> (YAML folder, cwd, repo; any case) or linear_idm")
+    model: str = Field(
+        DEFAULT_MODEL,
+        min_length=1,
+        description="trained_models/<name> (YAML folder, cwd, repo; any case) or linear_idm",
+    )
     encoder_backend: Literal["auto", "numpy", "jit", "torch", "fast"] = "auto"
     horizon: int = Field(10, ge=1, description="N_P [steps]")
     q_cav_v: float = Field(10.0, ge=0, description="CAV speed tracking weight")
@@ -49,9 +59,12 @@ class AdapKoopPCSettings(EnvelopeSettings):
     slack_weight: float = Field(1e4, gt=0, description="quadratic penalty per soft-constraint slack")
     q_cav_h: float = Field(0.0, ge=0, description="CAV gap error weight (0: no gap term, the paper)")
     gap_ref: Literal["equilibrium", "speed"] = Field(
-        "equilibrium", description="desired gap: the type's IDM equilibrium gap at the reference speed, or s0 + T v")
+        "equilibrium", description="desired gap: the type's IDM equilibrium gap at the reference speed, or s0 + T v"
+    )
     v_ref_window: int = Field(0, ge=0, description="CAV reference: mean leader speed over this many steps; 0: N_P")
-    v_ref_tau: float = Field(0.0, ge=0, description="> 0: reference = the leader speed smoothed with this time constant [s]")
+    v_ref_tau: float = Field(
+        0.0, ge=0, description="> 0: reference = the leader speed smoothed with this time constant [s]"
+    )
     h_min: float = Field(20.0, description="gap bounds with gap_bounds: paper [m]")
     h_max: float = 150.0
     v_min: float = Field(0.0, description="speed bounds [m/s]; auto: min(road limit, vType maxSpeed)")
@@ -95,8 +108,10 @@ def parse_params(params: dict[str, Any] | AdapKoopPCSettings | None) -> AdapKoop
         if b != "auto" and not a < b:
             raise ConfigError(f"controller.params.{lo}: {a} >= {hi} {b}; allowed: {lo} < {hi}")
     if not (cfg.a_min <= 0 <= cfg.a_max and cfg.u_min <= 0 <= cfg.u_max):
-        raise ConfigError("controller.params.a_min/a_max/u_min/u_max: the range must contain 0; "
-                          f"got a [{cfg.a_min}, {cfg.a_max}], u [{cfg.u_min}, {cfg.u_max}]")
+        raise ConfigError(
+            "controller.params.a_min/a_max/u_min/u_max: the range must contain 0; "
+            f"got a [{cfg.a_min}, {cfg.a_max}], u [{cfg.u_min}, {cfg.u_max}]"
+        )
     return cfg
 
 
@@ -115,8 +130,10 @@ def check_model(model: Any) -> None:
     A, B, C = (np.asarray(getattr(model, k)) for k in ("A", "B", "C"))
     d = A.shape[0] if A.ndim == 2 else -1
     if A.shape != (d, d) or B.shape != (d, 1) or C.shape != (3, d):
-        raise DataError(f"model {getattr(model, 'name', '?')}: A {A.shape}, B {B.shape}, C {C.shape}; "
-                        "expected (d, d), (d, 1), (3, d)")
+        raise DataError(
+            f"model {getattr(model, 'name', '?')}: A {A.shape}, B {B.shape}, C {C.shape}; "
+            "expected (d, d), (d, 1), (3, d)"
+        )
     if not all(np.all(np.isfinite(m)) for m in (A, B, C)):
         raise DataError(f"model {getattr(model, 'name', '?')}: A, B or C has non-finite entries")
 

@@ -23,6 +23,7 @@ call: P = H, q = -lambda_y Yp' y_ini (the objective above halved). The Hessian i
 (lambda_y Yp'Yp next to lambda_g I); docs/DESIGN.md §8: eps_abs = eps_rel = 1e-4 with
 polishing off solves every step; tighter tolerances were much slower.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -36,8 +37,13 @@ from koopsumo.predictor.qp import DenseQP, QPResult
 #: (check_termination 5 instead of OSQP's 25: warm-started steps converge in 5-15
 #: iterations, and each KKT solve costs ~1 M flops, so checking every 25 wasted half
 #: of the time; the solutions agree to the tolerance)
-DEEP_LCC_OSQP: dict[str, Any] = {"eps_abs": 1e-4, "eps_rel": 1e-4, "polishing": False,
-                                 "max_iter": 10000, "check_termination": 5}
+DEEP_LCC_OSQP: dict[str, Any] = {
+    "eps_abs": 1e-4,
+    "eps_rel": 1e-4,
+    "polishing": False,
+    "max_iter": 10000,
+    "check_termination": 5,
+}
 
 
 def hankel(w: np.ndarray, depth: int) -> np.ndarray:
@@ -94,10 +100,18 @@ class DeepLccCore:
             full row rank).
     """
 
-    def __init__(self, ud: np.ndarray, ed: np.ndarray, yd: np.ndarray,
-                 settings: DeepLccSettings | None = None, backend: str = "osqp",
-                 spacing: np.ndarray | None = None, v_index: np.ndarray | None = None,
-                 soft: bool = False, slack_weight: float = 1e4) -> None:
+    def __init__(
+        self,
+        ud: np.ndarray,
+        ed: np.ndarray,
+        yd: np.ndarray,
+        settings: DeepLccSettings | None = None,
+        backend: str = "osqp",
+        spacing: np.ndarray | None = None,
+        v_index: np.ndarray | None = None,
+        soft: bool = False,
+        slack_weight: float = 1e4,
+    ) -> None:
         s = settings or DeepLccSettings()
         self.s = s
         ud = np.asarray(ud, float).reshape(len(ud), -1)
@@ -109,18 +123,26 @@ class DeepLccCore:
         L = Ti + N
         U, E, Y = hankel(ud, L), hankel(ed, L), hankel(yd, L)
         m, p = self.m, self.p
-        self.Up, self.Uf = U[:Ti * m], U[Ti * m:]
+        self.Up, self.Uf = U[: Ti * m], U[Ti * m :]
         self.Ep, self.Ef = E[:Ti], E[Ti:]
-        self.Yp, self.Yf = Y[:Ti * p], Y[Ti * p:]
+        self.Yp, self.Yf = Y[: Ti * p], Y[Ti * p :]
         self.ng = U.shape[1]
         inputs = np.vstack([U, E])
         full = np.vstack([U, E, Y])
-        self.rank = {"inputs": int(np.linalg.matrix_rank(inputs)), "inputs_rows": inputs.shape[0],
-                     "full": int(np.linalg.matrix_rank(full)), "full_rows": full.shape[0],
-                     "columns": self.ng}
+        self.rank = {
+            "inputs": int(np.linalg.matrix_rank(inputs)),
+            "inputs_rows": inputs.shape[0],
+            "full": int(np.linalg.matrix_rank(full)),
+            "full_rows": full.shape[0],
+            "columns": self.ng,
+        }
         qy = np.tile(np.concatenate([np.full(self.n, s.weight_v), np.full(m, s.weight_s)]), N)
-        P = (self.Yf.T @ (qy[:, None] * self.Yf) + s.weight_u * (self.Uf.T @ self.Uf)
-             + s.lambda_g * np.eye(self.ng) + s.lambda_y * (self.Yp.T @ self.Yp))
+        P = (
+            self.Yf.T @ (qy[:, None] * self.Yf)
+            + s.weight_u * (self.Uf.T @ self.Uf)
+            + s.lambda_g * np.eye(self.ng)
+            + s.lambda_y * (self.Yp.T @ self.Yp)
+        )
         self.P = P  # the reference's quadprog scale (0.5 g'Pg): same minimiser, same tolerances
         S, self.row_step, self.row_cav, self.row_kind = self._spacing_rows(spacing, v_index)
         self.n_rows = S.shape[0]
@@ -139,8 +161,9 @@ class DeepLccCore:
         self.g: np.ndarray | None = None
         self.slack_max = 0.0
 
-    def _spacing_rows(self, spacing: np.ndarray | None, v_index: np.ndarray | None
-                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def _spacing_rows(
+        self, spacing: np.ndarray | None, v_index: np.ndarray | None
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Rows of the spacing constraints on g: per step k and CAV j, ``s~_j`` (paper) or
         ``s~_j - T_lo v~_j`` (kind lo) and ``s~_j - T_hi v~_j`` (kind hi)."""
         N, m, p, n = self.s.horizon, self.m, self.p, self.n
@@ -155,12 +178,17 @@ class DeepLccCore:
             vi = np.asarray(v_index, int)
             v_rows = np.array([k * p + vi[j] for k, j, _, _ in spec], dtype=int)
             S = S - np.array([c for _, _, c, _ in spec])[:, None] * self.Yf[v_rows]
-        return (S, np.array([x[0] for x in spec]), np.array([x[1] for x in spec]),
-                np.array([x[3] for x in spec]))
+        return (S, np.array([x[0] for x in spec]), np.array([x[1] for x in spec]), np.array([x[3] for x in spec]))
 
-    def solve(self, u_ini: np.ndarray, e_ini: np.ndarray, y_ini: np.ndarray,
-              s_lo: np.ndarray, s_hi: np.ndarray, e_future: np.ndarray | None = None
-              ) -> tuple[np.ndarray, np.ndarray, QPResult]:
+    def solve(
+        self,
+        u_ini: np.ndarray,
+        e_ini: np.ndarray,
+        y_ini: np.ndarray,
+        s_lo: np.ndarray,
+        s_hi: np.ndarray,
+        e_future: np.ndarray | None = None,
+    ) -> tuple[np.ndarray, np.ndarray, QPResult]:
         """One DeeP-LCC step.
 
         Args:
@@ -187,11 +215,12 @@ class DeepLccCore:
         if res.x is None:
             return np.full((N, m), np.nan), np.full((N, self.p), np.nan), res
         self.g = res.x[: self.ng]
-        self.slack_max = float(np.max(np.abs(res.x[self.ng:]))) if self.ns else 0.0
+        self.slack_max = float(np.max(np.abs(res.x[self.ng :]))) if self.ns else 0.0
         return (self.Uf @ self.g).reshape(N, m), (self.Yf @ self.g).reshape(N, self.p), res
 
-    def predict(self, u_ini: np.ndarray, e_ini: np.ndarray, y_ini: np.ndarray,
-                u_f: np.ndarray, e_f: np.ndarray) -> np.ndarray:
+    def predict(
+        self, u_ini: np.ndarray, e_ini: np.ndarray, y_ini: np.ndarray, u_f: np.ndarray, e_f: np.ndarray
+    ) -> np.ndarray:
         """Fundamental-lemma prediction (no regularisation): the least-norm g with
         ``[Up;Ep;Yp;Uf;Ef] g = [u_ini;e_ini;y_ini;u_f;e_f]``; returns ``Yf g`` (N, p)."""
         M = np.vstack([self.Up, self.Ep, self.Yp, self.Uf, self.Ef])

@@ -24,6 +24,7 @@ never imports it) and never touches a simulation the caller may have running. Th
 ``<cache_dir>/<sha256 of the spec>.npz`` (default ``$KOOPSUMO_CACHE/deep_lcc`` or
 ``~/.cache/koopsumo/deep_lcc``).
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -54,11 +55,18 @@ def data_spec(scenario: Any, T: int, v_star: float, seed: int, k_s: float, k_v: 
     """JSON-able description of a data set (the cache key)."""
     order = []
     for rv in scenario.platoon():
-        order.append({"role": rv.role, "type": rv.type,
-                      **({"idm": rv.idm.model_dump()} if rv.custom else {})})
-    return {"version": DATA_VERSION, "dt": float(scenario.dt), "T": int(T), "v_star": float(v_star),
-            "seed": int(seed), "k_s": float(k_s), "k_v": float(k_v), "order": order,
-            "vtypes": scenario.vtypes.model_dump()}
+        order.append({"role": rv.role, "type": rv.type, **({"idm": rv.idm.model_dump()} if rv.custom else {})})
+    return {
+        "version": DATA_VERSION,
+        "dt": float(scenario.dt),
+        "T": int(T),
+        "v_star": float(v_star),
+        "seed": int(seed),
+        "k_s": float(k_s),
+        "k_v": float(k_v),
+        "order": order,
+        "vtypes": scenario.vtypes.model_dump(),
+    }
 
 
 def spec_key(spec: dict[str, Any]) -> str:
@@ -82,13 +90,16 @@ def load_or_collect(spec: dict[str, Any], cache_dir: Path | None = None) -> tupl
         spec_path = Path(tmp) / "spec.json"
         spec_path.write_text(json.dumps(spec))
         out = Path(tmp) / "data.npz"
-        res = subprocess.run([sys.executable, "-m", COLLECTOR, str(spec_path), str(out)],
-                             capture_output=True, text=True, timeout=1800)
+        res = subprocess.run(
+            [sys.executable, "-m", COLLECTOR, str(spec_path), str(out)], capture_output=True, text=True, timeout=1800
+        )
         if res.returncode != 0 or not out.is_file():
             last = (res.stderr.strip().splitlines() or [f"exit status {res.returncode}"])[-1]
             raise SimulationError(f"deep_lcc data collection failed: {last}")
         os.replace(out, path)  # atomic: a killed collection leaves no half file
-    print(f"deep_lcc: offline data cached in {path} (folder: controller.params.cache_dir, "
-          "or $KOOPSUMO_CACHE/deep_lcc)", file=sys.stderr)
+    print(
+        f"deep_lcc: offline data cached in {path} (folder: controller.params.cache_dir, or $KOOPSUMO_CACHE/deep_lcc)",
+        file=sys.stderr,
+    )
     with np.load(path) as z:
         return {k: z[k] for k in z.files}, path, False

@@ -3,6 +3,7 @@
 :mod:`.backends`: the sparse OSQP and dense DAQP wrappers; :mod:`.dense`: dense
 matrices on a fixed sparsity pattern (``lti_mpc``, ``deep_lcc``).
 """
+
 from __future__ import annotations
 
 from koopsumo.predictor.qp.backends import BACKENDS, OSQP_DEFAULTS, QPResult, make_qp

@@ -8,6 +8,7 @@ Backends:
     ``daqp``: dense dual active-set solver (optional extra ``koopsumo[qp]``), for
         side-by-side comparison on the same problems.
 """
+
 from __future__ import annotations
 
 import time
@@ -65,14 +66,18 @@ class OsqpQP:
         self.n, self.m = P.shape[0], A.shape[0]
         self._solver = self._osqp.OSQP()
         try:
-            self._solver.setup(P, np.asarray(q, float), A, np.asarray(l, float),
-                               np.asarray(u, float), **self.settings)
+            self._solver.setup(P, np.asarray(q, float), A, np.asarray(l, float), np.asarray(u, float), **self.settings)
         except ValueError as exc:
             raise ConfigError(f"solver settings: OSQP rejected them ({exc})") from exc
 
-    def update(self, q: np.ndarray | None = None, l: np.ndarray | None = None,
-               u: np.ndarray | None = None, Px: np.ndarray | None = None,
-               Ax: np.ndarray | None = None) -> None:
+    def update(
+        self,
+        q: np.ndarray | None = None,
+        l: np.ndarray | None = None,
+        u: np.ndarray | None = None,
+        Px: np.ndarray | None = None,
+        Ax: np.ndarray | None = None,
+    ) -> None:
         kw: dict[str, Any] = {}
         if q is not None:
             kw["q"] = np.asarray(q, float)
@@ -130,8 +135,14 @@ class DaqpQP:
         self._q, self._l, self._u = (np.asarray(v, float).copy() for v in (q, l, u))
         self.n, self.m = P_full.shape[0], A_dense.shape[0]
 
-    def update(self, q: np.ndarray | None = None, l: np.ndarray | None = None, u: np.ndarray | None = None,
-               Px: np.ndarray | None = None, Ax: np.ndarray | None = None) -> None:
+    def update(
+        self,
+        q: np.ndarray | None = None,
+        l: np.ndarray | None = None,
+        u: np.ndarray | None = None,
+        Px: np.ndarray | None = None,
+        Ax: np.ndarray | None = None,
+    ) -> None:
         if q is not None:
             self._q = np.asarray(q, float).copy()
         if l is not None:
@@ -158,9 +169,13 @@ class DaqpQP:
         x, _fval, exitflag, info = daqp.solve(self._P, self._q, self._A, bu, bl, sense)
         ms = (time.perf_counter() - t0) * 1e3
         ok = exitflag >= 1 and np.all(np.isfinite(x))
-        return QPResult(x=np.asarray(x, float) if ok else None, ok=bool(ok),
-                        status=f"daqp exitflag {exitflag}", iterations=int(info.get("iterations", 0)),
-                        solve_ms=ms)
+        return QPResult(
+            x=np.asarray(x, float) if ok else None,
+            ok=bool(ok),
+            status=f"daqp exitflag {exitflag}",
+            iterations=int(info.get("iterations", 0)),
+            solve_ms=ms,
+        )
 
 
 BACKENDS: dict[str, type[OsqpQP] | type[DaqpQP]] = {"osqp": OsqpQP, "daqp": DaqpQP}

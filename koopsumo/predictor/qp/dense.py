@@ -6,6 +6,7 @@ Ax=)`` needs the values in the CSC order of the matrices given at ``setup``, inc
 entries that happen to be 0 at setup time. :class:`DenseQP` fixes the pattern once (a
 boolean mask, default: every entry; P upper triangle) and maps dense matrices to it.
 """
+
 from __future__ import annotations
 
 from typing import Any
@@ -47,8 +48,15 @@ class DenseQP:
         self._pp: _Pattern | None = None
         self._pa: _Pattern | None = None
 
-    def setup(self, P: np.ndarray, q: np.ndarray, A: np.ndarray, l: np.ndarray, u: np.ndarray,
-              A_mask: np.ndarray | None = None) -> None:
+    def setup(
+        self,
+        P: np.ndarray,
+        q: np.ndarray,
+        A: np.ndarray,
+        l: np.ndarray,
+        u: np.ndarray,
+        A_mask: np.ndarray | None = None,
+    ) -> None:
         """P (n, n) symmetric dense, A (m, n) dense; ``A_mask`` (m, n) bool fixes the
         entries of A that may ever be nonzero (default: all)."""
         n = P.shape[0]
@@ -58,9 +66,14 @@ class DenseQP:
         self._P_last, self._A_last = self._pp.csc(P), self._pa.csc(A)
         self.qp.setup(self._P_last, q, self._A_last, l, u)
 
-    def update(self, q: np.ndarray | None = None, l: np.ndarray | None = None,
-               u: np.ndarray | None = None, P: np.ndarray | None = None,
-               A: np.ndarray | None = None) -> None:
+    def update(
+        self,
+        q: np.ndarray | None = None,
+        l: np.ndarray | None = None,
+        u: np.ndarray | None = None,
+        P: np.ndarray | None = None,
+        A: np.ndarray | None = None,
+    ) -> None:
         """New vectors and/or new values of P, A (same pattern)."""
         for i, v in enumerate((q, l, u)):
             if v is not None:
@@ -74,9 +87,9 @@ class DenseQP:
                 self._A_last = self._pa.csc(A)
             self.qp.setup(self._P_last, self._vec[0], self._A_last, *self._vec[1:])
             return
-        self.qp.update(q=q, l=l, u=u,
-                       Px=None if P is None else self._pp.values(P),
-                       Ax=None if A is None else self._pa.values(A))
+        self.qp.update(
+            q=q, l=l, u=u, Px=None if P is None else self._pp.values(P), Ax=None if A is None else self._pa.values(A)
+        )
 
     def warm_start(self, x: np.ndarray | None = None, y: np.ndarray | None = None) -> None:
         self.qp.warm_start(x=x, y=y)
