@@ -35,7 +35,7 @@ from koopsumo import netmetrics
 from koopsumo.config import Scenario, SumoSpec
 from koopsumo.errors import ConfigError, SimulationError
 from koopsumo.sim.network import check_network_names
-from koopsumo.sim.session import LibsumoLifecycle, start_libsumo, sumo_error
+from koopsumo.sim.session import LibsumoLifecycle, start_libsumo, sumo_command, sumo_error
 
 #: file options of a .sumocfg that are copied into the output folder
 FILE_OPTIONS = ("net-file", "route-files", "additional-files")
@@ -250,22 +250,7 @@ class ExternalSession(LibsumoLifecycle):
         import libsumo
 
         self.traci = libsumo
-        binary = sumolib.checkBinary("sumo-gui" if self.gui else "sumo")
-        cmd = [
-            binary,
-            "-c",
-            str(self.files.sumocfg),
-            "--no-step-log",
-            "true",
-            "--duration-log.disable",
-            "true",
-            "--no-warnings",
-            "true",
-        ]
-        if self.fcd_path is not None:
-            cmd += ["--fcd-output", str(self.fcd_path), "--fcd-output.acceleration", "true", "--precision", "6"]
-        if self.gui:
-            cmd += ["--start", "true", "--quit-on-end", "true"]
+        cmd = sumo_command(self.files.sumocfg, self.gui, self.fcd_path, [])
         cmd += netmetrics.sumo_output_options(
             self.files.sumocfg.parent,
             self.files.begin + sumo_spec(self.sc).warmup,

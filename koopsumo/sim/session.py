@@ -98,6 +98,28 @@ def preflight(sumocfg: Path, options: list[str]) -> None:
         raise SimulationError(f"SUMO failed to start: {sumo_error(res.stderr, res.stdout, res.returncode)}")
 
 
+def sumo_command(sumocfg: Path, gui: bool, fcd_path: Path | None, extra: list[str]) -> list[str]:
+    """The libsumo start command of both sessions: the config, quiet logs, ``extra``
+    options, SUMO's FCD output (with acceleration) when asked for, sumo-gui's auto start."""
+    cmd = [
+        sumolib.checkBinary("sumo-gui" if gui else "sumo"),
+        "-c",
+        str(sumocfg),
+        "--no-step-log",
+        "true",
+        "--duration-log.disable",
+        "true",
+        "--no-warnings",
+        "true",
+        *extra,
+    ]
+    if fcd_path is not None:
+        cmd += ["--fcd-output", str(fcd_path), "--fcd-output.acceleration", "true", "--precision", "6"]
+    if gui:
+        cmd += ["--start", "true", "--quit-on-end", "true"]
+    return cmd
+
+
 def start_libsumo(cmd: list[str], sumocfg: Path, options: list[str]) -> None:
     """Preflight the configuration, then ``libsumo.start(cmd)``; SimulationError on failure."""
     import libsumo
@@ -200,23 +222,7 @@ class SumoSession(LibsumoLifecycle):
 
         self.traci = libsumo
         self.files = self.build_files()
-        binary = sumolib.checkBinary("sumo-gui" if self.gui else "sumo")
-        cmd = [
-            binary,
-            "-c",
-            str(self.files.sumocfg),
-            "--no-step-log",
-            "true",
-            "--duration-log.disable",
-            "true",
-            "--no-warnings",
-            "true",
-            *sumo_options(self.sc),
-        ]
-        if self.fcd_path is not None:
-            cmd += ["--fcd-output", str(self.fcd_path), "--fcd-output.acceleration", "true", "--precision", "6"]
-        if self.gui:
-            cmd += ["--start", "true", "--quit-on-end", "true"]
+        cmd = sumo_command(self.files.sumocfg, self.gui, self.fcd_path, sumo_options(self.sc))
         cmd += netmetrics.sumo_output_options(self.folder, 0.0, self.sc.duration + self.dt)
         start_libsumo(cmd, self.files.sumocfg, sumo_options(self.sc))
         self._running = True
