@@ -104,6 +104,22 @@ def test_free_response_map_equals_rollout(kinds, held):
         assert pred._free_map.nnz < 0.5 * pred._free_map.M.shape[0] * pred._free_map.M.shape[1]
 
 
+@pytest.mark.parametrize(
+    "kinds, held",
+    [("chhchh", [0]), ("chhchhhhhhhhhhhhchh", [0, 3, 16]), ("chhchhchh", [0, 3, 6]), ("c" + "h" * 14, [0])],
+)
+def test_sparse_leader_correction_equals_rollout(kinds, held):
+    """The sparse leader response (a predicted leader) equals the dense rollout's, per cut."""
+    kinds = ["cav" if k == "c" else "hdv" for k in kinds]
+    A, B, C = _blocks(6, seed=len(kinds) + 1)
+    pred = CondensedPredictor(kinds, A, B, C, 0.12, 10, held=held)
+    dv = np.random.default_rng(4).normal(0.0, 1.5, size=(len(held), 10))
+    ref = pred.leader_response() @ dv.reshape(-1)
+    np.testing.assert_allclose(pred.leader_correction(dv), ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
+    # the chain predictor never builds its dense Gamma for free responses
+    assert pred._gamma is None
+
+
 def _mpc_qp():
     """The AdapKoopPC QP of a small perturbed platoon on the linearised car IDM."""
     from test_adapkooppc import make_obs

@@ -38,12 +38,13 @@ and ``[h, v, dv]`` for an HDV (units m, m/s, m/s^2 or m/s); flattened row
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 import scipy.sparse as sp
 
 from koopsumo.errors import DataError
+from koopsumo.predictor.free_response import FreeResponseMap
 from koopsumo.predictor.kinematics import cav_matrices
 
 KINDS = ("cav", "hdv")
@@ -114,9 +115,31 @@ class CondensedPredictor:
         sizes = np.where(self.is_cav, 3, d)
         self.offsets = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(int)
         self.nS = int(sizes.sum())
-        self.gamma = self._build_gamma()
-        self.psi_unit = self._build_psi()
-        self._free_map: Callable[..., np.ndarray] | None = None  # FreeResponseMap, see free_response()
+        # built on first use: a chain predictor that only gives free responses (a
+        # partitioned platoon's cut chain) never needs its (N ny, N G) Gamma
+        self._gamma: np.ndarray | None = None
+        self._psi_unit: np.ndarray | None = None
+        self._free_map: FreeResponseMap | None = None
+
+    @property
+    def gamma(self) -> np.ndarray:
+        """(N ny, N G) input response (built on first use, then kept)."""
+        if self._gamma is None:
+            self._gamma = self._build_gamma()
+        return self._gamma
+
+    @property
+    def psi_unit(self) -> np.ndarray:
+        """(N ny, n_held) response to each held speed at 1 m/s (built on first use)."""
+        if self._psi_unit is None:
+            self._psi_unit = self._build_psi()
+        return self._psi_unit
+
+    def free_map(self) -> FreeResponseMap:
+        """The sparse free-response map of this composition (built on first use)."""
+        if self._free_map is None:
+            self._free_map = FreeResponseMap(self)
+        return self._free_map
 
     # ---- one batched step of the chain ---------------------------------------------
     def _speeds(self, cav: np.ndarray, hdv: np.ndarray) -> np.ndarray:
@@ -204,11 +227,7 @@ class CondensedPredictor:
             hdv_s: (nh, d) Koopman states of the HDVs in composition order.
             v0: held leader speed [m/s], one per ``held`` position (a scalar for one).
         """
-        if self._free_map is None:  # built on first use: Gamma-only users never pay for it
-            from koopsumo.predictor.free_response import FreeResponseMap
-
-            self._free_map = FreeResponseMap(self)
-        return self._free_map(
+        return self.free_map()(
             np.asarray(cav_x, float).reshape(self.G, 3),
             np.asarray(hdv_s, float).reshape(self.nh, self.d),
             np.asarray(v0, float).reshape(len(self.held)),
@@ -216,25 +235,24 @@ class CondensedPredictor:
 
     def leader_response(self) -> np.ndarray:
         """(N ny, n_held N) response of ES to a 1 m/s change of each held leader's speed at
-        each step j = 0..N-1 alone (columns held-major); built once, on first use."""
-        if getattr(self, "_psi_seq", None) is None:
-            nh_, N = len(self.held), self.N
-            m = nh_ * N
-            cav, hdv = self._zeros(m)
-            out = np.empty((N, self.n, 3, m))
-            for k in range(N):
-                v0 = np.zeros((nh_, m))
-                v0[np.arange(nh_), np.arange(nh_) * N + k] = 1.0
-                cav, hdv = self._step(cav, hdv, v0)
-                out[k] = self._output(cav, hdv)
-            self._psi_seq = out.reshape(-1, m)
-        return self._psi_seq
+        each step j = 0..N-1 alone (columns held-major), dense, by the step-by-step
+        rollout (the reference for :meth:`leader_correction`; tests, small systems)."""
+        nh_, N = len(self.held), self.N
+        m = nh_ * N
+        cav, hdv = self._zeros(m)
+        out = np.empty((N, self.n, 3, m))
+        for k in range(N):
+            v0 = np.zeros((nh_, m))
+            v0[np.arange(nh_), np.arange(nh_) * N + k] = 1.0
+            cav, hdv = self._step(cav, hdv, v0)
+            out[k] = self._output(cav, hdv)
+        return out.reshape(-1, m)
 
     def leader_correction(self, dv: np.ndarray) -> np.ndarray:
         """ES change (N ny,) when the held leaders' speeds over the horizon differ from
-        the held values by ``dv`` (n_held, N) [m/s] (a predicted leader, not a held one)."""
-        es: np.ndarray = self.leader_response() @ np.asarray(dv, float).reshape(-1)
-        return es
+        the held values by ``dv`` (n_held, N) [m/s] (a predicted leader, not a held one);
+        one sparse product (:class:`~koopsumo.predictor.free_response.FreeResponseMap`)."""
+        return self.free_map().leader(dv)
 
     def free_response_rollout(self, cav_x: np.ndarray, hdv_s: np.ndarray, v0: float | np.ndarray) -> np.ndarray:
         """:meth:`free_response` by the step-by-step batched rollout of the chain (the

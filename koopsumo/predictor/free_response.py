@@ -14,10 +14,17 @@ speed sequence with its impulse response:
 1. ``Y = S_hdv O_hdv'`` and ``X_cav O_cav'``: all vehicles' own responses in two
    GEMMs, O stacking C A^k (k = 0..N) - (nh, d) x (d, 3(N+1)) instead of N products
    with the (d, d) matrix A over the chain;
-2. ``ES = M [Y; v_0]`` with M a sparse matrix fixed per composition (the leader
+2. ``ES = M [Y; v_0; dv]`` with M a sparse matrix fixed per composition (the leader
    couplings). The speed-to-speed map of one vehicle is strictly lower triangular in
    time, so a product of N+1 of them vanishes: vehicle i depends on at most the N+1
    vehicles ahead of it and M is block banded (nnz grows linearly with the chain).
+   ``dv`` (n_held, N) is an optional deviation of each held leader's speed from its
+   held value at steps 0..N-1 (a predicted leader); its columns of M are the sparse
+   leader response (:meth:`CondensedPredictor.leader_correction`).
+
+M is built in one pass over the chain with small dense blocks (each vehicle's leader
+map over the at most N+1 vehicles ahead plus its held leader's columns), so building
+it costs O(n N^3) flops and O(n) numpy calls, whatever the number of cuts.
 
 Exact in exact arithmetic; against the step-by-step rollout
 (:meth:`CondensedPredictor.free_response_rollout`) the difference is float rounding
@@ -52,10 +59,57 @@ def _toeplitz(h: np.ndarray, N: int) -> np.ndarray:
     return T
 
 
-def _selector(i: int, c: int, ks: np.ndarray, N: int, nz: int) -> sp.csr_matrix:
-    """Rows picking channel ``c`` of vehicle ``i`` at steps ``ks`` from the flat (vehicle, k, channel) vector."""
-    cols = (i * (N + 1) + ks) * 3 + c
-    return sp.csr_matrix((np.ones(len(ks)), (np.arange(len(ks)), cols)), shape=(len(ks), nz))
+def _selectors(N: int) -> list[np.ndarray]:
+    """Per channel c, the (N+1, 3 (N+1)) rows picking channel c at steps 0..N of one
+    vehicle's own response (its (k, channel) block of Y)."""
+    out = []
+    for c in range(3):
+        E = np.zeros((N + 1, 3 * (N + 1)))
+        E[np.arange(N + 1), 3 * np.arange(N + 1) + c] = 1.0
+        out.append(E)
+    return out
+
+
+def _chain_entries(
+    toeplitz: list[list[np.ndarray]], held: dict[int, int], N: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """COO entries (rows, cols, values) of ``[M | L]`` for a chain, vehicle by vehicle.
+
+    ``V`` is the map from the inputs to the current vehicle's leader speed sequence
+    (N+1 steps), kept dense over a window: the own-response blocks of the at most N+1
+    vehicles ahead (a product of N+1 strictly lower triangular Toeplitz matrices is
+    exactly zero, so older blocks vanish) and the held leader's columns [v_0, dv].
+    Columns: Y (vehicle, k, channel), then v_0 per held position, then dv held-major.
+    """
+    n = len(toeplitz)
+    wY = 3 * (N + 1)
+    nY, n_held = n * wY, len(held)
+    E = _selectors(N)
+    rows, cols, vals = [], [], []
+    V = np.zeros((N + 1, 0))
+    src: list[int] = []  # vehicles whose Y blocks are V's first columns, nearest first
+    hcols = np.zeros(0, dtype=int)
+    for i, T in enumerate(toeplitz):
+        if i in held:  # its leader speed is held: v_0 + dv(k), dv only for k < N
+            j = held[i]
+            V = np.zeros((N + 1, 1 + N))
+            V[:, 0] = 1.0
+            V[np.arange(N), 1 + np.arange(N)] = 1.0
+            src, hcols = [], np.concatenate([[nY + j], nY + n_held + j * N + np.arange(N)])
+        ycols = (np.array(src, dtype=int)[:, None] * wY + np.arange(wY)[None, :]).reshape(-1)
+        cols_i = np.concatenate([i * wY + np.arange(wY), ycols, hcols])
+        # outputs at k = 1..N per channel: own selector + leader convolution
+        dense = np.stack([np.hstack([E[c][1:], T[c][1:] @ V]) for c in range(3)], axis=1)  # (N, 3, ncols)
+        k, c, col = np.nonzero(dense)
+        rows.append(k * 3 * n + 3 * i + c)
+        cols.append(cols_i[col])
+        vals.append(dense[k, c, col])
+        V = np.hstack([E[1], T[1] @ V])  # the next vehicle's leader speed: this one's
+        src = [i] + src
+        if len(src) > N + 1:  # the oldest block is exactly zero from here on
+            V = np.hstack([V[:, : (N + 1) * wY], V[:, (N + 2) * wY :]])
+            src = src[: N + 1]
+    return np.concatenate(rows), np.concatenate(cols), np.concatenate(vals)
 
 
 class FreeResponseMap:
@@ -63,6 +117,10 @@ class FreeResponseMap:
 
     Args:
         pred: the predictor whose composition, blocks, horizon and held cuts it uses.
+    Attributes:
+        M: (N ny, nY + n_held) sparse, the free response from [Y; v_0].
+        L: (N ny, n_held N) sparse, the response to held-leader deviations dv
+            (columns held-major: ``j N + k``).
     """
 
     def __init__(self, pred: Any) -> None:
@@ -77,49 +135,24 @@ class FreeResponseMap:
         self.O_cav = _powers(Acav, np.eye(3), N + 1).reshape(3 * (N + 1), 3)
         H_hdv = [(_powers(A, pred.C, N) @ B)[:, :, 0] for A, B in blocks_of]  # (N, 3) each
         H_cav = (_powers(Acav, np.eye(3), N) @ Ecav)[:, :, 0]
-        nY = n * (N + 1) * 3
-        n_held = len(pred.held)
-        nz = nY + n_held
-        held = {int(h): j for j, h in enumerate(pred.held)}
         T_hdv = [[_toeplitz(H[:, c], N) for c in range(3)] for H in H_hdv]
         T_cav = [_toeplitz(H_cav[:, c], N) for c in range(3)]
-
-        def sel(i: int, c: int, ks: np.ndarray) -> sp.csr_matrix:
-            return _selector(i, c, ks, N, nz)
-
-        ks_all, ks_out = np.arange(N + 1), np.arange(1, N + 1)
-        blocks: list[sp.csr_matrix] = []  # per vehicle: (N, 3) outputs as 3 channel maps
-        v_prev: sp.csr_matrix | None = None  # speed sequence map of vehicle i-1 (N+1, nz)
-        for i in range(n):
-            T = T_cav if pred.is_cav[i] else T_hdv[pred._slot[i] if pred.per_vehicle else 0]
-            if i in held:
-                vl = sp.csr_matrix(
-                    (np.ones(N + 1), (np.arange(N + 1), np.full(N + 1, nY + held[i]))), shape=(N + 1, nz)
-                )
-            else:
-                vl = v_prev
-            chans = []
-            for c in range(3):
-                m = sel(i, c, ks_out) + sp.csr_matrix(T[c][1:]) @ vl
-                chans.append(m)
-            v_prev = (sel(i, 1, ks_all) + sp.csr_matrix(T[1]) @ vl).tocsr()
-            v_prev.eliminate_zeros()
-            # rows of vehicle i: (k, channel) -> interleave channels
-            blk = sp.vstack(chans, format="csr")  # rows c*N + (k-1)
-            order = (np.arange(N)[:, None] + N * np.arange(3)[None, :]).reshape(-1)
-            blocks.append(blk[order])
-        # ES flat order is (k, vehicle, channel): gather per-vehicle blocks accordingly
-        stacked = sp.vstack(blocks, format="csr")  # rows (vehicle, k, channel)
-        perm = (
-            np.arange(n)[None, :, None] * (3 * N) + np.arange(N)[:, None, None] * 3 + np.arange(3)[None, None, :]
-        ).reshape(-1)
-        M = stacked[perm].tocsr()
-        M.eliminate_zeros()
-        self.M = M
+        toeplitz = [T_cav if pred.is_cav[i] else T_hdv[pred._slot[i] if pred.per_vehicle else 0] for i in range(n)]
+        self.M, self.L = self._assemble(pred, toeplitz)
         self._is_cav = pred.is_cav
         self._Y = np.zeros((n, N + 1, 3))
-        self._z = np.zeros(nz)
-        self._nY = nY
+        self._nY = n * (N + 1) * 3
+        self._z = np.zeros(self._nY + len(pred.held))
+
+    def _assemble(self, pred: Any, toeplitz: list[list[np.ndarray]]) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+        """M and L from the chain's entries (:func:`_chain_entries`)."""
+        N, n = self.N, self.n
+        nY, n_held = n * (N + 1) * 3, len(pred.held)
+        held = {int(h): j for j, h in enumerate(pred.held)}
+        r, c, v = _chain_entries(toeplitz, held, N)
+        full = sp.csr_matrix((v, (r, c)), shape=(N * 3 * n, nY + n_held + n_held * N))
+        full.sort_indices()
+        return full[:, : nY + n_held].tocsr(), full[:, nY + n_held :].tocsr()
 
     @property
     def nnz(self) -> int:
@@ -139,4 +172,9 @@ class FreeResponseMap:
         z[: self._nY] = Y.reshape(-1)
         z[self._nY :] = v0
         es: np.ndarray = self.M @ z
+        return es
+
+    def leader(self, dv: np.ndarray) -> np.ndarray:
+        """ES change (N ny,) for held-leader deviations ``dv`` (n_held, N) [m/s]."""
+        es: np.ndarray = self.L @ np.asarray(dv, float).reshape(-1)
         return es
