@@ -259,10 +259,12 @@ class SumoSession(LibsumoLifecycle):
         v = self.traci.vehicle
         present = v.getIDList()
         known = [vid for vid in present if vid in self.slot]
-        for vid in self.all_ids:
-            if vid not in present and vid not in self._missing_reported:
-                self._missing_reported.add(vid)
-                self.events.append({"t": self.time, "event": "vehicle_lost", "id": vid})
+        if len(known) < len(self.all_ids):  # someone is gone (a set: O(n), not O(n^2))
+            here = set(present)
+            for vid in self.all_ids:
+                if vid not in here and vid not in self._missing_reported:
+                    self._missing_reported.add(vid)
+                    self.events.append({"t": self.time, "event": "vehicle_lost", "id": vid})
         pos = np.array([v.getLanePosition(vid) for vid in known])
         order = np.argsort(-pos, kind="stable")
         ids = [known[i] for i in order]

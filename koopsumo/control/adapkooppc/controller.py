@@ -59,7 +59,15 @@ from typing import Any, ClassVar
 import numpy as np
 
 from koopsumo.control.adapkooppc.encoding import encode_chain, planned_states
-from koopsumo.control.adapkooppc.groups import Group, System, empty_stats, gap_targets, load_group, make_group
+from koopsumo.control.adapkooppc.groups import (
+    Group,
+    System,
+    empty_stats,
+    gap_targets,
+    load_group,
+    make_group,
+    safety_bounds,
+)
 from koopsumo.control.adapkooppc.settings import (
     FALLBACK_GAIN,
     LINEAR_IDM,
@@ -72,7 +80,7 @@ from koopsumo.control.adapkooppc.settings import (
     type_idm,
 )
 from koopsumo.control.base import Observation
-from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
+from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.models.loader import load_model
 from koopsumo.predictor.adaptation import DriverAdapter
@@ -251,7 +259,8 @@ class AdapKoopPC:
                 free = free + self._chain.leader_correction(vl - obs.speed[self._leaders][:, None])
             self._last_free, self._last_ids = free, obs.ids
             v_ref = self._reference(obs)
-            lo_of = self._safety_bounds(obs, free) if self.cfg["safety_row"] else None
+            filt = (self._b_safe, self._tau, self._margin)
+            lo_of = safety_bounds(self._groups, obs, free, self.cfg, self.dt, filt) if self.cfg["safety_row"] else None
             gap = None
             if self.weights.q_cav_h > 0 and self.cfg["gap_ref"] == "equilibrium":
                 gap = gap_targets(obs, self._cav_pos, v_ref, self._vtype_idm)
@@ -290,20 +299,6 @@ class AdapKoopPC:
             vid, vl = obs.ids[i], float(obs.speed[i - 1])
             prev = self._ema.get(vid, vl)
             out[j] = self._ema[vid] = prev + g * (vl - prev)
-        return out
-
-    def _safety_bounds(self, obs: Observation, free: np.ndarray) -> dict[int, np.ndarray]:
-        """Per system, its lower bounds with each CAV's gap row raised to the safety
-        filter's condition at the speeds the shifted previous plan predicts."""
-        out: dict[int, np.ndarray] = {}
-        for sysm in self._systems:
-            lead = sysm.members[0] - 1
-            a0 = obs.accel[lead] if self.cfg["leader"] == "decay" else 0.0
-            v_held = predict_leader(obs.speed[lead:lead + 1], np.array([a0]), self.N + 1, self.dt,
-                                    self.cfg["leader_tau"])[0, 1:]
-            v_cav, v_lead = sysm.problem.planned_speeds(free[sysm.rows], sysm.planned_jerks(), v_held)
-            need = safe_gap(v_cav, v_lead, self._b_safe, self._tau, self._margin)
-            out[id(sysm)] = sysm.problem.raise_gap_rows(sysm.lo, need, v_cav)
         return out
 
     def _encode(self, obs: Observation) -> np.ndarray:

@@ -12,10 +12,11 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import scipy.sparse as sp
 
+from koopsumo.control.envelope import predict_leader, safe_gap
 from koopsumo.idm import equilibrium_gap
 from koopsumo.observation import Observation
+from koopsumo.predictor.mpc_batch import MpcBatch
 from koopsumo.predictor.mpc_problem import MpcProblem
 from koopsumo.predictor.qp import make_qp
 
@@ -55,6 +56,9 @@ class Group:
     q: np.ndarray
     l: np.ndarray
     u: np.ndarray
+    batch: MpcBatch  #: the systems' QPs in one block-diagonal layout (vectors without a loop)
+    lo: np.ndarray  #: the systems' soft state bounds, concatenated
+    hi: np.ndarray
 
 
 def empty_stats() -> dict[str, Any]:
@@ -91,19 +95,69 @@ def solver_settings(cfg: dict[str, Any]) -> dict[str, Any]:
 
 def make_group(systems: list[System], cfg: dict[str, Any]) -> Group:
     """One QP (set up once per composition) over ``systems``."""
-    x0 = y0 = 0
-    for sysm in systems:
-        sysm.xs = slice(x0, x0 + sysm.problem.nx)
-        sysm.ys = slice(y0, y0 + sysm.problem.m)
-        x0, y0 = sysm.xs.stop, sysm.ys.stop
+    batch = MpcBatch([s.problem for s in systems], [s.rows for s in systems], [s.cav_sel for s in systems])
+    for sysm, xs, ys in zip(systems, batch.xs, batch.ys, strict=True):
+        sysm.xs, sysm.ys = xs, ys
+    x0, y0 = batch.nx, batch.m
     if len(systems) == 1:
         P, A = systems[0].problem.P, systems[0].problem.A
     else:
-        P = sp.block_diag([s.problem.P for s in systems], format="csc")
-        A = sp.block_diag([s.problem.A for s in systems], format="csc")
+        P, A = batch.P, batch.A
     qp = make_qp(cfg["solver"], **solver_settings(cfg))
     qp.setup(P, np.zeros(x0), A, np.full(y0, -np.inf), np.full(y0, np.inf))
-    return Group(systems=systems, qp=qp, q=np.zeros(x0), l=np.zeros(y0), u=np.zeros(y0))
+    lo, hi = batch.concat([s.lo for s in systems]), batch.concat([s.hi for s in systems])
+    return Group(systems=systems, qp=qp, q=np.zeros(x0), l=np.zeros(y0), u=np.zeros(y0), batch=batch, lo=lo, hi=hi)
+
+
+def shifted_plan(grp: Group) -> tuple[np.ndarray, np.ndarray] | None:
+    """The group's previous solution (x, y) shifted to now, or None unless every system
+    has one (one gather when all share an age and a dual, as systems solved together do)."""
+    systems = grp.systems
+    if not systems or any(s.prev_x is None for s in systems):
+        return None
+    ages = {s.age for s in systems}
+    if len(ages) == 1 and all(s.prev_y is not None for s in systems):
+        ix, iy = grp.batch.shift_index(ages.pop())
+        x = np.concatenate([s.prev_x for s in systems])[ix]
+        return x, np.concatenate([s.prev_y for s in systems])[iy]
+    x, y = np.empty(grp.batch.nx), np.zeros(grp.batch.m)
+    for sysm in systems:
+        jx, jy = sysm.problem.shift_index(sysm.age)
+        x[sysm.xs] = sysm.prev_x[jx]  # type: ignore[index]
+        if sysm.prev_y is not None:
+            y[sysm.ys] = sysm.prev_y[jy]
+    return x, y
+
+
+def planned_jerks(grp: Group) -> np.ndarray:
+    """The group's previous plans shifted to now (nu,) [m/s^3]; zeros for a system without one."""
+    plan = shifted_plan(grp)
+    if plan is not None:
+        jerks: np.ndarray = plan[0][grp.batch.jerk_index()]
+        return jerks
+    return np.concatenate([s.planned_jerks() for s in grp.systems]) if grp.systems else np.zeros(0)
+
+
+def safety_bounds(
+    groups: list[Group],
+    obs: Observation,
+    free: np.ndarray,
+    cfg: dict[str, Any],
+    dt: float,
+    filt: tuple[float, float, float],
+) -> dict[int, np.ndarray]:
+    """Per group (id), its lower bounds with each CAV's gap row raised to the safety
+    filter's condition (``filt`` = braking bound, reaction time, margin) at the speeds
+    the shifted previous plan predicts; each system's leader predicted over N+1 steps."""
+    out: dict[int, np.ndarray] = {}
+    for grp in groups:
+        lead = np.array([s.members[0] - 1 for s in grp.systems], dtype=int)
+        a0 = obs.accel[lead] if cfg["leader"] == "decay" else np.zeros(len(lead))
+        v_held = predict_leader(obs.speed[lead], a0, grp.batch.N + 1, dt, cfg["leader_tau"])[:, 1:]
+        v_cav, v_lead = grp.batch.planned_speeds(free, planned_jerks(grp), v_held)
+        need = safe_gap(v_cav, v_lead, *filt)
+        out[id(grp)] = grp.batch.raise_gap_rows(grp.lo, need, v_cav)
+    return out
 
 
 def load_group(
@@ -118,24 +172,15 @@ def load_group(
 
     Args:
         free: the chain's free response. v_ref_all: (G_chain,) or (N, G_chain) CAV
-            references [m/s]. lo_of: per system (id) a tightened lower bound vector.
-            gap_all: (G_chain,) desired CAV gaps [m] (the gap term), or None.
+            references [m/s]. lo_of: per group (id) a tightened lower bound vector of
+            the group's state rows. gap_all: (G_chain,) desired CAV gaps [m], or None.
     """
-    warm = warm_start and all(s.prev_x is not None for s in grp.systems)
-    x_ws = np.empty(len(grp.q)) if warm else None
-    y_ws = np.empty(len(grp.l)) if warm else None
-    for sysm in grp.systems:
-        ref = v_ref_all[..., sysm.cav_sel]
-        lo = sysm.lo if lo_of is None else lo_of.get(id(sysm), sysm.lo)
-        gap = None if gap_all is None else gap_all[sysm.cav_sel]
-        q, l, u = sysm.problem.vectors(free[sysm.rows], ref, lo, sysm.hi, gap)
-        grp.q[sysm.xs], grp.l[sysm.ys], grp.u[sysm.ys] = q, l, u
-        if x_ws is not None and y_ws is not None and sysm.prev_x is not None:  # warm: every system has a plan
-            ix, iy = sysm.problem.shift_index(sysm.age)
-            x_ws[sysm.xs] = sysm.prev_x[ix]
-            y_ws[sysm.ys] = 0.0 if sysm.prev_y is None else sysm.prev_y[iy]
+    lo = grp.lo if lo_of is None else lo_of.get(id(grp), grp.lo)
+    grp.q, grp.l, grp.u = grp.batch.vectors(free, v_ref_all, lo, grp.hi, gap_all)
     grp.qp.update(q=grp.q, l=grp.l, u=grp.u)
-    if warm:
+    plan = shifted_plan(grp) if warm_start else None
+    if plan is not None:
+        x_ws, y_ws = plan
         grp.qp.warm_start(x=x_ws, y=y_ws if getattr(grp.qp, "last_y", None) is not None else None)
 
 
