@@ -34,6 +34,15 @@ step (libsumo.simulationStep), for small.yaml with the controller off, with adap
 and each encoder, and with the torch ``jit`` backend (the former default); whether
 torch was imported by then.
 
+Current code against new code (``--baseline-src DIR``, a source tree of the code to
+compare with, e.g. ``git archive <commit> | tar -x -C DIR``): every case runs twice in a
+row, once importing koopsumo from DIR ("current") and once from this tree ("new"), so
+that both see the same load; a table puts them side by side (ratios current / new).
+
+RTF is simulated seconds over the loop's wall seconds, SUMO's start (network files,
+preflight, insertion) included; "RTF steps" leaves that start out (``start s``) and
+keeps everything from the first step on, the controller's first-step set-up included.
+
 The machine is shared: every case records the load average before and after.
 ``--extra`` adds: 50 vehicles with per_cav and ``reencode_every=4`` (a departure from
 the paper, reported apart).
@@ -281,6 +290,7 @@ def run_case(spec: dict) -> dict:
     from koopsumo.runtime import simulate
 
     load0 = os.getloadavg()[0]
+    start_s = _time_session_start()
     qlog: list = []
     clock = [0]
     want = set(np.linspace(5, max(6, int(spec["duration"] / 0.12) - 2), spec["qp_samples"]).astype(int).tolist())
@@ -318,6 +328,10 @@ def run_case(spec: dict) -> dict:
         "wall_s": wall,
         "cpu_s": cpu,
         "rtf": len(rows) * sc.dt / wall,
+        "start_s": start_s[0],
+        "rtf_steps": len(rows) * sc.dt / max(wall - start_s[0], 1e-9),
+        "code": spec.get("code", "new"),
+        "koopsumo_src": str(Path(akp.__file__).resolve().parents[3]),
         "collisions": collisions,
         "first_total_ms": rows[0]["total_ms"],
         "n_systems": rows[-1]["n_systems"],
@@ -338,6 +352,23 @@ def run_case(spec: dict) -> dict:
         out["qp"] = compare_qps(qlog, ctrl, spec["max_slsqp_vars"])
     out["load"] = [load0, os.getloadavg()[0]]
     return out
+
+
+def _time_session_start() -> list[float]:
+    """Seconds spent entering the traffic source (SUMO's start), filled during the run."""
+    from koopsumo.runtime import sources
+
+    spent = [0.0]
+    real = sources._Source.__enter__
+
+    def timed(self):  # the loop's ``with source:``
+        t = time.perf_counter()
+        out = real(self)
+        spent[0] += time.perf_counter() - t
+        return out
+
+    sources._Source.__enter__ = timed
+    return spent
 
 
 def stage_shares(rows: list[dict], loop: list[float]) -> dict:
@@ -409,6 +440,8 @@ def cases(args: argparse.Namespace) -> list[dict]:
                         "side_by_side": first,
                     }
                 )
+    if args.baseline_src:
+        out = [dict(spec, code=code, label=f"{spec['label']} ({code})") for spec in out for code in ("current", "new")]
     if args.extra:
         model, backend = encoders[-1].split(":")
         m0, b0 = encoders[0].split(":")
@@ -523,24 +556,73 @@ def _md(header: list[str], rows: list[list[str]]) -> None:
         print("| " + " | ".join(r) + " |")
 
 
+def side_by_side(results: list[dict]) -> None:
+    """Current code against new code, case by case (runs of ``--baseline-src``)."""
+    pairs: dict = {}
+    for r in results:
+        if r.get("code") in ("current", "new"):
+            pairs.setdefault(r["label"].rsplit(" (", 1)[0], {})[r["code"]] = r
+    rows = []
+    for label, pr in pairs.items():
+        if len(pr) < 2:
+            continue
+        c, n = pr["current"], pr["new"]
+        ratio = lambda a, b: a / b if b else float("nan")  # noqa: E731
+        rows.append(
+            [
+                label,
+                f"{c['assemble_ms']['median']:.2f} / {n['assemble_ms']['median']:.2f}",
+                f"{c['total_ms']['median']:.2f} / {n['total_ms']['median']:.2f}",
+                f"{c['loop_ms']['median']:.2f} / {n['loop_ms']['median']:.2f}",
+                f"{ratio(c['loop_ms']['median'], n['loop_ms']['median']):.2f}",
+                f"{c['first_total_ms']:.0f} / {n['first_total_ms']:.0f}",
+                f"{c['rtf']:.2f} / {n['rtf']:.2f}",
+                f"{c.get('rtf_steps', float('nan')):.2f} / {n.get('rtf_steps', float('nan')):.2f}",
+                f"{c['cpu_s']:.1f} / {n['cpu_s']:.1f}",
+                f"{c['maxrss_mb']:.0f} / {n['maxrss_mb']:.0f}",
+            ]
+        )
+    if rows:
+        print("\nCurrent / new code (same case, run back to back), medians in ms\n")
+        _md(
+            [
+                "case",
+                "assemble",
+                "controller",
+                "loop step",
+                "loop ratio",
+                "first step",
+                "RTF",
+                "RTF steps",
+                "CPU s",
+                "peak MiB",
+            ],
+            rows,
+        )
+
+
 def report(results: list[dict], starts: list[dict]) -> None:
     """Markdown tables: closed loop, stage shares, QP, encoders, start-up."""
     print("\nClosed loop, ms per step, median / p99 (loop = observe + act + filter + apply + SUMO step)\n")
     _md(
-        ["case", "sys", "HDVs", *[p[:-3] for p in PHASES], "RTF", "MiB", "load"],
+        ["case", "sys", "HDVs", *[p[:-3] for p in PHASES], "first step", "RTF", "RTF steps", "start s", "MiB", "load"],
         [
             [
                 r["label"],
                 str(r["n_systems"]),
                 str(r["n_hdv_encoded"]),
                 *[_fmt(r, p) for p in PHASES],
-                f"{r['rtf']:.1f}",
+                f"{r['first_total_ms']:.0f}",
+                f"{r['rtf']:.2f}",
+                f"{r.get('rtf_steps', float('nan')):.2f}",
+                f"{r.get('start_s', float('nan')):.2f}",
                 f"{r['maxrss_mb']:.0f}",
                 f"{r['load'][0]:.1f}-{r['load'][1]:.1f}",
             ]
             for r in results
         ],
     )
+    side_by_side(results)
     print("\nShare of the loop's wall time\n")
     keys = ("encode", "assemble", "solve", "controller_other", "sim_and_rest")
     _md(["case", *keys], [[r["label"], *[f"{100 * r['share'][k]:.0f} %" for k in keys]] for r in results])
@@ -619,12 +701,18 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--repeats", type=int, default=9)
     p.add_argument("--startup-repeats", type=int, default=3, help="0: no start-up measurement")
     p.add_argument("--extra", action="store_true")
+    p.add_argument("--baseline-src", help="a source tree of the current code: every case also runs with it")
     p.add_argument("--out", default=str(ROOT / "results" / "bench_performance.json"))
     p.add_argument("--child", help=argparse.SUPPRESS)
     args = p.parse_args(argv)
     if args.child:
         print("RESULT " + json.dumps(run_case(json.loads(args.child))), flush=True)
         return 0
+    if args.baseline_src and not (Path(args.baseline_src) / "koopsumo" / "__init__.py").is_file():
+        print(
+            f"--baseline-src: {args.baseline_src!r} holds no koopsumo package; allowed: a source tree", file=sys.stderr
+        )
+        return 2
     _pin_threads()
     print(
         f"bench_performance: uptime {os.popen('uptime').read().strip()}; cpus {os.cpu_count()}; "
@@ -635,7 +723,12 @@ def main(argv: list[str] | None = None) -> int:
     results = []
     for spec in cases(args):
         t = time.perf_counter()
-        proc = subprocess.run([sys.executable, __file__, "--child", json.dumps(spec)], capture_output=True, text=True)
+        env = dict(os.environ)
+        if spec.get("code") == "current":
+            env["PYTHONPATH"] = os.pathsep.join([str(Path(args.baseline_src).resolve()), env.get("PYTHONPATH", "")])
+        proc = subprocess.run(
+            [sys.executable, __file__, "--child", json.dumps(spec)], capture_output=True, text=True, env=env
+        )
         line = [ln for ln in proc.stdout.splitlines() if ln.startswith("RESULT ")]
         if proc.returncode or not line:
             print(f"{spec['label']}: FAILED rc {proc.returncode}\n{proc.stderr[-2000:]}", flush=True)
@@ -645,7 +738,8 @@ def main(argv: list[str] | None = None) -> int:
         Path(args.out).parent.mkdir(parents=True, exist_ok=True)
         Path(args.out).write_text(json.dumps({"partial": True, "startup": starts, "results": results}, indent=1))
         print(
-            f"  {r['label']}: total {r['total_ms']['median']:.2f} ms median, RTF {r['rtf']:.1f}, "
+            f"  {r['label']}: total {r['total_ms']['median']:.2f} ms median, RTF {r['rtf']:.2f}, "
+            f"first step {r['first_total_ms']:.0f} ms, {r['maxrss_mb']:.0f} MiB, src {r['koopsumo_src']}, "
             f"loop wall {r['wall_s']:.1f} s / CPU {r['cpu_s']:.1f} s, "
             f"{time.perf_counter() - t:.0f} s, load {r['load'][0]:.1f}",
             flush=True,

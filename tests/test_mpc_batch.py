@@ -137,3 +137,35 @@ def test_batch_rejects_mixed_horizons():
     probs = [MpcProblem(CondensedPredictor(["cav"], A, B, C, 0.12, N), MpcWeights(), MpcBounds()) for N in (5, 6)]
     with pytest.raises(ValueError, match="horizons"):
         MpcBatch(probs, [np.arange(15), np.arange(18)], [np.array([0]), np.array([1])])
+
+
+@pytest.mark.parametrize("N, lines, seed", [(10, False, 0), (10, True, 1), (4, True, 2), (25, False, 3)])
+def test_direct_csc_matrices_equal_the_scipy_construction(N, lines, seed):
+    """P and A (built without scipy's block functions) are array for array the matrices
+    the scipy construction gives: OSQP sees the very same data, so the same iterates."""
+    probs, _, _, _, _ = _systems(N, MpcWeights(q_cav_h=0.3 * seed), lines, seed)
+    for p in probs:
+        Gq = p._cost_gamma()
+        Puu = 2.0 * (Gq.T @ (p.cost_w[:, None] * Gq)) + 2.0 * p.w.r_u * np.eye(p.nu)
+        Pss = sp.identity(p.ns, format="csc") * (2.0 * p.w.slack)
+        P_ref = sp.triu(sp.block_diag([sp.csc_matrix(np.triu(Puu)), Pss], format="csc"), format="csc")
+        Gc = p.pred.gamma[p.con_rows]
+        if p._has_coef:
+            Gc = Gc - p._con_coef[:, None] * p.pred.gamma[p._con_vrows]
+        Gc[np.abs(Gc) < 1e-12] = 0.0
+        top = sp.hstack([sp.csc_matrix(Gc), sp.identity(p.ns, format="csc")])
+        bot = sp.hstack([sp.identity(p.nu, format="csc"), sp.csc_matrix((p.nu, p.ns))])
+        A_ref = sp.vstack([top, bot], format="csc")
+        for new, ref in ((p.P, P_ref), (p.A, A_ref)):
+            assert new.shape == ref.shape
+            np.testing.assert_array_equal(new.indptr, ref.indptr)
+            np.testing.assert_array_equal(new.indices, ref.indices)
+            np.testing.assert_array_equal(new.data, ref.data)
+    batch = MpcBatch(probs, [np.arange(3 * N * p.pred.n) for p in probs], [np.arange(p.pred.G) for p in probs])
+    for new, ref in (
+        (batch.P, sp.block_diag([p.P for p in probs], format="csc")),
+        (batch.A, sp.block_diag([p.A for p in probs], format="csc")),
+    ):
+        np.testing.assert_array_equal(new.indptr, ref.indptr)
+        np.testing.assert_array_equal(new.indices, ref.indices)
+        np.testing.assert_array_equal(new.data, ref.data)

@@ -48,6 +48,20 @@ def _block_diag_rows(blocks: list[np.ndarray], row_index: list[np.ndarray], n_ro
     return M
 
 
+def _csc_block_diag(blocks: list[sp.csc_matrix]) -> sp.csc_matrix:
+    """Block diagonal of canonical CSC matrices by concatenating their arrays (the same
+    arrays as ``sp.block_diag(blocks, format="csc")``, without its COO round trip)."""
+    if not blocks:
+        return sp.csc_matrix((0, 0))
+    rows = np.cumsum([0] + [b.shape[0] for b in blocks])
+    nnz = np.cumsum([0] + [b.nnz for b in blocks])
+    data = np.concatenate([b.data for b in blocks])
+    indices = np.concatenate([b.indices + r for b, r in zip(blocks, rows, strict=False)])
+    indptr = np.concatenate([b.indptr[:-1] + z for b, z in zip(blocks, nnz, strict=False)] + [nnz[-1:]])
+    shape = (int(rows[-1]), sum(b.shape[1] for b in blocks))
+    return sp.csc_matrix((data, indices, indptr), shape=shape)
+
+
 class MpcBatch:
     """Per-step vectors of a list of systems' QPs in one block-diagonal layout.
 
@@ -82,12 +96,8 @@ class MpcBatch:
         cav_sel = [np.asarray(c, int) for c in cav_sel]
         self._index_vectors(rows, cav_sel)
         self._index_plans(rows)
-        if self.problems:
-            self.P = sp.block_diag([p.P for p in self.problems], format="csc")
-            self.A = sp.block_diag([p.A for p in self.problems], format="csc")
-        else:
-            self.P = sp.csc_matrix((0, 0))
-            self.A = sp.csc_matrix((0, 0))
+        self.P = _csc_block_diag([p.P for p in self.problems])
+        self.A = _csc_block_diag([p.A for p in self.problems])
         self._shift: dict[int, tuple[np.ndarray, np.ndarray]] = {}
 
     # ---- fixed index arrays --------------------------------------------------------

@@ -32,6 +32,42 @@ import scipy.sparse as sp
 from koopsumo.predictor.condensed import CondensedPredictor
 
 
+def upper_cost_matrix(Puu: np.ndarray, slack_diag: float, ns: int) -> sp.csc_matrix:
+    """P = [[triu(Puu), 0], [0, slack_diag I_ns]] as canonical CSC (the nonzeros only,
+    rows sorted in each column), built directly: the same arrays as
+    ``sp.triu(sp.block_diag([csc(triu(Puu)), slack_diag I]))`` at a fraction of the cost."""
+    nu = Puu.shape[0]
+    T = np.triu(Puu)
+    j, i = np.nonzero(T.T)  # column-major: column j, its rows i ascending
+    data = np.concatenate([T[i, j], np.full(ns, float(slack_diag))])
+    indices = np.concatenate([i, nu + np.arange(ns)])
+    counts = np.concatenate([np.bincount(j, minlength=nu), np.ones(ns, dtype=int)])
+    indptr = np.concatenate([[0], np.cumsum(counts)])
+    return sp.csc_matrix((data, indices, indptr), shape=(nu + ns, nu + ns))
+
+
+def constraint_matrix(Gc: np.ndarray) -> sp.csc_matrix:
+    """A = [[Gc, I_ns], [I_nu, 0]] as canonical CSC (Gc's nonzeros only), built directly:
+    the same arrays as ``sp.vstack([sp.hstack([csc(Gc), I]), sp.hstack([I, 0])])``."""
+    ns, nu = Gc.shape
+    j, i = np.nonzero(Gc.T)  # column-major
+    nnz_g = len(i)
+    data = np.ones(nnz_g + nu + ns)
+    indices = np.empty(nnz_g + nu + ns, dtype=int)
+    per_col = np.bincount(j, minlength=nu) + 1  # Gc's rows, then the jerk row ns + j
+    indptr = (
+        np.concatenate([[0], np.cumsum(per_col), np.cumsum(per_col)[-1:] + np.arange(1, ns + 1)])
+        if nu
+        else (np.arange(ns + 1))
+    )
+    pos = np.arange(nnz_g) + j  # each earlier column holds one identity entry more
+    data[pos], indices[pos] = Gc[i, j], i
+    ends = indptr[1 : nu + 1] - 1
+    indices[ends] = ns + np.arange(nu)
+    indices[indptr[nu] :] = np.arange(ns)  # slack columns: their own state row
+    return sp.csc_matrix((data, indices, indptr), shape=(ns + nu, nu + ns))
+
+
 @dataclass(frozen=True)
 class MpcWeights:
     """Weights of Eq. 30 (paper Table 3) and the slack penalty."""
@@ -158,15 +194,12 @@ class MpcProblem:
         Puu = 2.0 * (Gq.T @ WG) + 2.0 * self.w.r_u * np.eye(nu)
         #: q_U = M (f_cost - ref_cost)
         self._M = 2.0 * WG.T
-        Pss = sp.identity(ns, format="csc") * (2.0 * self.w.slack)
-        self.P = sp.triu(sp.block_diag([sp.csc_matrix(np.triu(Puu)), Pss], format="csc"), format="csc")
+        self.P = upper_cost_matrix(Puu, 2.0 * self.w.slack, ns)
         Gc = self.pred.gamma[self.con_rows]
         if self._has_coef:
             Gc = Gc - self._con_coef[:, None] * self.pred.gamma[self._con_vrows]
         Gc[np.abs(Gc) < 1e-12] = 0.0  # exact zeros of the block structure stay structural
-        top = sp.hstack([sp.csc_matrix(Gc), sp.identity(ns, format="csc")])
-        bot = sp.hstack([sp.identity(nu, format="csc"), sp.csc_matrix((nu, ns))])
-        self.A = sp.vstack([top, bot], format="csc")
+        self.A = constraint_matrix(Gc)
         self.nx = nu + ns
         self.m = self.A.shape[0]
         self._u_lo = np.full(nu, self.b.u_min)
