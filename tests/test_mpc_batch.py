@@ -169,3 +169,25 @@ def test_direct_csc_matrices_equal_the_scipy_construction(N, lines, seed):
         np.testing.assert_array_equal(new.indptr, ref.indptr)
         np.testing.assert_array_equal(new.indices, ref.indices)
         np.testing.assert_array_equal(new.data, ref.data)
+
+
+def test_partitioned_controller_keeps_no_dense_chain_matrices():
+    """per_cav over a long chain: the chain predictor (free responses only) never builds
+    its dense Gamma (N ny x N G) nor a dense leader response; what it keeps grows
+    linearly with the chain (the peak memory of 1000 vehicles was 5.9 GiB from these)."""
+    from test_adapkooppc import ctrl, make_obs
+
+    sizes = {}
+    for reps in (6, 12):
+        obs = make_obs("chhhh" * reps, lead_hist=np.linspace(23.0, 26.0, 31))
+        c = ctrl({"partition": "per_cav"})
+        c.reset(obs)
+        for _ in range(2):
+            cmds = c.act(obs)
+        assert len(cmds) == reps and c.summary()["solver_failures"] == 0
+        chain = c._chain
+        assert chain._gamma is None and chain._psi_unit is None
+        fm = chain.free_map()
+        sizes[reps] = fm.M.nnz + fm.L.nnz
+        assert fm.L.shape == (chain.N * chain.ny, len(chain.held) * chain.N)
+    assert sizes[12] < 2.2 * sizes[6]  # linear in the chain, not quadratic
