@@ -255,7 +255,9 @@ class MpcProblem:
     def vectors(
         self, free: np.ndarray, v_ref: np.ndarray, lo: np.ndarray, hi: np.ndarray, gap_target: np.ndarray | None = None
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """q, l, u for this step.
+        """q, l, u for this step (:class:`koopsumo.predictor.mpc_batch.MpcBatch` computes the
+        same for many systems at once: change both together; tests/test_mpc_batch.py
+        compares them).
 
         Args:
             free: (N ny,) free response ``Phi S(t) + psi v_0``.

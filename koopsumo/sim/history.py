@@ -49,4 +49,5 @@ class HistoryBank:
         return slots
 
     def get(self, slots: np.ndarray) -> np.ndarray:
-        return self.buf[slots].copy()
+        """The histories (n, H, 5) of ``slots``, a new array (integer indexing copies)."""
+        return self.buf[np.asarray(slots, dtype=int)]
