@@ -14,6 +14,13 @@ its reference.
 
     python experiments/diagnose_adapkooppc.py [--model DIR | --linear-idm]
         [--scenario sumo_scenarios/small.yaml] [--duration 60] [--set key=value ...]
+        [--drivers experiments/data/sumo_generator_wide.yaml] [--step-only]
+
+``--drivers`` adds the reference the model is judged against (issue 14): the 10-step
+response of the linearised IDM of every IDM driver of that generator config (its own
+a, b, s0, T, v0; the first 100 scenarios), each linearised at equilibrium at speeds
+5, 10, ..., 30 m/s (below its v0 - 3 m/s); median and quartiles, and the model's
+response as a ratio of the median. ``--step-only`` skips the closed-loop run.
 """
 
 from __future__ import annotations
@@ -39,6 +46,8 @@ def main(argv: list[str] | None = None) -> int:
         default=[],
         help="controller params as key=value (e.g. --set partition=per_cav)",
     )
+    p.add_argument("--drivers", default=None, metavar="GENERATOR_YAML")
+    p.add_argument("--step-only", action="store_true")
     args = p.parse_args(argv)
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -56,6 +65,13 @@ def main(argv: list[str] | None = None) -> int:
     model = LinearIdmKoopman(CAR.model_dump(), dt=sc.dt) if args.linear_idm else None
     if model is None:
         params["model"] = str(resolve_model_path(args.model, None))
+    label = "linearised IDM" if args.linear_idm else Path(params["model"]).name
+    if args.step_only:
+        from koopsumo.models.loader import load_model
+
+        step_model = model if model is not None else load_model(params["model"])
+        print_step(label, step_model, ref_model, args.drivers, sc.dt)
+        return 0
     ctrl = AdapKoopPC(params, sc, model=model)
     N = ctrl.N
     preds: list[dict[str, np.ndarray]] = []
@@ -78,15 +94,7 @@ def main(argv: list[str] | None = None) -> int:
             for k in range(1, N + 1):
                 if t + k < len(truth) and vid in truth[t + k]:
                     err["cav" if vid in cav_ids else "hdv"][k - 1].append(es[k - 1] - truth[t + k][vid])
-    label = "linearised IDM" if args.linear_idm else Path(params["model"]).name
-    print("response to a +1 m/s leader-speed step (h [m], v [m/s], dv [m/s]) at steps 1, 5, 10:")
-    for name, m in ((label, ctrl.model), ("linearised car IDM", ref_model)):
-        s, rows = np.zeros(m.A.shape[0]), []
-        for _ in range(10):
-            s = m.A @ s + m.B[:, 0]
-            rows.append(m.C @ s)
-        r = np.array(rows)[[0, 4, 9]]
-        print(f"  {name:20s} " + "  ".join(f"({a:.3f}, {b:.3f}, {c:.3f})" for a, b, c in r))
+    print_step(label, ctrl.model, ref_model, args.drivers, sc.dt)
     print(f"prediction RMSE in closed loop, model {label}, {Path(args.scenario).name}, {args.duration:g} s")
     for role, cols in (("cav", "h [m]  v [m/s]  a [m/s2]"), ("hdv", "h [m]  v [m/s]  dv [m/s]")):
         print(f"{role.upper()}: step  {cols}")
@@ -97,6 +105,58 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"      {k:4d}  {r[0]:6.3f} {r[1]:7.3f} {r[2]:8.3f}")
     print(ctrl.summary())
     return 0
+
+
+def step_response(m, n: int = 10):
+    """(n, 3) decoded [h, v, dv] after 1..n steps of a +1 m/s leader step from s = 0."""
+    import numpy as np
+
+    s, rows = np.zeros(m.A.shape[0]), []
+    for _ in range(n):
+        s = m.A @ s + m.B[:, 0]
+        rows.append(m.C @ s)
+    return np.array(rows)
+
+
+def driver_responses(gen_yaml: str, dt: float, n_scenarios: int = 100):
+    """10-step speed responses of the linearised IDM of each IDM driver of a generator
+    config (its own parameters), at equilibrium at 5, 10, ..., 30 m/s below v0 - 3."""
+    import numpy as np
+    import yaml
+
+    from koopsumo.predictor.linear_idm import LinearIdmKoopman
+    from koopsumo.sim.generator import GeneratorConfig, scenario_parts
+
+    raw = yaml.safe_load(Path(gen_yaml).read_text())
+    cfg = GeneratorConfig(**{**raw, "n_scenarios": min(n_scenarios, int(raw.get("n_scenarios", 80)))})
+    out = []
+    for k in range(cfg.n_scenarios):
+        data, extras = scenario_parts(cfg, k)
+        for i, veh in enumerate(data["vehicles"]["order"]):
+            if extras["cf"][f"{veh['type']}_{i + 1}"][0] != "IDM":
+                continue
+            for v_eq in (5.0, 10.0, 15.0, 20.0, 25.0, 30.0):
+                if v_eq <= veh["idm"]["v0"] - 3.0:
+                    out.append(step_response(LinearIdmKoopman(veh["idm"], v_eq=v_eq, dt=dt))[-1, 1])
+    return np.array(out)
+
+
+def print_step(label: str, model, ref_model, drivers: str | None, dt: float) -> None:
+    """The step responses of the model and the references (see the module docstring)."""
+    import numpy as np
+
+    print("response to a +1 m/s leader-speed step (h [m], v [m/s], dv [m/s]) at steps 1, 5, 10:")
+    for name, m in ((label, model), ("linearised car IDM", ref_model)):
+        r = step_response(m)[[0, 4, 9]]
+        print(f"  {name:20s} " + "  ".join(f"({a:.3f}, {b:.3f}, {c:.3f})" for a, b, c in r))
+    if drivers:
+        ref = driver_responses(drivers, dt)
+        q1, med, q3 = np.percentile(ref, [25, 50, 75])
+        v10 = step_response(model)[-1, 1]
+        print(
+            f"  linearised IDM of the {len(ref)} (driver, speed) pairs of {Path(drivers).name}: v after 10 steps "
+            f"median {med:.3f} (quartiles {q1:.3f}-{q3:.3f}); {label} {v10:.3f} = {v10 / med:.2f} x median"
+        )
 
 
 if __name__ == "__main__":

@@ -89,3 +89,25 @@ def test_model_attributes_are_read_by_sumo(model: str, attr: str, values: tuple,
         folder.mkdir()
         gaps.append(run_scenario(data, folder, ex).h.to_numpy())
     assert np.max(np.abs(gaps[0] - gaps[1])) > 0.05
+
+
+def test_excite_head_changes_acceleration_often_and_names_its_events() -> None:
+    """``excite`` heads (persistent excitation, the leader-step response of issue 14): a
+    random head whose acceleration is redrawn every 0.4-2 s, up to 2.5 m/s^2; ``name``
+    gives the scenarios (and so the events) their own prefix, so that two generated sets
+    mix without clashing ids and count as two training sources."""
+    from koopsumo.models.training import _source_name
+
+    cfg = _cfg(head_mix={"excite": 1.0}, name="exc")
+    holds, amax = [], []
+    for k in range(6):
+        data, _ = scenario_parts(cfg, k)
+        assert data["name"] == f"exc{k:04d}" and data["head"]["type"] == "random"
+        holds.append(data["head"]["hold"])
+        amax.append(data["head"]["amax"])
+    assert 0.4 <= min(holds) and max(holds) <= 2.0 and max(amax) <= 2.5 and max(amax) > 1.5
+    assert scenario_parts(_cfg(head_mix={"random": 1.0}), 0)[0]["head"]["hold"] >= 1.0
+    assert _source_name("sumo:exc0003:2-1") == "sumo-exc"
+    assert _source_name("sumo:gen0003:2-1") == "sumo" and _source_name("field:zz_h22:0") == "field"
+    with pytest.raises(Exception, match="name"):
+        _cfg(name="Exc-1")

@@ -186,6 +186,12 @@ def test_save_model_writes_portable_paths(tmp_path):
     got = read_card(out)
     assert got["training_data"] == {"path": "cache/events.parquet", "more": ["x.csv"]}
     assert got["training"]["init_from"] == "trained_models/AdapKoopnet"
+    # a mix's TYPE:PATH[,PATH] items, dict keys, and data beside the project (../shared)
+    side = tmp_path.parent / "shared" / "a.csv"
+    card["training_data"] = {"path": [f"sumo:{data}", f"field:{side},{side}"], "generators": {str(data): None}}
+    got = read_card(save_model(_small("Koopnet"), tmp_path / "trained_models" / "K2", card))
+    assert got["training_data"]["path"] == ["sumo:cache/events.parquet", "field:../shared/a.csv,../shared/a.csv"]
+    assert got["training_data"]["generators"] == {"cache/events.parquet": None}
 
 
 def _imports(path: Path, pkg: str) -> set[str]:

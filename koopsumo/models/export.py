@@ -142,18 +142,36 @@ def _exchange(a: Path, b: Path) -> bool:
 
 
 def portable_paths(obj: Any, root: Path) -> Any:
-    """``obj`` with every absolute path string made relative to ``root`` (or its name)."""
+    """``obj`` with every absolute path string made relative to ``root`` (or its name).
+
+    Also data-source items ``TYPE:PATH[,PATH...]`` (a mix) and dict keys. A path beside
+    the project (under the parent of ``root``, as ``../shared/realdata``) stays relative."""
     if isinstance(obj, dict):
-        return {k: portable_paths(v, root) for k, v in obj.items()}
+        return {portable_paths(k, root): portable_paths(v, root) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
         return [portable_paths(v, root) for v in obj]
-    if isinstance(obj, str) and os.path.isabs(obj) and "\n" not in obj and " " not in obj:
-        p = Path(obj)
+    if not isinstance(obj, str) or "\n" in obj or " " in obj:
+        return obj
+    kind, sep, rest = obj.partition(":")
+    if sep and kind.isalpha() and len(kind) > 1 and os.path.isabs(rest.split(",")[0]):
+        return f"{kind}:" + ",".join(_portable_path(p, root) for p in rest.split(","))
+    return _portable_path(obj, root) if os.path.isabs(obj) else obj
+
+
+def _portable_path(path: str, root: Path) -> str:
+    if not os.path.isabs(path):
+        return path
+    p = Path(path)
+    for a, b in ((p.resolve(), root.resolve()), (Path(os.path.normpath(p)), Path(os.path.normpath(root)))):
         try:
-            return p.resolve().relative_to(root.resolve()).as_posix()
+            return a.relative_to(b).as_posix()
         except ValueError:
-            return p.name
-    return obj
+            pass
+        try:
+            return "../" + a.relative_to(b.parent).as_posix()
+        except ValueError:
+            pass
+    return p.name
 
 
 def load_torch_model(path: str | Path) -> tuple[Any, dict[str, Any]]:

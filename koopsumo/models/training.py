@@ -74,8 +74,19 @@ def _generators(data: Any) -> dict[str, Any]:
     return out
 
 
+def _source_name(event_id: str) -> str:
+    """``sumo`` / ``field`` / ...: the text before the first ':'; generated data sets with
+    another scenario prefix than ``gen`` (GeneratorConfig.name) are sources of their own."""
+    kind, _, rest = event_id.partition(":")
+    prefix = rest.split(":", 1)[0].rstrip("0123456789") if kind == "sumo" else "gen"
+    return kind if prefix == "gen" else f"{kind}-{prefix}"
+
+
 def _source_of(w: Windows) -> np.ndarray:
-    return np.array([w.event_ids[e].split(":", 1)[0] for e in w.event]) if len(w) else np.zeros(0, str)
+    if not len(w):
+        return np.zeros(0, str)
+    names = [_source_name(e) for e in w.event_ids]
+    return np.array([names[e] for e in w.event])
 
 
 def _cap_per_source(w: Windows, max_n: int | None, seed: int) -> Windows:

@@ -13,7 +13,10 @@
   model-specific attributes, so that the data are not IDM only;
 - varied head profiles, drawn by ``head_mix``: sinusoids of several periods (12-125 s)
   and amplitudes, brake-and-recover (a full stop with probability ``full_stop_share``),
-  random piecewise-constant accelerations (down to ``speed_range[0]``), and ``stopgo``:
+  random piecewise-constant accelerations (down to ``speed_range[0]``), ``excite``: the
+  same with short holds (0.4-2 s) and up to 2.5 m/s^2, a leader whose future the
+  follower's history does not foretell (persistent excitation, so that a model's response
+  to its leader is identifiable; docs/RESULTS.md, issue 14), and ``stopgo``:
   repeated full stops, standing and restarts (a speed trace);
 - base speeds from ``speed_range`` (0-35 m/s covers urban stop-and-go to highway).
 
@@ -62,6 +65,9 @@ class GeneratorConfig(BaseModel):
     speed_range: tuple[float, float] = (10.0, 30.0)
     """range of the head's base speed [m/s]."""
     dt: float = 0.12
+    name: str = Field("gen", pattern=r"^[a-z]+$")
+    """scenario-name prefix: events are ``sumo:<name><k>:<f>-<l>``, so that two generated
+    data sets can be mixed (each is its own source when training, see koopsumo.models.training)."""
     out: str = "cache/sumo_events.parquet"
     work_dir: str | None = None
     """where the SUMO network files go (default: a temporary folder)."""
@@ -103,9 +109,19 @@ def _head(rng: np.random.Generator, kind: str, cfg: GeneratorConfig, seed: int) 
             "vmax": max(33.0, hi),
             "seed": seed,
         }
+    if kind == "excite":  # persistent excitation: short, strong, unpredictable accel changes
+        return {
+            "type": "random",
+            "v0": v0,
+            "amax": float(rng.uniform(0.5, 2.5)),
+            "hold": float(rng.uniform(0.4, 2.0)),
+            "vmin": min(3.0, lo),
+            "vmax": max(33.0, hi),
+            "seed": seed,
+        }
     if kind == "stopgo":
         return {"type": "trace", "file": "stopgo_head.csv", "seed": seed}
-    raise ConfigError(f"head_mix: unknown head type {kind!r}; allowed: sinusoid, brake, random, stopgo")
+    raise ConfigError(f"head_mix: unknown head type {kind!r}; allowed: sinusoid, brake, random, excite, stopgo")
 
 
 def scenario_parts(cfg: GeneratorConfig, k: int) -> tuple[dict[str, Any], dict[str, Any]]:
@@ -140,7 +156,7 @@ def scenario_parts(cfg: GeneratorConfig, k: int) -> tuple[dict[str, Any], dict[s
         extras["cf"][f"{typ}_{i + 1}"] = (model, model_attributes(rng, model, idm))
         order.append({"type": typ, "role": "hdv", "idm": idm})
     data = {
-        "name": f"gen{k:04d}",
+        "name": f"{cfg.name}{k:04d}",
         "seed": int(cfg.seed * 100003 + k),
         "dt": cfg.dt,
         "duration": cfg.duration,
@@ -236,7 +252,7 @@ def generate(cfg: GeneratorConfig, base: Path = Path(".")) -> Path:
     with tempfile.TemporaryDirectory(prefix="koopsumo_gen_") as tmp:
         work = Path(cfg.work_dir) if cfg.work_dir else Path(tmp)
         for k in tqdm(range(cfg.n_scenarios), desc="SUMO scenarios", unit="scenario"):
-            folder = work / f"gen{k:04d}"
+            folder = work / f"{cfg.name}{k:04d}"
             folder.mkdir(parents=True, exist_ok=True)
             data, extras = scenario_parts(cfg, k)
             frames.append(run_scenario(data, folder, extras))

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Issue 14 (models of real drivers), the measurements behind docs/RESULTS.md "Models of real drivers":
+# leader-step responses, the OpenACC test split against the IDM calibrated on its training split, the
+# generated test splits against LSTM / MLP, and the rehearsal of a never-seen CSV.
+# Writes trained_models/eval/issue14_k3/. Needs cache/sumo_events{,_wide,_excite}.parquet
+# (python -m koopsumo.generate experiments/data/sumo_generator{,_wide,_excite}.yaml) and ../shared/realdata.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PYTHONPATH="${PYTHONPATH:-}:$(pwd)" OMP_NUM_THREADS=1
+PY="${PYTHON:-.venv/bin/python}"
+E=trained_models/eval/issue14_k3
+mkdir -p $E
+for m in AdapKoopnet-K AdapKoopnet-KD AdapKoopnet-K2D AdapKoopnet-K3; do
+  for g in sumo_generator sumo_generator_wide; do
+    "$PY" experiments/diagnose_adapkooppc.py --model trained_models/$m --step-only --drivers experiments/data/$g.yaml
+  done
+done > $E/step_response.txt
+OPENACC=../shared/realdata
+M="trained_models/AdapKoopnet-K3 trained_models/AdapKoopnet-K2D trained_models/AdapKoopnet-KD trained_models/AdapKoopnet-K"
+B="trained_models/MLP-wide trained_models/LSTM-wide trained_models/MLP trained_models/LSTM"
+"$PY" -m koopsumo.evaluate --data "field:${OPENACC}/openacc_zalazone_human,${OPENACC}/openacc_astazero_human" \
+  --models $M $B --no-plots --out $E/openacc_test
+"$PY" -m koopsumo.evaluate --data "field:${OPENACC}/openacc_zalazone_human,${OPENACC}/openacc_astazero_human" \
+  --models trained_models/AdapKoopnet-K3 trained_models/AdapKoopnet-K2D --online --no-plots --out $E/openacc_test_online
+for d in sumo_events_wide sumo_events_excite sumo_events; do
+  "$PY" -m koopsumo.evaluate --data sumo:cache/$d.parquet --max-windows 8000 --models $M $B --no-plots --out $E/$d
+done
+"$PY" experiments/make_rehearsal_csv.py runs/rehearsal/urban_rehearsal.csv
+"$PY" -m koopsumo.evaluate --data field:runs/rehearsal/urban_rehearsal.csv --models $M $B --no-plots \
+  --out $E/rehearsal_csv
+"$PY" -m koopsumo.evaluate --data field:runs/rehearsal/urban_rehearsal.csv --models trained_models/AdapKoopnet-K3 \
+  trained_models/AdapKoopnet-K2D --online --no-plots \
+  --out $E/rehearsal_csv_online
