@@ -29,5 +29,10 @@ done
 "$PY" -m koopsumo.evaluate --data field:runs/rehearsal/urban_rehearsal.csv --models $M $B --no-plots \
   --out $E/rehearsal_csv
 "$PY" -m koopsumo.evaluate --data field:runs/rehearsal/urban_rehearsal.csv --models trained_models/AdapKoopnet-K3 \
-  trained_models/AdapKoopnet-K2D --online --no-plots \
+  trained_models/AdapKoopnet-KD --online --no-plots \
   --out $E/rehearsal_csv_online
+# AdapKoopnet-K3's recipe without real data (experiments/train_configs/leader_step/sumo_only.yaml), on OpenACC
+if [[ -d runs/leader_step/sumo_only ]]; then
+  "$PY" -m koopsumo.evaluate --data "field:${OPENACC}/openacc_zalazone_human,${OPENACC}/openacc_astazero_human" \
+    --models runs/leader_step/sumo_only trained_models/AdapKoopnet-KD --no-plots --out $E/openacc_test_sumo_only
+fi

@@ -20,7 +20,7 @@ fi
 "$PY" -m koopsumo.train experiments/train_configs/AdapKoopnet-K2.yaml --resume
 # issue 14, the leader-step response: excitation data (leaders the history does not foretell) and AdapKoopnet-K3
 # (window-MLP physics-structured model from scratch on wide + excitation SUMO data + the OpenACC training split,
-# about 15 min), with the MLP / LSTM baselines on the same data and split (about 10 and 20 min)
+# about 15 min), with the MLP / LSTM baselines on the same data and split (about 10 and 15 min)
 if [[ "${1:-}" != "--skip-data" ]]; then
   "$PY" -m koopsumo.generate experiments/data/sumo_generator_excite.yaml
 fi

@@ -15,6 +15,6 @@ data:
   max_train_windows: 20000
   max_eval_windows: 4000
   split_seed: 0
-training: {epochs: 15, lr: 1.0e-3, lr_decay: 0.88, batch_size: 128, seed: 0, lc_windows: 2, threads: 1, device: cpu}
+training: {epochs: 8, lr: 1.0e-3, lr_decay: 0.88, batch_size: 128, seed: 0, lc_windows: 2, threads: 1, device: cpu}
 out_dir: ../../trained_models
 work_dir: ../../runs/train-LSTM-wide
