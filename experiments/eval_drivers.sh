@@ -2,7 +2,8 @@
 # Issue 14 (models of real drivers), the measurements behind docs/RESULTS.md "Models of real drivers":
 # leader-step responses, the OpenACC test split against the IDM calibrated on its training split, the
 # generated test splits against LSTM / MLP, and the rehearsal of a never-seen CSV.
-# Writes trained_models/eval/issue14_k3/. Needs cache/sumo_events{,_wide,_excite}.parquet
+# Writes trained_models/eval/issue14_k3/ (the committed outputs were made in parts: the *_lstm_wide and *_k3w
+# folders hold the LSTM-wide and leader_step/wide_encoder rows on the same windows). Needs cache/sumo_events{,_wide,_excite}.parquet
 # (python -m koopsumo.generate experiments/data/sumo_generator{,_wide,_excite}.yaml) and ../shared/realdata.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,4 +36,10 @@ done
 if [[ -d runs/leader_step/sumo_only ]]; then
   "$PY" -m koopsumo.evaluate --data "field:${OPENACC}/openacc_zalazone_human,${OPENACC}/openacc_astazero_human" \
     --models runs/leader_step/sumo_only trained_models/AdapKoopnet-KD --no-plots --out $E/openacc_test_sumo_only
+fi
+# real data never seen: K3's recipe without ZalaZONE (leader_step/no_zalazone.yaml) on the ZalaZONE test split
+if [[ -d runs/leader_step/no_zalazone ]]; then
+  "$PY" -m koopsumo.evaluate --data "field:${OPENACC}/openacc_zalazone_human" --models runs/leader_step/no_zalazone \
+    $( [[ -d runs/leader_step/sumo_only ]] && echo runs/leader_step/sumo_only ) trained_models/AdapKoopnet-KD \
+    trained_models/AdapKoopnet-K trained_models/MLP trained_models/LSTM --no-plots --out $E/zalazone_never_seen
 fi
