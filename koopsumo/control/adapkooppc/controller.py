@@ -59,6 +59,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from koopsumo.control.adapkooppc.encoding import encode_chain, planned_states
+from koopsumo.control.adapkooppc.reference import ReferenceSpeed
 from koopsumo.control.adapkooppc.groups import Group, System, empty_stats, gap_targets, load_group, make_group
 from koopsumo.control.adapkooppc.settings import (
     FALLBACK_GAIN,
@@ -115,7 +116,9 @@ class AdapKoopPC:
         self.policy = policy_from(self.settings)
         self._vtype_idm = type_idm(scenario)
         self._b_safe, self._tau, self._margin = filter_params(scenario)
-        self._h_stop = {t: float(self.policy.lines([p])[0, 0]) for t, p in self._vtype_idm.items()}
+        lines = {t: self.policy.lines([p])[0] for t, p in self._vtype_idm.items()}
+        self._h_stop = {t: float(x[0]) for t, x in lines.items()}
+        self._ref = ReferenceSpeed(c, self.dt, self.N, self._vtype_idm, lines)
         self._vmax_type = speed_limits(c["v_max"], scenario)
         self._adapter = DriverAdapter.for_controller(self.A, self.B, self.dt, self.cfg)
         self._predictors: dict[tuple, tuple[CondensedPredictor, MpcProblem]] = {}
@@ -132,7 +135,6 @@ class AdapKoopPC:
         self._last_ids: list[str] = []
         self._vl_prev = np.zeros(0)
         self._plans: dict[str, tuple[np.ndarray, int]] = {}
-        self._ema: dict[str, float] = {}
         self._last: dict[str, Any] = empty_stats()
         self.stall = StallMonitor(self.dt, c["stall_s"])
         self._counts = {"steps": 0, "solver_failures": 0, "solver_failed_steps": 0, "slack_active_steps": 0,
@@ -223,7 +225,7 @@ class AdapKoopPC:
                               f"({obs.speed_history.shape[1]} steps); allowed: <= {obs.speed_history.shape[1]}")
         self._key = None
         self._plans = {}
-        self._ema = {}
+        self._ref.reset()
         self.stall.reset()
         self._counts.update({k: 0 for k in self._counts})
         if self._adapter is not None:
@@ -250,7 +252,7 @@ class AdapKoopPC:
                                     self.cfg["leader_tau"])
                 free = free + self._chain.leader_correction(vl - obs.speed[self._leaders][:, None])
             self._last_free, self._last_ids = free, obs.ids
-            v_ref = self._reference(obs)
+            v_ref = self._ref(obs, self._cav_pos)
             lo_of = self._safety_bounds(obs, free) if self.cfg["safety_row"] else None
             gap = None
             if self.weights.q_cav_h > 0 and self.cfg["gap_ref"] == "equilibrium":
@@ -274,23 +276,6 @@ class AdapKoopPC:
         if len(c):
             h_stop = np.array([self._h_stop.get(obs.vtype[i], self._h_stop["car"]) for i in c])
             self.stall.update([obs.ids[i] for i in c], obs.speed[c], obs.speed[c - 1], obs.gap[c], h_stop)
-
-    def _reference(self, obs: Observation) -> np.ndarray:
-        """Each chain CAV's reference speed (G,) [m/s]: its leader's mean speed over
-        ``v_ref_window`` steps (N_P when 0), or smoothed with time constant ``v_ref_tau``."""
-        c = self._cav_pos
-        tau = self.cfg["v_ref_tau"]
-        if tau <= 0:
-            win = self.cfg["v_ref_window"] or self.N
-            ref: np.ndarray = obs.speed_history[c - 1, -win:].mean(axis=1)
-            return ref
-        out = np.empty(len(c))
-        g = min(1.0, self.dt / tau)
-        for j, i in enumerate(c):
-            vid, vl = obs.ids[i], float(obs.speed[i - 1])
-            prev = self._ema.get(vid, vl)
-            out[j] = self._ema[vid] = prev + g * (vl - prev)
-        return out
 
     def _safety_bounds(self, obs: Observation, free: np.ndarray) -> dict[int, np.ndarray]:
         """Per system, its lower bounds with each CAV's gap row raised to the safety

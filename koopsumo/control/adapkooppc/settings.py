@@ -3,7 +3,13 @@
 Every parameter (``controller.params``) with its default; all are validated with one
 -line :class:`~koopsumo.errors.ConfigError` messages naming key, value and allowed.
 Defaults are the paper's (Table 3), except ``v_max: auto`` (see
-:mod:`koopsumo.control.adapkooppc.controller`) and the solver settings.
+:mod:`koopsumo.control.adapkooppc.controller`), the solver settings and the operating
+envelope (issue #13): speed-aware soft gap bounds, decaying leader prediction, the
+safety row, the reference speed of :mod:`koopsumo.control.adapkooppc.reference`
+(``v_ref_tau`` 30 s, ``v_ref_follow`` 0.6, ``v_ref_gap_gain`` 0.02 1/s, ``v_ref_brake``
+2 m/s^2) and lighter weights ``q_hdv_dv`` 0.5 (paper 20), ``r_u`` 0.5 (paper 2), chosen
+on a tuning set of the regime suite and checked on held-out cases (docs/RESULTS.md,
+"Operating envelope"). ``preset: paper`` restores Table 3 exactly.
 """
 
 from __future__ import annotations
@@ -29,15 +35,20 @@ DEFAULT_MODEL = "AdapKoopnet-KD"
 LINEAR_IDM = "linear_idm"
 
 
-#: ``preset: paper``: the paper's setup exactly (Table 3 bounds, leader held at its
-#: current speed, reference = mean leader speed over N_P, no gap term, no safety row)
+#: ``preset: paper``: the paper's setup exactly (Table 3 bounds and weights, leader held
+#: at its current speed, reference = mean leader speed over N_P, no gap term, no safety row)
 PAPER = {
     "gap_bounds": "paper",
     "leader": "hold",
     "safety_row": False,
     "v_ref_window": 0,
     "v_ref_tau": 0.0,
+    "v_ref_follow": 0.0,
+    "v_ref_gap_gain": 0.0,
+    "v_ref_brake": 0.0,
     "q_cav_h": 0.0,
+    "q_hdv_dv": 20.0,
+    "r_u": 2.0,
 }
 
 
@@ -54,8 +65,8 @@ class AdapKoopPCSettings(EnvelopeSettings):
     encoder_backend: Literal["auto", "numpy", "jit", "torch", "fast"] = "auto"
     horizon: int = Field(10, ge=1, description="N_P [steps]")
     q_cav_v: float = Field(10.0, ge=0, description="CAV speed tracking weight")
-    q_hdv_dv: float = Field(20.0, ge=0, description="HDV speed-difference weight")
-    r_u: float = Field(2.0, gt=0, description="jerk weight")
+    q_hdv_dv: float = Field(0.5, ge=0, description="HDV speed-difference weight (paper: 20)")
+    r_u: float = Field(0.5, gt=0, description="jerk weight (paper: 2)")
     slack_weight: float = Field(1e4, gt=0, description="quadratic penalty per soft-constraint slack")
     q_cav_h: float = Field(0.0, ge=0, description="CAV gap error weight (0: no gap term, the paper)")
     gap_ref: Literal["equilibrium", "speed"] = Field(
@@ -63,7 +74,17 @@ class AdapKoopPCSettings(EnvelopeSettings):
     )
     v_ref_window: int = Field(0, ge=0, description="CAV reference: mean leader speed over this many steps; 0: N_P")
     v_ref_tau: float = Field(
-        0.0, ge=0, description="> 0: reference = the leader speed smoothed with this time constant [s]"
+        30.0, ge=0, description="> 0: reference from the leader speed smoothed with this time constant [s]"
+    )
+    v_ref_follow: float = Field(
+        0.6, ge=0, le=1, description="v_ref_tau > 0: share of the leader's deviation from its smoothed speed passed on"
+    )
+    v_ref_gap_gain: float = Field(
+        0.02, ge=0, description="v_ref_tau > 0: reference + this x (gap - IDM equilibrium gap) [1/s]"
+    )
+    v_ref_gap_clip: float = Field(2.0, ge=0, description="largest gap correction of the reference [m/s]")
+    v_ref_brake: float = Field(
+        2.0, ge=0, description="v_ref_tau > 0, > 0: cap the reference so braking at this [m/s^2] keeps the lower gap bound"
     )
     h_min: float = Field(20.0, description="gap bounds with gap_bounds: paper [m]")
     h_max: float = 150.0

@@ -1,0 +1,80 @@
+"""Reference speed of each adapkooppc CAV (its cost tracks it over the horizon).
+
+With ``v_ref_tau: 0`` (the paper, ``preset: paper``) the reference is the mean speed of
+the CAV's own leader over the last ``v_ref_window`` steps (N_P when 0). With
+``v_ref_tau > 0`` it is built from a slow mean and the leader's recent speed::
+
+    v_bar = leader speed smoothed with time constant v_ref_tau          (EMA)
+    v_ref = v_bar + v_ref_follow (v_win - v_bar)                        (attenuation)
+            + clip(v_ref_gap_gain (h - h_des(v_bar)), +- v_ref_gap_clip) (gap anchor)
+    v_ref = min(v_ref, v_safe(h, v_leader; v_ref_brake))                 (closing cap)
+
+``v_win`` the window mean as above, ``h_des`` the CAV type's IDM equilibrium gap (the gap
+the human drivers keep at that speed), ``v_safe`` the highest speed from which braking
+at ``v_ref_brake`` [m/s^2] down to the leader's speed keeps the gap above the lower
+spacing bound (``h_lo = lo0 + loT v``; docs/DESIGN.md). The follow factor below 1 passes
+only part of the leader's oscillation about its slow mean on, without the phase lag of
+a pure low pass (which makes the gap swing); the weak gap anchor keeps the CAV's mean
+gap at the drivers' (the pooled h_std counts differences in mean gap as well); the
+closing cap keeps the smoothed reference from running into a braking leader.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from koopsumo.idm import equilibrium_gap
+from koopsumo.observation import Observation
+
+__all__ = ["ReferenceSpeed"]
+
+
+class ReferenceSpeed:
+    """Per-CAV reference speeds [m/s]; keeps each CAV's slow mean between steps."""
+
+    def __init__(self, cfg: dict[str, Any], dt: float, horizon: int, type_idm: dict[str, Any],
+                 lines: dict[str, np.ndarray]) -> None:
+        self.cfg, self.dt, self.N = cfg, dt, horizon
+        self.type_idm = type_idm
+        self.lines = lines  #: per type (4,) spacing lines [lo0, loT, hi0, hiT]
+        self._ema: dict[str, float] = {}  #: per CAV: the leader's smoothed speed
+
+    def reset(self) -> None:
+        self._ema.clear()
+
+    def __call__(self, obs: Observation, cav_pos: np.ndarray) -> np.ndarray:
+        """The reference (G,) of the CAVs at ``cav_pos`` (positions in ``obs``)."""
+        c = cav_pos
+        win = self.cfg["v_ref_window"] or self.N
+        v_win: np.ndarray = obs.speed_history[c - 1, -win:].mean(axis=1)
+        tau = self.cfg["v_ref_tau"]
+        if tau <= 0:
+            return v_win
+        g = min(1.0, self.dt / tau)
+        beta, k, clip = self.cfg["v_ref_follow"], self.cfg["v_ref_gap_gain"], self.cfg["v_ref_gap_clip"]
+        b = self.cfg["v_ref_brake"]
+        out = np.empty(len(c))
+        for j, i in enumerate(c):
+            vid, vl, gap = obs.ids[i], float(obs.speed[i - 1]), float(obs.gap[i])
+            prev = self._ema.get(vid, vl)
+            v_bar = self._ema[vid] = prev + g * (vl - prev)
+            ref = v_bar + beta * (float(v_win[j]) - v_bar)
+            if k > 0 and math.isfinite(gap):
+                p = self.type_idm.get(obs.vtype[i], self.type_idm["car"])
+                h_des = equilibrium_gap(p, min(v_bar, 0.95 * float(p.v0)))
+                ref += float(np.clip(k * (gap - h_des), -clip, clip))
+            if b > 0 and math.isfinite(gap):
+                ref = min(ref, self._closing_cap(gap, vl, b, obs.vtype[i]))
+            out[j] = max(ref, 0.0)
+        return out
+
+    def _closing_cap(self, gap: float, v_leader: float, b: float, vtype: str) -> float:
+        """Highest v with ``gap - lo0 >= loT v + (v^2 - v_l^2) / (2 b)`` [m/s]."""
+        lo0, lo_t = (float(x) for x in self.lines.get(vtype, self.lines["car"])[:2])
+        room = 2.0 * b * (gap - lo0) + max(v_leader, 0.0) ** 2
+        if room <= 0:
+            return 0.0
+        return -b * lo_t + math.sqrt((b * lo_t) ** 2 + room)
