@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from koopsumo.config import CAR, TRUCK
+from koopsumo.control.adapkooppc.reference import ReferenceSpeed
 from koopsumo.control.adapkooppc.settings import parse_params
 from koopsumo.control.envelope import SpacingPolicy
-from koopsumo.control.adapkooppc.reference import ReferenceSpeed
 from koopsumo.idm import equilibrium_gap
 from koopsumo.observation import Observation
 
@@ -22,9 +22,18 @@ def _obs(v_leader: float, gap: float, hist: np.ndarray | None = None) -> Observa
     sh = np.full((2, H), 20.0)
     sh[0] = v_leader if hist is None else hist
     return Observation(
-        t=10.0, dt=DT, ids=["head", "cav_1"], is_cav=np.array([False, True]), vtype=["car", "car"],
-        length=np.array([4.24, 4.24]), pos=np.array([0.0, -gap - 4.24]), speed=np.array([v_leader, 20.0]),
-        accel=np.zeros(2), gap=np.array([np.nan, gap]), dv=np.zeros(2), history=np.zeros((2, H, 5)),
+        t=10.0,
+        dt=DT,
+        ids=["head", "cav_1"],
+        is_cav=np.array([False, True]),
+        vtype=["car", "car"],
+        length=np.array([4.24, 4.24]),
+        pos=np.array([0.0, -gap - 4.24]),
+        speed=np.array([v_leader, 20.0]),
+        accel=np.zeros(2),
+        gap=np.array([np.nan, gap]),
+        dv=np.zeros(2),
+        history=np.zeros((2, H, 5)),
         speed_history=sh,
     )
 

@@ -59,8 +59,8 @@ from typing import Any, ClassVar
 import numpy as np
 
 from koopsumo.control.adapkooppc.encoding import encode_chain, planned_states
-from koopsumo.control.adapkooppc.reference import ReferenceSpeed
 from koopsumo.control.adapkooppc.groups import Group, System, empty_stats, gap_targets, load_group, make_group
+from koopsumo.control.adapkooppc.reference import ReferenceSpeed
 from koopsumo.control.adapkooppc.settings import (
     FALLBACK_GAIN,
     LINEAR_IDM,

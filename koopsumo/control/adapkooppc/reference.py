@@ -35,8 +35,9 @@ __all__ = ["ReferenceSpeed"]
 class ReferenceSpeed:
     """Per-CAV reference speeds [m/s]; keeps each CAV's slow mean between steps."""
 
-    def __init__(self, cfg: dict[str, Any], dt: float, horizon: int, type_idm: dict[str, Any],
-                 lines: dict[str, np.ndarray]) -> None:
+    def __init__(
+        self, cfg: dict[str, Any], dt: float, horizon: int, type_idm: dict[str, Any], lines: dict[str, np.ndarray]
+    ) -> None:
         self.cfg, self.dt, self.N = cfg, dt, horizon
         self.type_idm = type_idm
         self.lines = lines  #: per type (4,) spacing lines [lo0, loT, hi0, hiT]

@@ -84,7 +84,7 @@ class AdapKoopPCSettings(EnvelopeSettings):
     )
     v_ref_gap_clip: float = Field(2.0, ge=0, description="largest gap correction of the reference [m/s]")
     v_ref_brake: float = Field(
-        2.0, ge=0, description="v_ref_tau > 0, > 0: cap the reference so braking at this [m/s^2] keeps the lower gap bound"
+        2.0, ge=0, description="> 0: cap the reference so braking at this [m/s^2] keeps the lower gap bound"
     )
     h_min: float = Field(20.0, description="gap bounds with gap_bounds: paper [m]")
     h_max: float = 150.0
