@@ -19,9 +19,10 @@ back to the paper): gap bounds by speed per vehicle type (paper: 20-150 m); the 
 of each system (the head, or in a partition the vehicle ahead of the system's CAV)
 predicted with a decaying acceleration (paper: its current speed held); the safety
 filter's gap condition as a soft row on each CAV's gap (paper: none); each CAV's
-reference speed the mean speed of its own leader over ``v_ref_window`` steps (paper:
-N_P) or smoothed with ``v_ref_tau``; an optional gap term ``q_cav_h`` toward its type's
-IDM desired gap. Speed commands are never negative; stalls are counted. The speed
+reference speed 60 % of its leader's deviation from the leader's 30 s smoothed speed,
+with a weak gap anchor and a closing cap (:mod:`koopsumo.control.adapkooppc.reference`;
+paper: the leader's mean speed over N_P); an optional gap term ``q_cav_h`` toward its
+type's IDM desired gap. Speed commands are never negative; stalls are counted. The speed
 bound ``v_max: auto`` is min(road speed limit, the vehicle type's maxSpeed = IDM v0)
 per vehicle, not Table 3's 150 m/s (a placeholder no vehicle can reach).
 
