@@ -27,9 +27,11 @@ from koopsumo.models.lookup import resolve_model
 from koopsumo.predictor.linear_idm import LinearIdmKoopman
 from koopsumo.predictor.systems import COMMUNICATION, PARTITION
 
-#: the default model: AdapKoopnet-K distilled into a fast window-MLP encoder (same A, B, C;
-#: closed loop within 0.2 % of AdapKoopnet-K, 13-40x less controller time; README "Models")
-DEFAULT_MODEL = "AdapKoopnet-KD"
+#: the default model: AdapKoopnet-K3 (physics-structured state and rows, the fast window-MLP
+#: encoder; trained on wide + excitation SUMO data and the OpenACC training split): the only
+#: shipped model whose leader-step response matches IDM drivers; closed loop equal to or
+#: better than AdapKoopnet-KD in every regime measured (README "Models", docs/RESULTS.md)
+DEFAULT_MODEL = "AdapKoopnet-K3"
 #: ``model: linear_idm``: the car IDM linearised at the initial speed, no training
 #: (:class:`koopsumo.predictor.linear_idm.LinearIdmKoopman`), a sanity reference
 LINEAR_IDM = "linear_idm"
