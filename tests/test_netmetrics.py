@@ -160,6 +160,11 @@ def test_own_network_metrics_by_role_and_edge(merge_dir, tmp_path, controller):
     assert complete and len(veh) == len(trip) == m["departed"]  # unfinished ones included
     assert veh["finished"].sum() == m["arrived"] > 0
     assert {"cav", "hdv"} <= set(nm["by_role"]) and {"car", "truck"} <= set(nm["by_class"])
+    # the groups cover the same vehicles as the totals: those departed in the window
+    for by in ("by_role", "by_class", "by_vtype"):
+        assert sum(g["vehicles"] for g in nm[by].values()) == nm["totals"]["vehicles"]
+        assert sum(g["vkt_km"] for g in nm[by].values()) == pytest.approx(nm["totals"]["vkt_km"])
+    assert nm["totals"]["vehicles"] == (veh["depart"] >= 10.0).sum() < len(veh)
     fin = veh[(veh["finished"] == 1) & (veh["depart"] >= 10.0)]
     assert m["net_travel_time_mean_s"] == pytest.approx(fin["travel_time_s"].mean())
     assert m["net_delay_mean_s"] == pytest.approx(fin["time_loss_s"].mean())
