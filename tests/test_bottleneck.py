@@ -28,4 +28,4 @@ def test_waves_form_upstream_of_the_merge_by_themselves(tmp_path):
     assert first_stop[1450] < first_stop[1100] < first_stop[800] < 420  # the jam travels upstream
     veh = pd.read_csv(tmp_path / "o" / "network_vehicles.csv")
     assert (veh["stops"] >= 3).sum() >= 20  # stop-and-go: SUMO counts three or more halts
-    assert m["net_throughput_veh_h"] < 0.9 * (2300 + 450)  # the merge discharges less than the demand
+    assert m["net_throughput_veh_h"] < 0.9 * (2400 + 550)  # the merge discharges less than the demand

@@ -11,8 +11,8 @@
     <vTypeDistribution id="mix" vTypes="car truck" probabilities="0.9 0.1"/>
     <route id="r_main" edges="up merge down"/>
     <route id="r_ramp" edges="ramp merge down"/>
-    <flow id="main" type="mix" route="r_main" begin="0" end="3600" vehsPerHour="2300"
+    <flow id="main" type="mix" route="r_main" begin="0" end="3600" vehsPerHour="2400"
           departLane="best" departSpeed="desired"/>
-    <flow id="onramp" type="mix" route="r_ramp" begin="0" end="3600" vehsPerHour="450"
+    <flow id="onramp" type="mix" route="r_ramp" begin="0" end="3600" vehsPerHour="550"
           departLane="best" departSpeed="desired"/>
 </routes>
