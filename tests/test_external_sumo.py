@@ -196,6 +196,7 @@ def test_controlled_cavs_obey_and_are_released(run):
         "lane_change",
         "no_leader",
         "junction_or_lane_end",
+        "leader_at_signal",
         "lane_filter",
         "left_network",
         "no_command",

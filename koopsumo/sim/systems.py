@@ -52,7 +52,8 @@ DEFAULT_CLASS_MAP: dict[str, str] = {
 }
 #: a CAV whose lane ends for its route within max(GUARD_MIN_M, GUARD_S * v) [m] is left
 #: to SUMO's lane changer, as is one that approaches a traffic light or a link without
-#: priority that close: speed mode 0 would ignore both
+#: priority that close (speed mode 0 would ignore both), and one whose leader is that
+#: close to a traffic light (status ``leader_at_signal``)
 GUARD_MIN_M, GUARD_S = 100.0, 8.0
 
 
@@ -299,12 +300,8 @@ class TrafficReader:
         for i, (vid, lane) in enumerate(zip(st.ids, st.lane, strict=False)):
             prev = self._lane.get(vid)
             self._lane[vid] = lane
-            if (
-                prev is not None
-                and prev != lane
-                and not lane.startswith(":")
-                and prev.rsplit("_", 1)[0] == lane.rsplit("_", 1)[0]
-            ):
+            same_edge = prev is not None and prev.rsplit("_", 1)[0] == lane.rsplit("_", 1)[0]
+            if same_edge and prev != lane and not lane.startswith(":"):
                 self.lane_changes += 1
                 if st.is_cav[i]:
                     self.lane_changes_cav += 1
@@ -325,6 +322,8 @@ class TrafficReader:
                 traci, vid, lane, float(st.lane_pos[i]), float(st.speed[i])
             ):
                 st.status[vid] = "junction_or_lane_end"
+            elif self._signal_ahead(traci, st.ids[st.leader[i]], float(st.speed[st.leader[i]])):
+                st.status[vid] = "leader_at_signal"
             else:
                 st.status[vid] = "eligible"
                 st.eligible[i] = True
@@ -338,9 +337,8 @@ class TrafficReader:
                 if item[3] != 0 and item[1] - lane_pos < guard:
                     return True
                 break
-        for tls in tv.getNextTLS(vid):
-            if tls[2] < guard:
-                return True
+        if self._signal_ahead(traci, vid, v):
+            return True
         links = tv.getNextLinks(vid)
         # (approachedLane, hasPrio, isOpen, hasFoe, via, state, direction, length); the
         # first link sits at the end of the current lane
@@ -349,6 +347,13 @@ class TrafficReader:
         if lane not in self._lane_len:
             self._lane_len[lane] = float(traci.lane.getLength(lane))
         return self._lane_len[lane] - lane_pos < guard
+
+    @staticmethod
+    def _signal_ahead(traci: Any, vid: str, v: float) -> bool:
+        """A traffic light within the guard distance of ``vid`` at speed ``v`` (a leader that
+        stops and starts for a signal: a head the MPC's prediction does not describe)."""
+        tls = traci.vehicle.getNextTLS(vid)
+        return bool(tls) and tls[0][2] < max(GUARD_MIN_M, GUARD_S * v)
 
     def systems(self, st: TrafficState, dt: float) -> list[LocalSystem]:
         """The local systems of this step, one Observation each (head first)."""
