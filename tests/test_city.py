@@ -32,7 +32,13 @@ def _to_signal(traj: pd.DataFrame, net: sumolib.net.Net) -> pd.Series:
 def test_city_grid_signals_stop_traffic_and_control_keeps_off_them(tmp_path):
     sc = load_scenario(
         CITY / "city.yaml",
-        ["controller.type=adapkooppc", "duration=180", "sumo.warmup=60", "outputs.parquet=false", "outputs.plots=false"],
+        [
+            "controller.type=adapkooppc",
+            "duration=180",
+            "sumo.warmup=60",
+            "outputs.parquet=false",
+            "outputs.plots=false",
+        ],
     )
     out = tmp_path / "o"
     m = run_scenario(sc, out, progress=False)
@@ -48,7 +54,8 @@ def test_city_grid_signals_stop_traffic_and_control_keeps_off_them(tmp_path):
     assert len(ctrl) > 200
     guard = np.maximum(GUARD_MIN_M, GUARD_S * ctrl["speed"])
     assert (ctrl["to_signal"] >= guard - 1.0).all()  # the CAV itself: never near a light
-    lead = ctrl.merge(t[["t", "id", "speed", "to_signal"]], left_on=["t", "leader"], right_on=["t", "id"],
-                      suffixes=("", "_leader"))
+    lead = ctrl.merge(
+        t[["t", "id", "speed", "to_signal"]], left_on=["t", "leader"], right_on=["t", "id"], suffixes=("", "_leader")
+    )
     assert len(lead) == len(ctrl)
     assert (lead["to_signal_leader"] >= np.maximum(GUARD_MIN_M, GUARD_S * lead["speed_leader"]) - 1.0).all()
