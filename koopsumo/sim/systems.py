@@ -40,6 +40,7 @@ import numpy as np
 from koopsumo import P_HISTORY
 from koopsumo.observation import Observation
 from koopsumo.sim.history import HistoryBank
+from koopsumo.sim.leader_gap import correct_clipped_gaps
 
 #: SUMO vClass -> model class; other classes fall back to the class of nearest length
 DEFAULT_CLASS_MAP: dict[str, str] = {
@@ -273,7 +274,7 @@ class TrafficReader:
         look = float(self.spec.lookahead)
         dist = max(look, float(self.spec.communication_range))
         speed, accel, pos = np.zeros(n), np.zeros(n), np.zeros(n)
-        leader, gap = np.full(n, -1), np.full(n, np.nan)
+        leader, gap, clipped = np.full(n, -1), np.full(n, np.nan), np.zeros(n, dtype=bool)
         lanes: list[str] = []
         for i, vid in enumerate(ids):
             speed[i], accel[i] = tv.getSpeed(vid), tv.getAcceleration(vid)
@@ -283,8 +284,9 @@ class TrafficReader:
             if lead and lead[0] and lead[0] in index:
                 g = float(lead[1]) + self.info[vid].min_gap  # getLeader excludes the minGap
                 if g <= dist:
-                    leader[i], gap[i] = index[lead[0]], g
+                    leader[i], gap[i], clipped[i] = index[lead[0]], g, float(lead[1]) == 0.0
         length = np.array([self.info[v].length for v in ids])
+        gap = correct_clipped_gaps(traci, lanes, pos, length, leader, gap, clipped, self._lane_len)
         is_cav = np.array([self.info[v].is_cav for v in ids], dtype=bool)
         # history features; no leader: h = lookahead (the model's view of a free road), dv = 0
         has = leader >= 0

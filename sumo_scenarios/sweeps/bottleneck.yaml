@@ -7,7 +7,7 @@
 # to control), so 0 % runs only none. 420 s simulated, metrics from 120 s. Controllers with
 # their current defaults.
 #   python -m koopsumo.sweep sumo_scenarios/sweeps/bottleneck.yaml --workers 1
-#   python -m koopsumo.report results/sweeps/bottleneck --baseline none --out results/bottleneck_report.html
+#   python -m koopsumo.report results/sweeps/bottleneck --out results/bottleneck_report.html
 name: bottleneck
 base: ../bottleneck/bottleneck.yaml
 set: {outputs.fcd: false, outputs.parquet: false, outputs.plots: false}

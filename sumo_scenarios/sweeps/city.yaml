@@ -4,7 +4,7 @@
 # types, desired speeds) and CAV draw. Seed-major, so that an interrupted sweep has complete
 # seeds. 600 s simulated, metrics from 120 s. Controllers with their current defaults.
 #   python -m koopsumo.sweep sumo_scenarios/sweeps/city.yaml --workers 1
-#   python -m koopsumo.report results/sweeps/city --baseline none --out results/city_report.html
+#   python -m koopsumo.report results/sweeps/city --out results/city_report.html
 name: city
 base: ../city/city.yaml
 set: {outputs.fcd: false, outputs.parquet: false, outputs.plots: false}
