@@ -40,6 +40,7 @@ import numpy as np
 from koopsumo import P_HISTORY
 from koopsumo.observation import Observation
 from koopsumo.sim.history import HistoryBank
+from koopsumo.sim.leader_gap import correct_clipped_gaps
 
 #: SUMO vClass -> model class; other classes fall back to the class of nearest length
 DEFAULT_CLASS_MAP: dict[str, str] = {
@@ -52,7 +53,8 @@ DEFAULT_CLASS_MAP: dict[str, str] = {
 }
 #: a CAV whose lane ends for its route within max(GUARD_MIN_M, GUARD_S * v) [m] is left
 #: to SUMO's lane changer, as is one that approaches a traffic light or a link without
-#: priority that close: speed mode 0 would ignore both
+#: priority that close (speed mode 0 would ignore both), and one whose leader is that
+#: close to a traffic light (status ``leader_at_signal``)
 GUARD_MIN_M, GUARD_S = 100.0, 8.0
 
 
@@ -272,7 +274,7 @@ class TrafficReader:
         look = float(self.spec.lookahead)
         dist = max(look, float(self.spec.communication_range))
         speed, accel, pos = np.zeros(n), np.zeros(n), np.zeros(n)
-        leader, gap = np.full(n, -1), np.full(n, np.nan)
+        leader, gap, clipped = np.full(n, -1), np.full(n, np.nan), np.zeros(n, dtype=bool)
         lanes: list[str] = []
         for i, vid in enumerate(ids):
             speed[i], accel[i] = tv.getSpeed(vid), tv.getAcceleration(vid)
@@ -282,8 +284,9 @@ class TrafficReader:
             if lead and lead[0] and lead[0] in index:
                 g = float(lead[1]) + self.info[vid].min_gap  # getLeader excludes the minGap
                 if g <= dist:
-                    leader[i], gap[i] = index[lead[0]], g
+                    leader[i], gap[i], clipped[i] = index[lead[0]], g, float(lead[1]) == 0.0
         length = np.array([self.info[v].length for v in ids])
+        gap = correct_clipped_gaps(traci, lanes, pos, length, leader, gap, clipped, self._lane_len)
         is_cav = np.array([self.info[v].is_cav for v in ids], dtype=bool)
         # history features; no leader: h = lookahead (the model's view of a free road), dv = 0
         has = leader >= 0
@@ -299,12 +302,8 @@ class TrafficReader:
         for i, (vid, lane) in enumerate(zip(st.ids, st.lane, strict=False)):
             prev = self._lane.get(vid)
             self._lane[vid] = lane
-            if (
-                prev is not None
-                and prev != lane
-                and not lane.startswith(":")
-                and prev.rsplit("_", 1)[0] == lane.rsplit("_", 1)[0]
-            ):
+            same_edge = prev is not None and prev.rsplit("_", 1)[0] == lane.rsplit("_", 1)[0]
+            if same_edge and prev != lane and not lane.startswith(":"):
                 self.lane_changes += 1
                 if st.is_cav[i]:
                     self.lane_changes_cav += 1
@@ -325,6 +324,8 @@ class TrafficReader:
                 traci, vid, lane, float(st.lane_pos[i]), float(st.speed[i])
             ):
                 st.status[vid] = "junction_or_lane_end"
+            elif self._signal_ahead(traci, st.ids[st.leader[i]], float(st.speed[st.leader[i]])):
+                st.status[vid] = "leader_at_signal"
             else:
                 st.status[vid] = "eligible"
                 st.eligible[i] = True
@@ -338,9 +339,8 @@ class TrafficReader:
                 if item[3] != 0 and item[1] - lane_pos < guard:
                     return True
                 break
-        for tls in tv.getNextTLS(vid):
-            if tls[2] < guard:
-                return True
+        if self._signal_ahead(traci, vid, v):
+            return True
         links = tv.getNextLinks(vid)
         # (approachedLane, hasPrio, isOpen, hasFoe, via, state, direction, length); the
         # first link sits at the end of the current lane
@@ -349,6 +349,13 @@ class TrafficReader:
         if lane not in self._lane_len:
             self._lane_len[lane] = float(traci.lane.getLength(lane))
         return self._lane_len[lane] - lane_pos < guard
+
+    @staticmethod
+    def _signal_ahead(traci: Any, vid: str, v: float) -> bool:
+        """A traffic light within the guard distance of ``vid`` at speed ``v`` (a leader that
+        stops and starts for a signal: a head the MPC's prediction does not describe)."""
+        tls = traci.vehicle.getNextTLS(vid)
+        return bool(tls) and tls[0][2] < max(GUARD_MIN_M, GUARD_S * v)
 
     def systems(self, st: TrafficState, dt: float) -> list[LocalSystem]:
         """The local systems of this step, one Observation each (head first)."""
