@@ -26,6 +26,13 @@ Each step k:
    reuses the previous plan shifted by one step (counted in ``solver_failures``).
    Stalls are counted.
 
+OSQP runs without its Ruiz equilibration (``osqp_scaling: 0``): when a CAV is closer
+than its safety gap (a hard brake passing through a long platoon) many soft spacing
+rows are active with slacks of metres at weight 1e4 against jerk weights of order 1;
+scaled, ADMM then stalls at max_iter (23 % of the steps of a 50-vehicle brake case),
+unscaled it converges in a few hundred iterations on the same QPs.
+The ``paper`` preset keeps OSQP's default scaling (10), so its results are unchanged.
+
 ``preset: paper`` is the reference's formulation exactly as before: hard
 ``s_min - s* <= s~_CAV <= s_max - s*`` (20-150 m), future head error 0, no safety
 row, no slack; it is primal infeasible whenever the bounds cannot hold (urban speeds).
@@ -57,10 +64,16 @@ from koopsumo.predictor.qp import DenseQP
 class LtiMpcSettings(LccSettings):
     """Parameters of ``lti_mpc`` (reference weights, horizons kept in seconds)."""
 
+    PRESETS: ClassVar[dict[str, dict[str, Any]]] = {
+        **LccSettings.PRESETS,
+        "paper": {**LccSettings.PRESETS["paper"], "osqp_scaling": 10},
+    }
+
     qp_backend: Literal["osqp", "daqp"] = "osqp"
     eps_abs: float = Field(1e-5, gt=0)
     eps_rel: float = Field(1e-5, ge=0)
     max_iter: int = Field(4000, gt=0)
+    osqp_scaling: int = Field(0, ge=0, description="OSQP Ruiz scaling iterations (0: off, see the module docstring)")
 
 
 class LtiMpc:
@@ -126,7 +139,12 @@ class LtiMpc:
         self.qp = DenseQP(
             p["qp_backend"],
             **(
-                {"eps_abs": p["eps_abs"], "eps_rel": p["eps_rel"], "max_iter": p["max_iter"]}
+                {
+                    "eps_abs": p["eps_abs"],
+                    "eps_rel": p["eps_rel"],
+                    "max_iter": p["max_iter"],
+                    "scaling": p["osqp_scaling"],
+                }
                 if p["qp_backend"] == "osqp"
                 else {}
             ),
