@@ -63,5 +63,6 @@ def test_braking_qp_at_50_vehicles_converges() -> None:
 
 
 def test_paper_preset_keeps_osqp_scaling() -> None:
-    assert LtiMpc({"preset": "paper"}).cfg.osqp_scaling == 10
-    assert LtiMpc().cfg.osqp_scaling == 0
+    paper, default = LtiMpc({"preset": "paper"}).cfg, LtiMpc().cfg
+    assert (paper.osqp_scaling, paper.max_iter) == (10, 4000)
+    assert (default.osqp_scaling, default.max_iter) == (0, 10000)

@@ -31,7 +31,9 @@ than its safety gap (a hard brake passing through a long platoon) many soft spac
 rows are active with slacks of metres at weight 1e4 against jerk weights of order 1;
 scaled, ADMM then stalls at max_iter (23 % of the steps of a 50-vehicle brake case),
 unscaled it converges in a few hundred iterations on the same QPs.
-The ``paper`` preset keeps OSQP's default scaling (10), so its results are unchanged.
+max_iter is 10000 (the hardest of those QPs took 7325 iterations unscaled). The
+``paper`` preset keeps OSQP's default scaling (10) and max_iter 4000, so its results
+are unchanged.
 
 ``preset: paper`` is the reference's formulation exactly as before: hard
 ``s_min - s* <= s~_CAV <= s_max - s*`` (20-150 m), future head error 0, no safety
@@ -66,13 +68,13 @@ class LtiMpcSettings(LccSettings):
 
     PRESETS: ClassVar[dict[str, dict[str, Any]]] = {
         **LccSettings.PRESETS,
-        "paper": {**LccSettings.PRESETS["paper"], "osqp_scaling": 10},
+        "paper": {**LccSettings.PRESETS["paper"], "osqp_scaling": 10, "max_iter": 4000},
     }
 
     qp_backend: Literal["osqp", "daqp"] = "osqp"
     eps_abs: float = Field(1e-5, gt=0)
     eps_rel: float = Field(1e-5, ge=0)
-    max_iter: int = Field(4000, gt=0)
+    max_iter: int = Field(10000, gt=0)
     osqp_scaling: int = Field(0, ge=0, description="OSQP Ruiz scaling iterations (0: off, see the module docstring)")
 
 
