@@ -99,22 +99,14 @@ def _head(rng: np.random.Generator, kind: str, cfg: GeneratorConfig, seed: int) 
             "duration": float(rng.uniform(0.0, 10.0)),
             "accel": float(rng.uniform(0.5, 2.0)),
         }
-    if kind == "random":
+    if kind in ("random", "excite"):
+        # excite: persistent excitation, short, strong, unpredictable acceleration changes
+        amax, hold = ((0.3, 1.5), (1.0, 6.0)) if kind == "random" else ((0.5, 2.5), (0.4, 2.0))
         return {
             "type": "random",
             "v0": v0,
-            "amax": float(rng.uniform(0.3, 1.5)),
-            "hold": float(rng.uniform(1.0, 6.0)),
-            "vmin": min(3.0, lo),
-            "vmax": max(33.0, hi),
-            "seed": seed,
-        }
-    if kind == "excite":  # persistent excitation: short, strong, unpredictable accel changes
-        return {
-            "type": "random",
-            "v0": v0,
-            "amax": float(rng.uniform(0.5, 2.5)),
-            "hold": float(rng.uniform(0.4, 2.0)),
+            "amax": float(rng.uniform(*amax)),
+            "hold": float(rng.uniform(*hold)),
             "vmin": min(3.0, lo),
             "vmax": max(33.0, hi),
             "seed": seed,
