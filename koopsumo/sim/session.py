@@ -68,6 +68,10 @@ def _config_begin(sumocfg: Path, options: list[str]) -> str:
     return "0"
 
 
+#: SUMO options for quiet logs, used by the preflight and the libsumo start
+QUIET_OPTIONS = ("--no-step-log", "true", "--duration-log.disable", "true", "--no-warnings", "true")
+
+
 def preflight(sumocfg: Path, options: list[str]) -> None:
     """Load the configuration once with the ``sumo`` binary in a subprocess, ending at
     its own begin time (so only the first time step runs, whatever ``begin`` is).
@@ -83,12 +87,7 @@ def preflight(sumocfg: Path, options: list[str]) -> None:
         *options,
         "--end",
         _config_begin(sumocfg, options),
-        "--no-step-log",
-        "true",
-        "--duration-log.disable",
-        "true",
-        "--no-warnings",
-        "true",
+        *QUIET_OPTIONS,
     ]
     try:
         res = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
@@ -105,12 +104,7 @@ def sumo_command(sumocfg: Path, gui: bool, fcd_path: Path | None, extra: list[st
         sumolib.checkBinary("sumo-gui" if gui else "sumo"),
         "-c",
         str(sumocfg),
-        "--no-step-log",
-        "true",
-        "--duration-log.disable",
-        "true",
-        "--no-warnings",
-        "true",
+        *QUIET_OPTIONS,
         *extra,
     ]
     if fcd_path is not None:
