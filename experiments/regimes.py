@@ -10,7 +10,9 @@ homogeneous drivers, a deterministic head) run once. Every run is
 ``<root>/runs/<case>/`` (a finished run is not repeated).
 
 The table (``<root>/table.csv``, ``table.md``), per regime and controller, over seeds:
-dv_std / dh_std [%] against ``none`` with the same seed (mean, min, max), the
+dv_std / dh_std [%] against ``none`` with the same seed (mean, min, max),
+``dv_copy`` (the dv_std of a platoon whose every follower reproduced the head's speed
+exactly: how much of ``none``'s speed spread is the head's own and not amplification), the
 largest CAV deceleration and the head's, min TTC, safety interventions by kind,
 stalls, solver failures [% of steps], fuel [% vs none], collisions.
 
@@ -186,6 +188,7 @@ def collect(root: Path) -> pd.DataFrame:
                 "seed": int(seed),
                 "v_std": m["v_std"],
                 "h_std": m["h_std"],
+                "head_v_std": (m.get("v_std_per_vehicle") or [math.nan])[0],
                 "fuel_l": m.get("fuel_l"),
                 "min_ttc": m.get("min_ttc"),
                 "collisions": m.get("collisions", 0),
@@ -195,7 +198,7 @@ def collect(root: Path) -> pd.DataFrame:
                 "solver_fail_pct": 100.0 * m.get("solver_failures", 0) / max(m.get("steps", 1), 1),
                 **{
                     k: m.get(f"safety_{k}", 0)
-                    for k in ("standstill_clip", "gap_cap", "braking_cap", "emergency", "accel_cap")
+                    for k in ("standstill_clip", "gap_cap", "braking_cap", "speed_cap", "emergency", "accel_cap")
                 },
                 "partial": m.get("partial", False),
             }
@@ -205,16 +208,19 @@ def collect(root: Path) -> pd.DataFrame:
 
 def table(df: pd.DataFrame) -> pd.DataFrame:
     key = ["size", "head", "drivers", "seed"]
-    base = df[df["controller"] == "none"][key + ["v_std", "h_std", "fuel_l"]]
+    base = df[df["controller"] == "none"][key + ["v_std", "h_std", "fuel_l", "head_v_std"]]
     d = df.merge(base, on=key, how="left", suffixes=("", "_none"))
     for q in ("v_std", "h_std", "fuel_l"):
         d[f"d_{q}"] = 100.0 * (d[q] / d[f"{q}_none"] - 1.0)
+    # the dv of a platoon that reproduced its head's speed exactly (no amplification at all)
+    d["d_copy"] = 100.0 * (d["head_v_std_none"] / d["v_std_none"] - 1.0)
     g = d.groupby(["size", "head", "drivers", "controller"], sort=False)
     out = g.agg(
         n=("seed", "count"),
         dv=("d_v_std", "mean"),
         dv_min=("d_v_std", "min"),
         dv_max=("d_v_std", "max"),
+        dv_copy=("d_copy", "mean"),
         dh=("d_h_std", "mean"),
         dh_min=("d_h_std", "min"),
         dh_max=("d_h_std", "max"),
@@ -248,6 +254,7 @@ def markdown(t: pd.DataFrame) -> str:
         "controller",
         "n",
         "dv",
+        "dv_copy",
         "dh",
         "dfuel",
         "cav_decel",
@@ -270,7 +277,9 @@ def markdown(t: pd.DataFrame) -> str:
             if c in ("dv", "dh") and r["n"] > 1:
                 cells.append(f"{v:+.1f} [{r[c + '_min']:+.0f}, {r[c + '_max']:+.0f}]")
             elif isinstance(v, float):
-                cells.append("" if math.isnan(v) else (f"{v:+.1f}" if c in ("dv", "dh", "dfuel") else f"{v:.2f}"))
+                cells.append(
+                    "" if math.isnan(v) else (f"{v:+.1f}" if c in ("dv", "dv_copy", "dh", "dfuel") else f"{v:.2f}")
+                )
             else:
                 cells.append(str(v))
         lines.append("| " + " | ".join(cells) + " |")

@@ -58,7 +58,7 @@ def summary_line(m: dict) -> str:
     ctrl = m.get("controller_ms", {}).get("total", {})
     kinds = ", ".join(
         f"{k} {m[f'safety_{k}']}"
-        for k in ("gap_cap", "braking_cap", "emergency", "standstill_clip")
+        for k in ("gap_cap", "braking_cap", "speed_cap", "emergency", "standstill_clip")
         if m.get(f"safety_{k}")
     )
     return (

@@ -56,7 +56,7 @@ def test_follow_factor_passes_on_only_part_of_a_deviation_from_the_slow_mean() -
     v_ref_follow x 6 m/s (the slow mean has hardly moved)."""
     gap = equilibrium_gap(CAR, 20.0)
     for beta in (1.0, 0.5, 0.0):
-        ref = _ref(v_ref_tau=30.0, v_ref_follow=beta, v_ref_gap_gain=0.0)
+        ref = _ref(v_ref_tau=30.0, v_ref_follow=beta, v_ref_gap_gain=0.0, v_ref_brake=0.0)
         for _ in range(200):
             ref(_obs(20.0, gap), np.array([1]))
         r = ref(_obs(26.0, gap, np.full(31, 26.0)), np.array([1]))[0]
@@ -78,7 +78,7 @@ def test_closing_cap_brings_the_reference_down_behind_a_slow_leader() -> None:
     """Smoothed reference near 20 m/s, leader at 5 m/s, 25 m ahead: capped to the speed
     from which braking at v_ref_brake keeps the lower spacing bound."""
     free = _ref(v_ref_tau=30.0, v_ref_follow=0.5, v_ref_brake=0.0)
-    capped = _ref(v_ref_tau=30.0, v_ref_follow=0.5, v_ref_brake=2.0)
+    capped = _ref(v_ref_tau=30.0, v_ref_follow=0.5, v_ref_brake=2.0, v_ref_cap_frac=0.0)
     for ref in (free, capped):
         for _ in range(100):
             ref(_obs(20.0, 40.0), np.array([1]))
@@ -96,3 +96,51 @@ def test_paper_preset_keeps_table_3_weights_and_the_window_reference() -> None:
     d, p = parse_params({}), parse_params({"preset": "paper"})
     assert (p.q_cav_v, p.q_hdv_dv, p.r_u, p.horizon, p.v_ref_tau) == (10.0, 20.0, 2.0, 10, 0.0)
     assert (d.q_hdv_dv, d.r_u, d.v_ref_tau) != (p.q_hdv_dv, p.r_u, p.v_ref_tau)
+
+
+def test_cap_fraction_moves_the_closing_floor_to_the_idm_desired_gap() -> None:
+    """v_ref_cap_frac 1: the cap keeps the gap above s0 + T v (not the lower spacing
+    bound); 0.5 lies in between, so the reference behind a slow leader drops in that order."""
+    o = _obs(5.0, 25.0, np.full(31, 5.0))
+    caps = []
+    for kappa in (0.0, 0.5, 1.0):
+        ref = _ref(v_ref_tau=30.0, v_ref_follow=0.5, v_ref_brake=2.0, v_ref_cap_frac=kappa)
+        for _ in range(100):
+            ref(_obs(20.0, 40.0), np.array([1]))
+        caps.append(ref(o, np.array([1]))[0])
+    assert caps[0] > caps[1] > caps[2] > 0.0
+    v = caps[2]
+    assert 25.0 - CAR.s0 == pytest.approx(CAR.T * v + (v * v - 25.0) / (2 * 2.0), abs=1e-6)
+
+
+def test_windup_relaxes_the_slow_mean_only_while_the_cap_binds() -> None:
+    """Behind a leader that dropped from 20 to 5 m/s, 25 m ahead, the cap binds: with
+    v_ref_windup_tau the slow mean falls towards 5 m/s until the reference is under the
+    cap, without it it keeps most of its lead; far behind (no cap) both keep it."""
+    ema = {}
+    for tw, gap in ((0.0, 25.0), (3.0, 25.0), (3.0, 400.0)):
+        ref = _ref(v_ref_tau=30.0, v_ref_follow=0.5, v_ref_brake=2.0, v_ref_windup_tau=tw)
+        for _ in range(100):
+            ref(_obs(20.0, 40.0), np.array([1]))
+        for _ in range(50):  # 6 s
+            ref(_obs(5.0, gap, np.full(31, 5.0)), np.array([1]))
+        ema[tw, gap] = ref._ema["cav_1"]
+    assert ema[0.0, 25.0] > 15.0
+    assert ema[3.0, 400.0] == pytest.approx(ema[0.0, 25.0])
+    assert ema[3.0, 25.0] < ema[0.0, 25.0] - 4.0
+
+
+def test_ramp_limits_how_fast_the_reference_leaves_the_cavs_speed() -> None:
+    """Off (default): the reference is held over the horizon. With a ramp, a reference
+    4 m/s under the CAV's speed is reached at no more than v_ref_ramp_decel, one above
+    it at no more than v_ref_ramp_accel; a reference within reach is unchanged."""
+    N = 10
+    flat = _ref().horizon(np.array([16.0, 24.0]), np.array([20.0, 20.0]))
+    assert flat.shape == (N, 2) and np.all(flat[:, 0] == 16.0) and np.all(flat[:, 1] == 24.0)
+    ramp = _ref(v_ref_ramp_decel=2.0, v_ref_ramp_accel=1.0).horizon(np.array([16.0, 24.0]), np.array([20.0, 20.0]))
+    t = DT * np.arange(1, N + 1)
+    assert ramp[:, 0] == pytest.approx(np.maximum(16.0, 20.0 - 2.0 * t))
+    assert ramp[:, 1] == pytest.approx(np.minimum(24.0, 20.0 + 1.0 * t))
+    near = _ref(v_ref_ramp_decel=2.0, v_ref_ramp_accel=1.0).horizon(np.array([19.9]), np.array([20.0]))
+    assert near[:, 0] == pytest.approx(np.maximum(19.9, 20.0 - 2.0 * t))
+    assert near[-1, 0] == pytest.approx(19.9)

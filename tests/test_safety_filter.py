@@ -203,6 +203,7 @@ def test_summary_names() -> None:
         "safety_standstill_clip",
         "safety_accel_cap",
         "safety_braking_cap",
+        "safety_speed_cap",
         "safety_gap_cap",
         "safety_emergency",
     }
@@ -214,3 +215,32 @@ def test_a_change_below_a_micrometre_per_second_is_no_intervention() -> None:
     v_safe = f.safe_speed(5.0, 19.5, 20.0, DT)
     out, kind = f.filter_kind(v_safe + 1e-7, 20.0, 5.0, 19.5, DT)  # capped by 1e-7 m/s
     assert out == pytest.approx(v_safe) and kind is None and f.interventions == 0
+
+
+def test_speed_cap_holds_a_command_at_the_vehicles_max_speed() -> None:
+    """A command above the vehicle's maxSpeed is cut to it (kind speed_cap), within the
+    braking bound; without v_top nothing changes."""
+    f = SafetyFilter()
+    out, kind = f.filter_kind(25.5, 25.0, 200.0, 25.0, DT, v_top=25.0)
+    assert (out, kind) == (25.0, "speed_cap")
+    out, kind = f.filter_kind(25.5, 25.0, 200.0, 25.0, DT)
+    assert (out, kind) == (25.5, None)
+    out, kind = f.filter_kind(30.0, 30.0, 200.0, 30.0, DT, v_top=25.0)  # above it already
+    assert out == pytest.approx(30.0 + f.a_min * DT) and kind == "speed_cap"
+    assert f.summary()["safety_speed_cap"] == 2
+
+
+def test_max_speeds_are_the_vehicles_own_from_the_observation() -> None:
+    """The pool hands the filter each vehicle's maxSpeed (obs.idm v0); none without idm."""
+    from types import SimpleNamespace
+
+    from koopsumo.runtime.pool import max_speeds
+
+    obs = SimpleNamespace(ids=["head", "cav_1"], idm=[{"v0": 35.96}, {"v0": 25.0}])
+    assert list(max_speeds(obs)) == [35.96, 25.0]
+    assert max_speeds(SimpleNamespace(ids=["head"], idm=[])) is None
+    f = SafetyFilter()
+    out = f.filter_many(
+        {"cav_1": 27.0}, {"head": 0, "cav_1": 1}, np.array([27.0, 26.9]), np.array([np.nan, 80.0]), DT, max_speeds(obs)
+    )
+    assert out["cav_1"] == pytest.approx(26.9 + f.a_min * DT) and f.last_kinds == {"cav_1": "speed_cap"}

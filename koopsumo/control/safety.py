@@ -5,7 +5,9 @@ keeps them safe. For a commanded speed ``v_cmd`` of a vehicle at speed ``v`` wit
 bumper-to-bumper gap ``h`` [m] to a leader at speed ``v_l`` [m/s] it applies, in order:
 
 1. acceleration bounds: ``v + a_min dt <= v_cmd <= v + a_max dt`` (kinds
-   ``braking_cap`` / ``accel_cap``);
+   ``braking_cap`` / ``accel_cap``), then the vehicle's own maxSpeed where the caller
+   gives it (kind ``speed_cap``: SUMO obeys ``setSpeed`` above a vType's maxSpeed, and
+   brakes a released vehicle back under it at its emergency deceleration);
 2. the safe speed: the largest speed from which, after a reaction time ``tau``, the
    vehicle can stop behind its leader when both brake at ``b_safe``:
    ``v_safe = -b tau + sqrt(b^2 tau^2 + v_l^2 + 2 b (h' - min_gap))``, with the gap
@@ -18,7 +20,7 @@ bumper-to-bumper gap ``h`` [m] to a leader at speed ``v_l`` [m/s] it applies, in
    ``min(v, v_safe)`` within the braking bound (kind ``nonfinite``).
 
 Every command changed by more than 1e-6 m/s counts as one intervention, of exactly one
-kind (the strongest: nonfinite, emergency, gap_cap, braking_cap, accel_cap,
+kind (the strongest: nonfinite, emergency, gap_cap, braking_cap, speed_cap, accel_cap,
 standstill_clip). ``summary()`` gives the totals by kind for metrics.json, and
 ``last_kinds`` the kind per vehicle of the last ``filter_many`` call.
 """
@@ -30,7 +32,7 @@ from typing import Any
 
 import numpy as np
 
-KINDS = ("standstill_clip", "accel_cap", "braking_cap", "gap_cap", "emergency", "nonfinite")
+KINDS = ("standstill_clip", "accel_cap", "speed_cap", "braking_cap", "gap_cap", "emergency", "nonfinite")
 #: the smallest gap [m] that still counts as "no collision" in the emergency test
 EMERGENCY_MARGIN = 0.5
 
@@ -78,13 +80,17 @@ class SafetyFilter:
         stop_lead = v_leader * v_leader / (2.0 * self.b)
         return h_next + stop_lead - stop_self < EMERGENCY_MARGIN
 
-    def filter(self, v_cmd: float, v: float, gap: float, v_leader: float, dt: float) -> tuple[float, bool]:
+    def filter(
+        self, v_cmd: float, v: float, gap: float, v_leader: float, dt: float, v_top: float = math.inf
+    ) -> tuple[float, bool]:
         """Return (applied speed, intervened?)."""
-        out, kind = self.filter_kind(v_cmd, v, gap, v_leader, dt)
+        out, kind = self.filter_kind(v_cmd, v, gap, v_leader, dt, v_top)
         return out, kind is not None
 
-    def filter_kind(self, v_cmd: float, v: float, gap: float, v_leader: float, dt: float) -> tuple[float, str | None]:
-        """Return (applied speed, intervention kind or None)."""
+    def filter_kind(
+        self, v_cmd: float, v: float, gap: float, v_leader: float, dt: float, v_top: float = math.inf
+    ) -> tuple[float, str | None]:
+        """Return (applied speed, intervention kind or None); ``v_top`` the vehicle's maxSpeed."""
         v_safe = self.safe_speed(gap, v_leader, v, dt)
         v_brake = max(0.0, v + self.a_min * dt)
         if not math.isfinite(v_cmd):
@@ -100,6 +106,8 @@ class SafetyFilter:
             out, kind = v + self.a_max * dt, "accel_cap"
         elif out < v + self.a_min * dt:
             out, kind = v + self.a_min * dt, "braking_cap"
+        if out > v_top:
+            out, kind = max(v_top, v + self.a_min * dt), "speed_cap"
         if out > v_safe:
             if v_safe >= v_brake - 1e-9:
                 out, kind = v_safe, "gap_cap"
@@ -115,14 +123,24 @@ class SafetyFilter:
         return out, kind
 
     def filter_many(
-        self, commands: dict[str, float], idx: dict[str, int], speed: np.ndarray, gap: np.ndarray, dt: float
+        self,
+        commands: dict[str, float],
+        idx: dict[str, int],
+        speed: np.ndarray,
+        gap: np.ndarray,
+        dt: float,
+        v_top: np.ndarray | None = None,
     ) -> dict[str, float]:
-        """Filter the commands of several vehicles of one chain (head at index 0)."""
+        """Filter the commands of several vehicles of one chain (head at index 0);
+        ``v_top`` the vehicles' maxSpeed [m/s], same order (None: no speed cap)."""
         out: dict[str, float] = {}
         self.last_kinds = {}
         for vid, v_cmd in commands.items():
             i = idx[vid]
-            out[vid], kind = self.filter_kind(float(v_cmd), float(speed[i]), float(gap[i]), float(speed[i - 1]), dt)
+            top = math.inf if v_top is None else float(v_top[i])
+            out[vid], kind = self.filter_kind(
+                float(v_cmd), float(speed[i]), float(gap[i]), float(speed[i - 1]), dt, top
+            )
             if kind is not None:
                 self.last_kinds[vid] = kind
         return out

@@ -15,10 +15,13 @@ generated platoon (one system) and a user's network (one system per CAV group):
 from __future__ import annotations
 
 import inspect
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
+
+import numpy as np
 
 from koopsumo.control.base import Controller, make_controller
 from koopsumo.control.guard import ControllerGuard
@@ -116,7 +119,7 @@ class ControllerPool:
             idx = {vid: i for i, vid in enumerate(s.obs.ids)}
             raw.update(cmd)
             before = self.safety.interventions
-            out.update(self.safety.filter_many(cmd, idx, s.obs.speed, s.obs.gap, self.dt))
+            out.update(self.safety.filter_many(cmd, idx, s.obs.speed, s.obs.gap, self.dt, max_speeds(s.obs)))
             st["safety_interventions"] = self.safety.interventions - before
             per.append(st)
             for k in TIMING_KEYS:
@@ -147,3 +150,11 @@ class ControllerPool:
         if not self.pool and self._probe is not None:  # never acted (controller none)
             self._absorb(self._probe.summary(), ctrl)
         return ctrl
+
+
+def max_speeds(obs: Any) -> np.ndarray | None:
+    """Each vehicle's maxSpeed as SUMO simulates it (``obs.idm`` v0) [m/s], or None."""
+    idm = getattr(obs, "idm", None)
+    if not idm or len(idm) != len(obs.ids):
+        return None
+    return np.array([float(p.get("v0", math.inf)) for p in idm])

@@ -198,7 +198,7 @@ class AdapKoopPC:
         for (members, _), start in zip(split, starts, strict=False):
             _, prob = self._problem(kinds[start:start + len(members)], tuple(obs.vtype[i] for i in members),
                                     hdv_of(members))
-            vmax = np.array([self._vmax_type.get(obs.vtype[i], 150.0) for i in members])
+            vmax = np.array([self._vmax(obs, i) for i in members])
             local = (3 * start + np.arange(3 * len(members)))[None, :] + ny * np.arange(self.N)[:, None]
             lo, hi = prob.state_bounds(vmax)
             cav_here = members[obs.is_cav[members]]
@@ -221,6 +221,16 @@ class AdapKoopPC:
         self._cav_pos = chain[obs.is_cav[chain]] if split else np.zeros(0, dtype=int)
         self._leaders = np.array([m[0] - 1 for m, _ in split], dtype=int)
         self._s_prev = None  # staggered re-encoding restarts from a full encoding
+
+    def _vmax(self, obs: Observation, i: int) -> float:
+        """Speed bound of vehicle ``i`` [m/s]: its type's; with ``v_max: auto`` also no
+        more than the vehicle's own maxSpeed as SUMO simulates it (``obs.idm`` v0: on a
+        network a truck type may be slower than the scenario's truck, and SUMO brakes a
+        released vehicle above its maxSpeed at its emergency deceleration)."""
+        v = self._vmax_type.get(obs.vtype[i], 150.0)
+        if self.cfg["v_max"] == "auto" and i < len(obs.idm) and "v0" in obs.idm[i]:
+            v = min(v, float(obs.idm[i]["v0"]))
+        return v
 
     # ---- protocol --------------------------------------------------------------------
     def reset(self, obs: Observation) -> None:
@@ -267,8 +277,9 @@ class AdapKoopPC:
             gap = None
             if self.weights.q_cav_h > 0 and self.cfg["gap_ref"] == "equilibrium":
                 gap = gap_targets(obs, self._cav_pos, v_ref, self._vtype_idm)
+            v_path = self._ref.horizon(v_ref, obs.speed[self._cav_pos])
             for grp in self._groups:
-                load_group(grp, free, v_ref, self.cfg["warm_start"], lo_of, gap)
+                load_group(grp, free, v_path, self.cfg["warm_start"], lo_of, gap)
         t3 = time.perf_counter()
         commands, st = self._solve_all(obs)
         self._count_step(obs, st)

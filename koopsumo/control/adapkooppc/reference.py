@@ -11,12 +11,24 @@ the CAV's own leader over the last ``v_ref_window`` steps (N_P when 0). With
 
 ``v_win`` the window mean as above, ``h_des`` the CAV type's IDM equilibrium gap (the gap
 the human drivers keep at that speed), ``v_safe`` the highest speed from which braking
-at ``v_ref_brake`` [m/s^2] down to the leader's speed keeps the gap above the lower
-spacing bound (``h_lo = lo0 + loT v``; docs/DESIGN.md). The follow factor below 1 passes
-only part of the leader's oscillation about its slow mean on, without the phase lag of
-a pure low pass (which makes the gap swing); the weak gap anchor keeps the CAV's mean
-gap at the drivers' (the pooled h_std counts differences in mean gap as well); the
-closing cap keeps the smoothed reference from running into a braking leader.
+at ``v_ref_brake`` [m/s^2] down to the leader's speed keeps the gap above a floor line
+``f0 + fT v``: ``v_ref_cap_frac`` of the way from the lower spacing bound
+(``h_lo = lo0 + loT v``; docs/DESIGN.md; 0) to the type's IDM desired gap ``s0 + T v``
+(1); default 0.5. A higher floor gives up less gap to smooth a lasting drop of the
+leader's speed (little to damp there: a step is a change of level), a lower one leaves
+an oscillation about the slow mean more room (1 removed the gap excess behind a speed
+step but cost a third of the damping of the 50-vehicle wave; docs/RESULTS.md).
+``v_ref_windup_tau > 0`` lets the slow mean relax towards the leader's speed while the
+cap binds (off by default: better behind the urban stop-and-go cycle, worse after a hard
+brake and behind a random head). ``v_ref_ramp_decel`` / ``v_ref_ramp_accel`` > 0 let the
+reference over the horizon move away from the CAV's speed no faster than that (off by
+default: it doubled the CAV's jerk behind the hard brake).
+
+The follow factor below 1 passes only part of the leader's oscillation about its slow
+mean on, without the phase lag of a pure low pass (which makes the gap swing); the weak
+gap anchor keeps the CAV's mean gap at the drivers' (the pooled h_std counts differences
+in mean gap as well); the closing cap keeps the smoothed reference from running into a
+braking leader.
 """
 
 from __future__ import annotations
@@ -56,7 +68,7 @@ class ReferenceSpeed:
             return v_win
         g = min(1.0, self.dt / tau)
         beta, k, clip = self.cfg["v_ref_follow"], self.cfg["v_ref_gap_gain"], self.cfg["v_ref_gap_clip"]
-        b = self.cfg["v_ref_brake"]
+        b, kappa, tw = self.cfg["v_ref_brake"], self.cfg["v_ref_cap_frac"], self.cfg["v_ref_windup_tau"]
         out = np.empty(len(c))
         for j, i in enumerate(c):
             vid, vl, gap = obs.ids[i], float(obs.speed[i - 1]), float(obs.gap[i])
@@ -68,13 +80,41 @@ class ReferenceSpeed:
                 h_des = equilibrium_gap(p, min(v_bar, 0.95 * float(p.v0)))
                 ref += float(np.clip(k * (gap - h_des), -clip, clip))
             if b > 0 and math.isfinite(gap):
-                ref = min(ref, self._closing_cap(gap, vl, b, obs.vtype[i]))
+                cap = self._closing_cap(gap, vl, b, obs.vtype[i], kappa)
+                if ref > cap:
+                    ref = cap
+                    if tw > 0 and v_bar > vl:  # anti-windup: the slow mean gives up its lead
+                        self._ema[vid] = v_bar + min(1.0, self.dt / tw) * (vl - v_bar)
             out[j] = max(ref, 0.0)
         return out
 
-    def _closing_cap(self, gap: float, v_leader: float, b: float, vtype: str) -> float:
-        """Highest v with ``gap - lo0 >= loT v + (v^2 - v_l^2) / (2 b)`` [m/s]."""
+    def horizon(self, v_ref: np.ndarray, v_now: np.ndarray) -> np.ndarray:
+        """The reference over the horizon (N, G): ``v_ref`` reached from the CAV's speed
+        ``v_now`` no faster than ``v_ref_ramp_decel`` / ``v_ref_ramp_accel`` [m/s^2] (0: a
+        step, the paper), so a jump of the reference (the closing cap, a new leader) asks
+        for comfortable braking; harder braking comes only from the gap and safety rows."""
+        b, a = self.cfg.get("v_ref_ramp_decel", 0.0), self.cfg.get("v_ref_ramp_accel", 0.0)
+        ref = np.broadcast_to(np.asarray(v_ref, float), (self.N, len(v_ref))).copy()
+        if b <= 0 and a <= 0:
+            return ref
+        t = self.dt * np.arange(1, self.N + 1)[:, None]
+        v0 = np.asarray(v_now, float)[None, :]
+        if b > 0:
+            ref = np.maximum(ref, np.minimum(v0 - b * t, v0))
+        if a > 0:
+            ref = np.minimum(ref, np.maximum(v0 + a * t, v0))
+        out: np.ndarray = np.maximum(ref, 0.0)
+        return out
+
+    def _closing_cap(self, gap: float, v_leader: float, b: float, vtype: str, kappa: float = 0.0) -> float:
+        """Highest v with ``gap - f0 >= fT v + (v^2 - v_l^2) / (2 b)`` [m/s], the floor line
+        ``f0 + fT v`` a share ``kappa`` of the way from the lower spacing bound
+        ``lo0 + loT v`` (0) to the type's IDM desired gap ``s0 + T v`` (1)."""
         lo0, lo_t = (float(x) for x in self.lines.get(vtype, self.lines["car"])[:2])
+        if kappa > 0:
+            p = self.type_idm.get(vtype, self.type_idm["car"])
+            lo0 += kappa * (float(p.s0) - lo0)
+            lo_t += kappa * (float(p.T) - lo_t)
         room = 2.0 * b * (gap - lo0) + max(v_leader, 0.0) ** 2
         if room <= 0:
             return 0.0

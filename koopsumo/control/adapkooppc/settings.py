@@ -6,8 +6,9 @@ Defaults are the paper's (Table 3), except ``v_max: auto`` (see
 :mod:`koopsumo.control.adapkooppc.controller`), the solver settings and the operating
 envelope (issue #13): speed-aware soft gap bounds, decaying leader prediction, the
 safety row, the reference speed of :mod:`koopsumo.control.adapkooppc.reference`
-(``v_ref_tau`` 30 s, ``v_ref_follow`` 0.6, ``v_ref_gap_gain`` 0.02 1/s, ``v_ref_brake``
-2 m/s^2) and lighter weights ``q_hdv_dv`` 0.5 (paper 20), ``r_u`` 0.5 (paper 2), chosen
+(``v_ref_tau`` 30 s, ``v_ref_follow`` 0.55, ``v_ref_gap_gain`` 0.02 1/s, ``v_ref_brake``
+2 m/s^2 half way down from the IDM desired gap, ``v_ref_cap_frac`` 0.5) and lighter weights
+``q_hdv_dv`` 0.5 (paper 20), ``r_u`` 0.5 (paper 2), chosen
 on a tuning set of the regime suite and checked on held-out cases (docs/RESULTS.md,
 "Operating envelope"). ``preset: paper`` restores Table 3 exactly.
 """
@@ -79,7 +80,7 @@ class AdapKoopPCSettings(EnvelopeSettings):
         30.0, ge=0, description="> 0: reference from the leader speed smoothed with this time constant [s]"
     )
     v_ref_follow: float = Field(
-        0.6, ge=0, le=1, description="v_ref_tau > 0: share of the leader's deviation from its smoothed speed passed on"
+        0.55, ge=0, le=1, description="v_ref_tau > 0: share of the leader's deviation from its smoothed speed passed on"
     )
     v_ref_gap_gain: float = Field(
         0.02, ge=0, description="v_ref_tau > 0: reference + this x (gap - IDM equilibrium gap) [1/s]"
@@ -87,6 +88,23 @@ class AdapKoopPCSettings(EnvelopeSettings):
     v_ref_gap_clip: float = Field(2.0, ge=0, description="largest gap correction of the reference [m/s]")
     v_ref_brake: float = Field(
         2.0, ge=0, description="> 0: cap the reference so braking at this [m/s^2] keeps the lower gap bound"
+    )
+    v_ref_cap_frac: float = Field(
+        0.5,
+        ge=0,
+        le=1,
+        description="closing cap floor: share of the way from the lower spacing bound (0) to the IDM gap s0 + T v (1)",
+    )
+    v_ref_windup_tau: float = Field(
+        0.0,
+        ge=0,
+        description="> 0: while the closing cap binds, the slow mean relaxes to the leader's speed in this time [s]",
+    )
+    v_ref_ramp_decel: float = Field(
+        0.0, ge=0, description="> 0: the reference falls from the CAV's speed no faster than this [m/s^2]"
+    )
+    v_ref_ramp_accel: float = Field(
+        0.0, ge=0, description="> 0: the reference rises from the CAV's speed no faster than this [m/s^2]"
     )
     h_min: float = Field(20.0, description="gap bounds with gap_bounds: paper [m]")
     h_max: float = 150.0
