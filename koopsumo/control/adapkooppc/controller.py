@@ -342,7 +342,8 @@ class AdapKoopPC:
                     if v_cmd < 0.0:  # never command a negative speed (standstill)
                         v_cmd = 0.0
                         self._counts["negative_commands_clipped"] += 1
-                    commands[vid] = v_cmd
+                    # the QP's speed bound holds to the solver's tolerance: hold it exactly
+                    commands[vid] = min(v_cmd, max(self._vmax(obs, int(i)), float(obs.speed[i])))
         if not self._systems:
             status = "no_cav"
         st.update({"solver_status": status, "solve_ms": solve_ms, "iterations": iters,
