@@ -244,3 +244,13 @@ def test_max_speeds_are_the_vehicles_own_from_the_observation() -> None:
         {"cav_1": 27.0}, {"head": 0, "cav_1": 1}, np.array([27.0, 26.9]), np.array([np.nan, 80.0]), DT, max_speeds(obs)
     )
     assert out["cav_1"] == pytest.approx(26.9 + f.a_min * DT) and f.last_kinds == {"cav_1": "speed_cap"}
+
+
+def test_boundaries_of_the_emergency_test_and_the_counting_tolerance() -> None:
+    """Exactly EMERGENCY_MARGIN left is not an emergency; a change of exactly 1e-6 m/s
+    is not counted."""
+    f = SafetyFilter()
+    assert not f.unavoidable(0.0, 0.0, 0.5, 0.0, DT)
+    assert f.unavoidable(0.0, 0.0, 0.49, 0.0, DT)
+    assert f.filter_kind(-1e-6, 0.0, 50.0, 0.0, DT) == (0.0, None)
+    assert f.interventions == 0
