@@ -8,6 +8,7 @@ import json
 
 import numpy as np
 import pytest
+from conftest import platoon_observation
 
 from koopsumo.config import load_scenario
 from koopsumo.control.registry import BUILTIN, available, make_controller, resolve
@@ -22,32 +23,8 @@ TIMING_KEYS = ("encode_ms", "assemble_ms", "solve_ms", "total_ms")
 def equilibrium_observation(sc, v: float = 25.0, H: int = 40) -> Observation:
     """The scenario's platoon at speed v [m/s], IDM equilibrium gaps, H steady steps."""
     plat = sc.platoon()
-    n1 = len(plat) + 1
-    vtype = ["car"] + [rv.type for rv in plat]
-    idm = [sc.vtypes.car.model_dump()] + [rv.idm.model_dump() for rv in plat]
-    length = np.array([p["length"] for p in idm])
     gap = np.array([np.nan] + [equilibrium_gap(rv.idm, v) for rv in plat])
-    pos = np.zeros(n1)
-    for i in range(1, n1):
-        pos[i] = pos[i - 1] - length[i - 1] - gap[i]
-    speed, accel, dv = np.full(n1, v), np.zeros(n1), np.zeros(n1)
-    hist = np.stack([speed, np.nan_to_num(gap, nan=0.0), dv, accel, length], axis=1)
-    return Observation(
-        t=10.0,
-        dt=sc.dt,
-        ids=["head"] + [rv.vid for rv in plat],
-        is_cav=np.array([False] + [rv.role == "cav" for rv in plat]),
-        vtype=vtype,
-        length=length,
-        pos=pos,
-        speed=speed,
-        accel=accel,
-        gap=gap,
-        dv=dv,
-        history=np.repeat(hist[:, None, :], H, axis=1),
-        speed_history=np.full((n1, H), v),
-        idm=idm,
-    )
+    return platoon_observation(sc, np.full(len(plat) + 1, v), gap, H=H)
 
 
 @pytest.fixture(scope="module")

@@ -14,6 +14,7 @@ import pandas as pd
 import pytest
 import sumolib
 import yaml
+from conftest import netconvert
 
 from koopsumo.config import load_scenario
 from koopsumo.control.base import ZeroTimingMixin, available, register
@@ -39,44 +40,23 @@ ROUTES = f"""<routes>
 @pytest.fixture(scope="module")
 def merge_net(tmp_path_factory) -> Path:
     d = tmp_path_factory.mktemp("merge_net")
-    (d / "n.nod.xml").write_text(
+    # the ramp feeds 'merge' lane 0, which ends: ramp traffic must change lanes
+    netconvert(
+        d,
+        "merge.net.xml",
         '<nodes><node id="A" x="0" y="0"/><node id="R" x="150" y="-60"/><node id="M" x="400" y="0"/>'
-        '<node id="E" x="650" y="0"/><node id="F" x="1100" y="0"/></nodes>'
-    )
-    (d / "n.edg.xml").write_text(
+        '<node id="E" x="650" y="0"/><node id="F" x="1100" y="0"/></nodes>',
         '<edges><edge id="main_in" from="A" to="M" numLanes="2" speed="30"/>'
         '<edge id="ramp" from="R" to="M" numLanes="1" speed="25"/>'
         '<edge id="merge" from="M" to="E" numLanes="3" speed="30"/>'
-        '<edge id="main_out" from="E" to="F" numLanes="2" speed="30"/></edges>'
-    )
-    # the ramp feeds 'merge' lane 0, which ends: ramp traffic must change lanes
-    (d / "n.con.xml").write_text(
+        '<edge id="main_out" from="E" to="F" numLanes="2" speed="30"/></edges>',
         '<connections><connection from="main_in" to="merge" fromLane="0" toLane="1"/>'
         '<connection from="main_in" to="merge" fromLane="1" toLane="2"/>'
         '<connection from="ramp" to="merge" fromLane="0" toLane="0"/>'
         '<connection from="merge" to="main_out" fromLane="1" toLane="0"/>'
-        '<connection from="merge" to="main_out" fromLane="2" toLane="1"/></connections>'
+        '<connection from="merge" to="main_out" fromLane="2" toLane="1"/></connections>',
+        no_turnarounds=True,
     )
-    res = subprocess.run(
-        [
-            sumolib.checkBinary("netconvert"),
-            "--node-files",
-            str(d / "n.nod.xml"),
-            "--edge-files",
-            str(d / "n.edg.xml"),
-            "--connection-files",
-            str(d / "n.con.xml"),
-            "-o",
-            str(d / "merge.net.xml"),
-            "--no-turnarounds",
-            "true",
-            "--no-warnings",
-            "true",
-        ],
-        capture_output=True,
-        text=True,
-    )
-    assert res.returncode == 0, res.stderr
     (d / "traffic.rou.xml").write_text(ROUTES)
     (d / "user.sumocfg").write_text(
         '<configuration><input><net-file value="merge.net.xml"/><route-files value="traffic.rou.xml"/></input>'

@@ -3,11 +3,10 @@ follower's minGap there; the traffic reader recomputes it (koopsumo/sim/leader_g
 
 from __future__ import annotations
 
-import subprocess
-
 import numpy as np
 import pytest
 import sumolib
+from conftest import netconvert
 
 from koopsumo.config.sections import SumoSpec
 from koopsumo.sim.leader_gap import correct_clipped_gaps
@@ -33,19 +32,14 @@ def test_only_clipped_gaps_behind_a_junction_leader_change():
 def bend(tmp_path_factory):
     """A single-lane road with a 90-degree bend: a junction with an internal lane of a few m."""
     d = tmp_path_factory.mktemp("bend")
-    (d / "n.nod.xml").write_text(
+    netconvert(
+        d,
+        "bend.net.xml",
         '<nodes><node id="A" x="0" y="0"/><node id="J" x="300" y="0" radius="15"/>'
-        '<node id="C" x="300" y="300"/></nodes>'
-    )
-    (d / "e.edg.xml").write_text(
+        '<node id="C" x="300" y="300"/></nodes>',
         '<edges><edge id="a" from="A" to="J" numLanes="1" speed="15"/>'
-        '<edge id="b" from="J" to="C" numLanes="1" speed="15"/></edges>'
+        '<edge id="b" from="J" to="C" numLanes="1" speed="15"/></edges>',
     )
-    subprocess.run(
-        [sumolib.checkBinary("netconvert"), "-n", str(d / "n.nod.xml"), "-e", str(d / "e.edg.xml"), "-o",
-         str(d / "bend.net.xml"), "--no-warnings", "true"],
-        check=True, capture_output=True,
-    )  # fmt: skip
     (d / "r.rou.xml").write_text(
         f'<routes><vType id="car" length="4.24" minGap="8.16"/><vType id="cav" length="11.82" minGap="{MIN_GAP}"/>'
         '<route id="r" edges="a b"/>'

@@ -6,7 +6,7 @@ slacks. OSQP's Ruiz scaling made such QPs stall at max_iter (the regime suite's
 from __future__ import annotations
 
 import numpy as np
-from conftest import SCENARIOS
+from conftest import SCENARIOS, platoon_observation
 
 from koopsumo.config import load_scenario
 from koopsumo.control.lti_mpc import LtiMpc
@@ -20,7 +20,6 @@ def _braking_observation(H: int = 40) -> tuple[object, Observation]:
     sc = load_scenario(SCENARIOS / "large.yaml")
     plat = sc.platoon()
     n1 = len(plat) + 1
-    idm = [sc.vtypes.car.model_dump()] + [rv.idm.model_dump() for rv in plat]
     is_cav = np.array([False] + [rv.role == "cav" for rv in plat])
     speed = np.full(n1, 25.0)
     gap = np.array([np.nan] + [equilibrium_gap(rv.idm, 25.0) for rv in plat])
@@ -28,26 +27,7 @@ def _braking_observation(H: int = 40) -> tuple[object, Observation]:
         speed[i - 1], gap[i] = 8.0, 4.0
     speed[0] = 25.0  # the head is back at speed; vehicle 1 (a CAV) is merely close
     accel = np.where(speed < 25.0, -5.0, 0.0)
-    length = np.array([p["length"] for p in idm])
-    pos = -np.cumsum(np.concatenate([[0.0], length[:-1] + gap[1:]]))
-    dv = np.concatenate([[0.0], speed[:-1] - speed[1:]])
-    hist = np.stack([speed, np.nan_to_num(gap), dv, accel, length], axis=1)
-    obs = Observation(
-        t=20.0,
-        dt=sc.dt,
-        ids=["head"] + [rv.vid for rv in plat],
-        is_cav=is_cav,
-        vtype=["car"] + [rv.type for rv in plat],
-        length=length,
-        pos=pos,
-        speed=speed,
-        accel=accel,
-        gap=gap,
-        dv=dv,
-        history=np.repeat(hist[:, None, :], H, axis=1),
-        speed_history=np.repeat(speed[:, None], H, axis=1),
-        idm=idm,
-    )
+    obs = platoon_observation(sc, speed, gap, accel, t=20.0, H=H)
     return sc, obs
 
 

@@ -4,14 +4,13 @@ libsumo runs: the generated road and an own network (a merge built here with net
 from __future__ import annotations
 
 import json
-import subprocess
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
-import sumolib
 import yaml
+from conftest import netconvert
 
 from koopsumo.config import load_scenario
 from koopsumo.netmetrics import read_tripinfo, write_network_metrics
@@ -93,35 +92,18 @@ MERGE_ROUTES = """<routes>
 @pytest.fixture(scope="module")
 def merge_dir(tmp_path_factory) -> Path:
     d = tmp_path_factory.mktemp("nm_merge")
-    (d / "n.nod.xml").write_text(
+    netconvert(
+        d,
+        "m.net.xml",
         '<nodes><node id="A" x="0" y="0"/><node id="R" x="150" y="-50"/>'
         '<node id="M" x="350" y="0"/><node id="E" x="800" y="0"/>'
-        '<node id="F" x="1000" y="0"/></nodes>'
-    )
-    (d / "n.edg.xml").write_text(
+        '<node id="F" x="1000" y="0"/></nodes>',
         '<edges><edge id="up" from="A" to="M" numLanes="2" speed="30"/>'
         '<edge id="ramp" from="R" to="M" numLanes="1" speed="25"/>'
         '<edge id="merge" from="M" to="E" numLanes="2" speed="30"/>'
-        '<edge id="down" from="E" to="F" numLanes="2" speed="30"/></edges>'
+        '<edge id="down" from="E" to="F" numLanes="2" speed="30"/></edges>',
+        no_turnarounds=True,
     )
-    res = subprocess.run(
-        [
-            sumolib.checkBinary("netconvert"),
-            "-n",
-            str(d / "n.nod.xml"),
-            "-e",
-            str(d / "n.edg.xml"),
-            "-o",
-            str(d / "m.net.xml"),
-            "--no-turnarounds",
-            "true",
-            "--no-warnings",
-            "true",
-        ],
-        capture_output=True,
-        text=True,
-    )
-    assert res.returncode == 0, res.stderr
     (d / "t.rou.xml").write_text(MERGE_ROUTES)
     # a user additional (an induction loop) that must keep working beside the metrics' own
     (d / "det.add.xml").write_text(

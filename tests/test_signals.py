@@ -16,8 +16,8 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-import sumolib
 import yaml
+from conftest import netconvert
 
 from koopsumo.config import scenario_from_dict
 from koopsumo.control.base import ZeroTimingMixin, register
@@ -79,24 +79,12 @@ def platoon(tmp_path: Path, **over):
 def own_net(tmp_path_factory) -> Path:
     """A 1.5 km single-lane road with cars and CAVs (vType 'cav')."""
     d = tmp_path_factory.mktemp("road")
-    (d / "n.nod.xml").write_text('<nodes><node id="A" x="0" y="0"/><node id="B" x="1500" y="0"/></nodes>')
-    (d / "n.edg.xml").write_text('<edges><edge id="ab" from="A" to="B" numLanes="1" speed="30"/></edges>')
-    res = subprocess.run(
-        [
-            sumolib.checkBinary("netconvert"),
-            "--node-files",
-            str(d / "n.nod.xml"),
-            "--edge-files",
-            str(d / "n.edg.xml"),
-            "-o",
-            str(d / "road.net.xml"),
-            "--no-warnings",
-            "true",
-        ],
-        capture_output=True,
-        text=True,
+    netconvert(
+        d,
+        "road.net.xml",
+        '<nodes><node id="A" x="0" y="0"/><node id="B" x="1500" y="0"/></nodes>',
+        '<edges><edge id="ab" from="A" to="B" numLanes="1" speed="30"/></edges>',
     )
-    assert res.returncode == 0, res.stderr
     (d / "road.rou.xml").write_text(
         '<routes><vType id="car" carFollowModel="IDM" length="4.24" minGap="8.16" tau="1.13"/>'
         '<vType id="cav" carFollowModel="IDM" length="4.24" minGap="8.16" tau="1.13"/>'

@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 import sumolib
 import yaml
+from conftest import netconvert
 
 ROOT = Path(__file__).resolve().parents[1]
 IDM = 'carFollowModel="IDM" accel="1.13" decel="4" minGap="8.16" tau="1.13" maxSpeed="30" length="4.24"'
@@ -19,29 +20,13 @@ IDM = 'carFollowModel="IDM" accel="1.13" decel="4" minGap="8.16" tau="1.13" maxS
 
 def make_city(d: Path, begin: str = "25200", end: str = "25260") -> Path:
     """A 700 m two-edge road whose traffic starts at 07:00 (begin 25200 s)."""
-    (d / "n.nod.xml").write_text(
-        '<nodes><node id="A" x="0" y="0"/><node id="B" x="400" y="0"/><node id="C" x="700" y="0"/></nodes>'
-    )
-    (d / "n.edg.xml").write_text(
+    netconvert(
+        d,
+        "city.net.xml",
+        '<nodes><node id="A" x="0" y="0"/><node id="B" x="400" y="0"/><node id="C" x="700" y="0"/></nodes>',
         '<edges><edge id="ab" from="A" to="B" numLanes="1" speed="25"/>'
-        '<edge id="bc" from="B" to="C" numLanes="1" speed="25"/></edges>'
+        '<edge id="bc" from="B" to="C" numLanes="1" speed="25"/></edges>',
     )
-    res = subprocess.run(
-        [
-            sumolib.checkBinary("netconvert"),
-            "--node-files",
-            str(d / "n.nod.xml"),
-            "--edge-files",
-            str(d / "n.edg.xml"),
-            "-o",
-            str(d / "city.net.xml"),
-            "--no-warnings",
-            "true",
-        ],
-        capture_output=True,
-        text=True,
-    )
-    assert res.returncode == 0, res.stderr
     (d / "city.rou.xml").write_text(
         f'<routes><vType id="car" {IDM}/><vType id="cav" {IDM}/>'
         '<vTypeDistribution id="mix" vTypes="car cav" probabilities="0.7 0.3"/>'
