@@ -231,6 +231,7 @@ def table(df: pd.DataFrame) -> pd.DataFrame:
         clip=("standstill_clip", "sum"),
         gap_cap=("gap_cap", "sum"),
         brake_cap=("braking_cap", "sum"),
+        speed_cap=("speed_cap", "sum"),
         accel_cap=("accel_cap", "sum"),
         emerg=("emergency", "sum"),
         stalls=("stalls", "sum"),

@@ -129,6 +129,7 @@ class AdapKoopPC:
         self._h_stop = {t: float(x[0]) for t, x in lines.items()}
         self._ref = ReferenceSpeed(c, self.dt, self.N, self._vtype_idm, lines)
         self._vmax_type = speed_limits(c["v_max"], scenario)
+        self._vmax_of: dict[str, float] = {}  #: per vehicle of the systems: its speed bound [m/s]
         self._adapter = DriverAdapter.for_controller(self.A, self.B, self.dt, self.cfg)
         self._predictors: dict[tuple, tuple[CondensedPredictor, MpcProblem]] = {}
         self._chains: dict[tuple, CondensedPredictor] = {}
@@ -190,6 +191,7 @@ class AdapKoopPC:
             self._adapter.forget(obs.ids)
         split = split_systems(obs.is_cav, self.cfg["communication"], self.cfg["partition"])
         systems: list[System] = []
+        self._vmax_of = {}
         chain = np.concatenate([m for m, _ in split]) if split else np.zeros(0, dtype=int)
         starts = np.cumsum([0] + [len(m) for m, _ in split])[:-1]
         kinds = tuple("cav" if obs.is_cav[i] else "hdv" for i in chain)
@@ -199,6 +201,7 @@ class AdapKoopPC:
             _, prob = self._problem(kinds[start:start + len(members)], tuple(obs.vtype[i] for i in members),
                                     hdv_of(members))
             vmax = np.array([self._vmax(obs, i) for i in members])
+            self._vmax_of.update(zip([obs.ids[i] for i in members], vmax.tolist(), strict=True))
             local = (3 * start + np.arange(3 * len(members)))[None, :] + ny * np.arange(self.N)[:, None]
             lo, hi = prob.state_bounds(vmax)
             cav_here = members[obs.is_cav[members]]
@@ -343,7 +346,7 @@ class AdapKoopPC:
                         v_cmd = 0.0
                         self._counts["negative_commands_clipped"] += 1
                     # the QP's speed bound holds to the solver's tolerance: hold it exactly
-                    commands[vid] = min(v_cmd, max(self._vmax(obs, int(i)), float(obs.speed[i])))
+                    commands[vid] = min(v_cmd, max(self._vmax_of[vid], float(obs.speed[i])))
         if not self._systems:
             status = "no_cav"
         st.update({"solver_status": status, "solve_ms": solve_ms, "iterations": iters,

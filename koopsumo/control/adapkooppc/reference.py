@@ -93,7 +93,7 @@ class ReferenceSpeed:
         ``v_now`` no faster than ``v_ref_ramp_decel`` / ``v_ref_ramp_accel`` [m/s^2] (0: a
         step, the paper), so a jump of the reference (the closing cap, a new leader) asks
         for comfortable braking; harder braking comes only from the gap and safety rows."""
-        b, a = self.cfg.get("v_ref_ramp_decel", 0.0), self.cfg.get("v_ref_ramp_accel", 0.0)
+        b, a = self.cfg["v_ref_ramp_decel"], self.cfg["v_ref_ramp_accel"]
         ref = np.broadcast_to(np.asarray(v_ref, float), (self.N, len(v_ref))).copy()
         if b <= 0 and a <= 0:
             return ref
