@@ -5,7 +5,8 @@
 
 Reads the sweep's ``results.csv``; each run of a controller other than ``none`` is paired
 with the ``none`` run of the same ``seed`` (and the same value of every other varied key
-except ``controller.type`` and the CAV share keys); the change of each metric is
+except ``controller.type``, the CAV share keys and the controller's parameters, whose
+varied values label the row); the change of each metric is
 ``100 (x / x_none - 1)`` [%]. Printed as one markdown table: a row per seed, then
 ``mean ± std`` (sample std over seeds) per controller and CAV share, with the solver
 failures, safety-filter interventions and collisions of each run.
@@ -24,6 +25,17 @@ SHARE_KEYS = ("sumo.cav.share", "vehicles.penetration")
 COUNTS = ("solver_failures", "safety_interventions", "collisions")
 
 
+def variant(r: pd.Series) -> str:
+    """The run's varied controller parameters (``controller.params.*`` columns), or ``-``."""
+    pre = "controller.params."
+    cells = [
+        f"{c.removeprefix(pre)}={r[c]:g}" if isinstance(r[c], float) else f"{c.removeprefix(pre)}={r[c]}"
+        for c in r.index
+        if c.startswith(pre) and not pd.isna(r[c])
+    ]
+    return ", ".join(cells) or "-"
+
+
 def paired(df: pd.DataFrame, metrics: tuple[str, ...]) -> pd.DataFrame:
     """One row per non-``none`` run: its keys, the change of each metric [%], its counts."""
     df = df[df["status"].isin(["ok", "cached"])]
@@ -36,7 +48,8 @@ def paired(df: pd.DataFrame, metrics: tuple[str, ...]) -> pd.DataFrame:
         if k not in base.index:
             continue
         b = base.loc[k]
-        row = {"controller": r["controller.type"], **{s: r[s] for s in shares}, **{c: r[c] for c in keys}}
+        row = {"controller": r["controller.type"], "params": variant(r), **{s: r[s] for s in shares}}
+        row.update({c: r[c] for c in keys})
         row.update({m: 100.0 * (float(r[m]) / float(b[m]) - 1.0) for m in metrics})
         row.update({c: r.get(c, 0) for c in COUNTS})
         rows.append(row)
@@ -44,7 +57,7 @@ def paired(df: pd.DataFrame, metrics: tuple[str, ...]) -> pd.DataFrame:
 
 
 def markdown(p: pd.DataFrame, metrics: tuple[str, ...]) -> str:
-    group = [c for c in ("controller", *SHARE_KEYS) if c in p.columns]
+    group = [c for c in ("controller", "params", *SHARE_KEYS) if c in p.columns]
     seed_cols = [c for c in p.columns if c not in (*group, *metrics, *COUNTS)]
     cols = [*group, *seed_cols, *metrics, *COUNTS]
     out = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]

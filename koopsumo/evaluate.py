@@ -14,9 +14,10 @@ import argparse
 import sys
 from pathlib import Path
 
-from koopsumo.errors import KoopsumoError
+from koopsumo.errors import KoopsumoError, exit_on_bad_input
 
 
+@exit_on_bad_input
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m koopsumo.evaluate", description=__doc__.splitlines()[0])
     ap.add_argument("--data", required=True, help="TYPE:PATH, e.g. sumo:cache/sumo_events.parquet")
@@ -40,28 +41,24 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", required=True, help="output folder (table2.csv, per_step.csv, plots)")
     ap.add_argument("--no-plots", action="store_true")
     args = ap.parse_args(argv)
-    try:
-        import torch
+    import torch
 
-        from koopsumo.models.evaluation import check_eval_args, evaluate, find_models, format_table
+    from koopsumo.models.evaluation import check_eval_args, evaluate, find_models, format_table
 
-        check_eval_args(args.split, args.split_seed, args.stride, args.max_windows, args.calib_windows,
-                        args.max_events)
-        torch.set_num_threads(1)  # see TrainConfig.threads
-        kind, path = _data_arg("--data", args.data)
-        calib = _data_arg("--calibrate-on", args.calibrate_on) if args.calibrate_on else None
-        persistence = _persistence(args.online_persistence)
-        models = [Path(m) for m in args.models] if args.models else find_models(args.models_dir)
-        table = evaluate(models, kind, path, args.out, split=args.split, split_seed=args.split_seed,
-                         stride=args.stride, max_windows=args.max_windows,
-                         calib_windows=args.calib_windows, plots=not args.no_plots,
-                         calibrate_on=calib, echo=print, max_events=args.max_events,
-                         online=(lambda md, w, ev: _online(md, w, ev, persistence)) if args.online else None)
-        print(format_table(table))
-        print(f"wrote {args.out}/table2.csv")
-    except KoopsumoError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
+    check_eval_args(args.split, args.split_seed, args.stride, args.max_windows, args.calib_windows,
+                    args.max_events)
+    torch.set_num_threads(1)  # see TrainConfig.threads
+    kind, path = _data_arg("--data", args.data)
+    calib = _data_arg("--calibrate-on", args.calibrate_on) if args.calibrate_on else None
+    persistence = _persistence(args.online_persistence)
+    models = [Path(m) for m in args.models] if args.models else find_models(args.models_dir)
+    table = evaluate(models, kind, path, args.out, split=args.split, split_seed=args.split_seed,
+                     stride=args.stride, max_windows=args.max_windows,
+                     calib_windows=args.calib_windows, plots=not args.no_plots,
+                     calibrate_on=calib, echo=print, max_events=args.max_events,
+                     online=(lambda md, w, ev: _online(md, w, ev, persistence)) if args.online else None)
+    print(format_table(table))
+    print(f"wrote {args.out}/table2.csv")
     return 0
 
 

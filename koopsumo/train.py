@@ -11,9 +11,10 @@ import sys
 
 import yaml
 
-from koopsumo.errors import KoopsumoError
+from koopsumo.errors import KoopsumoError, exit_on_bad_input
 
 
+@exit_on_bad_input
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m koopsumo.train", description=__doc__.splitlines()[0])
     ap.add_argument("config", help="training YAML")
@@ -26,20 +27,16 @@ def main(argv: list[str] | None = None) -> int:
         help="override a config value, e.g. training.epochs=1",
     )
     args = ap.parse_args(argv)
-    try:
-        from koopsumo.models.config import load_run_config
-        from koopsumo.models.training import train
+    from koopsumo.models.config import load_run_config
+    from koopsumo.models.training import train
 
-        overrides = {}
-        for item in args.set:
-            if "=" not in item:
-                raise KoopsumoError(f"--set {item!r}: expected KEY=VALUE")
-            k, v = item.split("=", 1)
-            overrides[k] = yaml.safe_load(v)
-        train(load_run_config(args.config, overrides), resume=args.resume)
-    except KoopsumoError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
+    overrides = {}
+    for item in args.set:
+        if "=" not in item:
+            raise KoopsumoError(f"--set {item!r}: expected KEY=VALUE")
+        k, v = item.split("=", 1)
+        overrides[k] = yaml.safe_load(v)
+    train(load_run_config(args.config, overrides), resume=args.resume)
     return 0
 
 

@@ -187,3 +187,23 @@ def test_deep_lcc_says_where_it_caches(tmp_path, monkeypatch, capfd):
     assert not cached and path.parent == tmp_path / "cache" / "deep_lcc" and path.is_file()
     err = capfd.readouterr().err
     assert f"deep_lcc: offline data cached in {path}" in err and "KOOPSUMO_CACHE" in err
+
+
+@pytest.mark.parametrize(
+    ("module", "args", "needle"),
+    [
+        ("koopsumo.train", ["missing.yaml"], "missing.yaml"),
+        ("koopsumo.generate", ["missing.yaml"], "missing.yaml"),
+        ("koopsumo.report", ["missing_run"], "missing_run"),
+        ("koopsumo.train", ["missing.yaml", "--set", "no_equals"], "KEY=VALUE"),
+        ("koopsumo.models.distill", ["--teacher", "t", "--config", "c", "--out", "o", "--noise", "1,2"], "--noise"),
+    ],
+)
+def test_commands_refuse_bad_input_in_one_line(module, args, needle, tmp_path, capsys):
+    import importlib
+
+    main = importlib.import_module(module).main
+    rc = main([str(tmp_path / a) if a.startswith("missing") else a for a in args])
+    err = capsys.readouterr().err
+    one_line_exit_2((rc, err), "error:", needle)
+    assert not (tmp_path / "o").exists()

@@ -54,3 +54,28 @@ def test_penetration_experiment_quick(tmp_path):
     assert sorted(table["vehicles.penetration"]) == [0.0, 0.1, 0.2, 0.3]
     assert (table["n_runs"] == 1).all() and "v_std_min" in table and "v_std_max" in table
     assert "Command: `" in (d / "table.md").read_text()
+
+
+def test_paired_table_pairs_by_seed_and_labels_parameter_variants(tmp_path):
+    sys.path.insert(0, str(ROOT / "experiments"))
+    try:
+        import paired_table
+    finally:
+        sys.path.pop(0)
+    cols = ["run_id", "status", "error", "seed", "controller.type", "sumo.cav.share", "v_std", "out_dir"]
+    rows = [
+        ["a", "ok", "", 1, "none", 0.0, 2.0, "x"],
+        ["b", "ok", "", 2, "none", 0.0, 4.0, "x"],
+        ["c", "ok", "", 1, "adapkooppc", 0.3, 1.0, "x"],
+        ["d", "ok", "", 2, "adapkooppc", 0.3, 3.0, "x"],
+        ["e", "ok", "", 1, "adapkooppc", 0.3, 1.5, "x"],
+        ["f", "failed", "boom", 2, "adapkooppc", 0.3, 9.0, "x"],
+    ]
+    df = pd.DataFrame(rows, columns=cols)
+    df["controller.params.v_ref_ramp_decel"] = [None, None, None, None, 3.0, 3.0]
+    p = paired_table.paired(df, ("v_std",))
+    assert list(p["params"]) == ["-", "-", "v_ref_ramp_decel=3"]  # the failed run is left out
+    assert p["v_std"].tolist() == pytest.approx([-50.0, -25.0, -25.0])  # each against its own seed's none
+    md = paired_table.markdown(p, ("v_std",))
+    assert "| adapkooppc | - | 0.3 | mean ± std | -37.5 ± 17.7 % |" in md
+    assert "| adapkooppc | v_ref_ramp_decel=3 | 0.3 | 1 | -25.0 % |" in md

@@ -39,7 +39,7 @@ import numpy as np
 import torch
 
 from koopsumo.data.windows import Normalizer
-from koopsumo.errors import KoopsumoError
+from koopsumo.errors import KoopsumoError, exit_on_bad_input
 from koopsumo.models.config import load_run_config
 from koopsumo.models.export import load_torch_model, save_model
 from koopsumo.models.koopnet import KoopmanNet, build_model
@@ -200,6 +200,7 @@ def distill(teacher_dir: str, config: str, out: str, train_windows: int, epochs:
     return path
 
 
+@exit_on_bad_input
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m koopsumo.models.distill", description=__doc__.splitlines()[0])
     ap.add_argument("--teacher", required=True, help="a kinematic model folder, e.g. trained_models/AdapKoopnet-K")
@@ -217,18 +218,14 @@ def main(argv: list[str] | None = None) -> int:
                                     "window's history (physical units), e.g. 0.005,0.01,0.005,0.03,0")
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
-    try:
-        noise = None
-        if args.noise:
-            noise = np.array([float(v) for v in args.noise.split(",")])
-            if noise.shape != (5,) or (noise < 0).any():
-                raise KoopsumoError(f"--noise {args.noise!r}: expected five stds >= 0 (v, h, dv, a, l)")
-        distill(args.teacher, args.config, args.out, args.train_windows, args.epochs, args.lr,
-                width=args.width, layers=args.layers, relative=not args.uniform, ld_weight=args.ld_weight,
-                noise=noise)
-    except KoopsumoError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
+    noise = None
+    if args.noise:
+        noise = np.array([float(v) for v in args.noise.split(",")])
+        if noise.shape != (5,) or (noise < 0).any():
+            raise KoopsumoError(f"--noise {args.noise!r}: expected five stds >= 0 (v, h, dv, a, l)")
+    distill(args.teacher, args.config, args.out, args.train_windows, args.epochs, args.lr,
+            width=args.width, layers=args.layers, relative=not args.uniform, ld_weight=args.ld_weight,
+            noise=noise)
     return 0
 
 

@@ -15,12 +15,11 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 from pathlib import Path
 
 import pandas as pd
 
-from koopsumo.errors import KoopsumoError
+from koopsumo.errors import KoopsumoError, exit_on_bad_input
 from koopsumo.report.figures import edge_heatmap, evolution, speed_std_along, sweep_curves, time_space
 from koopsumo.report.html import esc, headline_html, img, page, sweep_html
 from koopsumo.report.load import Run, is_sweep, read_run, read_sweep, sweep_axes
@@ -140,16 +139,13 @@ def build(inputs: list[Path], out: Path, baseline: Path | None = None) -> Path:
     return out
 
 
+@exit_on_bad_input
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m koopsumo.report", description=__doc__.split("\n\n")[0])
     ap.add_argument("inputs", nargs="+", type=Path, metavar="RUN", help="run folder(s) and/or sweep folder(s)")
     ap.add_argument("--baseline", type=Path, default=None, help="run folder to compare against (default: the first)")
     ap.add_argument("--out", type=Path, default=Path("report.html"), help="HTML file to write (default report.html)")
     args = ap.parse_args(argv)
-    try:
-        out = build(list(args.inputs), args.out, args.baseline)
-    except KoopsumoError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
+    out = build(list(args.inputs), args.out, args.baseline)
     print(f"report: {out}")
     return 0

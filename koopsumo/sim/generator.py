@@ -43,7 +43,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from tqdm import tqdm
 
-from koopsumo.errors import ConfigError, KoopsumoError
+from koopsumo.errors import ConfigError, exit_on_bad_input
 
 
 class GeneratorConfig(BaseModel):
@@ -259,6 +259,7 @@ def generate(cfg: GeneratorConfig, base: Path = Path(".")) -> Path:
     return out
 
 
+@exit_on_bad_input
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m koopsumo.sim.generator")
     ap.add_argument("config", help="generator YAML")
@@ -274,16 +275,12 @@ def main(argv: list[str] | None = None) -> int:
                 raise ConfigError(f"--set {item!r}: expected KEY=VALUE")
             k, v = item.split("=", 1)
             raw[k] = yaml.safe_load(v)
-        try:
             cfg = GeneratorConfig(**raw)
-        except ValidationError as exc:
-            err = exc.errors()[0]
-            raise ConfigError(f"generator config {path}: {'.'.join(map(str, err['loc']))}: {err['msg']}") from None
-        out = generate(cfg, base=path.resolve().parent)
-        print(f"wrote {out}")
-    except KoopsumoError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        raise ConfigError(f"generator config {path}: {'.'.join(map(str, err['loc']))}: {err['msg']}") from None
+    out = generate(cfg, base=path.resolve().parent)
+    print(f"wrote {out}")
     return 0
 
 

@@ -87,6 +87,7 @@ def solver_settings(cfg: dict[str, Any]) -> dict[str, Any]:
         "max_iter": cfg["max_iter"],
         "warm_starting": cfg["warm_start"],
         "check_termination": cfg["check_termination"],
+        "scaling": cfg["osqp_scaling"],
     }
     if cfg["time_limit"] > 0:
         out["time_limit"] = cfg["time_limit"]

@@ -121,6 +121,7 @@ class AdapKoopPCSettings(EnvelopeSettings):
     eps_abs: float = Field(1e-4, gt=0, description="OSQP tolerances")
     eps_rel: float = Field(1e-4, gt=0)
     max_iter: int = Field(4000, ge=1)
+    osqp_scaling: int = Field(10, ge=0, description="OSQP Ruiz scaling iterations (10: OSQP's default; 0: off)")
     time_limit: float = Field(0.0, ge=0, description="OSQP wall-clock limit per solve [s]; 0: none")
     check_termination: int = Field(5, ge=1, description="OSQP checks convergence every k iterations")
     warm_start: bool = Field(True, description="shifted previous primal and dual solution")
