@@ -144,3 +144,15 @@ def test_ramp_limits_how_fast_the_reference_leaves_the_cavs_speed() -> None:
     near = _ref(v_ref_ramp_decel=2.0, v_ref_ramp_accel=1.0).horizon(np.array([19.9]), np.array([20.0]))
     assert near[:, 0] == pytest.approx(np.maximum(19.9, 20.0 - 2.0 * t))
     assert near[-1, 0] == pytest.approx(19.9)
+
+
+def test_ramp_lets_the_reference_fall_as_fast_as_a_harder_braking_leader() -> None:
+    """Behind a leader braking at 5 m/s^2 the ramp of 2 m/s^2 would make the CAV brake
+    late; the reference then falls at the leader's 5. A leader braking more gently, or
+    accelerating, leaves the ramp's 2 m/s^2."""
+    N, ref = 10, _ref(v_ref_ramp_decel=2.0, v_ref_ramp_accel=1.0)
+    t = DT * np.arange(1, N + 1)
+    out = ref.horizon(np.array([10.0, 10.0, 10.0]), np.array([20.0, 20.0, 20.0]), np.array([-5.0, -1.0, 0.5]))
+    assert out[:, 0] == pytest.approx(np.maximum(10.0, 20.0 - 5.0 * t))
+    assert out[:, 1] == pytest.approx(np.maximum(10.0, 20.0 - 2.0 * t))
+    assert out[:, 2] == pytest.approx(out[:, 1])

@@ -280,7 +280,7 @@ class AdapKoopPC:
             gap = None
             if self.weights.q_cav_h > 0 and self.cfg["gap_ref"] == "equilibrium":
                 gap = gap_targets(obs, self._cav_pos, v_ref, self._vtype_idm)
-            v_path = self._ref.horizon(v_ref, obs.speed[self._cav_pos])
+            v_path = self._ref.horizon(v_ref, obs.speed[self._cav_pos], obs.accel[self._cav_pos - 1])
             for grp in self._groups:
                 load_group(grp, free, v_path, self.cfg["warm_start"], lo_of, gap)
         t3 = time.perf_counter()

@@ -88,11 +88,13 @@ class ReferenceSpeed:
             out[j] = max(ref, 0.0)
         return out
 
-    def horizon(self, v_ref: np.ndarray, v_now: np.ndarray) -> np.ndarray:
+    def horizon(self, v_ref: np.ndarray, v_now: np.ndarray, a_leader: np.ndarray | None = None) -> np.ndarray:
         """The reference over the horizon (N, G): ``v_ref`` reached from the CAV's speed
         ``v_now`` no faster than ``v_ref_ramp_decel`` / ``v_ref_ramp_accel`` [m/s^2] (0: a
-        step, the paper), so a jump of the reference (the closing cap, a new leader) asks
-        for comfortable braking; harder braking comes only from the gap and safety rows."""
+        step, the paper), so a jump of the reference (the closing cap, a new leader far
+        ahead) asks for comfortable braking. Behind a leader that brakes harder than the
+        ramp (``a_leader``, its acceleration [m/s^2]), the reference may fall as fast as
+        the leader does: the CAV starts braking with it instead of late and harder."""
         b, a = self.cfg["v_ref_ramp_decel"], self.cfg["v_ref_ramp_accel"]
         ref = np.broadcast_to(np.asarray(v_ref, float), (self.N, len(v_ref))).copy()
         if b <= 0 and a <= 0:
@@ -100,7 +102,8 @@ class ReferenceSpeed:
         t = self.dt * np.arange(1, self.N + 1)[:, None]
         v0 = np.asarray(v_now, float)[None, :]
         if b > 0:
-            ref = np.maximum(ref, np.minimum(v0 - b * t, v0))
+            bb = np.full(v0.shape, b) if a_leader is None else np.maximum(b, -np.asarray(a_leader, float))[None, :]
+            ref = np.maximum(ref, np.minimum(v0 - bb * t, v0))
         if a > 0:
             ref = np.minimum(ref, np.maximum(v0 + a * t, v0))
         out: np.ndarray = np.maximum(ref, 0.0)
