@@ -156,3 +156,19 @@ def test_ramp_lets_the_reference_fall_as_fast_as_a_harder_braking_leader() -> No
     assert out[:, 0] == pytest.approx(np.maximum(10.0, 20.0 - 5.0 * t))
     assert out[:, 1] == pytest.approx(np.maximum(10.0, 20.0 - 2.0 * t))
     assert out[:, 2] == pytest.approx(out[:, 1])
+
+
+def test_windup_below_relaxes_the_slow_mean_only_behind_a_stopped_leader() -> None:
+    """With v_ref_windup_below 1 m/s the slow mean keeps its lead behind a leader that
+    slowed to 5 m/s (a wave's trough may follow), and gives it up behind one that stopped
+    (nothing left to absorb), both with the cap binding 8 m behind it."""
+    ema = {}
+    for v_l in (5.0, 0.0):
+        ref = _ref(v_ref_tau=30.0, v_ref_follow=0.5, v_ref_brake=2.0, v_ref_windup_tau=3.0, v_ref_windup_below=1.0)
+        for _ in range(100):
+            ref(_obs(20.0, 40.0), np.array([1]))
+        for _ in range(50):  # 6 s
+            ref(_obs(v_l, 8.0, np.full(31, v_l)), np.array([1]))
+        ema[v_l] = ref._ema["cav_1"]
+    assert ema[5.0] > 15.0
+    assert ema[0.0] < 6.0

@@ -69,6 +69,7 @@ class ReferenceSpeed:
         g = min(1.0, self.dt / tau)
         beta, k, clip = self.cfg["v_ref_follow"], self.cfg["v_ref_gap_gain"], self.cfg["v_ref_gap_clip"]
         b, kappa, tw = self.cfg["v_ref_brake"], self.cfg["v_ref_cap_frac"], self.cfg["v_ref_windup_tau"]
+        v_wb = self.cfg["v_ref_windup_below"] or math.inf
         out = np.empty(len(c))
         for j, i in enumerate(c):
             vid, vl, gap = obs.ids[i], float(obs.speed[i - 1]), float(obs.gap[i])
@@ -83,7 +84,7 @@ class ReferenceSpeed:
                 cap = self._closing_cap(gap, vl, b, obs.vtype[i], kappa)
                 if ref > cap:
                     ref = cap
-                    if tw > 0 and v_bar > vl:  # anti-windup: the slow mean gives up its lead
+                    if tw > 0 and v_bar > vl and vl < v_wb:  # anti-windup: the slow mean gives up its lead
                         self._ema[vid] = v_bar + min(1.0, self.dt / tw) * (vl - v_bar)
             out[j] = max(ref, 0.0)
         return out

@@ -100,6 +100,9 @@ class AdapKoopPCSettings(EnvelopeSettings):
         ge=0,
         description="> 0: while the closing cap binds, the slow mean relaxes to the leader's speed in this time [s]",
     )
+    v_ref_windup_below: float = Field(
+        0.0, ge=0, description="> 0: the slow mean relaxes only while the leader is slower than this [m/s]; 0: always"
+    )
     v_ref_ramp_decel: float = Field(
         0.0, ge=0, description="> 0: the reference falls from the CAV's speed no faster than this [m/s^2]"
     )
