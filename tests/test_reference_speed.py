@@ -96,6 +96,10 @@ def test_paper_preset_keeps_table_3_weights_and_the_window_reference() -> None:
     d, p = parse_params({}), parse_params({"preset": "paper"})
     assert (p.q_cav_v, p.q_hdv_dv, p.r_u, p.horizon, p.v_ref_tau) == (10.0, 20.0, 2.0, 10, 0.0)
     assert (d.q_hdv_dv, d.r_u, d.v_ref_tau) != (p.q_hdv_dv, p.r_u, p.v_ref_tau)
+    # the paper holds its reference over the horizon and gives OSQP 4000 iterations
+    assert (p.v_ref_ramp_decel, p.v_ref_ramp_accel, p.max_iter) == (0.0, 0.0, 4000)
+    ref = _ref(preset="paper")
+    assert np.all(ref.horizon(np.array([16.0]), np.array([20.0]), np.array([-1.0])) == 16.0)
 
 
 def test_cap_fraction_moves_the_closing_floor_to_the_idm_desired_gap() -> None:
@@ -119,7 +123,7 @@ def test_windup_relaxes_the_slow_mean_only_while_the_cap_binds() -> None:
     cap, without it it keeps most of its lead; far behind (no cap) both keep it."""
     ema = {}
     for tw, gap in ((0.0, 25.0), (3.0, 25.0), (3.0, 400.0)):
-        ref = _ref(v_ref_tau=30.0, v_ref_follow=0.5, v_ref_brake=2.0, v_ref_windup_tau=tw)
+        ref = _ref(v_ref_tau=30.0, v_ref_follow=0.5, v_ref_brake=2.0, v_ref_windup_tau=tw, v_ref_windup_below=0.0)
         for _ in range(100):
             ref(_obs(20.0, 40.0), np.array([1]))
         for _ in range(50):  # 6 s
@@ -131,11 +135,11 @@ def test_windup_relaxes_the_slow_mean_only_while_the_cap_binds() -> None:
 
 
 def test_ramp_limits_how_fast_the_reference_leaves_the_cavs_speed() -> None:
-    """Off (default): the reference is held over the horizon. With a ramp, a reference
+    """Off (0): the reference is held over the horizon. With a ramp, a reference
     4 m/s under the CAV's speed is reached at no more than v_ref_ramp_decel, one above
     it at no more than v_ref_ramp_accel; a reference within reach is unchanged."""
     N = 10
-    flat = _ref().horizon(np.array([16.0, 24.0]), np.array([20.0, 20.0]))
+    flat = _ref(v_ref_ramp_decel=0.0, v_ref_ramp_accel=0.0).horizon(np.array([16.0, 24.0]), np.array([20.0, 20.0]))
     assert flat.shape == (N, 2) and np.all(flat[:, 0] == 16.0) and np.all(flat[:, 1] == 24.0)
     ramp = _ref(v_ref_ramp_decel=2.0, v_ref_ramp_accel=1.0).horizon(np.array([16.0, 24.0]), np.array([20.0, 20.0]))
     t = DT * np.arange(1, N + 1)

@@ -18,11 +18,16 @@ at ``v_ref_brake`` [m/s^2] down to the leader's speed keeps the gap above a floo
 leader's speed (little to damp there: a step is a change of level), a lower one leaves
 an oscillation about the slow mean more room (1 removed the gap excess behind a speed
 step but cost a third of the damping of the 50-vehicle wave; docs/RESULTS.md).
-``v_ref_windup_tau > 0`` lets the slow mean relax towards the leader's speed while the
-cap binds (off by default: better behind the urban stop-and-go cycle, worse after a hard
-brake and behind a random head). ``v_ref_ramp_decel`` / ``v_ref_ramp_accel`` > 0 let the
-reference over the horizon move away from the CAV's speed no faster than that (off by
-default: it doubled the CAV's jerk behind the hard brake).
+``v_ref_windup_tau > 0`` (5 s) lets the slow mean relax towards the leader's speed while
+the cap binds and the leader is slower than ``v_ref_windup_below`` (1 m/s): a stopped
+leader leaves no wave to absorb, and a CAV that remembered the speed before the stop
+would restart as if it were to return (behind the urban stop-and-go cycle v_std -13 ->
+-22 %; at any speed, 0, it cost gap after the hard brake and behind the random head).
+``v_ref_ramp_decel`` / ``v_ref_ramp_accel`` > 0 (4.5 / 1.5 m/s^2) let the reference over
+the horizon move away from the CAV's speed no faster than that, or as fast as a leader
+that brakes harder: a jump of the reference (a new, slower leader far ahead on a
+network) no longer asks for braking at the MPC's bound (CAV hard brakes on the
+bottleneck 3-4 times fewer).
 
 The follow factor below 1 passes only part of the leader's oscillation about its slow
 mean on, without the phase lag of a pure low pass (which makes the gap swing); the weak

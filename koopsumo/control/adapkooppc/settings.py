@@ -7,10 +7,13 @@ Defaults are the paper's (Table 3), except ``v_max: auto`` (see
 envelope (issue #13): speed-aware soft gap bounds, decaying leader prediction, the
 safety row, the reference speed of :mod:`koopsumo.control.adapkooppc.reference`
 (``v_ref_tau`` 30 s, ``v_ref_follow`` 0.55, ``v_ref_gap_gain`` 0.02 1/s, ``v_ref_brake``
-2 m/s^2 half way down from the IDM desired gap, ``v_ref_cap_frac`` 0.5) and lighter weights
+2 m/s^2 half way down from the IDM desired gap, ``v_ref_cap_frac`` 0.5, behind a stopped
+leader ``v_ref_windup_tau`` 5 s below ``v_ref_windup_below`` 1 m/s, over the horizon a
+ramp ``v_ref_ramp_decel`` 4.5 / ``v_ref_ramp_accel`` 1.5 m/s^2) and lighter weights
 ``q_hdv_dv`` 0.5 (paper 20), ``r_u`` 0.5 (paper 2), chosen
 on a tuning set of the regime suite and checked on held-out cases (docs/RESULTS.md,
-"Operating envelope"). ``preset: paper`` restores Table 3 exactly.
+"Operating envelope"); OSQP gets ``max_iter`` 10000 (4000 left 1-6 % of the bottleneck's
+QPs unsolved). ``preset: paper`` restores Table 3 exactly.
 """
 
 from __future__ import annotations
@@ -49,6 +52,9 @@ PAPER = {
     "v_ref_follow": 0.0,
     "v_ref_gap_gain": 0.0,
     "v_ref_brake": 0.0,
+    "v_ref_ramp_decel": 0.0,
+    "v_ref_ramp_accel": 0.0,
+    "max_iter": 4000,
     "q_cav_h": 0.0,
     "q_hdv_dv": 20.0,
     "r_u": 2.0,
@@ -96,18 +102,18 @@ class AdapKoopPCSettings(EnvelopeSettings):
         description="closing cap floor: share of the way from the lower spacing bound (0) to the IDM gap s0 + T v (1)",
     )
     v_ref_windup_tau: float = Field(
-        0.0,
+        5.0,
         ge=0,
         description="> 0: while the closing cap binds, the slow mean relaxes to the leader's speed in this time [s]",
     )
     v_ref_windup_below: float = Field(
-        0.0, ge=0, description="> 0: the slow mean relaxes only while the leader is slower than this [m/s]; 0: always"
+        1.0, ge=0, description="> 0: the slow mean relaxes only while the leader is slower than this [m/s]; 0: always"
     )
     v_ref_ramp_decel: float = Field(
-        0.0, ge=0, description="> 0: the reference falls from the CAV's speed no faster than this [m/s^2]"
+        4.5, ge=0, description="> 0: the reference falls from the CAV's speed no faster than this [m/s^2]"
     )
     v_ref_ramp_accel: float = Field(
-        0.0, ge=0, description="> 0: the reference rises from the CAV's speed no faster than this [m/s^2]"
+        1.5, ge=0, description="> 0: the reference rises from the CAV's speed no faster than this [m/s^2]"
     )
     h_min: float = Field(20.0, description="gap bounds with gap_bounds: paper [m]")
     h_max: float = 150.0
@@ -123,7 +129,7 @@ class AdapKoopPCSettings(EnvelopeSettings):
     batch_systems: bool = Field(True, description="partitioned systems: one block-diagonal QP call")
     eps_abs: float = Field(1e-4, gt=0, description="OSQP tolerances")
     eps_rel: float = Field(1e-4, gt=0)
-    max_iter: int = Field(4000, ge=1)
+    max_iter: int = Field(10000, ge=1, description="OSQP iterations per solve (paper preset: 4000)")
     osqp_scaling: int = Field(10, ge=0, description="OSQP Ruiz scaling iterations (10: OSQP's default; 0: off)")
     time_limit: float = Field(0.0, ge=0, description="OSQP wall-clock limit per solve [s]; 0: none")
     check_termination: int = Field(5, ge=1, description="OSQP checks convergence every k iterations")
