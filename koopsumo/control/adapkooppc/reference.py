@@ -18,11 +18,13 @@ at ``v_ref_brake`` [m/s^2] down to the leader's speed keeps the gap above a floo
 leader's speed (little to damp there: a step is a change of level), a lower one leaves
 an oscillation about the slow mean more room (1 removed the gap excess behind a speed
 step but cost a third of the damping of the 50-vehicle wave; docs/RESULTS.md).
-``v_ref_windup_tau > 0`` (5 s) lets the slow mean relax towards the leader's speed while
-the cap binds and the leader is slower than ``v_ref_windup_below`` (1 m/s): a stopped
-leader leaves no wave to absorb, and a CAV that remembered the speed before the stop
-would restart as if it were to return (behind the urban stop-and-go cycle v_std -13 ->
--22 %; at any speed, 0, it cost gap after the hard brake and behind the random head).
+``v_ref_windup_tau > 0`` (off by default; 5 s measured) lets the slow mean relax towards
+the leader's speed while the cap binds and the leader is slower than
+``v_ref_windup_below`` (1 m/s; 0: at any speed): a stopped leader leaves no wave to
+absorb, and a CAV that remembered the speed before the stop restarts as if it were to
+return. Behind the urban stop-and-go cycle v_std -13 -> -22 % (10 vehicles), but on the
+bottleneck its gentler restarts from the queue cost wave damping (docs/RESULTS.md); at
+any speed it cost gap after the hard brake and behind the random head.
 ``v_ref_ramp_decel`` / ``v_ref_ramp_accel`` > 0 (4.5 / 1.5 m/s^2) let the reference over
 the horizon move away from the CAV's speed no faster than that, or as fast as a leader
 that brakes harder: a jump of the reference (a new, slower leader far ahead on a

@@ -7,9 +7,8 @@ Defaults are the paper's (Table 3), except ``v_max: auto`` (see
 envelope (issue #13): speed-aware soft gap bounds, decaying leader prediction, the
 safety row, the reference speed of :mod:`koopsumo.control.adapkooppc.reference`
 (``v_ref_tau`` 30 s, ``v_ref_follow`` 0.55, ``v_ref_gap_gain`` 0.02 1/s, ``v_ref_brake``
-2 m/s^2 half way down from the IDM desired gap, ``v_ref_cap_frac`` 0.5, behind a stopped
-leader ``v_ref_windup_tau`` 5 s below ``v_ref_windup_below`` 1 m/s, over the horizon a
-ramp ``v_ref_ramp_decel`` 4.5 / ``v_ref_ramp_accel`` 1.5 m/s^2) and lighter weights
+2 m/s^2 half way down from the IDM desired gap, ``v_ref_cap_frac`` 0.5, over the horizon
+a ramp ``v_ref_ramp_decel`` 4.5 / ``v_ref_ramp_accel`` 1.5 m/s^2) and lighter weights
 ``q_hdv_dv`` 0.5 (paper 20), ``r_u`` 0.5 (paper 2), chosen
 on a tuning set of the regime suite and checked on held-out cases (docs/RESULTS.md,
 "Operating envelope"); OSQP gets ``max_iter`` 10000 (4000 left 1-6 % of the bottleneck's
@@ -102,7 +101,7 @@ class AdapKoopPCSettings(EnvelopeSettings):
         description="closing cap floor: share of the way from the lower spacing bound (0) to the IDM gap s0 + T v (1)",
     )
     v_ref_windup_tau: float = Field(
-        5.0,
+        0.0,
         ge=0,
         description="> 0: while the closing cap binds, the slow mean relaxes to the leader's speed in this time [s]",
     )
