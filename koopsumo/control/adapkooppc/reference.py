@@ -25,11 +25,12 @@ absorb, and a CAV that remembered the speed before the stop restarts as if it we
 return. Behind the urban stop-and-go cycle v_std -13 -> -22 % (10 vehicles), but on the
 bottleneck its gentler restarts from the queue cost wave damping (docs/RESULTS.md); at
 any speed it cost gap after the hard brake and behind the random head.
-``v_ref_ramp_decel`` / ``v_ref_ramp_accel`` > 0 (4.5 / 1.5 m/s^2) let the reference over
-the horizon move away from the CAV's speed no faster than that, or as fast as a leader
-that brakes harder: a jump of the reference (a new, slower leader far ahead on a
-network) no longer asks for braking at the MPC's bound (CAV hard brakes on the
-bottleneck 3-4 times fewer).
+``v_ref_ramp_decel`` / ``v_ref_ramp_accel`` > 0 (off by default; 4.5 / 1.5 m/s^2
+measured) let the reference over the horizon move away from the CAV's speed no faster
+than that, or as fast as a leader that brakes harder: a jump of the reference (a new,
+slower leader far ahead on a network) no longer asks for braking at the MPC's bound (CAV
+hard brakes on the bottleneck a third as many), but over six bottleneck seeds the CAVs
+damped the queue's waves less (docs/RESULTS.md, "Fourth round").
 
 The follow factor below 1 passes only part of the leader's oscillation about its slow
 mean on, without the phase lag of a pure low pass (which makes the gap swing); the weak

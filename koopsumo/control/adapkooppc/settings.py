@@ -7,8 +7,7 @@ Defaults are the paper's (Table 3), except ``v_max: auto`` (see
 envelope (issue #13): speed-aware soft gap bounds, decaying leader prediction, the
 safety row, the reference speed of :mod:`koopsumo.control.adapkooppc.reference`
 (``v_ref_tau`` 30 s, ``v_ref_follow`` 0.55, ``v_ref_gap_gain`` 0.02 1/s, ``v_ref_brake``
-2 m/s^2 half way down from the IDM desired gap, ``v_ref_cap_frac`` 0.5, over the horizon
-a ramp ``v_ref_ramp_decel`` 4.5 / ``v_ref_ramp_accel`` 1.5 m/s^2) and lighter weights
+2 m/s^2 half way down from the IDM desired gap, ``v_ref_cap_frac`` 0.5) and lighter weights
 ``q_hdv_dv`` 0.5 (paper 20), ``r_u`` 0.5 (paper 2), chosen
 on a tuning set of the regime suite and checked on held-out cases (docs/RESULTS.md,
 "Operating envelope"); OSQP gets ``max_iter`` 10000 (4000 left 1-6 % of the bottleneck's
@@ -109,10 +108,10 @@ class AdapKoopPCSettings(EnvelopeSettings):
         1.0, ge=0, description="> 0: the slow mean relaxes only while the leader is slower than this [m/s]; 0: always"
     )
     v_ref_ramp_decel: float = Field(
-        4.5, ge=0, description="> 0: the reference falls from the CAV's speed no faster than this [m/s^2]"
+        0.0, ge=0, description="> 0: the reference falls from the CAV's speed no faster than this [m/s^2]"
     )
     v_ref_ramp_accel: float = Field(
-        1.5, ge=0, description="> 0: the reference rises from the CAV's speed no faster than this [m/s^2]"
+        0.0, ge=0, description="> 0: the reference rises from the CAV's speed no faster than this [m/s^2]"
     )
     h_min: float = Field(20.0, description="gap bounds with gap_bounds: paper [m]")
     h_max: float = 150.0
