@@ -207,3 +207,13 @@ def test_commands_refuse_bad_input_in_one_line(module, args, needle, tmp_path, c
     err = capsys.readouterr().err
     one_line_exit_2((rc, err), "error:", needle)
     assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize("extra", [[], ["--set", "seed=3"]])
+def test_generator_refuses_a_bad_config_with_and_without_set(extra, tmp_path, capsys):
+    from koopsumo.sim.generator import main
+
+    cfg = tmp_path / "gen.yaml"
+    cfg.write_text("n_scenarios: 0\n")
+    rc = main([str(cfg), *extra])
+    one_line_exit_2((rc, capsys.readouterr().err), "n_scenarios", str(cfg))

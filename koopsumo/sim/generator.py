@@ -265,17 +265,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("config", help="generator YAML")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     args = ap.parse_args(argv)
+    path = Path(args.config)
+    if not path.is_file():
+        raise ConfigError(f"generator config {path} not found")
+    raw = yaml.safe_load(path.read_text()) or {}
+    for item in args.set:
+        if "=" not in item:
+            raise ConfigError(f"--set {item!r}: expected KEY=VALUE")
+        k, v = item.split("=", 1)
+        raw[k] = yaml.safe_load(v)
     try:
-        path = Path(args.config)
-        if not path.is_file():
-            raise ConfigError(f"generator config {path} not found")
-        raw = yaml.safe_load(path.read_text()) or {}
-        for item in args.set:
-            if "=" not in item:
-                raise ConfigError(f"--set {item!r}: expected KEY=VALUE")
-            k, v = item.split("=", 1)
-            raw[k] = yaml.safe_load(v)
-            cfg = GeneratorConfig(**raw)
+        cfg = GeneratorConfig(**raw)
     except ValidationError as exc:
         err = exc.errors()[0]
         raise ConfigError(f"generator config {path}: {'.'.join(map(str, err['loc']))}: {err['msg']}") from None
