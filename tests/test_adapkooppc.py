@@ -45,8 +45,9 @@ def make_obs(
         pos[i] = pos[i - 1] - length[i - 1] - gp[i]
     feat = np.stack([sp, np.nan_to_num(gp), np.zeros(n + 1), np.zeros(n + 1), length], axis=1)
     hist = np.repeat(feat[:, None, :], H, axis=1)
-    if lead_hist is not None:
+    if lead_hist is not None:  # the head's history; its current speed is the newest sample
         hist[0, :, 0] = lead_hist
+        sp[0] = float(lead_hist[-1])
     return Observation(
         t=10.0,
         dt=DT,
@@ -190,10 +191,11 @@ def test_composition_change_rebuilds_and_reuses_cached_predictors():
 
 
 def test_reference_is_the_leaders_mean_speed():
-    """The leader averaged 27 m/s over the last N_P steps: the CAV speeds up."""
+    """The paper's reference (v_ref_tau 0): the leader averaged 27 m/s over the last N_P
+    steps and drives 27 now: the CAV at 25 speeds up."""
     lead = np.full(31, 25.0)
     lead[-10:] = 27.0
-    c = ctrl({"q_hdv_dv": 0.0})
+    c = ctrl({"q_hdv_dv": 0.0, "v_ref_tau": 0.0})
     obs = make_obs("ch", lead_hist=lead)
     c.reset(obs)
     cmd = c.act(obs)

@@ -71,8 +71,11 @@ def test_controller_contract(name, preset, scenario, tmp_path_factory) -> None:
         st = ctl.stats()
     if getattr(ctl, "drives_cavs", True):
         assert set(cmds) == cav_ids
-        for vid, v_cmd in cmds.items():  # at equilibrium: hold speed within one step's bound
-            assert np.isfinite(v_cmd) and abs(v_cmd - 25.0) < 0.72, (vid, v_cmd)
+        # at equilibrium: hold speed within one step's bound; PI with saturation adds its
+        # published catch-up speed (v_catch 1 m/s) at a gap above g_u = 30 m
+        bound = 1.0 + 1e-9 if name == "pi_saturation" else 0.72
+        for vid, v_cmd in cmds.items():
+            assert np.isfinite(v_cmd) and abs(v_cmd - 25.0) < bound, (vid, v_cmd)
     else:
         assert cmds == {}
     for k in TIMING_KEYS:
@@ -133,8 +136,10 @@ def test_builtin_controllers_are_found_by_their_marker(tmp_path):
         "adapkooppc": "koopsumo.control.adapkooppc.controller:AdapKoopPC",
         "basic_mpc": "koopsumo.control.basic_mpc:BasicMpc",
         "deep_lcc": "koopsumo.control.deep_lcc.controller:DeepLcc",
+        "follower_stopper": "koopsumo.control.follower_stopper:FollowerStopper",
         "lti_mpc": "koopsumo.control.lti_mpc:LtiMpc",
         "none": "koopsumo.control.none:NoControl",
+        "pi_saturation": "koopsumo.control.pi_saturation:PISaturation",
     }
     f = tmp_path / "mine.py"
     f.write_text('"""doc"""\nX = 1\nCONTROLLER = "Mine"\n')

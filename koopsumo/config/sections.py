@@ -74,6 +74,9 @@ class Outputs(Strict):
     parquet: bool = True
     plots: bool = True
     collision_action: Literal["warn", "remove", "teleport", "none"] = "warn"
+    decel_threshold: float = Field(
+        3.0, gt=0, description="a CAV deceleration of at least this counts in cav_decel_onsets [m/s^2]"
+    )
 
 
 def _as_list(v: Any) -> Any:

@@ -34,7 +34,15 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["SpacingPolicy", "StallMonitor", "filter_params", "policy_from", "predict_leader", "safe_gap"]
+__all__ = [
+    "SpacingPolicy",
+    "StallMonitor",
+    "braking_speed",
+    "filter_params",
+    "policy_from",
+    "predict_leader",
+    "safe_gap",
+]
 
 
 @dataclass(frozen=True)
@@ -85,6 +93,16 @@ def safe_gap(v: np.ndarray, v_leader: np.ndarray, b: float, tau: float, margin: 
     vl = np.maximum(np.asarray(v_leader, float), 0.0)
     gap: np.ndarray = margin + tau * v + (v * v - vl * vl) / (2.0 * b)
     return gap
+
+
+def braking_speed(gap: float, v_leader: float, b: float, tau: float, margin: float) -> float:
+    """The braking law, inverted: the highest speed ``v`` [m/s] with
+    ``gap - margin >= tau v + (v^2 - v_l^2) / (2 b)`` (:func:`safe_gap` <= gap), i.e. from
+    which braking at ``b`` [m/s^2] after a reaction time ``tau`` [s] down to the leader's
+    speed keeps ``margin`` [m]; 0 when even standing still does not. Used by the safety
+    filter (:mod:`koopsumo.control.safety`) and adapkooppc's closing cap."""
+    disc = b * b * tau * tau + v_leader * v_leader + 2.0 * b * (gap - margin)
+    return max(0.0, -b * tau + math.sqrt(disc)) if disc > 0 else 0.0
 
 
 def predict_leader(v: np.ndarray, a: np.ndarray, steps: int, dt: float, tau_a: float) -> np.ndarray:

@@ -32,6 +32,8 @@ from typing import Any
 
 import numpy as np
 
+from koopsumo.control.envelope import braking_speed
+
 KINDS = ("standstill_clip", "accel_cap", "speed_cap", "braking_cap", "gap_cap", "emergency", "nonfinite")
 #: the smallest gap [m] that still counts as "no collision" in the emergency test
 EMERGENCY_MARGIN = 0.5
@@ -65,10 +67,7 @@ class SafetyFilter:
         """Largest safe speed for the coming step [m/s] (inf without a leader)."""
         if not math.isfinite(gap):
             return math.inf
-        h_next = gap + dt * (v_leader - v)
-        b, tau = self.b, self.tau
-        disc = b * b * tau * tau + v_leader * v_leader + 2.0 * b * (h_next - self.margin)
-        return max(0.0, -b * tau + math.sqrt(disc)) if disc > 0 else 0.0
+        return braking_speed(gap + dt * (v_leader - v), v_leader, self.b, self.tau, self.margin)
 
     def unavoidable(self, v_next: float, v: float, gap: float, v_leader: float, dt: float) -> bool:
         """True when commanding ``v_next`` and then braking at ``a_min`` ends closer than

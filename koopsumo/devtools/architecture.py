@@ -23,7 +23,8 @@ MAX_FUNCTION_LINES = 60
 #: layers, bottom first; a module may import only from its own layer or below
 LAYERS: tuple[tuple[str, ...], ...] = (
     ("koopsumo", "koopsumo.errors", "koopsumo.observation", "koopsumo.idm", "koopsumo.threads", "koopsumo.procs"),
-    ("koopsumo.metrics", "koopsumo.netmetrics", "koopsumo.plots"),  # pure functions of tables/files
+    # pure functions of tables/files
+    ("koopsumo.metrics", "koopsumo.flow_metrics", "koopsumo.netmetrics", "koopsumo.plots"),
     ("koopsumo.config",),
     ("koopsumo.data",),
     ("koopsumo.models",),

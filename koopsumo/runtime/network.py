@@ -160,6 +160,7 @@ class NetworkControl:
             "cavs_seen": r.n_cav,
             "class_fallbacks": {k: dict(v) for k, v in r.fallbacks.items()},
             "solver_failures": int(ctrl.pop("solver_failures", 0)),
+            "solves": int(ctrl.pop("solves", 0)),
             "controller_summary": ctrl,
         }
 

@@ -16,6 +16,7 @@ import pandas as pd
 import yaml
 
 from koopsumo.config import resolved_dict
+from koopsumo.flow_metrics import flow_metrics
 from koopsumo.metrics import timing_summary
 from koopsumo.netmetrics import write_network_metrics
 from koopsumo.runtime.outputs import FUEL_DENSITY_G_PER_L, atomic_write_text, write_extras, write_json, write_table
@@ -60,6 +61,8 @@ def run_metrics(
     )
     if steps and "slack_active" in timings:
         m["slack_active_steps"] = int((timings["slack_active"].astype(float) > 0).sum())
+    since = m["metrics_from_s"] if "metrics_from_s" in m else float(getattr(sc.head, "t_start", 0.0))
+    m.update(flow_metrics(traj, float(since or 0.0), sc.outputs.decel_threshold))
     m.update(safety.summary())  # interventions by kind
     m.update(source.summary(rec))
     return m

@@ -19,12 +19,13 @@ back to the paper): gap bounds by speed per vehicle type (paper: 20-150 m); the 
 of each system (the head, or in a partition the vehicle ahead of the system's CAV)
 predicted with a decaying acceleration (paper: its current speed held); the safety
 filter's gap condition as a soft row on each CAV's gap (paper: none); each CAV's
-reference speed 60 % of its leader's deviation from the leader's 30 s smoothed speed,
-with a weak gap anchor and a closing cap (:mod:`koopsumo.control.adapkooppc.reference`;
-paper: the leader's mean speed over N_P); an optional gap term ``q_cav_h`` toward its
-type's IDM desired gap. Speed commands are never negative; stalls are counted. The speed
-bound ``v_max: auto`` is min(road speed limit, the vehicle type's maxSpeed = IDM v0)
-per vehicle, not Table 3's 150 m/s (a placeholder no vehicle can reach).
+reference speed the traffic's equilibrium estimate with a weak gap anchor and a closing
+cap (:mod:`koopsumo.control.adapkooppc.reference`; paper: the leader's mean speed over
+N_P); an optional gap term ``q_cav_h`` toward its driver's IDM desired gap. Every
+driver-dependent quantity (spacing bounds, anchor, cap, stall bound) comes from each
+vehicle's own IDM as SUMO simulates it (``obs.idm``), not from the scenario's ``vtypes``.
+Commands are never negative; stalls are counted. ``v_max: auto``: min(road speed limit,
+the vehicle's maxSpeed), not Table 3's 150 m/s (a placeholder no vehicle can reach).
 
 Adaptation hook: :meth:`AdapKoopPC.set_hdv_blocks` replaces the HDV model's A, B (C
 stays) between steps, e.g. from an online estimate; the composition's predictors and
@@ -47,10 +48,8 @@ move toward ``a = 0.5 (v_leader - v)``; each failed system counts in
 ``summary()['solver_failures']`` (a failed batched call counts all its systems). The
 safety filter runs after this controller.
 
-Timings in ``stats()``: ``encode_ms`` (the batched encoder call), ``assemble_ms``
-(composition check / rebuild, free response, q/l/u, warm start), ``solve_ms`` (OSQP's
-own solve time, summed over calls), ``total_ms`` (all of ``act``). A rebuild (first step,
-a changed composition) lands in ``assemble_ms`` of its step.
+Timings (``stats()``): ``encode_ms``, ``assemble_ms`` (rebuilds included), ``solve_ms``
+(OSQP's own, summed), ``total_ms`` (all of ``act``).
 """
 from __future__ import annotations
 
@@ -84,6 +83,7 @@ from koopsumo.control.adapkooppc.settings import (
 from koopsumo.control.base import Observation
 from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader
 from koopsumo.errors import ConfigError, DataError
+from koopsumo.idm import IdmParams, as_idm
 from koopsumo.models.loader import load_model
 from koopsumo.predictor.adaptation import DriverAdapter
 from koopsumo.predictor.condensed import CondensedPredictor
@@ -123,11 +123,9 @@ class AdapKoopPC:
         self.weights = MpcWeights(c["q_cav_v"], c["q_hdv_dv"], c["r_u"], c["slack_weight"], q_cav_h=c["q_cav_h"])
         self.bounds = MpcBounds(c["h_min"], c["h_max"], c["v_min"], c["a_min"], c["a_max"], c["u_min"], c["u_max"])
         self.policy = policy_from(self.settings)
-        self._vtype_idm = type_idm(scenario)
+        self._vtype_idm, self._lines_cache = type_idm(scenario), dict[IdmParams, np.ndarray]()
         self._b_safe, self._tau, self._margin = filter_params(scenario)
-        lines = {t: self.policy.lines([p])[0] for t, p in self._vtype_idm.items()}
-        self._h_stop = {t: float(x[0]) for t, x in lines.items()}
-        self._ref = ReferenceSpeed(c, self.dt, self.N, self._vtype_idm, lines)
+        self._ref = ReferenceSpeed(c, self.dt, self.N, self._lines_of)
         self._vmax_type = speed_limits(c["v_max"], scenario)
         self._vmax_of: dict[str, float] = {}  #: per vehicle of the systems: its speed bound [m/s]
         self._adapter = DriverAdapter.for_controller(self.A, self.B, self.dt, self.cfg)
@@ -147,9 +145,9 @@ class AdapKoopPC:
         self._plans: dict[str, tuple[np.ndarray, int]] = {}
         self._last: dict[str, Any] = empty_stats()
         self.stall = StallMonitor(self.dt, c["stall_s"])
-        self._counts = {"steps": 0, "solver_failures": 0, "solver_failed_steps": 0, "slack_active_steps": 0,
-                        "fallback_shifted_plan": 0, "fallback_track": 0, "rebuilds": 0, "qp_setups": 0,
-                        "iterations_total": 0, "negative_commands_clipped": 0}
+        self._counts = {"steps": 0, "solves": 0, "solver_failures": 0, "solver_failed_steps": 0,
+                        "slack_active_steps": 0, "fallback_shifted_plan": 0, "fallback_track": 0, "rebuilds": 0,
+                        "qp_setups": 0, "iterations_total": 0, "negative_commands_clipped": 0}
 
     def set_hdv_blocks(self, A: np.ndarray, B: np.ndarray) -> None:
         """Adaptation hook: new HDV Koopman blocks A (d, d), B (d, 1) for the coming
@@ -167,12 +165,24 @@ class AdapKoopPC:
         """HDV Koopman blocks: the model's, or each driver's adapted ones (online adaptation)."""
         return (self.A, self.B) if self._adapter is None else self._adapter.blocks(hdv_ids)
 
-    def _problem(self, kinds: tuple[str, ...], types: tuple[str, ...],
+    def _driver(self, obs: Observation, i: int) -> IdmParams:
+        """IDM of vehicle ``i`` as SUMO simulates it (``obs.idm``: the network's own vType),
+        else its model class's from the scenario's ``vtypes``."""
+        if i < len(obs.idm) and obs.idm[i]:
+            return as_idm(obs.idm[i])
+        return as_idm(self._vtype_idm.get(obs.vtype[i], self._vtype_idm["car"]))
+
+    def _lines_of(self, p: IdmParams) -> np.ndarray:
+        """(4,) spacing lines [lo0, loT, hi0, hiT] of a driver (cached)."""
+        lines: np.ndarray = self._lines_cache.setdefault(p, self.policy.lines([p])[0])
+        return lines
+
+    def _problem(self, kinds: tuple[str, ...], drivers: tuple[IdmParams, ...],
                  hdv_ids: list[str]) -> tuple[CondensedPredictor, MpcProblem]:
-        key = (kinds, types if not self.policy.fixed or self.weights.q_cav_h > 0 else ())
+        key = (kinds, drivers if not self.policy.fixed or self.weights.q_cav_h > 0 else ())
         if key not in self._predictors or self._adapter is not None:  # adapted: per driver, not cached
             pred = CondensedPredictor(kinds, *self._blocks(hdv_ids), self.C, self.dt, self.N)
-            idm = [self._vtype_idm.get(t, self._vtype_idm["car"]) for t in types]
+            idm = list(drivers)
             lines = None if self.policy.fixed else self.policy.lines(idm)
             des = np.array([[float(p.s0), float(p.T) if self.cfg["gap_ref"] == "speed" else 0.0] for p in idm])
             self._predictors[key] = (pred, MpcProblem(pred, self.weights, self.bounds, lines, des))
@@ -198,8 +208,8 @@ class AdapKoopPC:
         ny = 3 * len(chain)
         hdv_of = lambda ms: [obs.ids[i] for i in ms if not obs.is_cav[i]]  # noqa: E731
         for (members, _), start in zip(split, starts, strict=False):
-            _, prob = self._problem(kinds[start:start + len(members)], tuple(obs.vtype[i] for i in members),
-                                    hdv_of(members))
+            _, prob = self._problem(kinds[start:start + len(members)],
+                                    tuple(self._driver(obs, int(i)) for i in members), hdv_of(members))
             vmax = np.array([self._vmax(obs, i) for i in members])
             self._vmax_of.update(zip([obs.ids[i] for i in members], vmax.tolist(), strict=True))
             local = (3 * start + np.arange(3 * len(members)))[None, :] + ny * np.arange(self.N)[:, None]
@@ -274,13 +284,14 @@ class AdapKoopPC:
                                     self.cfg["leader_tau"])
                 free = free + self._chain.leader_correction(vl - obs.speed[self._leaders][:, None])
             self._last_free, self._last_ids = free, obs.ids
-            v_ref = self._ref(obs, self._cav_pos)
+            cav_drivers = [self._driver(obs, int(i)) for i in self._cav_pos]
+            v_ref = self._ref(obs, self._cav_pos, cav_drivers)
             filt = (self._b_safe, self._tau, self._margin)
             lo_of = safety_bounds(self._groups, obs, free, self.cfg, self.dt, filt) if self.cfg["safety_row"] else None
             gap = None
             if self.weights.q_cav_h > 0 and self.cfg["gap_ref"] == "equilibrium":
-                gap = gap_targets(obs, self._cav_pos, v_ref, self._vtype_idm)
-            v_path = self._ref.horizon(v_ref, obs.speed[self._cav_pos], obs.accel[self._cav_pos - 1])
+                gap = gap_targets(v_ref, cav_drivers)
+            v_path = self._ref.horizon(v_ref)
             for grp in self._groups:
                 load_group(grp, free, v_path, self.cfg["warm_start"], lo_of, gap)
         t3 = time.perf_counter()
@@ -298,7 +309,7 @@ class AdapKoopPC:
         self._counts["slack_active_steps"] += int(bool(st["slack_active"]))
         c = self._cav_pos
         if len(c):
-            h_stop = np.array([self._h_stop.get(obs.vtype[i], self._h_stop["car"]) for i in c])
+            h_stop = np.array([self._lines_of(self._driver(obs, int(i)))[0] for i in c])
             self.stall.update([obs.ids[i] for i in c], obs.speed[c], obs.speed[c - 1], obs.gap[c], h_stop)
 
     def _encode(self, obs: Observation) -> np.ndarray:
@@ -314,6 +325,7 @@ class AdapKoopPC:
         status, solve_ms, iters, failed, slack_n, slack_max = "solved", 0.0, 0, 0, 0, 0.0
         for grp in self._groups:
             res = grp.qp.solve()
+            self._counts["solves"] += len(grp.systems)
             solve_ms += res.solve_ms
             iters += res.iterations
             ok = res.ok and res.x is not None

@@ -185,11 +185,10 @@ def load_group(
         grp.qp.warm_start(x=x_ws, y=y_ws if getattr(grp.qp, "last_y", None) is not None else None)
 
 
-def gap_targets(obs: Observation, cav_pos: np.ndarray, v_ref: np.ndarray, type_idm: dict[str, Any]) -> np.ndarray:
-    """Desired gap of each chain CAV [m]: its type's IDM equilibrium gap at its
+def gap_targets(v_ref: np.ndarray, drivers: list[Any]) -> np.ndarray:
+    """Desired gap of each chain CAV [m]: its driver's IDM equilibrium gap at its
     reference speed (what lti_mpc and deep_lcc steer the spacing error to)."""
-    out = np.empty(len(cav_pos))
-    for j, i in enumerate(cav_pos):
-        p = type_idm.get(obs.vtype[i], type_idm["car"])
+    out = np.empty(len(drivers))
+    for j, p in enumerate(drivers):
         out[j] = equilibrium_gap(p, min(float(v_ref[j]), 0.999 * float(p.v0)))
     return out

@@ -47,11 +47,8 @@ PAPER = {
     "safety_row": False,
     "v_ref_window": 0,
     "v_ref_tau": 0.0,
-    "v_ref_follow": 0.0,
     "v_ref_gap_gain": 0.0,
-    "v_ref_brake": 0.0,
-    "v_ref_ramp_decel": 0.0,
-    "v_ref_ramp_accel": 0.0,
+    "v_ref_brake_share": 0.0,
     "max_iter": 4000,
     "q_cav_h": 0.0,
     "q_hdv_dv": 20.0,
@@ -83,35 +80,24 @@ class AdapKoopPCSettings(EnvelopeSettings):
     v_ref_tau: float = Field(
         30.0, ge=0, description="> 0: reference from the leader speed smoothed with this time constant [s]"
     )
-    v_ref_follow: float = Field(
-        0.55, ge=0, le=1, description="v_ref_tau > 0: share of the leader's deviation from its smoothed speed passed on"
+    v_ref_ahead: float = Field(
+        150.0, ge=0, description="v_ref_tau > 0: vehicles ahead within this [m] are averaged (V2V); 0: the leader"
     )
     v_ref_gap_gain: float = Field(
         0.02, ge=0, description="v_ref_tau > 0: reference + this x (gap - IDM equilibrium gap) [1/s]"
     )
     v_ref_gap_clip: float = Field(2.0, ge=0, description="largest gap correction of the reference [m/s]")
-    v_ref_brake: float = Field(
-        2.0, ge=0, description="> 0: cap the reference so braking at this [m/s^2] keeps the lower gap bound"
+    v_ref_brake_share: float = Field(
+        0.5,
+        ge=0,
+        le=1,
+        description="> 0: closing cap, braking at this share of the CAV driver's comfortable deceleration b",
     )
     v_ref_cap_frac: float = Field(
         0.5,
         ge=0,
         le=1,
         description="closing cap floor: share of the way from the lower spacing bound (0) to the IDM gap s0 + T v (1)",
-    )
-    v_ref_windup_tau: float = Field(
-        0.0,
-        ge=0,
-        description="> 0: while the closing cap binds, the slow mean relaxes to the leader's speed in this time [s]",
-    )
-    v_ref_windup_below: float = Field(
-        1.0, ge=0, description="> 0: the slow mean relaxes only while the leader is slower than this [m/s]; 0: always"
-    )
-    v_ref_ramp_decel: float = Field(
-        0.0, ge=0, description="> 0: the reference falls from the CAV's speed no faster than this [m/s^2]"
-    )
-    v_ref_ramp_accel: float = Field(
-        0.0, ge=0, description="> 0: the reference rises from the CAV's speed no faster than this [m/s^2]"
     )
     h_min: float = Field(20.0, description="gap bounds with gap_bounds: paper [m]")
     h_max: float = 150.0
@@ -149,8 +135,24 @@ class AdapKoopPCSettings(EnvelopeSettings):
 FALLBACK_GAIN = 0.5
 
 
+#: settings removed in 0.6 with the equilibrium reference (issue #25), and why
+REMOVED = {
+    "v_ref_follow": "the reference no longer passes on a share of the leader's oscillation: it aims at the "
+    "traffic's equilibrium speed (follow 0 dissolved the ring's wave; docs/RESULTS.md, 'Ring road')",
+    "v_ref_brake": "the closing cap brakes at v_ref_brake_share of the CAV driver's comfortable deceleration "
+    "(0.5 x the paper car's 4 = the old 2 m/s^2)",
+    "v_ref_windup_tau": "the equilibrium estimate is not held back behind a stopped leader (no default used it)",
+    "v_ref_windup_below": "the equilibrium estimate is not held back behind a stopped leader (no default used it)",
+    "v_ref_ramp_decel": "the reference is held over the horizon (no default used the ramp)",
+    "v_ref_ramp_accel": "the reference is held over the horizon (no default used the ramp)",
+}
+
+
 def parse_params(params: dict[str, Any] | AdapKoopPCSettings | None) -> AdapKoopPCSettings:
     """Validated settings; ConfigError names key, value and what is allowed."""
+    for key in REMOVED:
+        if isinstance(params, dict) and key in params:
+            raise ConfigError(f"controller.params.{key}: removed in 0.6: {REMOVED[key]}; remove the key")
     cfg = parse_settings(AdapKoopPCSettings, "adapkooppc", params)
     for lo, hi in (("h_min", "h_max"), ("v_min", "v_max"), ("a_min", "a_max"), ("u_min", "u_max")):
         a, b = getattr(cfg, lo), getattr(cfg, hi)
