@@ -1,7 +1,10 @@
-"""``python -m koopsumo.evaluate --data TYPE:PATH [--models DIR ...] [--split test] --out DIR``.
+"""``python -m koopsumo.evaluate --data TYPE:PATH [--models DIR ...] [--horizons S ...] --out DIR``.
 
-Paper Table 2 (velocity and gap RMSE at 0.6 / 1.2 / 1.8 s and the 15-step average)
-for every model on the same windows, plus constant-speed and calibrated-IDM rows.
+Paper Table 2 (velocity and gap RMSE at each horizon, default 0.6 / 1.2 / 1.8 / 3.6 / 6.0 s
+plus the horizon of adapkooppc's default settings, and the 15-step average) for every
+model on the same windows, plus constant-speed and calibrated-IDM rows. Past the
+networks' 15 steps (1.8 s) each model rolls on (:mod:`koopsumo.models.horizon`) and a
+column counts the windows whose piece is measured that far ahead.
 TYPE is sumo / events (events parquet), highd (folder) or field (CSV, folder; several
 paths separated by commas). Prints how many rows, pieces and windows were kept and
 dropped and why. Defaults: stride 2 (as the project's field evaluation), every window
@@ -38,6 +41,9 @@ def main(argv: list[str] | None = None) -> int:
                          "(RLS on its data before each window)")
     ap.add_argument("--online-persistence", default="trained", metavar="trained|P",
                     help="online: A[3,3] of an adapted row, the trained value or a number (0: the IDM's structure)")
+    ap.add_argument("--horizons", nargs="+", type=float, default=None, metavar="S",
+                    help="prediction horizons [s], whole steps of 0.12 s (default 0.6 1.2 1.8 3.6 6.0); "
+                         "the horizon of adapkooppc's default settings is always added")
     ap.add_argument("--out", required=True, help="output folder (table2.csv, per_step.csv, plots)")
     ap.add_argument("--no-plots", action="store_true")
     args = ap.parse_args(argv)
@@ -51,15 +57,39 @@ def main(argv: list[str] | None = None) -> int:
     kind, path = _data_arg("--data", args.data)
     calib = _data_arg("--calibrate-on", args.calibrate_on) if args.calibrate_on else None
     persistence = _persistence(args.online_persistence)
+    ctrl = controller_horizon()
+    horizons = _horizons(args.horizons, ctrl)
     models = [Path(m) for m in args.models] if args.models else find_models(args.models_dir)
     table = evaluate(models, kind, path, args.out, split=args.split, split_seed=args.split_seed,
                      stride=args.stride, max_windows=args.max_windows,
                      calib_windows=args.calib_windows, plots=not args.no_plots,
                      calibrate_on=calib, echo=print, max_events=args.max_events,
-                     online=(lambda md, w, ev: _online(md, w, ev, persistence)) if args.online else None)
+                     online=(lambda md, w, ev: _online(md, w, ev, persistence)) if args.online else None,
+                     horizons=horizons, controller_horizon=ctrl, progress=sys.stderr.isatty())
     print(format_table(table))
     print(f"wrote {args.out}/table2.csv")
     return 0
+
+
+def controller_horizon() -> float:
+    """The prediction horizon of adapkooppc's default settings [s]: N_P steps x dt, read now
+    (never a copy), so the evaluator follows the controller when its default changes."""
+    from koopsumo import DT
+    from koopsumo.control.adapkooppc.settings import AdapKoopPCSettings
+
+    return AdapKoopPCSettings().horizon * DT
+
+
+def _horizons(given: list[float] | None, ctrl: float) -> list[float]:
+    """The horizons asked for (or the defaults), with the controller's added if missing."""
+    from koopsumo import DT
+    from koopsumo.models.horizon import DEFAULT_HORIZONS, horizon_steps
+
+    out = list(DEFAULT_HORIZONS if given is None else given)
+    steps = horizon_steps(out)  # one-line error for a bad value before anything runs
+    if round(ctrl / DT) not in steps:
+        out.append(ctrl)
+    return out
 
 
 def _persistence(value: str) -> float | None:

@@ -43,6 +43,8 @@ class Windows:
         start: shape (n,) int, step index of the sample's first step in its event.
         event_ids: list of event ids.
         P, F: history length and horizon [steps].
+        n_future: shape (n,) int or None: how many of the F future steps are measured
+            (:func:`extend_future`; the steps after them repeat the last measured one); None: all F.
     """
 
     seq: np.ndarray
@@ -51,12 +53,14 @@ class Windows:
     event_ids: list[str]
     P: int = P_HISTORY
     F: int = F_HORIZON
+    n_future: np.ndarray | None = None
 
     def __len__(self) -> int:
         return int(self.seq.shape[0])
 
     def subset(self, idx: np.ndarray) -> Windows:
-        return Windows(self.seq[idx], self.event[idx], self.start[idx], self.event_ids, self.P, self.F)
+        nf = None if self.n_future is None else self.n_future[idx]
+        return Windows(self.seq[idx], self.event[idx], self.start[idx], self.event_ids, self.P, self.F, nf)
 
     def history(self) -> np.ndarray:
         """shape (n, P, 5): the history window ending at T (what the controller encodes)."""
@@ -113,6 +117,38 @@ def build_windows(events: pd.DataFrame, P: int = P_HISTORY, F: int = F_HORIZON, 
     if not seqs:
         return Windows(np.zeros((0, L, 5), np.float32), np.zeros(0, int), np.zeros(0, int), ids, P, F)
     return Windows(np.ascontiguousarray(np.concatenate(seqs)), np.concatenate(evs), np.concatenate(starts), ids, P, F)
+
+
+def extend_future(w: Windows, events: pd.DataFrame, F: int) -> Windows:
+    """The same windows (event, start) with ``F`` future steps, for predictions past the horizon.
+
+    Where a window's event ends before ``T + F``, the steps after its last one repeat that
+    step (so that every input stays finite) and ``n_future`` says how many future steps
+    are measured; metrics count a step only where it is (:func:`future_mask`). Vectorised
+    per event: one sliding-window view of the padded event, indexed by the starts.
+    """
+    if F < w.F:
+        raise DataError(f"windows: F={F} is shorter than the windows' {w.F} steps")
+    ids, arrs = event_arrays(events)
+    index = {e: k for k, e in enumerate(ids)}
+    L = w.P + F
+    seq = np.empty((len(w), L, 5), np.float32)
+    n_future = np.empty(len(w), int)
+    for k in np.unique(w.event):
+        sel = np.flatnonzero(w.event == k)
+        x = arrs[index[w.event_ids[k]]]
+        padded = np.concatenate([x, np.repeat(x[-1:], L, axis=0)])
+        view = np.lib.stride_tricks.sliding_window_view(padded, L, axis=0)  # (m, 5, L)
+        seq[sel] = np.transpose(view[w.start[sel]], (0, 2, 1))
+        n_future[sel] = np.minimum(len(x) - w.start[sel] - w.P, F)
+    return Windows(seq, w.event.copy(), w.start.copy(), w.event_ids, w.P, F, n_future)
+
+
+def future_mask(w: Windows) -> np.ndarray:
+    """(n, F) bool: future step T + f (f = 1..F) of each window is measured."""
+    if w.n_future is None:
+        return np.ones((len(w), w.F), bool)
+    return np.arange(1, w.F + 1)[None, :] <= w.n_future[:, None]
 
 
 def split_event_ids(

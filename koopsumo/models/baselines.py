@@ -30,7 +30,14 @@ class _DirectPredictor(nn.Module):
 
 
 class MlpPredictor(_DirectPredictor):
-    """Flattened history (P*5) + leader speeds (F) + es(T) -> 3 ReLU layers -> (F, 3)."""
+    """Flattened history (P*5) + leader speeds (F) + es(T) -> 3 ReLU layers -> (F, 3).
+
+    Its output has exactly F steps (``fixed_horizon``); further ahead the evaluator chains
+    it (:func:`koopsumo.models.horizon.predict_chained`)."""
+
+    @property
+    def fixed_horizon(self) -> int:
+        return int(self.spec.F)
 
     def __init__(self, spec: ModelSpec) -> None:
         super().__init__()

@@ -16,17 +16,21 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from koopsumo import DT
 from koopsumo.data.sources import load_events
 from koopsumo.data.splits import windows_by_split
-from koopsumo.data.windows import Normalizer, Windows, cap_windows
+from koopsumo.data.windows import Normalizer, Windows, cap_windows, extend_future
 from koopsumo.errors import DataError
 from koopsumo.models.export import load_torch_model
-from koopsumo.models.metrics import TABLE_STEPS, predict_physical, rmse_per_step, table_row, true_future
-from koopsumo.models.reference import calibrate_idm, constant_speed, idm_rollout
+from koopsumo.models.horizon import DEFAULT_HORIZONS, check_reach, eval_horizon, horizon_steps
+from koopsumo.models.metrics import horizon_label, predict_physical, rmse_per_step, table_row, true_future
+from koopsumo.models.reference import calibrate_idm_cached, constant_speed, idm_rollout
 
 #: what the avg columns are (printed under the table and stored in eval.json)
 AVG_NOTE = ("avg = RMSE pooled over all 15 prediction steps (0.12 ... 1.8 s): sqrt of the mean over "
             "steps and windows of the squared error")
+REACH_NOTE = ("a column past 1.8 s counts the windows whose piece is measured that far ahead "
+              "(eval.json: horizons)")
 IN_SAMPLE_NOTE = ("split=all: the models' and the IDM's training split are part of the evaluated windows "
                   "(in-sample advantage for any model trained or calibrated on these data)")
 
@@ -81,69 +85,98 @@ def eval_windows(data_type: str, path: str | list[str], split: str, split_seed: 
     return out, parts["train"], report, events
 
 
-def _model_predictions(model_dirs: list[Path], w: Windows, events: Any, report: dict, online: Any, echo: Any
-                       ) -> tuple[dict[str, np.ndarray], dict[str, tuple[Any, Normalizer, dict]]]:
-    """Each model's physical predictions (and its online row, where ``online`` serves it)."""
+def _model_predictions(model_dirs: list[Path], w: Windows, base: Windows, events: Any, report: dict, online: Any,
+                       echo: Any, bar: Any) -> tuple[dict[str, np.ndarray], dict[str, tuple[Any, Normalizer, dict]]]:
+    """Each model's physical predictions on ``w`` (and its online row on the 15-step ``base``
+    windows, where ``online`` serves it), one batched call per model."""
     preds: dict[str, np.ndarray] = {}
     loaded: dict[str, tuple[Any, Normalizer, dict]] = {}
     for md in model_dirs:
         model, card = load_torch_model(md)
         norm = Normalizer.from_dict(card["normalization"])
         name = str(card.get("name", md.name))
+        bar.set_postfix_str(name)
         preds[name] = predict_physical(model, norm, w)
         loaded[name] = (model, norm, card)
-        got = online(md, w, events) if online is not None else None
+        got = online(md, base, events) if online is not None else None
         if got is not None:
-            preds[f"{name} (online)"], report.setdefault("online", {})[name] = got
+            pad = np.full((len(w), w.F - got[0].shape[1], 3), np.nan)  # not served past 1.8 s
+            preds[f"{name} (online)"] = np.concatenate([got[0], pad], axis=1)
+            report.setdefault("online", {})[name] = got[1]
             if echo is not None:
                 echo(f"online {name}: {got[1]}")
+        bar.update()
     return preds, loaded
+
+
+def _reference_rows(w: Windows, train: Windows, transfer: tuple[str, Windows] | None, calib_windows: int, seed: int,
+                    bar: Any) -> tuple[dict[str, np.ndarray], dict[str, dict]]:
+    """Constant speed, the IDM calibrated on the training split (and the transfer IDM)."""
+    preds = {"Constant speed": constant_speed(w)}
+    bar.set_postfix_str("IDM calibration")
+    idm_params, idm_report = calibrate_idm_cached(train, max_windows=calib_windows, seed=seed)
+    preds["IDM (calibrated)"] = idm_rollout(idm_params, w)
+    reports = {"IDM (calibrated)": idm_report}
+    bar.update()
+    if transfer is not None:
+        label, t_windows = transfer
+        t_params, reports[label] = calibrate_idm_cached(t_windows, max_windows=calib_windows, seed=seed)
+        preds[label] = idm_rollout(t_params, w)
+        bar.update()
+    return preds, reports
 
 
 def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_dir: str | Path,
              split: str = "test", split_seed: int = 0, stride: int = 2, max_windows: int | None = None,
              calib_windows: int = 4000, plots: bool = True, seed: int = 0,
              calibrate_on: tuple[str, str | list[str]] | None = None,
-             echo: Any = None, online: Any = None, max_events: int | None = None) -> pd.DataFrame:
-    """Table 2 for all models + references; writes table2.csv, per_step.csv, eval.json, plots.
+             echo: Any = None, online: Any = None, max_events: int | None = None,
+             horizons: tuple[float, ...] | list[float] = DEFAULT_HORIZONS, controller_horizon: float | None = None,
+             progress: bool = False) -> pd.DataFrame:
+    """Table 2 for all models + references at each of ``horizons`` [s]; writes table2.csv,
+    per_step.csv, eval.json, plots.
 
     ``calibrate_on`` = (type, path): an extra IDM row calibrated on that data set's
     training split (transfer). ``echo``: called with each report line (e.g. print).
     ``online``: ``online(model_dir, windows, events) -> (predictions, report) | None``,
     an extra "<model> (online)" row per model it serves (the online protocol of
-    :func:`koopsumo.predictor.adaptation.online_predictions`, given by the CLI).
+    :func:`koopsumo.predictor.adaptation.online_predictions`, given by the CLI; 15 steps).
+    ``controller_horizon`` [s]: marked in the figures and eval.json (the CLI adds it to
+    ``horizons``). ``progress``: a progress bar on stderr.
     """
+    from tqdm import tqdm
+
     check_eval_args(split, split_seed, stride, max_windows, calib_windows, max_events)
-    w, train, report, events = eval_windows(data_type, path, split, split_seed, stride, max_windows, seed,
-                                            max_events)
+    steps = horizon_steps(horizons)
+    base, train, report, events = eval_windows(data_type, path, split, split_seed, stride, max_windows, seed,
+                                               max_events)
+    F = eval_horizon(steps)
+    w = base if F == base.F else extend_future(base, events, F)
+    reach = check_reach(w, steps)
     transfer = None
     if calibrate_on is not None:
-        _, transfer, t_report, _ = eval_windows(calibrate_on[0], calibrate_on[1], "all", split_seed, stride, None, seed)
+        _, t_windows, t_report, _ = eval_windows(calibrate_on[0], calibrate_on[1], "all", split_seed, stride, None,
+                                                 seed)
         report["calibrate_on"] = {"type": calibrate_on[0], "path": calibrate_on[1],
-                                  "train_windows": len(transfer), "split": t_report["split"]}
+                                  "train_windows": len(t_windows), "split": t_report["split"]}
+        transfer = (f"IDM (calibrated on {_label(calibrate_on[1])})", t_windows)
+    report["horizons"] = {horizon_label(k): {"steps": k, "seconds": round(k * DT, 6), "windows": n}
+                          for k, n in reach.items()}
     _echo_report(report, split, echo)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     true = true_future(w)
-    preds, loaded = _model_predictions(model_dirs, w, events, report, online, echo)
-    preds["Constant speed"] = constant_speed(w)
-    idm_params, idm_report = calibrate_idm(train, max_windows=calib_windows, seed=seed)
-    preds["IDM (calibrated)"] = idm_rollout(idm_params, w)
-    reports = {"IDM (calibrated)": idm_report}
-    if transfer is not None and calibrate_on is not None:  # transfer is read from calibrate_on
-        label = f"IDM (calibrated on {_label(calibrate_on[1])})"
-        t_params, reports[label] = calibrate_idm(transfer, max_windows=calib_windows, seed=seed)
-        preds[label] = idm_rollout(t_params, w)
-    rows = [{"model": k, **table_row(p, true)} for k, p in preds.items()]
-    table = pd.DataFrame(rows).set_index("model")
-    per_step = pd.DataFrame({f"{k}:{q}": r for k, p in preds.items() for q, r in rmse_per_step(p, true).items()})
-    per_step.index = pd.Index(np.arange(1, w.F + 1), name="step")
-    table.to_csv(out / "table2.csv", float_format="%.4f")
-    per_step.to_csv(out / "per_step.csv", float_format="%.5f")
+    total = len(model_dirs) + 1 + (transfer is not None)
+    with tqdm(total=total, desc="evaluate", unit="row", disable=not progress, leave=False) as bar:
+        preds, loaded = _model_predictions(model_dirs, w, base, events, report, online, echo, bar)
+        refs, reports = _reference_rows(w, train, transfer, calib_windows, seed, bar)
+    preds.update(refs)
+    table, per_step = _write_tables(preds, true, steps, out)
     meta = {"data": {"type": data_type, "path": path, "split": split, "split_seed": split_seed,
                      "stride": stride, "windows": len(w), "events": len(np.unique(w.event)),
                      "train_windows_for_idm": len(train)},
-            "report": report, "columns": {"avg": AVG_NOTE},
+            "report": report, "columns": {"avg": AVG_NOTE, "horizons": REACH_NOTE},
+            "controller_horizon_s": controller_horizon,
             "idm": reports, "models": {k: {"variant": v[2].get("variant"), "training_data": _data_path(v[2])}
                                        for k, v in loaded.items()},
             "table": table.reset_index().to_dict(orient="records")}
@@ -151,8 +184,19 @@ def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_
         meta["note"] = IN_SAMPLE_NOTE
     (out / "eval.json").write_text(json.dumps(meta, indent=2, default=str))
     if plots:
-        _plots(preds, true, per_step, loaded, w, out, data_type)
+        _plots(preds, true, per_step, loaded, w, out, data_type, steps, controller_horizon)
     return table
+
+
+def _write_tables(preds: dict[str, np.ndarray], true: np.ndarray, steps: tuple[int, ...], out: Path
+                  ) -> tuple[pd.DataFrame, pd.DataFrame]:
+    rows = [{"model": k, **table_row(p, true, steps)} for k, p in preds.items()]
+    table = pd.DataFrame(rows).set_index("model")
+    per_step = pd.DataFrame({f"{k}:{q}": r for k, p in preds.items() for q, r in rmse_per_step(p, true).items()})
+    per_step.index = pd.Index(np.arange(1, true.shape[1] + 1), name="step")
+    table.to_csv(out / "table2.csv", float_format="%.4f")
+    per_step.to_csv(out / "per_step.csv", float_format="%.5f")
+    return table, per_step
 
 
 def _echo_report(report: dict, split: str, echo: Any) -> None:
@@ -165,6 +209,8 @@ def _echo_report(report: dict, split: str, echo: Any) -> None:
     if "calibrate_on" in report:
         c = report["calibrate_on"]
         echo(f"transfer IDM: calibrated on all {c['train_windows']} training-split windows of {c['path']}")
+    if "horizons" in report:
+        echo("horizons: " + ", ".join(f"{k} ({v['windows']} windows)" for k, v in report["horizons"].items()))
     if split == "all":
         echo("warning: " + IN_SAMPLE_NOTE)
 
@@ -175,13 +221,17 @@ def _label(path: str | list[str]) -> str:
 
 
 def _plots(preds: dict, true: np.ndarray, per_step: pd.DataFrame, loaded: dict, w: Windows, out: Path,
-           data_type: str) -> None:
+           data_type: str, steps: tuple[int, ...] = (), controller_horizon: float | None = None) -> None:
     from koopsumo.models import plots as P
 
-    P.plot_rmse_per_step(per_step, out / "fig5a_rmse_per_step.png")
+    P.plot_rmse_per_step(per_step, out / "fig5a_rmse_per_step.png", marks=[k * DT for k in steps],
+                         controller_horizon=controller_horizon)
     main = _main_model(loaded, data_type)
     if main is not None:
-        P.plot_pred_vs_true(preds[main], true, out / f"fig5b_pred_vs_true_{main}.png", main, step=w.F)
+        P.plot_pred_vs_true(preds[main], true, out / f"fig5b_pred_vs_true_{main}.png", main, step=15)
+        if steps and max(steps) > 15:
+            P.plot_pred_vs_true(preds[main], true, out / f"fig5b_pred_vs_true_{main}_{horizon_label(max(steps))}.png",
+                                main, step=max(steps))
         model, norm, card = loaded[main]
         if card["spec"].get("adaptive") and card["spec"].get("kind") == "koopman":
             P.plot_scenarios(model, norm, w, out / f"fig6_scenarios_{main}.png", main)
@@ -203,12 +253,14 @@ def _main_model(loaded: dict, data_type: str) -> str | None:
 
 
 def format_table(table: pd.DataFrame) -> str:
-    """Plain-text Table 2 (velocity RMSE m/s | gap RMSE m)."""
-    cols = [c for q in ("v", "h") for c in [f"{q}_{k * 0.12:.1f}s" for k in TABLE_STEPS] + [f"{q}_avg"]]
+    """Plain-text Table 2 (velocity RMSE m/s | gap RMSE m), a column per horizon."""
+    cols = [c for q in ("v", "h") for c in table.columns if c.startswith(f"{q}_")]
     wid = max([22] + [len(str(n)) + 1 for n in table.index])
     head = f"{'model':<{wid}}" + "".join(f"{c:>9}" for c in cols)
     lines = [head, "-" * len(head)]
     for name, r in table.iterrows():
         lines.append(f"{name:<{wid}}" + "".join(f"{r[c]:9.3f}" for c in cols))
     lines.append(AVG_NOTE)
+    if any(c.endswith("s") and c[2:-1].replace(".", "").isdigit() and float(c[2:-1]) > 1.8 for c in cols):
+        lines.append(REACH_NOTE)
     return "\n".join(lines)

@@ -18,7 +18,11 @@ from koopsumo.models.koopnet import KoopmanNet
 from koopsumo.models.metrics import predict_physical, to_tensors, true_future
 
 
-def plot_rmse_per_step(per_step: pd.DataFrame, path: Path) -> None:
+def plot_rmse_per_step(
+    per_step: pd.DataFrame, path: Path, marks: list[float] | None = None, controller_horizon: float | None = None
+) -> None:
+    """Fig. 5a over every evaluated step; thin lines at the table's horizons ``marks`` [s],
+    a dashed one at the controller's horizon [s]."""
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     t = per_step.index.to_numpy() * 0.12
     for col in per_step.columns:
@@ -33,6 +37,11 @@ def plot_rmse_per_step(per_step: pd.DataFrame, path: Path) -> None:
             color=c,
             ls="--" if name in ("Constant speed", "IDM (calibrated)") else "-",
         )
+    for ax in axes:
+        for t_mark in marks or []:
+            ax.axvline(t_mark, color="0.85", lw=0.8, zorder=0)
+        if controller_horizon is not None:
+            ax.axvline(controller_horizon, color="k", lw=1, ls=":", label="controller horizon")
     axes[0].set(xlabel="prediction time [s]", ylabel="velocity RMSE [m/s]")
     axes[1].set(xlabel="prediction time [s]", ylabel="gap RMSE [m]")
     axes[0].legend(fontsize=7)
@@ -45,6 +54,10 @@ def plot_pred_vs_true(pred: np.ndarray, true: np.ndarray, path: Path, name: str,
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
     for ax, j, lab in ((axes[0], 0, "gap [m]"), (axes[1], 1, "velocity [m/s]")):
         x, y = true[:, step - 1, j], pred[:, step - 1, j]
+        keep = np.isfinite(x) & np.isfinite(y)  # windows measured that far ahead
+        x, y = x[keep], y[keep]
+        if not len(x):
+            continue
         hb = ax.hexbin(x, y, gridsize=60, bins="log", cmap="viridis", mincnt=1)
         lo, hi = float(min(x.min(), y.min())), float(max(x.max(), y.max()))
         ax.plot([lo, hi], [lo, hi], "r--", lw=1)

@@ -7,6 +7,8 @@ with the trapezoidal rule: h(t+1) = h(t) + dt ((vl(t) + vl(t+1)) - (v(t) + v(t+1
 
 from __future__ import annotations
 
+import hashlib
+
 import numpy as np
 from scipy.optimize import least_squares
 
@@ -77,3 +79,22 @@ def calibrate_idm(w: Windows, max_windows: int = 4000, seed: int = 0, dt: float 
         "success": bool(res.success),
         "delta": 4.0,
     }
+
+
+#: calibrations done in this process, keyed by the windows' content and the settings
+_IDM_CACHE: dict[tuple, tuple[np.ndarray, dict]] = {}
+
+
+def calibrate_idm_cached(w: Windows, max_windows: int = 4000, seed: int = 0, dt: float = DT) -> tuple[np.ndarray, dict]:
+    """:func:`calibrate_idm`, computed once per process for the same windows and settings.
+
+    The key is a SHA-256 of the windows' data (steps, P, F) with ``max_windows``, ``seed``
+    and ``dt``, so a changed data set or setting never reuses a fit. In memory only: one
+    calibration costs seconds (docs/PERFORMANCE.md), too little for a file cache.
+    """
+    digest = hashlib.sha256(np.ascontiguousarray(w.seq).tobytes()).hexdigest()
+    key = (digest, w.seq.shape, w.P, w.F, int(max_windows), int(seed), float(dt))
+    if key not in _IDM_CACHE:
+        _IDM_CACHE[key] = calibrate_idm(w, max_windows=max_windows, seed=seed, dt=dt)
+    params, report = _IDM_CACHE[key]
+    return params.copy(), dict(report)
