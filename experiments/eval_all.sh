@@ -11,13 +11,11 @@ OPENACC=../shared/realdata
 "$PY" -m koopsumo.evaluate \
   --data "field:${OPENACC}/openacc_zalazone_human,${OPENACC}/openacc_astazero_human" \
   --split test --stride 2 --max-windows 8000 --out trained_models/eval/openacc_test
-# issue 14: AdapKoopnet-K2 against AdapKoopnet-K, LSTM, MLP and the calibrated IDM, with the online protocol
+# issue 14: AdapKoopnet-K2 against AdapKoopnet-K, LSTM, MLP and the calibrated IDM
 E=trained_models/eval/issue14
 "$PY" -m koopsumo.evaluate --data "field:${OPENACC}/openacc_zalazone_human,${OPENACC}/openacc_astazero_human" \
   --models trained_models/AdapKoopnet-K2 trained_models/AdapKoopnet-K trained_models/LSTM trained_models/MLP \
-  --online --no-plots --out $E/openacc_test
+  --no-plots --out $E/openacc_test
 "$PY" -m koopsumo.evaluate --data sumo:cache/sumo_events_wide.parquet --stride 6 --max-windows 8000 \
   --models trained_models/AdapKoopnet-K2 trained_models/AdapKoopnet-K trained_models/LSTM trained_models/MLP \
   --no-plots --out $E/sumo_wide_test
-"$PY" -m koopsumo.evaluate --data sumo:cache/sumo_events_wide.parquet --stride 6 --max-events 40 \
-  --models trained_models/AdapKoopnet-K2 trained_models/AdapKoopnet-K --online --no-plots --out $E/sumo_wide_test40_online

@@ -21,17 +21,12 @@ M="trained_models/AdapKoopnet-K3 trained_models/AdapKoopnet-K2D trained_models/A
 B="trained_models/MLP-wide trained_models/LSTM-wide trained_models/MLP trained_models/LSTM"
 "$PY" -m koopsumo.evaluate --data "field:${OPENACC}/openacc_zalazone_human,${OPENACC}/openacc_astazero_human" \
   --models $M $B --no-plots --out $E/openacc_test
-"$PY" -m koopsumo.evaluate --data "field:${OPENACC}/openacc_zalazone_human,${OPENACC}/openacc_astazero_human" \
-  --models trained_models/AdapKoopnet-K3 trained_models/AdapKoopnet-K2D --online --no-plots --out $E/openacc_test_online
 for d in sumo_events_wide sumo_events_excite sumo_events; do
   "$PY" -m koopsumo.evaluate --data sumo:cache/$d.parquet --max-windows 8000 --models $M $B --no-plots --out $E/$d
 done
 "$PY" experiments/make_rehearsal_csv.py runs/rehearsal/urban_rehearsal.csv
 "$PY" -m koopsumo.evaluate --data field:runs/rehearsal/urban_rehearsal.csv --models $M $B --no-plots \
   --out $E/rehearsal_csv
-"$PY" -m koopsumo.evaluate --data field:runs/rehearsal/urban_rehearsal.csv --models trained_models/AdapKoopnet-K3 \
-  trained_models/AdapKoopnet-KD --online --no-plots \
-  --out $E/rehearsal_csv_online
 # AdapKoopnet-K3's recipe without real data (experiments/train_configs/leader_step/sumo_only.yaml), on OpenACC
 if [[ -d runs/leader_step/sumo_only ]]; then
   "$PY" -m koopsumo.evaluate --data "field:${OPENACC}/openacc_zalazone_human,${OPENACC}/openacc_astazero_human" \

@@ -14,7 +14,7 @@ CLI on a file no model was trained on:
   pairs sharing a vehicle stay in one split.
 
     python experiments/make_rehearsal_csv.py OUT.csv
-    python -m koopsumo.evaluate --data field:OUT.csv --models trained_models/AdapKoopnet-K3 --online --out DIR
+    python -m koopsumo.evaluate --data field:OUT.csv --models trained_models/AdapKoopnet-K3 --out DIR
 
 It is SUMO, not human driving: a rehearsal of the procedure, not a substitute for the real check.
 """

@@ -19,6 +19,9 @@ from pathlib import Path
 
 from koopsumo.errors import KoopsumoError, exit_on_bad_input
 
+#: options of the online protocol, removed with the online adaptation (refused with a line that says so)
+REMOVED_FLAGS = ("--online", "--online-persistence")
+
 
 @exit_on_bad_input
 def main(argv: list[str] | None = None) -> int:
@@ -36,16 +39,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--calib-windows", type=int, default=4000, help="training windows for the IDM fit")
     ap.add_argument("--calibrate-on", default=None, metavar="TYPE:PATH",
                     help="also an IDM calibrated on this other data set's training split (transfer row)")
-    ap.add_argument("--online", action="store_true",
-                    help="also each physics-structured model adapted online per driver "
-                         "(RLS on its data before each window)")
-    ap.add_argument("--online-persistence", default="trained", metavar="trained|P",
-                    help="online: A[3,3] of an adapted row, the trained value or a number (0: the IDM's structure)")
     ap.add_argument("--horizons", nargs="+", type=float, default=None, metavar="S",
                     help="prediction horizons [s], whole steps of 0.12 s (default 0.6 1.2 1.8 3.6 6.0); "
                          "the horizon of adapkooppc's default settings is always added")
     ap.add_argument("--out", required=True, help="output folder (table2.csv, per_step.csv, plots)")
     ap.add_argument("--no-plots", action="store_true")
+    _refuse_removed(sys.argv[1:] if argv is None else argv)
     args = ap.parse_args(argv)
     import torch
 
@@ -56,16 +55,14 @@ def main(argv: list[str] | None = None) -> int:
     torch.set_num_threads(1)  # see TrainConfig.threads
     kind, path = _data_arg("--data", args.data)
     calib = _data_arg("--calibrate-on", args.calibrate_on) if args.calibrate_on else None
-    persistence = _persistence(args.online_persistence)
     ctrl = controller_horizon()
     horizons = _horizons(args.horizons, ctrl)
     models = [Path(m) for m in args.models] if args.models else find_models(args.models_dir)
     table = evaluate(models, kind, path, args.out, split=args.split, split_seed=args.split_seed,
                      stride=args.stride, max_windows=args.max_windows,
                      calib_windows=args.calib_windows, plots=not args.no_plots,
-                     calibrate_on=calib, echo=print, max_events=args.max_events,
-                     online=(lambda md, w, ev: _online(md, w, ev, persistence)) if args.online else None,
-                     horizons=horizons, controller_horizon=ctrl, progress=sys.stderr.isatty())
+                     calibrate_on=calib, echo=print, max_events=args.max_events, horizons=horizons,
+                     controller_horizon=ctrl, progress=sys.stderr.isatty())
     print(format_table(table))
     print(f"wrote {args.out}/table2.csv")
     return 0
@@ -92,32 +89,11 @@ def _horizons(given: list[float] | None, ctrl: float) -> list[float]:
     return out
 
 
-def _persistence(value: str) -> float | None:
-    if value == "trained":
-        return None
-    try:
-        p = float(value)
-    except ValueError:
-        p = float("nan")
-    if not -1.0 <= p <= 1.0:
-        raise KoopsumoError(f"--online-persistence {value!r}; allowed: trained or a number in [-1, 1]")
-    return p
-
-
-def _online(model_dir: Path, w, events, persistence: float | None = None):
-    """The online protocol for one model (None unless it is physics-structured)."""
-    from koopsumo.data.windows import build_windows
-    from koopsumo.models.export import load_model, read_card
-    from koopsumo.predictor.adaptation import AdaptConfig, is_physics_structured, online_predictions
-
-    if not read_card(model_dir).get("linear_koopman", False):
-        return None
-    model = load_model(model_dir, backend="torch")
-    if not is_physics_structured(model.A, model.B, model.dt):
-        return None
-    used = sorted({w.event_ids[e] for e in w.event})
-    steps = build_windows(events[events["event_id"].isin(used)], w.P, w.F, stride=1)
-    return online_predictions(model, w, steps, AdaptConfig(persistence=persistence))
+def _refuse_removed(argv: list[str]) -> None:
+    for flag in REMOVED_FLAGS:
+        if any(a == flag or a.startswith(flag + "=") for a in argv):
+            raise KoopsumoError(f"{flag}: removed (online adaptation made every model's predictions worse in every "
+                                "setting measured; CHANGELOG, docs/RESULTS.md); allowed: leave it out")
 
 
 def _data_arg(flag: str, value: str) -> tuple[str, str | list[str]]:

@@ -246,18 +246,11 @@ def test_mix_source_split_per_source_and_capped_per_source(field_csv: Path, tmp_
     assert field_test == {alone["test"].event_ids[e] for e in np.unique(alone["test"].event)}
 
 
-def test_online_row_and_bad_persistence(field_csv: Path, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
-    model = ROOT / "trained_models" / "AdapKoopnet-K"
-    if not (model / "card.json").is_file():
-        pytest.skip("AdapKoopnet-K not shipped")
-    args = ["--data", f"field:{field_csv}", "--models", str(model), "--no-plots", "--online"]
-    rc, _, err = _run(capsys, args + ["--out", str(tmp_path / "bad"), "--online-persistence", "x"])
-    assert rc == 2 and "--online-persistence" in err
-    rc, _stdout, err = _run(capsys, args + ["--out", str(tmp_path / "o"), "--online-persistence", "0"])
-    assert rc == 0, err
-    table = pd.read_csv(tmp_path / "o" / "table2.csv", index_col=0)
-    assert "AdapKoopnet-K (online)" in table.index
-    meta = json.loads((tmp_path / "o" / "eval.json").read_text())
-    info = meta["report"]["online"]["AdapKoopnet-K"]
-    assert info["windows_adapted"] > 0 and info["samples"] > 0
-    assert not np.allclose(table.loc["AdapKoopnet-K (online)"], table.loc["AdapKoopnet-K"])
+@pytest.mark.parametrize("flag", [["--online"], ["--online-persistence", "0"], ["--online-persistence=0"]])
+def test_removed_online_protocol_is_refused(
+    flag: list[str], field_csv: Path, tmp_path: Path, capsys: pytest.CaptureFixture
+) -> None:
+    args = ["--data", f"field:{field_csv}", "--models-dir", str(tmp_path), "--no-plots", "--out", str(tmp_path / "o")]
+    rc, _, err = _run(capsys, [*args, *flag])
+    assert rc == 2 and err.startswith(f"error: {flag[0].split('=')[0]}: removed") and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "o").exists()

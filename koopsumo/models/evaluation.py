@@ -85,10 +85,9 @@ def eval_windows(data_type: str, path: str | list[str], split: str, split_seed: 
     return out, parts["train"], report, events
 
 
-def _model_predictions(model_dirs: list[Path], w: Windows, base: Windows, events: Any, report: dict, online: Any,
-                       echo: Any, bar: Any) -> tuple[dict[str, np.ndarray], dict[str, tuple[Any, Normalizer, dict]]]:
-    """Each model's physical predictions on ``w`` (and its online row on the 15-step ``base``
-    windows, where ``online`` serves it), one batched call per model."""
+def _model_predictions(model_dirs: list[Path], w: Windows, bar: Any
+                       ) -> tuple[dict[str, np.ndarray], dict[str, tuple[Any, Normalizer, dict]]]:
+    """Each model's physical predictions on ``w``, one batched call per model."""
     preds: dict[str, np.ndarray] = {}
     loaded: dict[str, tuple[Any, Normalizer, dict]] = {}
     for md in model_dirs:
@@ -98,13 +97,6 @@ def _model_predictions(model_dirs: list[Path], w: Windows, base: Windows, events
         bar.set_postfix_str(name)
         preds[name] = predict_physical(model, norm, w)
         loaded[name] = (model, norm, card)
-        got = online(md, base, events) if online is not None else None
-        if got is not None:
-            pad = np.full((len(w), w.F - got[0].shape[1], 3), np.nan)  # not served past 1.8 s
-            preds[f"{name} (online)"] = np.concatenate([got[0], pad], axis=1)
-            report.setdefault("online", {})[name] = got[1]
-            if echo is not None:
-                echo(f"online {name}: {got[1]}")
         bar.update()
     return preds, loaded
 
@@ -130,7 +122,7 @@ def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_
              split: str = "test", split_seed: int = 0, stride: int = 2, max_windows: int | None = None,
              calib_windows: int = 4000, plots: bool = True, seed: int = 0,
              calibrate_on: tuple[str, str | list[str]] | None = None,
-             echo: Any = None, online: Any = None, max_events: int | None = None,
+             echo: Any = None, max_events: int | None = None,
              horizons: tuple[float, ...] | list[float] = DEFAULT_HORIZONS, controller_horizon: float | None = None,
              progress: bool = False) -> pd.DataFrame:
     """Table 2 for all models + references at each of ``horizons`` [s]; writes table2.csv,
@@ -138,9 +130,6 @@ def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_
 
     ``calibrate_on`` = (type, path): an extra IDM row calibrated on that data set's
     training split (transfer). ``echo``: called with each report line (e.g. print).
-    ``online``: ``online(model_dir, windows, events) -> (predictions, report) | None``,
-    an extra "<model> (online)" row per model it serves (the online protocol of
-    :func:`koopsumo.predictor.adaptation.online_predictions`, given by the CLI; 15 steps).
     ``controller_horizon`` [s]: marked in the figures and eval.json (the CLI adds it to
     ``horizons``). ``progress``: a progress bar on stderr.
     """
@@ -168,7 +157,7 @@ def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_
     true = true_future(w)
     total = len(model_dirs) + 1 + (transfer is not None)
     with tqdm(total=total, desc="evaluate", unit="row", disable=not progress, leave=False) as bar:
-        preds, loaded = _model_predictions(model_dirs, w, base, events, report, online, echo, bar)
+        preds, loaded = _model_predictions(model_dirs, w, bar)
         refs, reports = _reference_rows(w, train, transfer, calib_windows, seed, bar)
     preds.update(refs)
     table, per_step = _write_tables(preds, true, steps, out)
