@@ -85,7 +85,6 @@ from koopsumo.control.base import Observation
 from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.models.loader import load_model
-from koopsumo.predictor.adaptation import DriverAdapter
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.kinematics import command_speed
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
@@ -130,7 +129,6 @@ class AdapKoopPC:
         self._ref = ReferenceSpeed(c, self.dt, self.N, self._vtype_idm, lines)
         self._vmax_type = speed_limits(c["v_max"], scenario)
         self._vmax_of: dict[str, float] = {}  #: per vehicle of the systems: its speed bound [m/s]
-        self._adapter = DriverAdapter.for_controller(self.A, self.B, self.dt, self.cfg)
         self._predictors: dict[tuple, tuple[CondensedPredictor, MpcProblem]] = {}
         self._chains: dict[tuple, CondensedPredictor] = {}
         self._key: tuple | None = None
@@ -164,13 +162,13 @@ class AdapKoopPC:
         self._key = None
 
     def _blocks(self, hdv_ids: list[str]) -> tuple[np.ndarray, np.ndarray]:
-        """HDV Koopman blocks: the model's, or each driver's adapted ones (online adaptation)."""
-        return (self.A, self.B) if self._adapter is None else self._adapter.blocks(hdv_ids)
+        """HDV Koopman blocks: the model's (one for every driver; set_hdv_blocks replaces them)."""
+        return self.A, self.B
 
     def _problem(self, kinds: tuple[str, ...], types: tuple[str, ...],
                  hdv_ids: list[str]) -> tuple[CondensedPredictor, MpcProblem]:
         key = (kinds, types if not self.policy.fixed or self.weights.q_cav_h > 0 else ())
-        if key not in self._predictors or self._adapter is not None:  # adapted: per driver, not cached
+        if key not in self._predictors:
             pred = CondensedPredictor(kinds, *self._blocks(hdv_ids), self.C, self.dt, self.N)
             idm = [self._vtype_idm.get(t, self._vtype_idm["car"]) for t in types]
             lines = None if self.policy.fixed else self.policy.lines(idm)
@@ -187,8 +185,6 @@ class AdapKoopPC:
         kinds) gives its Gamma and QP matrices.
         """
         self._counts["rebuilds"] += 1
-        if self._adapter is not None:
-            self._adapter.forget(obs.ids)
         split = split_systems(obs.is_cav, self.cfg["communication"], self.cfg["partition"])
         systems: list[System] = []
         self._vmax_of = {}
@@ -216,7 +212,7 @@ class AdapKoopPC:
         self._chain = None
         if split:
             ckey = (kinds, tuple(starts.tolist()))
-            if ckey not in self._chains or self._adapter is not None:
+            if ckey not in self._chains:
                 self._chains[ckey] = CondensedPredictor(kinds, *self._blocks(hdv_of(chain)), self.C, self.dt,
                                                         self.N, held=starts.tolist())
             self._chain = self._chains[ckey]
@@ -250,20 +246,15 @@ class AdapKoopPC:
         self._ref.reset()
         self.stall.reset()
         self._counts.update({k: 0 for k in self._counts})
-        if self._adapter is not None:
-            self._adapter.forget([])
 
     def act(self, obs: Observation) -> dict[str, float]:
         t0 = time.perf_counter()
         key = (tuple(obs.ids), obs.is_cav.tobytes())
-        refresh = self._adapter is not None and self._counts["steps"] % self.cfg["adapt_every"] == 0
-        if key != self._key or refresh:
+        if key != self._key:
             self._rebuild(obs)
             self._key = key
         t1 = time.perf_counter()
         s_all = self._encode(obs)
-        if self._adapter is not None:  # each HDV's measured transition refits its acceleration row
-            self._adapter.observe_many([obs.ids[i] for i in self._hdv_pos], s_all, self._counts["steps"])
         t2 = time.perf_counter()
         if self._chain is not None:
             c = self._cav_pos
@@ -382,6 +373,4 @@ class AdapKoopPC:
                     "adapkooppc_partition": self.cfg["partition"], "adapkooppc_horizon": self.N,
                     "adapkooppc_solver": self.cfg["solver"], "adapkooppc_preset": self.cfg["preset"]})
         out.update(self.stall.summary())
-        if self._adapter is not None:
-            out.update({f"adapt_{k}": v for k, v in self._adapter.stats().items()})
         return out

@@ -134,8 +134,6 @@ class AdapKoopPCSettings(EnvelopeSettings):
     warm_start: bool = Field(True, description="shifted previous primal and dual solution")
     slack_tol: float = Field(1e-2, gt=0, description="a slack above this counts as active")
     reencode_every: int = Field(1, ge=1, description="1: encode every HDV every step (paper); k: round robin")
-    adapt: bool = Field(False, description="online RLS of each HDV's acceleration row (koopsumo.predictor.adaptation)")
-    adapt_every: int = Field(25, ge=1, description="adapt: the predictors take the adapted rows every k steps")
 
     @field_validator("v_max")
     @classmethod
@@ -145,12 +143,19 @@ class AdapKoopPCSettings(EnvelopeSettings):
         return v
 
 
+#: keys of removed options (refused with a line that says so)
+REMOVED_KEYS = ("adapt", "adapt_every")
+
 #: gain of the tracking fallback [1/s]
 FALLBACK_GAIN = 0.5
 
 
 def parse_params(params: dict[str, Any] | AdapKoopPCSettings | None) -> AdapKoopPCSettings:
     """Validated settings; ConfigError names key, value and what is allowed."""
+    for old in REMOVED_KEYS:
+        if isinstance(params, dict) and old in params:
+            raise ConfigError(f"controller.params.{old}: removed (online adaptation made the predictions worse "
+                              "in every setting measured; CHANGELOG, docs/RESULTS.md); allowed: leave it out")
     cfg = parse_settings(AdapKoopPCSettings, "adapkooppc", params)
     for lo, hi in (("h_min", "h_max"), ("v_min", "v_max"), ("a_min", "a_max"), ("u_min", "u_max")):
         a, b = getattr(cfg, lo), getattr(cfg, hi)
