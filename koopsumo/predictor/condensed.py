@@ -58,7 +58,7 @@ class CondensedPredictor:
             leader.
         A: (d, d), B: (d, 1), C: (3, d) Koopman blocks in physical units (C rows h, v, dv);
             or per HDV (in composition order) A (nh, d, d), B (nh, d, 1) with C shared
-            (online adaptation per driver, :mod:`koopsumo.predictor.adaptation`).
+            (a model per driver).
         dt: step [s]. horizon: N_P [steps].
         held: positions whose leader speed is held (an external input); must include 0.
     Attributes:

@@ -128,7 +128,7 @@ class FreeResponseMap:
         self.N, self.n, self.nh, self.G = N, n, pred.nh, pred.G
         Acav, _, Ecav = cav_matrices(pred.dt)
         # own responses: O (N+1, 3, .) and impulse responses H (N, 3); per HDV when the
-        # predictor has per-vehicle blocks (online adaptation), else one for all
+        # predictor has per-vehicle blocks (a model per driver), else one for all
         blocks_of = [pred.hdv_blocks(j) for j in range(pred.nh if pred.per_vehicle else 1)]
         O_hdv = [_powers(A, pred.C, N + 1).reshape(3 * (N + 1), d) for A, _ in blocks_of]  # rows (k, channel)
         self.O_hdv = np.stack(O_hdv) if pred.per_vehicle else O_hdv[0]
