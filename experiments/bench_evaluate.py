@@ -6,8 +6,9 @@
 Runs ``python -m koopsumo.evaluate --data field:<OpenACC ZalaZONE,AstaZero> --split test
 --models-dir trained_models --out <tmp>`` (plus the extra arguments, e.g. ``--online`` on a
 version that still has it, or ``--no-plots``) as a fresh process ``--repeats`` times and
-reports the median wall time, with the machine's load average before each run (a shared
-machine's numbers vary). ``--src`` is the source tree to import koopsumo from (default: this
+reports the median wall time and CPU time (user + system of the process), with the
+machine's load average before each run (on a shared machine the wall time varies with
+the load; the CPU time much less). ``--src`` is the source tree to import koopsumo from (default: this
 checkout), so that an older checkout can be measured with the same script.
 """
 
@@ -17,6 +18,7 @@ import argparse
 import json
 import os
 import platform
+import resource
 import statistics
 import subprocess
 import sys
@@ -53,6 +55,7 @@ def run_once(src: Path, extra: list[str], timeout: float) -> dict:
         ]
         env = {**os.environ, "PYTHONPATH": str(src)}
         load = os.getloadavg()[0]
+        r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
         try:
             proc = subprocess.run(cmd, env=env, cwd=src, capture_output=True, text=True, timeout=timeout)
@@ -60,7 +63,9 @@ def run_once(src: Path, extra: list[str], timeout: float) -> dict:
         except subprocess.TimeoutExpired:
             rc, tail = None, f"timed out after {timeout:.0f} s"
         wall = time.perf_counter() - t0
-    return {"wall_s": round(wall, 2), "rc": rc, "load_before": round(load, 2), "tail": tail}
+        r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+    return {"wall_s": round(wall, 2), "cpu_s": round(cpu, 2), "rc": rc, "load_before": round(load, 2), "tail": tail}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -80,7 +85,9 @@ def main(argv: list[str] | None = None) -> int:
     for i in range(args.repeats):
         r = run_once(src, extra, args.timeout)
         runs.append(r)
-        print(f"run {i + 1}: {r['wall_s']} s (rc {r['rc']}, load {r['load_before']})", flush=True)
+        print(
+            f"run {i + 1}: {r['wall_s']} s wall, {r['cpu_s']} s CPU (rc {r['rc']}, load {r['load_before']})", flush=True
+        )
         if r["rc"] != 0:
             print(r["tail"])
     ok = [r["wall_s"] for r in runs if r["rc"] == 0]
@@ -96,6 +103,7 @@ def main(argv: list[str] | None = None) -> int:
         ),
         "runs": runs,
         "median_s": statistics.median(ok) if ok else None,
+        "median_cpu_s": statistics.median([r["cpu_s"] for r in runs if r["rc"] == 0]) if ok else None,
     }
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)

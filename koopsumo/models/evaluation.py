@@ -223,8 +223,9 @@ def _plots(preds: dict, true: np.ndarray, per_step: pd.DataFrame, loaded: dict, 
                                 main, step=max(steps))
         model, norm, card = loaded[main]
         if card["spec"].get("adaptive") and card["spec"].get("kind") == "koopman":
-            P.plot_scenarios(model, norm, w, out / f"fig6_scenarios_{main}.png", main)
-            P.plot_override(model, norm, w, out / f"fig8_override_{main}.png", main)
+            probs = P.scenario_probs(model, norm, w)  # once for both figures
+            P.plot_scenarios(model, norm, w, out / f"fig6_scenarios_{main}.png", main, probs)
+            P.plot_override(model, norm, w, out / f"fig8_override_{main}.png", main, probs)
 
 
 def _data_path(card: dict) -> Any:

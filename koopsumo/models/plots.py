@@ -15,7 +15,7 @@ import torch
 
 from koopsumo.data.windows import Normalizer, Windows
 from koopsumo.models.koopnet import KoopmanNet
-from koopsumo.models.metrics import predict_physical, to_tensors, true_future
+from koopsumo.models.metrics import predict_physical, true_future
 
 
 def plot_rmse_per_step(
@@ -70,7 +70,7 @@ def plot_pred_vs_true(pred: np.ndarray, true: np.ndarray, path: Path, name: str,
 
 def scenario_probs(model: KoopmanNet, norm: Normalizer, w: Windows, batch: int = 1024) -> np.ndarray:
     """(n, K) DSR scenario probabilities of each window's history."""
-    xw, _, _ = to_tensors(w, norm)
+    xw = torch.from_numpy(((w.history() - norm.x_mean) / norm.x_std).astype(np.float32))
     out = []
     model.eval()
     with torch.inference_mode():
@@ -81,8 +81,11 @@ def scenario_probs(model: KoopmanNet, norm: Normalizer, w: Windows, batch: int =
     return np.concatenate(out)
 
 
-def plot_scenarios(model: KoopmanNet, norm: Normalizer, w: Windows, path: Path, name: str) -> None:
-    p = scenario_probs(model, norm, w)
+def plot_scenarios(
+    model: KoopmanNet, norm: Normalizer, w: Windows, path: Path, name: str, probs: np.ndarray | None = None
+) -> None:
+    """Fig. 6; ``probs``: the windows' scenario probabilities when already computed."""
+    p = scenario_probs(model, norm, w) if probs is None else probs
     k = p.argmax(axis=1)
     K = p.shape[1]
     hist = w.history()
@@ -105,9 +108,11 @@ def plot_scenarios(model: KoopmanNet, norm: Normalizer, w: Windows, path: Path, 
     plt.close(fig)
 
 
-def plot_override(model: KoopmanNet, norm: Normalizer, w: Windows, path: Path, name: str) -> None:
+def plot_override(
+    model: KoopmanNet, norm: Normalizer, w: Windows, path: Path, name: str, probs: np.ndarray | None = None
+) -> None:
     """Fig. 8: predictions of two windows with adaptive and forced scenario probabilities."""
-    p = scenario_probs(model, norm, w)
+    p = scenario_probs(model, norm, w) if probs is None else probs
     K = p.shape[1]
     picks = [int(np.argmax(p.max(axis=1))), int(np.argmin(p.max(axis=1)))]  # most / least certain
     sub = w.subset(np.array(picks))
