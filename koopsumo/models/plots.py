@@ -15,10 +15,14 @@ import torch
 
 from koopsumo.data.windows import Normalizer, Windows
 from koopsumo.models.koopnet import KoopmanNet
-from koopsumo.models.metrics import predict_physical, to_tensors, true_future
+from koopsumo.models.metrics import predict_physical, true_future
 
 
-def plot_rmse_per_step(per_step: pd.DataFrame, path: Path) -> None:
+def plot_rmse_per_step(
+    per_step: pd.DataFrame, path: Path, marks: list[float] | None = None, controller_horizon: float | None = None
+) -> None:
+    """Fig. 5a over every evaluated step; thin lines at the table's horizons ``marks`` [s],
+    a dashed one at the controller's horizon [s]."""
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     t = per_step.index.to_numpy() * 0.12
     for col in per_step.columns:
@@ -33,6 +37,11 @@ def plot_rmse_per_step(per_step: pd.DataFrame, path: Path) -> None:
             color=c,
             ls="--" if name in ("Constant speed", "IDM (calibrated)") else "-",
         )
+    for ax in axes:
+        for t_mark in marks or []:
+            ax.axvline(t_mark, color="0.85", lw=0.8, zorder=0)
+        if controller_horizon is not None:
+            ax.axvline(controller_horizon, color="k", lw=1, ls=":", label="controller horizon")
     axes[0].set(xlabel="prediction time [s]", ylabel="velocity RMSE [m/s]")
     axes[1].set(xlabel="prediction time [s]", ylabel="gap RMSE [m]")
     axes[0].legend(fontsize=7)
@@ -45,6 +54,10 @@ def plot_pred_vs_true(pred: np.ndarray, true: np.ndarray, path: Path, name: str,
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
     for ax, j, lab in ((axes[0], 0, "gap [m]"), (axes[1], 1, "velocity [m/s]")):
         x, y = true[:, step - 1, j], pred[:, step - 1, j]
+        keep = np.isfinite(x) & np.isfinite(y)  # windows measured that far ahead
+        x, y = x[keep], y[keep]
+        if not len(x):
+            continue
         hb = ax.hexbin(x, y, gridsize=60, bins="log", cmap="viridis", mincnt=1)
         lo, hi = float(min(x.min(), y.min())), float(max(x.max(), y.max()))
         ax.plot([lo, hi], [lo, hi], "r--", lw=1)
@@ -57,7 +70,7 @@ def plot_pred_vs_true(pred: np.ndarray, true: np.ndarray, path: Path, name: str,
 
 def scenario_probs(model: KoopmanNet, norm: Normalizer, w: Windows, batch: int = 1024) -> np.ndarray:
     """(n, K) DSR scenario probabilities of each window's history."""
-    xw, _, _ = to_tensors(w, norm)
+    xw = torch.from_numpy(((w.history() - norm.x_mean) / norm.x_std).astype(np.float32))
     out = []
     model.eval()
     with torch.inference_mode():
@@ -68,8 +81,11 @@ def scenario_probs(model: KoopmanNet, norm: Normalizer, w: Windows, batch: int =
     return np.concatenate(out)
 
 
-def plot_scenarios(model: KoopmanNet, norm: Normalizer, w: Windows, path: Path, name: str) -> None:
-    p = scenario_probs(model, norm, w)
+def plot_scenarios(
+    model: KoopmanNet, norm: Normalizer, w: Windows, path: Path, name: str, probs: np.ndarray | None = None
+) -> None:
+    """Fig. 6; ``probs``: the windows' scenario probabilities when already computed."""
+    p = scenario_probs(model, norm, w) if probs is None else probs
     k = p.argmax(axis=1)
     K = p.shape[1]
     hist = w.history()
@@ -92,9 +108,11 @@ def plot_scenarios(model: KoopmanNet, norm: Normalizer, w: Windows, path: Path, 
     plt.close(fig)
 
 
-def plot_override(model: KoopmanNet, norm: Normalizer, w: Windows, path: Path, name: str) -> None:
+def plot_override(
+    model: KoopmanNet, norm: Normalizer, w: Windows, path: Path, name: str, probs: np.ndarray | None = None
+) -> None:
     """Fig. 8: predictions of two windows with adaptive and forced scenario probabilities."""
-    p = scenario_probs(model, norm, w)
+    p = scenario_probs(model, norm, w) if probs is None else probs
     K = p.shape[1]
     picks = [int(np.argmax(p.max(axis=1))), int(np.argmin(p.max(axis=1)))]  # most / least certain
     sub = w.subset(np.array(picks))
@@ -110,8 +128,8 @@ def plot_override(model: KoopmanNet, norm: Normalizer, w: Windows, path: Path, n
             ax.plot(t, adaptive[i, :, j], "r--", lw=2, label="adaptive")
             for k in range(K):
                 ax.plot(t, forced[k][i, :, j], lw=1, label=f"forced scenario {k + 1}")
-            probs = ":".join(f"{x:.3f}" for x in p[picks[i]])
-            ax.set(xlabel="prediction time [s]", ylabel=lab, title=f"window {picks[i]}, p = {probs}")
+            p_txt = ":".join(f"{x:.3f}" for x in p[picks[i]])
+            ax.set(xlabel="prediction time [s]", ylabel=lab, title=f"window {picks[i]}, p = {p_txt}")
             if r == 0 and c == 0:
                 ax.legend(fontsize=7)
     fig.suptitle(f"{name}: manual scenario override")
