@@ -106,32 +106,50 @@ def test_pi_with_saturation_filters_its_own_command_and_refuses_bad_gaps() -> No
         PISaturation({"g_l": 30.0, "g_u": 20.0}, None)
 
 
-@pytest.mark.parametrize("controller", ["follower_stopper", "pi_saturation"])
-def test_dampers_dissolve_the_ring_wave_in_sumo(controller: str, tmp_path: Path) -> None:
+def _ring_run(tmp: Path, controller: str, *extra: str) -> dict:
+    d = tmp / "_".join((controller, *extra)).replace("=", "-").replace(".", "-")
+    cmd = [
+        sys.executable,
+        "-m",
+        "koopsumo.run",
+        str(RING),
+        "--out",
+        str(d),
+        "--set",
+        f"controller.type={controller}",
+        "--set",
+        "duration=300",
+        "--set",
+        "sumo.warmup=150",
+        "--set",
+        "outputs.plots=false",
+    ]
+    for e in extra:
+        cmd += ["--set", e]
+    subprocess.run(cmd, check=True, capture_output=True, timeout=600)
+    return json.loads((d / "metrics.json").read_text())
+
+
+@pytest.fixture(scope="module")
+def ring_none(tmp_path_factory: pytest.TempPathFactory) -> dict:
+    return _ring_run(tmp_path_factory.mktemp("ring"), "none")
+
+
+@pytest.mark.parametrize(
+    "controller, extra",
+    [
+        ("follower_stopper", ()),
+        ("pi_saturation", ()),
+        # a plausible wrong model: the paper's car (s0 8.16 m, T 1.13 s, linearised at
+        # 25 m/s) for drivers with s0 2 m, T 1 s at 3-5 m/s: never worse than no control
+        ("adapkooppc", ("controller.params.model=linear_idm_vtypes",)),
+    ],
+)
+def test_ring_wave_is_dissolved_in_sumo(controller: str, extra: tuple, ring_none: dict, tmp_path: Path) -> None:
     """The shipped 260 m ring, 300 s, metrics from 150 s: the wave that forms by itself
     under no control is damped by the one CAV (the published result, -55..-81 %)."""
-    out = {}
-    for ctl in ("none", controller):
-        d = tmp_path / ctl
-        cmd = [
-            sys.executable,
-            "-m",
-            "koopsumo.run",
-            str(RING),
-            "--out",
-            str(d),
-            "--set",
-            f"controller.type={ctl}",
-            "--set",
-            "duration=300",
-            "--set",
-            "sumo.warmup=150",
-            "--set",
-            "outputs.plots=false",
-        ]
-        subprocess.run(cmd, check=True, capture_output=True, timeout=600)
-        out[ctl] = json.loads((d / "metrics.json").read_text())
-    none, ctl_m = out["none"], out[controller]
-    assert none["flow_v_std"] > 1.5  # a wave formed
-    assert ctl_m["flow_v_std"] < 0.5 * none["flow_v_std"]
-    assert ctl_m["collisions"] == 0 and ctl_m["controller_summary"]["stalls"] == 0
+    m = _ring_run(tmp_path, controller, *extra)
+    assert ring_none["flow_v_std"] > 1.5  # a wave formed
+    assert m["flow_v_std"] < 0.5 * ring_none["flow_v_std"]
+    assert m["flow_mean_speed"] >= ring_none["flow_mean_speed"]
+    assert m["collisions"] == 0 and m["controller_summary"]["stalls"] == 0

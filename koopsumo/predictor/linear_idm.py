@@ -27,10 +27,13 @@ class LinearIdmKoopman:
     Args:
         idm: dict with a, b, s0, T, v0, delta (SUMO's IDM parameters, m and s).
         v_eq: linearisation speed [m/s]. dt: step [s]. P: history length the encoder
-            accepts [steps] (only the newest step is used).
+            accepts [steps] (only the newest step is used). react: False gives the
+            constant-speed predictor (every sensitivity 0: an HDV keeps its speed).
     """
 
-    def __init__(self, idm: dict[str, float], v_eq: float = 25.0, dt: float = 0.12, P: int = 31) -> None:
+    def __init__(
+        self, idm: dict[str, float], v_eq: float = 25.0, dt: float = 0.12, P: int = 31, react: bool = True
+    ) -> None:
         p = {k: float(idm[k]) for k in ("a", "b", "s0", "T", "v0")}
         p["delta"] = float(idm.get("delta", 4.0))
         prm = IdmParams(**p)
@@ -40,6 +43,8 @@ class LinearIdmKoopman:
         a_h = (f(h_eq + eps, v_eq, v_eq) - f(h_eq - eps, v_eq, v_eq)) / (2 * eps)
         a_v = (f(h_eq, v_eq + eps, v_eq) - f(h_eq, v_eq - eps, v_eq)) / (2 * eps)
         a_l = (f(h_eq, v_eq, v_eq + eps) - f(h_eq, v_eq, v_eq - eps)) / (2 * eps)
+        if not react:  # the constant-speed predictor: HDVs react to nothing (ablation)
+            a_h = a_v = a_l = 0.0
         self.coeffs = (a_h, a_v, a_l)
         self.A = np.array(
             [
@@ -52,8 +57,13 @@ class LinearIdmKoopman:
         self.B = np.array([[dt], [dt * a_l], [1.0], [0.0]])
         self.C = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, -1.0, 1.0, 0.0]])
         self.d, self.P, self.F, self.dt = 4, int(P), 15, float(dt)
-        self.name = "linear_idm"
-        self.card = {"name": self.name, "variant": "linearised IDM", "v_eq": v_eq, "idm": p}
+        self.name = "linear_idm" if react else "constant_speed"
+        self.card = {
+            "name": self.name,
+            "variant": "linearised IDM" if react else "constant speed",
+            "v_eq": v_eq,
+            "idm": p,
+        }
 
     def encode(self, x: np.ndarray) -> np.ndarray:
         """(n, P, 5) histories [v, h, dv, a, l] -> (n, 4) states from the newest step."""

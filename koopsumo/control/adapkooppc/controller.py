@@ -70,11 +70,14 @@ from koopsumo.control.adapkooppc.groups import (
 )
 from koopsumo.control.adapkooppc.reference import ReferenceSpeed
 from koopsumo.control.adapkooppc.settings import (
+    BUILTIN_MODELS,
+    CONSTANT_SPEED,
     FALLBACK_GAIN,
     LINEAR_IDM,
     AdapKoopPCSettings,
     check_model,
     linear_idm_model,
+    oracle_model,
     parse_params,
     resolve_model_path,
     speed_limits,
@@ -105,8 +108,8 @@ class AdapKoopPC:
                  model: Any = None) -> None:
         self.settings = parse_params(params)
         self.cfg = c = self.settings.model_dump()
-        if model is None and c["model"] == LINEAR_IDM:
-            model = linear_idm_model(scenario)
+        if model is None and c["model"] in BUILTIN_MODELS:
+            model = linear_idm_model(scenario, react=c["model"] != CONSTANT_SPEED)
         if model is None:
             model = load_model(resolve_model_path(c["model"], scenario), backend=c["encoder_backend"])
         check_model(model)
@@ -251,6 +254,9 @@ class AdapKoopPC:
         if obs.speed_history.shape[1] < win:
             raise ConfigError(f"controller.params.horizon/v_ref_window: {win} exceeds the speed history "
                               f"({obs.speed_history.shape[1]} steps); allowed: <= {obs.speed_history.shape[1]}")
+        if self.cfg["model"] == LINEAR_IDM:  # the oracle: the drivers SUMO simulates
+            self.model = oracle_model(obs, self.dt, self.model)
+            self.set_hdv_blocks(np.asarray(self.model.A, float), np.asarray(self.model.B, float))
         self._key = None
         self._plans = {}
         self._ref.reset()

@@ -25,6 +25,7 @@ from pydantic import Field, field_validator
 from koopsumo.config import CAR, TRUCK
 from koopsumo.control.settings import EnvelopeSettings, parse_settings
 from koopsumo.errors import ConfigError, DataError
+from koopsumo.idm import as_idm, equilibrium_gap
 from koopsumo.models.lookup import resolve_model
 from koopsumo.predictor.linear_idm import LinearIdmKoopman
 from koopsumo.predictor.systems import COMMUNICATION, PARTITION
@@ -34,9 +35,16 @@ from koopsumo.predictor.systems import COMMUNICATION, PARTITION
 #: shipped model whose leader-step response matches IDM drivers; closed loop equal to or
 #: better than AdapKoopnet-KD in every regime measured (README "Models", docs/RESULTS.md)
 DEFAULT_MODEL = "AdapKoopnet-K3"
-#: ``model: linear_idm``: the car IDM linearised at the initial speed, no training
-#: (:class:`koopsumo.predictor.linear_idm.LinearIdmKoopman`), a sanity reference
+#: ``model: linear_idm``: the oracle, no training: the IDM of the drivers SUMO simulates
+#: (the median of the system's HDVs' parameters, ``obs.idm``) linearised at their
+#: equilibrium speed at the observed mean gap (:class:`koopsumo.predictor.linear_idm.LinearIdmKoopman`)
 LINEAR_IDM = "linear_idm"
+#: ``model: linear_idm_vtypes``: the scenario's ``vtypes`` car linearised at
+#: ``initial_speed`` (0.5's ``linear_idm``; on a user's network a wrong model)
+LINEAR_IDM_VTYPES = "linear_idm_vtypes"
+#: ``model: constant_speed``: the predictor in which HDVs react to nothing (ablation)
+CONSTANT_SPEED = "constant_speed"
+BUILTIN_MODELS = (LINEAR_IDM, LINEAR_IDM_VTYPES, CONSTANT_SPEED)
 
 
 #: ``preset: paper``: the paper's setup exactly (Table 3 bounds and weights, leader held
@@ -156,8 +164,10 @@ def parse_params(params: dict[str, Any] | AdapKoopPCSettings | None) -> AdapKoop
             raise ConfigError(f"controller.params.{key}: removed in 0.6: {REMOVED[key]}; remove the key")
     for old in REMOVED_KEYS:
         if isinstance(params, dict) and old in params:
-            raise ConfigError(f"controller.params.{old}: removed (online adaptation made the predictions worse "
-                              "in every setting measured; CHANGELOG, docs/RESULTS.md); allowed: leave it out")
+            raise ConfigError(
+                f"controller.params.{old}: removed (online adaptation made the predictions worse "
+                "in every setting measured; CHANGELOG, docs/RESULTS.md); allowed: leave it out"
+            )
     cfg = parse_settings(AdapKoopPCSettings, "adapkooppc", params)
     for lo, hi in (("h_min", "h_max"), ("v_min", "v_max"), ("a_min", "a_max"), ("u_min", "u_max")):
         a, b = getattr(cfg, lo), getattr(cfg, hi)
@@ -194,12 +204,40 @@ def check_model(model: Any) -> None:
         raise DataError(f"model {getattr(model, 'name', '?')}: A, B or C has non-finite entries")
 
 
-def linear_idm_model(scenario: Any) -> Any:
+def linear_idm_model(scenario: Any, react: bool = True) -> Any:
     """The linearised car IDM of the scenario (or the paper's car at 25 m/s) as a model."""
     car = scenario.vtypes.car if scenario is not None and hasattr(scenario, "vtypes") else CAR
-    v_eq = float(getattr(scenario, "initial_speed", 25.0)) if scenario is not None else 25.0
+    v_eq = getattr(scenario, "initial_speed", 25.0) if scenario is not None else 25.0
+    v_eq = float(v_eq) if isinstance(v_eq, (int, float)) else 25.0
     dt = float(getattr(scenario, "dt", 0.12)) if scenario is not None else 0.12
-    return LinearIdmKoopman(car.model_dump(), v_eq=v_eq, dt=dt)
+    return LinearIdmKoopman(car.model_dump(), v_eq=min(v_eq, 0.95 * float(car.v0)), dt=dt, react=react)
+
+
+def equilibrium_speed(p: Any, gap: float) -> float:
+    """The speed [m/s] at which driver ``p`` is in IDM equilibrium at ``gap`` [m]
+    (0 at or below s0; bisection on the monotone equilibrium gap)."""
+    if gap <= float(p.s0):
+        return 0.0
+    lo, hi = 0.0, float(p.v0)
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if equilibrium_gap(p, mid) < gap else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def oracle_model(obs: Any, dt: float, fallback: Any) -> Any:
+    """``model: linear_idm`` for the drivers of ``obs``: the median of the HDVs' IDM
+    parameters (``obs.idm``) linearised at their equilibrium speed at the HDVs' mean gap."""
+    hdv = [i for i in range(1, len(obs.ids)) if not obs.is_cav[i] and i < len(obs.idm) and obs.idm[i]]
+    if not hdv:
+        return fallback
+    keys = ("a", "b", "s0", "T", "v0", "delta", "length")
+    med = {k: float(np.median([float(obs.idm[i].get(k, 4.0 if k == "delta" else 5.0)) for i in hdv])) for k in keys}
+    gaps = np.asarray(obs.gap, float)[hdv]
+    gaps = gaps[np.isfinite(gaps)]
+    p = as_idm(med)
+    v_eq = equilibrium_speed(p, float(np.mean(gaps))) if len(gaps) else 0.5 * p.v0
+    return LinearIdmKoopman(med, v_eq=min(v_eq, 0.95 * p.v0), dt=dt, P=int(fallback.P))
 
 
 def speed_limits(v_max: Any, scenario: Any) -> dict[str, float]:
