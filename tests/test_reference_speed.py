@@ -135,3 +135,42 @@ def test_paper_preset_keeps_table_3_weights_and_the_window_reference() -> None:
 def test_removed_settings_are_refused_with_the_reason(key: str) -> None:
     with pytest.raises(ConfigError, match=f"controller.params.{key}: removed in 0.6"):
         parse_params({key: 0.5})
+
+
+def test_v2v_vehicles_beyond_the_head_count_within_reach() -> None:
+    """On a network the chain starts at the CAV's leader; the vehicles ahead of it come
+    as ``ahead_speed`` / ``ahead_dist`` (front bumpers ahead of the head's)."""
+    obs = _obs([10.0, 12.0], [20.0])  # CAV front bumper 24.24 m behind the head's
+    obs.ahead_speed, obs.ahead_dist = np.array([6.0, 2.0]), np.array([30.0, 100.0])
+    assert ahead_mean_speed(obs, 1, 54.2) == pytest.approx(10.0)  # 24.24 + 30 = 54.24 m: out
+    assert ahead_mean_speed(obs, 1, 54.3) == pytest.approx(8.0)  # the head and the 6 m/s one
+    assert ahead_mean_speed(obs, 1, 124.2) == pytest.approx(8.0)  # 124.24 m: out
+    assert ahead_mean_speed(obs, 1, 200.0) == pytest.approx(6.0)  # all three
+
+
+def test_ahead_of_walks_the_leader_chain_and_stops_on_a_ring() -> None:
+    """Vehicles 0 <- 1 <- 2 <- 3 <- 0 on a ring (each one's leader the previous index,
+    0's leader 3); the system is [1, 2] (head 1): ahead of 1 are 0 (gap 10 + length 5)
+    and 3 (+ gap 10 + 5), then the walk reaches 2, a member, and stops."""
+    from koopsumo.sim.systems import TrafficState
+    from koopsumo.sim.v2v import ahead_of
+
+    st = TrafficState(
+        t=0.0,
+        ids=["a", "b", "c", "d"],
+        speed=np.array([1.0, 2.0, 3.0, 4.0]),
+        accel=np.zeros(4),
+        lane=["l"] * 4,
+        lane_pos=np.zeros(4),
+        leader=np.array([3, 0, 1, 2]),
+        gap=np.full(4, 10.0),
+        length=np.full(4, 5.0),
+        is_cav=np.zeros(4, bool),
+        eligible=np.zeros(4, bool),
+    )
+    sp, d = ahead_of(st, [1, 2], 1000.0)
+    assert list(sp) == [1.0, 4.0] and list(d) == [15.0, 30.0]
+    sp, d = ahead_of(st, [1, 2], 29.0)
+    assert list(sp) == [1.0]
+    st.leader[0] = -1  # the chain ends
+    assert list(ahead_of(st, [1, 2], 1000.0)[0]) == [1.0]

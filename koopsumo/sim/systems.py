@@ -20,12 +20,9 @@ not part of the chain. The relation follows SUMO's own car-following: it crosses
 edges and junctions along each vehicle's route, and a vehicle that changes lanes
 leaves its old chain in the same step.
 
-:func:`find_systems` is the pure part (arrays in, index lists out, unit-tested
-without SUMO); :class:`TrafficReader` reads the state of every vehicle from a
-``traci`` or ``libsumo`` module, keeps a history of ``[v, h, dv, a, l]`` per vehicle
-id (kept across lane changes, deleted when the vehicle leaves), and builds one
-:class:`~koopsumo.observation.Observation` per system (histories in the one
-:class:`~koopsumo.sim.history.HistoryBank`).
+:func:`find_systems` is the pure part (unit-tested without SUMO); :class:`TrafficReader`
+reads every vehicle from ``traci`` / ``libsumo``, keeps each id's ``[v, h, dv, a, l]``
+history (:class:`~koopsumo.sim.history.HistoryBank`) and builds one Observation per system.
 """
 
 from __future__ import annotations
@@ -41,6 +38,7 @@ from koopsumo import P_HISTORY
 from koopsumo.observation import Observation
 from koopsumo.sim.history import HistoryBank
 from koopsumo.sim.leader_gap import correct_clipped_gaps
+from koopsumo.sim.v2v import ahead_of
 
 #: SUMO vClass -> model class; other classes fall back to the class of nearest length
 DEFAULT_CLASS_MAP: dict[str, str] = {
@@ -381,7 +379,7 @@ class TrafficReader:
         is_cav = st.eligible[idx].copy()
         is_cav[0] = False
         hist = self.bank.get(self._slots[idx])
-        return Observation(
+        obs = Observation(
             t=st.t,
             dt=dt,
             ids=ids,
@@ -398,3 +396,5 @@ class TrafficReader:
             idm=[dict(self.info[v].idm) for v in ids],
             lane_id=st.lane[m[1]],
         )
+        obs.ahead_speed, obs.ahead_dist = ahead_of(st, m, float(self.spec.communication_range))
+        return obs

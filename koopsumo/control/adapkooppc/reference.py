@@ -50,11 +50,16 @@ __all__ = ["ReferenceSpeed", "ahead_mean_speed"]
 
 def ahead_mean_speed(obs: Observation, i: int, reach: float) -> float:
     """Mean speed [m/s] of the vehicles ahead of chain position ``i`` whose front bumper
-    is at most ``reach`` [m] ahead of its own; at least its leader (``i - 1``)."""
+    is at most ``reach`` [m] ahead of its own; at least its leader (``i - 1``); beyond the
+    chain's head, the vehicles its CAVs observe by V2V (``obs.ahead_speed``)."""
     lo = i - 1
     while lo > 0 and obs.pos[lo - 1] - obs.pos[i] <= reach:
         lo -= 1
-    return float(np.mean(obs.speed[lo:i]))
+    speeds = obs.speed[lo:i]
+    if lo == 0 and len(obs.ahead_speed):
+        far = obs.ahead_speed[obs.pos[0] + obs.ahead_dist - obs.pos[i] <= reach]
+        speeds = np.concatenate([far, speeds])
+    return float(np.mean(speeds))
 
 
 class ReferenceSpeed:
