@@ -6,7 +6,7 @@ head vehicle, gaps are bumper to bumper in metres.
 
 from __future__ import annotations
 
-__version__ = "0.5.0"
+__version__ = "0.6.0"
 
 DT = 0.12  #: default simulation / model step [s]
 P_HISTORY = 31  #: network history length [steps]
