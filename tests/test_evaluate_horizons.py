@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+from eval_fixture import MODELS, write_field_csv
 
 from koopsumo import DT
 from koopsumo.data.field import read_field_csv
@@ -16,7 +17,6 @@ from koopsumo.data.splits import windows_by_split
 from koopsumo.data.windows import extend_future, future_mask
 from koopsumo.evaluate import main as evaluate_main
 from koopsumo.models.metrics import rmse_per_step, true_future
-from tests.eval_fixture import MODELS, write_field_csv
 
 ROOT = Path(__file__).resolve().parents[1]
 REF = ROOT / "tests" / "data" / "eval_reference"

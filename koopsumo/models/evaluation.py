@@ -1,6 +1,7 @@
 """Prediction evaluation in the layout of paper Table 2, on one common set of windows.
 
-Every model is evaluated on the SAME windows (P = 31, F = 15): the test split of a
+Every model is evaluated on the SAME windows (P = 31, F = 15, extended to the longest
+horizon asked for, :func:`koopsumo.data.windows.extend_future`): the test split of a
 data source (by group, :mod:`koopsumo.data.groups`: a pair's pieces and pairs that
 share a vehicle stay in one split; same seed and path as training), or all windows.
 Reference rows need no network: constant speed, an IDM calibrated by least squares on
