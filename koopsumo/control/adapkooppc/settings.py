@@ -154,8 +154,10 @@ def parse_params(params: dict[str, Any] | AdapKoopPCSettings | None) -> AdapKoop
     """Validated settings; ConfigError names key, value and what is allowed."""
     for old in REMOVED_KEYS:
         if isinstance(params, dict) and old in params:
-            raise ConfigError(f"controller.params.{old}: removed (online adaptation made the predictions worse "
-                              "in every setting measured; CHANGELOG, docs/RESULTS.md); allowed: leave it out")
+            raise ConfigError(
+                f"controller.params.{old}: removed (online adaptation made the predictions worse "
+                "in every setting measured; CHANGELOG, docs/RESULTS.md); allowed: leave it out"
+            )
     cfg = parse_settings(AdapKoopPCSettings, "adapkooppc", params)
     for lo, hi in (("h_min", "h_max"), ("v_min", "v_max"), ("a_min", "a_max"), ("u_min", "u_max")):
         a, b = getattr(cfg, lo), getattr(cfg, hi)
