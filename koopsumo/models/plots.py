@@ -128,8 +128,8 @@ def plot_override(
             ax.plot(t, adaptive[i, :, j], "r--", lw=2, label="adaptive")
             for k in range(K):
                 ax.plot(t, forced[k][i, :, j], lw=1, label=f"forced scenario {k + 1}")
-            probs = ":".join(f"{x:.3f}" for x in p[picks[i]])
-            ax.set(xlabel="prediction time [s]", ylabel=lab, title=f"window {picks[i]}, p = {probs}")
+            p_text = ":".join(f"{x:.3f}" for x in p[picks[i]])
+            ax.set(xlabel="prediction time [s]", ylabel=lab, title=f"window {picks[i]}, p = {p_text}")
             if r == 0 and c == 0:
                 ax.legend(fontsize=7)
     fig.suptitle(f"{name}: manual scenario override")
