@@ -40,8 +40,9 @@ TRIVIAL = ("none", LEADER, HOLD)
 HEADS = {
     # moderate brake 25 -> 15 m/s at 3 m/s^2, 4 s low, back at 1.5 m/s^2
     "brake": ({"type": "brake", "v0": 25, "depth": 10, "t_start": 3, "decel": 3, "duration": 4, "accel": 1.5}, 30),
-    # inside the unstable band of the car IDM (omega < 0.142 rad/s, docs/DESIGN.md)
-    "sinusoid": ({"type": "sinusoid", "v0": 25, "amplitude": 3, "omega": 0.1, "t_start": 2}, 30),
+    # inside the unstable band of the car IDM (omega < 0.142 rad/s, docs/DESIGN.md); one full
+    # period (62.8 s) and the start: over less than a period, "damps" compares transients
+    "sinusoid": ({"type": "sinusoid", "v0": 25, "amplitude": 3, "omega": 0.1, "t_start": 2}, 65),
 }
 DT = 0.12
 
