@@ -38,6 +38,7 @@ import json
 import signal
 import sys
 import time
+from pathlib import Path
 from typing import Any
 
 import pandas as pd
@@ -46,6 +47,7 @@ from tqdm import tqdm
 from koopsumo.errors import ConfigError, KoopsumoError
 from koopsumo.sweeps.results import TableWriteError, find_complete, make_row, read_metrics, results_frame, write_table
 from koopsumo.sweeps.spec import Sweep, expand_sweep, load_sweep, load_sweep_file
+from koopsumo.writes import check_folder, clashes, owned, read_manifest, record
 
 __all__ = ["expand_sweep", "load_sweep", "main", "run_sweep"]
 
@@ -58,7 +60,7 @@ def _raise_interrupt(signum: int, frame: Any) -> None:
     raise SweepInterrupted(f"signal {signum}")
 
 
-def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False) -> pd.DataFrame:
+def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False, overwrite: bool = False) -> pd.DataFrame:
     """Run every task of ``sweep`` not already complete on disk; return the results table.
 
     The table (rows in grid order) is rewritten atomically after each finished run, and
@@ -66,7 +68,7 @@ def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False) -
     """
     from koopsumo.sweeps.engines import run_dask, run_local
 
-    _make_folders(sweep)
+    _make_folders(sweep, overwrite)
     rows: dict[int, dict[str, Any]] = {}
     todo = []
     for task in sweep.tasks:
@@ -115,12 +117,42 @@ def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False) -
     return df
 
 
-def _make_folders(sweep: Sweep) -> None:
-    """Create the results and run folders and write sweep.json; ConfigError (nothing
-    else written) when a folder cannot be made there (under a file, read-only, full)."""
+#: the files a sweep writes into its results folder
+SWEEP_FILES = ("results.csv", "results.parquet", "sweep.json")
+
+
+def check_sweep_folders(sweep: Sweep, overwrite: bool = False) -> None:
+    """The write rule (:mod:`koopsumo.writes`) for the results folder and the runs folder:
+    each new, empty or koopsumo's. The same sweep's folder is resumed; another sweep's
+    table is replaced only with ``overwrite``. ConfigError, nothing written, else."""
+    same = _sweep_name(sweep.out) in (None, sweep.name)
+    check_folder(sweep.out, overwrite, "sweep out", resume=same)
+    if read_manifest(sweep.out) is not None and not same and not overwrite:
+        raise ConfigError(f"sweep out {str(sweep.out)!r} holds another sweep; allowed: --overwrite, or another out")
+    bad = clashes(sweep.out, SWEEP_FILES) if sweep.out.is_dir() else []
+    if bad:
+        raise ConfigError(f"sweep out: {str(sweep.out / bad[0])!r} was not written by koopsumo; nothing was "
+                          "changed; allowed: move it away, or another out")
+    check_folder(sweep.runs_dir, True, "sweep runs_dir", resume=True)
+
+
+def _sweep_name(out: Path) -> str | None:
+    try:
+        return str(json.loads((out / "sweep.json").read_text())["name"]) if owned(out, "sweep.json") else None
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+def _make_folders(sweep: Sweep, overwrite: bool = False) -> None:
+    """Check (:func:`check_sweep_folders`) and create the results and run folders and
+    write sweep.json; ConfigError (nothing else written) when a folder cannot be made
+    there (under a file, read-only, full)."""
+    check_sweep_folders(sweep, overwrite)
     for key, folder in (("out", sweep.out), ("runs_dir", sweep.runs_dir)):
         try:
             folder.mkdir(parents=True, exist_ok=True)
+            if read_manifest(folder) is None:
+                record(folder, [])
         except OSError as exc:
             raise ConfigError(f"sweep {key}: cannot create {str(folder)!r} ({exc.strerror or exc}); "
                               "allowed: a folder you can write") from None
@@ -148,6 +180,7 @@ def _write_spec(sweep: Sweep) -> None:
     doc = {"name": sweep.name, "spec": sweep.spec, "runs_dir": str(sweep.runs_dir),
            "runs": [{"index": t.index, "run_id": t.run_id, "params": t.params} for t in sweep.tasks]}
     atomic_write_text(sweep.out / "sweep.json", json.dumps(doc, indent=1, default=str))
+    record(sweep.out, ["sweep.json"])
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -160,6 +193,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="extra fixed scenario key for every run, e.g. --set duration=30")
     p.add_argument("--rerun", action="store_true", help="run every point again, even if complete on disk")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace another sweep's table in --out (only koopsumo's files; the same sweep resumes)")
     p.add_argument("--dry-run", action="store_true", help="validate and list the runs, run nothing")
     p.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
     return p
@@ -182,6 +217,7 @@ def main(argv: list[str] | None = None) -> int:
             raw["set"] = fixed
         sweep = expand_sweep(raw, folder, out=args.out, workers=args.workers, engine=args.engine,
                              scheduler=args.scheduler)
+        check_sweep_folders(sweep, args.overwrite)
     except KoopsumoError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -191,7 +227,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{len(sweep.tasks)} runs valid; runs in {sweep.runs_dir}")
         return 0
     try:
-        df = run_sweep(sweep, progress=False if args.quiet else None, rerun=args.rerun)
+        df = run_sweep(sweep, progress=False if args.quiet else None, rerun=args.rerun, overwrite=args.overwrite)
     except SweepInterrupted:
         print(f"interrupted; finished runs kept, table in {sweep.out}; run the same command to resume",
               file=sys.stderr)

@@ -147,13 +147,21 @@ def test_overrides_parse_and_reset_a_polymorphic_block() -> None:
     assert parse_override(" duration = 60") == (["duration"], 60)
     assert parse_override("name=") == (["name"], "")
     assert parse_override("name=[unclosed") == (["name"], "[unclosed")  # not YAML: the raw text
-    for bad, match in (("duration", "expected key=value"), ("=3", "empty key"), ("..=3", "empty key")):
+    for bad, match in (
+        ("duration", "expected key=value"),
+        ("=3", "empty key"),
+        ("..=3", "empty part"),
+        ("head..v0=3", "empty part"),
+    ):
         with pytest.raises(ConfigError, match=match):
             parse_override(bad)
-    d = apply_overrides(
-        {"head": {"type": "sinusoid", "omega": 0.2}, "x": 1}, ["head.type=brake", "head.depth=20", "a.b=2", "x.y=3"]
-    )
-    assert d == {"head": {"type": "brake", "depth": 20}, "x": {"y": 3}, "a": {"b": 2}}
+    d = apply_overrides({"head": {"type": "sinusoid", "omega": 0.2}}, ["head.type=brake", "head.depth=20", "a.b=2"])
+    assert d == {"head": {"type": "brake", "depth": 20}, "a": {"b": 2}}
+    # the order of one batch does not matter: type first, then the keys laid on the new block
+    d = apply_overrides({"head": {"type": "sinusoid", "omega": 0.2}}, ["head.depth=7", "head.type=brake"])
+    assert d == {"head": {"type": "brake", "depth": 7}}
+    with pytest.raises(ConfigError, match=r"x is 1, not a mapping"):  # never silently replaced
+        apply_overrides({"x": 1}, ["x.y=3"])
     assert apply_overrides({"head": {"type": "brake", "depth": 3}}, ["head.type=brake"]) == {
         "head": {"type": "brake", "depth": 3}
     }  # same type: keys kept

@@ -59,14 +59,14 @@ def test_unknown_head_type_lists_the_registry():
 
 
 def test_unknown_key_of_a_head_lists_that_heads_keys():
-    with pytest.raises(ConfigError, match=r"head.brake.colour: unknown key; allowed: .*depth"):
+    with pytest.raises(ConfigError, match=r"head.colour: unknown key; allowed: .*depth"):
         scenario_from_dict({**BASE, "head": {"type": "brake", "colour": 1}})
 
 
 def test_config_imports_nothing_above_it():
     """config/ sits below data/, models/, sim/ ... : none of its modules (counting imports
     inside functions) may import a layer above it."""
-    allowed = ("koopsumo.config", "koopsumo.errors", "koopsumo.observation", "koopsumo.idm")
+    allowed = ("koopsumo.config", "koopsumo.errors", "koopsumo.observation", "koopsumo.idm", "koopsumo.writes")
     folder = Path(koopsumo.__file__).parent / "config"
     for f in folder.glob("*.py"):
         for node in ast.walk(ast.parse(f.read_text())):

@@ -60,7 +60,7 @@ def test_non_empty_folder_that_is_no_run_is_refused_untouched(tmp_path, capsys):
     before = snapshot(tmp_path)
     for extra in ([], ["--overwrite"]):  # --overwrite never applies to a folder that is not a run
         err = refused(capsys, str(d), *extra)
-        assert "not a koopsumo run folder" in err
+        assert "holds no koopsumo output" in err
         assert snapshot(tmp_path) == before
 
 
@@ -123,15 +123,32 @@ def test_earlier_run_is_replaced_only_with_overwrite(tmp_path, capsys):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]  # no staging or old copy left
 
 
-def test_run_folder_is_recognised_by_its_files(tmp_path, capsys):
-    out = tmp_path / "old"
-    out.mkdir()
-    (out / "metrics.json").write_text('{"v_std": 1.0}')  # somebody else's metrics.json
-    assert "not a koopsumo run folder" in refused(capsys, str(out), "--overwrite")
-    (out / "metrics.json").write_text('{"partial": true, "error": "interrupted"}')  # a run that ended early
-    assert "earlier koopsumo run" in refused(capsys, str(out))
-    assert main([SMALL, "--out", str(out), *QUICK, "--overwrite"]) == 0
-    assert json.loads((out / "metrics.json").read_text())["steps"] == 17
+def test_run_folder_is_recognised_by_its_manifest_not_by_a_metrics_file(tmp_path, capsys):
+    """A folder that merely holds a metrics.json (a paper folder with a copied one, or a
+    hand-made partial one) is not koopsumo's: refused even with --overwrite, untouched."""
+    out = tmp_path / "paper"
+    (out / "figs").mkdir(parents=True)
+    (out / "thesis.tex").write_text("\\section{x}")
+    for doc in ('{"v_std": 1.0}', '{"partial": true, "error": "interrupted"}'):
+        (out / "metrics.json").write_text(doc)
+        before = snapshot(tmp_path)
+        assert "holds no koopsumo output" in refused(capsys, str(out), "--overwrite")
+        assert snapshot(tmp_path) == before
+
+
+def test_overwrite_keeps_the_users_added_files(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main([SMALL, "--out", str(out), *QUICK]) == 0
+    (out / "notes.txt").write_text("mine")
+    (out / "figs").mkdir()
+    (out / "figs" / "f.png").write_bytes(b"png")
+    assert main([SMALL, "--out", str(out), *QUICK, "--set", "duration=3", "--overwrite"]) == 0
+    assert (out / "notes.txt").read_text() == "mine" and (out / "figs" / "f.png").read_bytes() == b"png"
+    assert json.loads((out / "metrics.json").read_text())["steps"] == 25
+    # a file the user edited is the user's: the next --overwrite refuses to replace it
+    (out / "timings.csv").write_text("my own edit")
+    assert "which koopsumo did not write" in refused(capsys, str(out), "--overwrite")
+    assert (out / "timings.csv").read_text() == "my own edit"
 
 
 def test_failed_output_writing_leaves_nothing(tmp_path, capsys, monkeypatch):

@@ -15,8 +15,10 @@ import pytest
 import yaml
 
 from koopsumo.errors import ConfigError
+from koopsumo.runtime.outputs import STAGE_MARK
 from koopsumo.sweep import main, run_sweep
 from koopsumo.sweeps.spec import expand_sweep
+from koopsumo.writes import MANIFEST, record
 
 ROOT = Path(__file__).resolve().parents[1]
 #: 8 vehicles, no FCD, no plots: a run takes well under a second of wall time
@@ -81,7 +83,7 @@ def test_sweep_runs_and_writes_one_table(tmp_path):
     table = pd.read_parquet(tmp_path / "out" / "results.parquet")
     assert table["run_id"].tolist() == df["run_id"].tolist()
     assert pd.read_csv(tmp_path / "out" / "results.csv").shape[0] == 4
-    assert not [p for p in (tmp_path / "out").rglob(".*")]  # no temp or staging left
+    assert not [p for p in (tmp_path / "out").rglob(".*") if p.name != MANIFEST]  # no temp or staging left
     m = json.loads((Path(df["out_dir"][0]) / "metrics.json").read_text())
     assert m["partial"] is False and m["v_std"] == pytest.approx(df["v_std"][0])
 
@@ -101,16 +103,18 @@ def test_resume_skips_finished_and_redoes_partial(tmp_path):
     # what a killed sweep leaves: a staging folder, and a run that ended early
     killed, partial = [t for t in full.tasks if t.run_id not in done]
     (runs / f".{killed.run_id}.partial").mkdir()
+    (runs / f".{killed.run_id}.partial" / STAGE_MARK).write_text("")
     (runs / f".{killed.run_id}.partial" / "trajectories.csv").write_text("t,id\n0,x\n")
     (runs / partial.run_id).mkdir()
     (runs / partial.run_id / "metrics.json").write_text(json.dumps({"partial": True, "error": "interrupted"}))
+    record(runs / partial.run_id, ["metrics.json"])
     df = run_sweep(full, progress=False).set_index("run_id")
     assert all(df.loc[r, "status"] == "cached" for r in done)
     assert df.loc[killed.run_id, "status"] == "ok" and df.loc[partial.run_id, "status"] == "ok"
     for r, mtime in done.items():
         assert (runs / r / "metrics.json").stat().st_mtime_ns == mtime  # not redone
     assert json.loads((runs / partial.run_id / "metrics.json").read_text())["partial"] is False
-    assert not list(runs.glob(".*"))
+    assert [p.name for p in runs.glob(".*")] == [MANIFEST]
 
 
 def test_killed_sweep_resumes_where_it_stopped(tmp_path):
@@ -162,7 +166,7 @@ def test_failed_run_is_recorded_and_others_go_on(tmp_path):
         ),
         ({"grid": {"seed": []}}, "sweep.grid.seed: empty list"),
         ({"grid": {"seed": 3}}, "sweep.grid.seed"),
-        ({"grid": {"bad key": [1]}}, "is not a dotted scenario key"),
+        ({"grid": {"bad key": [1]}}, "is not a key"),
         ({"base": "nope.yaml"}, "sweep.base: 'nope.yaml' does not exist"),
         ({"grid": {"seed": [1]}, "cases": [{"controller.type": "warp_drive"}]}, "unknown controller 'warp_drive'"),
         (

@@ -8,15 +8,17 @@ and what is allowed.
 
 from __future__ import annotations
 
-import re
-import typing
+import copy
+import functools
 from pathlib import Path
 from typing import Any
 
 import yaml
-from pydantic import BaseModel, ValidationError
+from pydantic import ValidationError
 
+from koopsumo.config.dotted import apply_all, parse_assignment
 from koopsumo.config.heads import HEADS
+from koopsumo.config.messages import validation_message
 from koopsumo.config.scenario import Scenario, platoon_length
 from koopsumo.config.sections import GENERATED_ONLY
 from koopsumo.config.shipped import resolve_scenario, shipped_scenarios
@@ -24,92 +26,28 @@ from koopsumo.errors import ConfigError
 
 
 # ---- loading -----------------------------------------------------------------------
-def _allowed_keys(model: type[BaseModel], loc: tuple) -> list[str]:
-    """Field names of the sub-model at ``loc`` (for 'unknown key' messages)."""
-    cur: Any = model
-    for part in loc[:-1]:
-        if isinstance(part, int) or cur is None:
-            continue
-        fields = getattr(cur, "model_fields", {})
-        if part not in fields:
-            # a discriminated-union tag (e.g. 'brake') or unknown part
-            cur = HEADS.get(part)
-            continue
-        ann = fields[part].annotation
-        cur = _first_model(ann)
-    return sorted(k for k in getattr(cur, "model_fields", {}) if k != "base_dir")
-
-
-def _first_model(ann: Any) -> Any:
-    if isinstance(ann, type) and issubclass(ann, BaseModel):
-        return ann
-    for arg in typing.get_args(ann):
-        m = _first_model(arg)
-        if m is not None:
-            return m
-    return None
-
-
-#: pydantic's names of union members in an error location (not scenario keys)
-_MEMBER_TAG = re.compile(r"^(float|int|str|bool|none|literal\[.*\]|function-.*|constrained-.*)$")
-
-
-def _format_error(exc: ValidationError) -> str:
-    err = exc.errors()[0]
-    loc = tuple(
-        str(p) if not isinstance(p, int) else p
-        for p in err["loc"]
-        if isinstance(p, int) or not _MEMBER_TAG.match(str(p))
-    )
-    key = ".".join(str(p) for p in loc) or "scenario"
-    val = err.get("input")
-    shown = repr(val) if not isinstance(val, dict) or len(repr(val)) < 80 else "{...}"
-    if err["type"] == "finite_number":
-        return f"{key}: {shown} must be a finite number"
-    if err["type"] == "extra_forbidden":
-        allowed = _allowed_keys(Scenario, loc)
-        return f"{key}: unknown key; allowed: {', '.join(allowed)}"
-    if err["type"] == "missing":
-        return f"{key}: required key is missing"
-    msg = err["msg"].replace("Value error, ", "")
-    if err["type"] == "union_tag_invalid":
-        return f"{key}: unknown type {val.get('type')!r}; allowed: {', '.join(HEADS)}"
-    return f"{key}: {shown} is not allowed ({msg})"
-
-
 def parse_override(item: str) -> tuple[list[str], Any]:
-    """``a.b.c=value`` -> (['a','b','c'], yaml-parsed value)."""
-    if "=" not in item:
-        raise ConfigError(f"--set {item!r}: expected key=value, e.g. --set duration=60")
-    key, raw = item.split("=", 1)
-    parts = [p for p in key.strip().split(".") if p]
-    if not parts:
-        raise ConfigError(f"--set {item!r}: empty key; expected key=value")
-    try:
-        value = yaml.safe_load(raw) if raw.strip() else ""
-    except yaml.YAMLError:
-        value = raw
-    return parts, value
+    """``a.b.c=value`` -> (['a','b','c'], yaml-parsed value); see :mod:`koopsumo.config.dotted`."""
+    return parse_assignment(item, "--set")
+
+
+@functools.cache
+def _defaults() -> dict[str, Any]:
+    return Scenario().model_dump(mode="json")
+
+
+def scenario_defaults() -> dict[str, Any]:
+    """The default scenario as a mapping (where a dotted override finds a missing block)."""
+    return copy.deepcopy(_defaults())
 
 
 def apply_overrides(data: dict, overrides: list[str]) -> dict:
-    """Apply ``key=value`` overrides in order. Setting ``X.type`` to a new value resets
-    block X to ``{type: value}`` first (its old keys belonged to the old type), so
-    ``--set head.type=brake --set head.depth=20`` works on a sinusoid scenario."""
-    for item in overrides:
-        parts, value = parse_override(item)
-        cur = data
-        for p in parts[:-1]:
-            nxt = cur.get(p)
-            if not isinstance(nxt, dict):
-                nxt = {}
-                cur[p] = nxt
-            cur = nxt
-        if parts[-1] == "type" and isinstance(cur.get("type"), str) and cur["type"] != value:
-            # switching a polymorphic block ({type: ...}) drops the old type's keys
-            cur.clear()
-        cur[parts[-1]] = value
-    return data
+    """Apply ``key=value`` overrides (the rules of :mod:`koopsumo.config.dotted`)."""
+    return apply_all(data, [parse_override(item) for item in overrides], "--set", _defaults())
+
+
+def format_error(exc: ValidationError) -> str:
+    return validation_message(exc, Scenario, tags=HEADS)
 
 
 def scenario_from_dict(data: Any, base_dir: str | Path = ".") -> Scenario:
@@ -118,7 +56,7 @@ def scenario_from_dict(data: Any, base_dir: str | Path = ".") -> Scenario:
     try:
         sc = Scenario.model_validate({**data, "base_dir": str(base_dir)})
     except ValidationError as exc:
-        raise ConfigError(_format_error(exc)) from None
+        raise ConfigError(format_error(exc)) from None
     if sc.initial_speed == "auto":  # the head's own speed at t = 0
         sc.initial_speed = round(float(sc.head.profile(sc).speed(0.0)), 6)
     check_scenario(sc)

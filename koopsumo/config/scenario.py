@@ -24,12 +24,13 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, Field, field_validator
 
 from koopsumo.config.heads import HeadProfile, SinusoidHead
 from koopsumo.config.sections import ControllerSpec, Outputs, Road, Safety, SumoSpec, Vehicles
 from koopsumo.config.vtypes import IDMOverride, IDMParams, Strict, VTypes, equilibrium_gap
 from koopsumo.errors import ConfigError
+from koopsumo.writes import check_name
 
 
 class Scenario(Strict):
@@ -50,6 +51,14 @@ class Scenario(Strict):
     sumo: SumoSpec | None = Field(None, description="your own SUMO network instead of the generated road")
     #: folder paths resolve against (the YAML's folder); not a YAML key
     base_dir: str = Field(".", exclude=True)
+
+    @field_validator("name")
+    @classmethod
+    def _plain_name(cls, v: str) -> str:
+        try:
+            return check_name(v)
+        except ConfigError as exc:  # the same words, at the key
+            raise ValueError(str(exc).split("allowed: ", 1)[-1]) from None
 
     # ---- derived, after validation ----------------------------------------------
     def resolve_path(self, p: str) -> Path:

@@ -6,10 +6,34 @@ Gap ``s`` is bumper to bumper [m]; speeds [m/s]; accelerations [m/s^2].
 
 from __future__ import annotations
 
-from pydantic import BaseModel, ConfigDict, Field
+import typing
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 # the one IDM; re-exported (``as``: an explicit re-export) for the schema's users
 from koopsumo.idm import equilibrium_gap as equilibrium_gap
+
+
+def _admits_bool(ann: Any) -> bool:
+    if ann is bool or ann is Any or ann is object:
+        return True
+    if typing.get_origin(ann) is typing.Literal:
+        return any(isinstance(a, bool) for a in typing.get_args(ann))
+    if isinstance(ann, type):
+        return not issubclass(ann, (int, float, str))
+    args = typing.get_args(ann)
+    return any(_admits_bool(a) for a in args) if args else True
+
+
+class _NotANumber:
+    """A YAML true/false where a number or text is wanted (shown as the YAML wrote it)."""
+
+    def __init__(self, value: bool) -> None:
+        self.value = value
+
+    def __repr__(self) -> str:
+        return "true" if self.value else "false"
 
 
 class Strict(BaseModel):
@@ -17,6 +41,18 @@ class Strict(BaseModel):
     NaN and infinity refused for every number."""
 
     model_config = ConfigDict(extra="forbid", validate_default=True, allow_inf_nan=False)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _no_bool_as_number(cls, data: Any) -> Any:
+        """``seed: true`` is not the number 1: a bool only where the key takes one."""
+        if isinstance(data, dict) and any(isinstance(v, bool) for v in data.values()):
+            data = dict(data)
+            for key, v in data.items():
+                field = cls.model_fields.get(key) if isinstance(v, bool) else None
+                if field is not None and not _admits_bool(field.annotation):
+                    data[key] = _NotANumber(v)  # fails the field's own check, at its key
+        return data
 
 
 class IDMParams(Strict):

@@ -22,7 +22,15 @@ MAX_FUNCTION_LINES = 60
 
 #: layers, bottom first; a module may import only from its own layer or below
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("koopsumo", "koopsumo.errors", "koopsumo.observation", "koopsumo.idm", "koopsumo.threads", "koopsumo.procs"),
+    (
+        "koopsumo",
+        "koopsumo.errors",
+        "koopsumo.observation",
+        "koopsumo.idm",
+        "koopsumo.threads",
+        "koopsumo.procs",
+        "koopsumo.writes",
+    ),
     ("koopsumo.metrics", "koopsumo.netmetrics", "koopsumo.plots"),  # pure functions of tables/files
     ("koopsumo.config",),
     ("koopsumo.data",),

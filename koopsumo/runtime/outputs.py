@@ -1,32 +1,25 @@
-"""The run folder: checked before the run, staged during it, swapped in at its end.
+"""The run folder: checked before the run, staged during it, moved in at its end.
 
-Rules for the output folder (``--out`` / ``outputs.dir``), checked by
-:func:`check_out_dir` before anything is written:
+Rules for the output folder (``--out`` / ``outputs.dir``) are koopsumo's one write
+rule (:mod:`koopsumo.writes`), checked by :func:`check_out_dir` before anything is
+written: a new folder, an empty one, or one with koopsumo's manifest (earlier output;
+only with ``overwrite``, CLI ``--overwrite``, and then only koopsumo's own files there
+are replaced: a user's added files stay). Anything else is refused with a one-line
+:class:`~koopsumo.errors.ConfigError` and left untouched.
 
-- a new folder (its parents are created), or an existing empty one: used;
-- an earlier koopsumo run folder (its ``metrics.json``, which every run writes, a
-  partial one too, is a JSON object with koopsumo's ``partial`` key): replaced as a
-  whole only with ``overwrite`` (CLI ``--overwrite``), else refused;
-- anything else is refused with a one-line :class:`~koopsumo.errors.ConfigError` and
-  left untouched: a non-empty folder that is not a run folder (e.g. a home folder), a
-  file, a path under a file, the current folder or one that contains it, a symbolic
-  link, a place where the folder cannot be created.
-
-The run writes into a staging folder ``.<name>.partial`` beside the output folder;
-each file in it is written under a temporary name and renamed (:func:`atomic_write_text`,
-:func:`write_table`). At the end :func:`move_into_place` puts the staging folder in
-place with one rename; an earlier run folder is exchanged with it atomically
-(``renameat2(RENAME_EXCHANGE)`` on Linux; elsewhere two renames) and then deleted.
-A killed run therefore never leaves a folder that looks complete.
+The run writes into a staging folder ``.<name>.partial`` beside the output folder
+(marked as koopsumo's by :data:`STAGE_MARK`); each file in it is written under a
+temporary name and renamed (:func:`atomic_write_text`, :func:`write_table`). At the
+end :func:`move_into_place` records the manifest and puts the files in place (one
+rename for a new folder; file by file, metrics.json last, over earlier output). A
+killed run therefore never leaves a folder that looks complete.
 """
 
 from __future__ import annotations
 
-import ctypes
 import json
 import os
 import shutil
-import sys
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -35,6 +28,10 @@ import numpy as np
 import pandas as pd
 
 from koopsumo.errors import ConfigError
+from koopsumo.writes import MANIFEST, check_folder, clashes, read_manifest, record_tree, remove_owned
+
+#: file in a staging folder that says koopsumo made it (so only koopsumo's is ever reused)
+STAGE_MARK = ".koopsumo-stage"
 
 #: gasoline density used to turn SUMO's fuel mass [mg] into litres [g/l]
 FUEL_DENSITY_G_PER_L = 745.0
@@ -90,50 +87,13 @@ def write_extras(stage: Path, sc: Any, sim: Any) -> dict[str, Any]:
 
 # ---- the output folder ----------------------------------------------------------------
 def is_run_folder(folder: Path) -> bool:
-    """Does ``folder`` hold an earlier koopsumo run (see the module doc)?"""
-    try:
-        doc = json.loads((folder / "metrics.json").read_text())
-    except (OSError, ValueError):
-        return False
-    return isinstance(doc, dict) and "partial" in doc
+    """Does ``folder`` hold earlier koopsumo output (its manifest, see :mod:`koopsumo.writes`)?"""
+    return read_manifest(folder) is not None
 
 
 def check_out_dir(out_dir: Path, overwrite: bool) -> None:
-    """Refuse an output folder that the run may not use (see the module doc)."""
-    out = Path(os.path.abspath(Path(out_dir).expanduser()))
-    shown = str(out_dir)
-    cwd = Path(os.getcwd())
-    if out == out.parent or out == cwd or out in cwd.parents:
-        raise ConfigError(
-            f"output folder {shown!r} is the current folder or contains it; allowed: a new folder, e.g. results/<name>"
-        )
-    if out.is_symlink():
-        raise ConfigError(f"output folder {shown!r} is a symbolic link; allowed: a real folder")
-    if out.exists():
-        if not out.is_dir():
-            raise ConfigError(
-                f"output folder {shown!r} is an existing file; allowed: a new folder, "
-                "or an earlier koopsumo run folder with --overwrite"
-            )
-        if is_run_folder(out):
-            if not overwrite:
-                raise ConfigError(
-                    f"output folder {shown!r} holds an earlier koopsumo run; allowed: "
-                    "--overwrite to replace it, or another output folder"
-                )
-        elif any(out.iterdir()):
-            raise ConfigError(
-                f"output folder {shown!r} is not empty and is not a koopsumo run folder; "
-                "nothing was changed; allowed: a new or empty folder"
-            )
-        return
-    for up in out.parents:
-        if up.exists():
-            if not up.is_dir():
-                raise ConfigError(
-                    f"output folder {shown!r} is under {str(up)!r}, which is a file; allowed: a folder in a folder"
-                )
-            break
+    """Refuse an output folder that the run may not use (see :mod:`koopsumo.writes`)."""
+    check_folder(out_dir, overwrite, "output folder")
 
 
 def stage_path(out_dir: Path) -> Path:
@@ -144,8 +104,14 @@ def stage_path(out_dir: Path) -> Path:
 def create_stage(out_dir: Path) -> Path:
     """Make the staging folder (and the output folder's missing parents).
 
-    Raises ConfigError, with nothing left behind, where that is not possible."""
+    Raises ConfigError, with nothing left behind, where that is not possible, or where
+    something that koopsumo did not make has the staging folder's name."""
     stage = stage_path(out_dir)
+    if stage.exists() and not (stage.is_dir() and (stage / STAGE_MARK).is_file() and not stage.is_symlink()):
+        raise ConfigError(
+            f"output folder {str(out_dir)!r}: {str(stage)!r} exists and was not made by koopsumo; "
+            "nothing was changed; allowed: remove or rename it, or another output folder"
+        )
     made = [p for p in stage.parents if not p.exists()][::-1]
     try:
         for p in made:
@@ -153,7 +119,9 @@ def create_stage(out_dir: Path) -> Path:
         if stage.exists():  # left by a run that was killed
             shutil.rmtree(stage)
         stage.mkdir()
+        (stage / STAGE_MARK).write_text("koopsumo staging folder\n")
     except OSError as exc:
+        shutil.rmtree(stage, ignore_errors=True)
         for p in reversed(made):
             try:
                 p.rmdir()
@@ -169,30 +137,35 @@ def discard_stage(stage: Path) -> None:
     shutil.rmtree(stage, ignore_errors=True)
 
 
-def _exchange(a: Path, b: Path) -> bool:
-    """Swap two paths atomically (Linux ``renameat2(RENAME_EXCHANGE)``); False if unsupported."""
-    if not sys.platform.startswith("linux"):
-        return False
-    try:
-        fn = ctypes.CDLL(None, use_errno=True).renameat2
-    except (OSError, AttributeError):
-        return False
-    fn.argtypes = [ctypes.c_int, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_uint]
-    at_fdcwd, rename_exchange = -100, 2
-    return fn(at_fdcwd, os.fsencode(a), at_fdcwd, os.fsencode(b), rename_exchange) == 0
-
-
 def move_into_place(stage: Path, out_dir: Path) -> None:
-    """Put the finished staging folder at ``out_dir``; an earlier run there is swapped
-    out in one step and deleted."""
+    """Put the finished staging folder's files at ``out_dir``.
+
+    A new or empty ``out_dir``: one rename. A folder with earlier koopsumo output: its
+    manifest first lists the old and the new files, koopsumo's old files are deleted
+    (the user's stay), the new ones are renamed in (metrics.json last) and the new
+    manifest goes last. A user's file where the run would write one is refused
+    (ConfigError) before anything is changed."""
+    (stage / STAGE_MARK).unlink(missing_ok=True)
+    record_tree(stage)
     out = Path(os.path.abspath(out_dir))
-    if out.is_dir() and any(out.iterdir()):
-        if _exchange(stage, out):
-            shutil.rmtree(stage, ignore_errors=True)  # now the earlier run
-            return
-        trash = out.parent / f".{out.name}.old-{os.getpid()}"
-        os.replace(out, trash)
+    if not out.is_dir() or not any(out.iterdir()):
         os.replace(stage, out)
-        shutil.rmtree(trash, ignore_errors=True)
         return
-    os.replace(stage, out)  # a new folder, or onto an empty one
+    new = read_manifest(stage) or {}
+    bad = clashes(out, new)
+    if bad:
+        raise ConfigError(
+            f"output folder {str(out_dir)!r} holds {bad[0]!r}, which koopsumo did not write (or which was "
+            "changed since); nothing was replaced; allowed: move that file away, or another output folder"
+        )
+    union = {**(read_manifest(out) or {}), **new}
+    tmp = out / f".{MANIFEST}.tmp"
+    tmp.write_text(json.dumps({"written_by": "koopsumo", "files": union}, indent=1, sort_keys=True))
+    os.replace(tmp, out / MANIFEST)  # old and new: a kill from here leaves all of them koopsumo's
+    remove_owned(out, keep=())
+    order = sorted(new, key=lambda rel: rel == "metrics.json")
+    for rel in order:
+        (out / rel).parent.mkdir(parents=True, exist_ok=True)
+        os.replace(stage / rel, out / rel)
+    os.replace(stage / MANIFEST, out / MANIFEST)
+    shutil.rmtree(stage, ignore_errors=True)

@@ -28,6 +28,7 @@ import pandas as pd
 
 from koopsumo.errors import KoopsumoError
 from koopsumo.sweeps.spec import RunTask
+from koopsumo.writes import owned, read_manifest, record
 
 METRIC_COLUMNS = (
     "v_std",
@@ -95,6 +96,8 @@ def mark_partial(run_dir: Path, reason: str) -> dict[str, Any] | None:
         try:
             tmp.write_text(json.dumps(m, indent=1))
             os.replace(tmp, run_dir / "metrics.json")
+            if read_manifest(run_dir) is not None:
+                record(run_dir, ["metrics.json"])  # still koopsumo's file
         except OSError:  # e.g. disk full: without metrics.json the folder is not complete either
             tmp.unlink(missing_ok=True)
             (run_dir / "metrics.json").unlink(missing_ok=True)
@@ -103,14 +106,18 @@ def mark_partial(run_dir: Path, reason: str) -> dict[str, Any] | None:
 
 def find_complete(runs_dir: Path, task: RunTask) -> Path | None:
     """The folder holding a finished (``partial: false``) run of this task's scenario:
-    its own folder, or any ``*-<hash>`` folder another sweep left in ``runs_dir``."""
+    its own folder, or any ``*-<hash>`` folder another sweep left in ``runs_dir``.
+
+    A folder's name is not trusted: its metrics.json must be koopsumo's (listed,
+    unchanged, in the folder's manifest) and name the task's controller type."""
     own = Path(task.out_dir)
     candidates = [own] + sorted(p for p in runs_dir.glob(f"*-{task.run_hash}") if p != own)
+    want = str((task.data.get("controller") or {}).get("type", "none"))
     for path in candidates:
-        if path.name.startswith("."):
+        if path.name.startswith(".") or not owned(path, "metrics.json"):
             continue
         m = read_metrics(path)
-        if m is not None and m.get("partial") is False:
+        if m is not None and m.get("partial") is False and str(m.get("controller", want)) == want:
             return path
     return None
 
@@ -189,11 +196,12 @@ class TableWriteError(KoopsumoError):
 
 
 def write_table(df: pd.DataFrame, out: Path, stem: str = "results") -> list[Path]:
-    """Write ``<out>/<stem>.csv`` and ``.parquet`` atomically (temp name, then rename).
+    """Write ``<out>/<stem>.csv`` and ``.parquet`` atomically (temp name, then rename),
+    and list them in the folder's manifest (:mod:`koopsumo.writes`).
 
     Raises TableWriteError (one line) when the disk refuses; the previous table and no
     temporary file are left then."""
-    written = []
+    written: list[Path] = []
     tmp = out / f".{stem}.tmp"
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -202,10 +210,11 @@ def write_table(df: pd.DataFrame, out: Path, stem: str = "results") -> list[Path
         written.append(out / f"{stem}.csv")
         try:
             df.to_parquet(tmp, index=False)
+            os.replace(tmp, out / f"{stem}.parquet")
+            written.append(out / f"{stem}.parquet")
         except ImportError:
-            return written  # no pyarrow: CSV only
-        os.replace(tmp, out / f"{stem}.parquet")
-        written.append(out / f"{stem}.parquet")
+            pass  # no pyarrow: CSV only
+        record(out, written)
     except OSError as exc:
         tmp.unlink(missing_ok=True)
         raise TableWriteError(

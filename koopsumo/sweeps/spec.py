@@ -48,10 +48,12 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from koopsumo.config import read_yaml, scenario_from_dict
+from koopsumo.config.dotted import apply_mapping, parse_key
+from koopsumo.config.loading import scenario_defaults
+from koopsumo.config.messages import validation_message
 from koopsumo.config.shipped import resolve_scenario
 from koopsumo.errors import ConfigError
 
-_KEY = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$")
 #: scenario keys that say nothing about the simulated system (left out of the run hash)
 _UNHASHED = ("name", "outputs")
 
@@ -103,36 +105,12 @@ class Sweep:
 
 
 def _format(exc: ValidationError) -> str:
-    err = exc.errors()[0]
-    key = ".".join(str(p) for p in err["loc"]) or "sweep"
-    if err["type"] == "extra_forbidden":
-        allowed = sorted(f.alias or k for k, f in SweepSpec.model_fields.items())
-        return f"sweep.{key}: unknown key; allowed: {', '.join(allowed)}"
-    if err["type"] == "missing":
-        return f"sweep.{key}: required key is missing"
-    return f"sweep.{key}: {err.get('input')!r} is not allowed ({err['msg']})"
-
-
-def set_dotted(data: dict[str, Any], key: str, value: Any) -> None:
-    """Set ``a.b.c`` in a nested mapping to a (deep-copied) value, creating mappings."""
-    parts = key.split(".")
-    cur = data
-    for i, p in enumerate(parts[:-1]):
-        nxt = cur.get(p)
-        if nxt is None:
-            nxt = cur[p] = {}
-        if not isinstance(nxt, dict):
-            raise ConfigError(f"sweep key {key!r}: {'.'.join(parts[:i + 1])} is {type(nxt).__name__}, "
-                              "not a mapping; allowed: keys that lead through mappings")
-        cur = nxt
-    cur[parts[-1]] = copy.deepcopy(value)
+    return validation_message(exc, SweepSpec, prefix="sweep")
 
 
 def _check_keys(where: str, mapping: dict[str, Any]) -> None:
     for k in mapping:
-        if not isinstance(k, str) or not _KEY.match(k):
-            raise ConfigError(f"sweep.{where}: key {k!r} is not a dotted scenario key; "
-                              "allowed: e.g. vehicles.penetration or controller.params.communication")
+        parse_key(k, f"sweep.{where}: key")
 
 
 def run_hash(data: dict[str, Any], files: dict[str, str] | None = None) -> str:
@@ -283,8 +261,6 @@ def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str |
     name = spec.name or "sweep"
     _check_spec(spec, name)
     base, base_dir = _base_mapping(spec, sweep_dir)
-    for key, value in spec.fixed.items():
-        set_dotted(base, key, value)
     case_keys = list(dict.fromkeys(k for c in spec.cases for k in c))
     param_keys = case_keys + list(spec.grid)
     out_dir = Path(out or spec.out or Path("results") / "sweeps" / name).expanduser().resolve()
@@ -294,10 +270,9 @@ def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str |
     seen: dict[str, int] = {}
     for case, point in itertools.product(spec.cases or [{}], grid_points):
         params = {**case, **point}
-        data = copy.deepcopy(base)
-        for key, value in params.items():
-            if key != "label":
-                set_dotted(data, key, value)
+        data = copy.deepcopy(base)  # set, case and grid point: one batch (type keys first)
+        apply_mapping(data, {**spec.fixed, **{k: v for k, v in params.items() if k != "label"}}, "sweep key",
+                      scenario_defaults())
         shown = ", ".join(f"{k}={_short(v)}" for k, v in params.items()) or "base"
         idx = len(tasks)
         try:

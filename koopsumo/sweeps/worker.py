@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import copy
 import os
-import shutil
 import signal
 import threading
 from pathlib import Path
@@ -22,6 +21,7 @@ from typing import Any
 from koopsumo.procs import die_with_parent, watch_parent
 from koopsumo.sweeps.results import make_row, mark_partial, one_line, read_metrics
 from koopsumo.sweeps.spec import RunTask, scenario_hash
+from koopsumo.writes import MANIFEST, read_manifest, record, remove_owned
 
 _SUMO_LOCK = threading.Lock()
 #: set by the sweep process when interrupted: queued tasks then return at once
@@ -67,17 +67,21 @@ def execute_task(task: RunTask) -> dict[str, Any]:
 
 
 def clear_incomplete(run_dir: Path) -> None:
-    """Remove this task's own run folder when it holds no complete run (partial, or a
-    metrics.json that is missing or damaged), so the run can write there again; a
-    complete run is left for the run to replace atomically (``--rerun``)."""
-    if not run_dir.is_dir():
+    """Remove koopsumo's files from this task's own run folder when it holds no complete
+    run (partial, or a metrics.json that is missing or damaged), so the run can write
+    there again; a complete run is left for the run to replace (``--rerun``). A folder
+    without koopsumo's manifest is never touched (the run then refuses it, one line)."""
+    if not run_dir.is_dir() or read_manifest(run_dir) is None:
         return
     m = read_metrics(run_dir)
     if m is not None and m.get("partial") is False:
         return
-    trash = run_dir.with_name(f".{run_dir.name}.stale-{os.getpid()}")
-    os.replace(run_dir, trash)  # one rename: never a half-removed run folder
-    shutil.rmtree(trash, ignore_errors=True)
+    remove_owned(run_dir)
+    (run_dir / MANIFEST).unlink(missing_ok=True)
+    try:
+        run_dir.rmdir()
+    except OSError:  # the user's own files are in it: the run writes beside them
+        record(run_dir, [])
 
 
 #: thread-pool variables set to 1 in each worker unless already set: one run per core,
