@@ -4,7 +4,9 @@ Paper Table 2 (velocity and gap RMSE at 0.6 / 1.2 / 1.8 s and the 15-step averag
 for every model on the same windows, plus constant-speed and calibrated-IDM rows.
 TYPE is sumo / events (events parquet), highd (folder) or field (CSV, folder; several
 paths separated by commas). Prints how many rows, pieces and windows were kept and
-dropped and why. Defaults: stride 2 (as the project's field evaluation), every window
+dropped and why. The output folder follows koopsumo's write rule (:mod:`koopsumo.writes`:
+new, empty, or an earlier evaluation with ``--overwrite``; written whole at the end).
+Defaults: stride 2 (as the project's field evaluation), every window
 of the split (``--max-windows N`` takes a seeded random subset and says so). Errors:
 one line, exit status 2.
 """
@@ -40,10 +42,13 @@ def main(argv: list[str] | None = None) -> int:
                     help="online: A[3,3] of an adapted row, the trained value or a number (0: the IDM's structure)")
     ap.add_argument("--out", required=True, help="output folder (table2.csv, per_step.csv, plots)")
     ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument("--overwrite", action="store_true",
+                    help="replace koopsumo's earlier evaluation in --out (only its files; yours are kept)")
     args = ap.parse_args(argv)
     import torch
 
     from koopsumo.models.evaluation import check_eval_args, evaluate, find_models, format_table
+    from koopsumo.runtime.outputs import check_out_dir, create_stage, discard_stage, move_into_place
 
     check_eval_args(args.split, args.split_seed, args.stride, args.max_windows, args.calib_windows,
                     args.max_events)
@@ -52,11 +57,18 @@ def main(argv: list[str] | None = None) -> int:
     calib = _data_arg("--calibrate-on", args.calibrate_on) if args.calibrate_on else None
     persistence = _persistence(args.online_persistence)
     models = [Path(m) for m in args.models] if args.models else find_models(args.models_dir)
-    table = evaluate(models, kind, path, args.out, split=args.split, split_seed=args.split_seed,
-                     stride=args.stride, max_windows=args.max_windows,
-                     calib_windows=args.calib_windows, plots=not args.no_plots,
-                     calibrate_on=calib, echo=print, max_events=args.max_events,
-                     online=(lambda md, w, ev: _online(md, w, ev, persistence)) if args.online else None)
+    check_out_dir(Path(args.out), args.overwrite)  # the write rule, koopsumo.writes
+    stage = create_stage(Path(args.out))
+    try:
+        table = evaluate(models, kind, path, stage, split=args.split, split_seed=args.split_seed,
+                         stride=args.stride, max_windows=args.max_windows,
+                         calib_windows=args.calib_windows, plots=not args.no_plots,
+                         calibrate_on=calib, echo=print, max_events=args.max_events,
+                         online=(lambda md, w, ev: _online(md, w, ev, persistence)) if args.online else None)
+        move_into_place(stage, Path(args.out))
+    except BaseException:
+        discard_stage(stage)
+        raise
     print(format_table(table))
     print(f"wrote {args.out}/table2.csv")
     return 0

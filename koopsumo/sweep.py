@@ -127,8 +127,6 @@ def check_sweep_folders(sweep: Sweep, overwrite: bool = False) -> None:
     table is replaced only with ``overwrite``. ConfigError, nothing written, else."""
     same = _sweep_name(sweep.out) in (None, sweep.name)
     check_folder(sweep.out, overwrite, "sweep out", resume=same)
-    if read_manifest(sweep.out) is not None and not same and not overwrite:
-        raise ConfigError(f"sweep out {str(sweep.out)!r} holds another sweep; allowed: --overwrite, or another out")
     bad = clashes(sweep.out, SWEEP_FILES) if sweep.out.is_dir() else []
     if bad:
         raise ConfigError(f"sweep out: {str(sweep.out / bad[0])!r} was not written by koopsumo; nothing was "

@@ -177,3 +177,23 @@ def remove_owned(folder: Path, keep: Iterable[str] = ()) -> None:
                     up.rmdir()
                 except OSError:
                     break
+
+
+def adopt_legacy(folder: Path, names: Iterable[str], json_file: str | None = None) -> None:
+    """Write the manifest of a folder that koopsumo wrote before manifests existed: one
+    that holds only files among ``names`` (and, with ``json_file``, that one is a JSON
+    object with koopsumo's ``format_version``). Any other folder is left as it is."""
+    folder = Path(folder)
+    if not folder.is_dir() or folder.is_symlink() or read_manifest(folder) is not None:
+        return
+    entries = list(folder.iterdir())
+    if not entries or any(e.name not in set(names) or not e.is_file() or e.is_symlink() for e in entries):
+        return
+    if json_file is not None:
+        try:
+            doc = json.loads((folder / json_file).read_text())
+        except (OSError, ValueError):
+            return
+        if not isinstance(doc, dict) or "format_version" not in doc:
+            return
+    record(folder, [e.name for e in entries], replace=True)

@@ -19,8 +19,11 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
+from koopsumo.config.dotted import apply_mapping
+from koopsumo.config.messages import validation_message
 from koopsumo.errors import ConfigError
 from koopsumo.models.spec import ALIASES, VARIANTS
+from koopsumo.writes import check_name
 
 
 class _Strict(BaseModel):
@@ -84,6 +87,14 @@ class RunConfig(_Strict):
     description: str = ""
     """free text copied into the model card."""
 
+    @field_validator("name")
+    @classmethod
+    def _plain_name(cls, v: str) -> str:
+        try:
+            return check_name(v)
+        except ConfigError as exc:
+            raise ValueError(str(exc).split("allowed: ", 1)[-1]) from None
+
     @field_validator("variant")
     @classmethod
     def _known_variant(cls, v: str) -> str:
@@ -115,18 +126,11 @@ def load_run_config(path: str | Path, overrides: dict[str, Any] | None = None) -
         raise ConfigError(f"training config {path}: invalid YAML ({str(exc).splitlines()[0]})") from exc
     if not isinstance(raw, dict):
         raise ConfigError(f"training config {path}: top level must be a mapping")
-    for key, val in (overrides or {}).items():
-        node = raw
-        parts = key.split(".")
-        for part in parts[:-1]:
-            node = node.setdefault(part, {})
-        node[parts[-1]] = val
+    apply_mapping(raw, dict(overrides or {}), "--set")
     try:
         cfg = RunConfig(**raw)
     except ValidationError as exc:
-        err = exc.errors()[0]
-        loc = ".".join(str(x) for x in err["loc"])
-        raise ConfigError(f"training config {path}: {loc}: {err['msg']}") from exc
+        raise ConfigError(f"training config {path}: {validation_message(exc, RunConfig)}") from None
     base = path.parent.resolve()
     d = cfg.data
     res = _resolve_item if d.type == "mix" else _resolve

@@ -38,6 +38,7 @@ from koopsumo.models.loader import (  # noqa: F401
     read_weights,
 )
 from koopsumo.models.spec import kinematic_rows
+from koopsumo.writes import MANIFEST, read_manifest, record
 
 
 def _weight(state: dict[str, np.ndarray], name: str) -> np.ndarray:
@@ -100,6 +101,9 @@ def save_model(model: Any, out_dir: str | Path, card: dict[str, Any]) -> Path:
     (tmp / CARD_FILE).write_text(json.dumps(full, indent=2, default=float))
     for f in (tmp / WEIGHTS_FILE, tmp / CARD_FILE):
         os.chmod(f, 0o644)  # safetensors writes 0600; other tools/users read these
+    record(tmp, [WEIGHTS_FILE, CARD_FILE], replace=True)  # koopsumo's files (koopsumo.writes)
+    if out.is_dir():
+        _carry_users_files(out, tmp)
     # swap in so that a reader never sees a half-written folder: on Linux one atomic
     # renameat2(RENAME_EXCHANGE) of tmp and out (no moment without a model at all);
     # elsewhere the old folder is renamed aside, the new one renamed in (a window of two
@@ -122,6 +126,15 @@ def save_model(model: Any, out_dir: str | Path, card: dict[str, Any]) -> Path:
     if old.exists():
         shutil.rmtree(old)
     return out
+
+
+def _carry_users_files(old: Path, new: Path) -> None:
+    """Move what the user added to an earlier model folder (not in its manifest) into the
+    new one, so that replacing the model never deletes the user's files."""
+    files = read_manifest(old) or {}
+    for entry in old.iterdir():
+        if entry.name not in files and entry.name != MANIFEST and not (new / entry.name).exists():
+            os.replace(entry, new / entry.name)
 
 
 def _exchange(a: Path, b: Path) -> bool:

@@ -32,6 +32,7 @@ from koopsumo.models.export import load_torch_model, save_model
 from koopsumo.models.koopnet import KoopmanNet, TorchPredictor, build_model
 from koopsumo.models.metrics import predict_physical, table_row, to_tensors, true_future
 from koopsumo.models.spec import KINEMATIC_NOTE, STATE_INCLUSIVE_NOTE, VARIANTS
+from koopsumo.writes import read_manifest, record
 
 
 def prepare_data(cfg: RunConfig, norm: Normalizer | None = None) -> tuple[dict[str, Windows], Normalizer, dict]:
@@ -231,6 +232,8 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
     sched = torch.optim.lr_scheduler.ExponentialLR(opt, gamma=tc.lr_decay)
     work = Path(cfg.work_dir or "runs/train")
     work.mkdir(parents=True, exist_ok=True)
+    if read_manifest(work) is None:
+        record(work, [])  # koopsumo's folder (koopsumo.writes)
     state: dict[str, Any] = {"epoch": 0, "history": [], "best": math.inf, "log": []}
     if resume:
         state = _resume(work, model, opt, sched, device, cfg.name) or state
@@ -256,6 +259,7 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
             torch.save(model.state_dict(), work / "best.pt")
         torch.save({"model": model.state_dict(), "opt": opt.state_dict(), "sched": sched.state_dict(),
                     "state": state, "rng": torch.get_rng_state()}, work / "last.pt")
+        record(work, [p for p in (work / "best.pt", work / "last.pt") if p.is_file()])
     model.load_state_dict(torch.load(work / "best.pt", map_location=device, weights_only=True))
     model = model.cpu().eval()
     test = parts["test"]

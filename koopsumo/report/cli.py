@@ -9,6 +9,9 @@ Writes one self-contained HTML page and its tables as CSV beside it
 - sweep folders (with results.csv): mean ± std over seeds per case and CAV share
   against the baseline case (``none``), metric-versus-CAV-share curves with min-max
   bands, and time-space diagrams of one run per case at the largest share.
+
+Each file is new, or replaced with ``--overwrite`` when koopsumo wrote it (its folder's
+manifest, :mod:`koopsumo.writes`); a file of the user's of that name is never replaced.
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ from koopsumo.report.figures import edge_heatmap, evolution, speed_std_along, sw
 from koopsumo.report.html import esc, headline_html, img, page, sweep_html
 from koopsumo.report.load import Run, is_sweep, read_run, read_sweep, sweep_axes
 from koopsumo.report.tables import SWEEP_METRICS, headline_table, sweep_table
+from koopsumo.writes import check_file, record
 
 #: at most this many runs per figure
 MAX_RUNS_PER_FIGURE = 6
@@ -112,11 +116,26 @@ def sweep_section(sweep_dir: Path, csv_path: Path) -> str:
     return "\n".join(parts)
 
 
-def build(inputs: list[Path], out: Path, baseline: Path | None = None) -> Path:
-    """Write the report for ``inputs`` (run and/or sweep folders) to ``out``."""
+def output_files(inputs: list[Path], out: Path) -> list[Path]:
+    """The files a report writes: the page and its CSV tables beside it."""
+    sweeps = [p for p in inputs if is_sweep(p)]
+    files = [out]
+    if len(sweeps) < len(inputs):
+        files.append(out.with_name(f"{out.stem}_headline.csv"))
+    files += [out.with_name(f"{out.stem}_sweep_{Path(s).name}.csv") for s in sweeps]
+    return files
+
+
+def build(inputs: list[Path], out: Path, baseline: Path | None = None, overwrite: bool = False) -> Path:
+    """Write the report for ``inputs`` (run and/or sweep folders) to ``out``; each file
+    new, or koopsumo's with ``overwrite`` (:mod:`koopsumo.writes`)."""
     for p in inputs + ([baseline] if baseline else []):
         if not Path(p).is_dir():
             raise KoopsumoError(f"{p}: no such folder; allowed: run folders or sweep folders (with results.csv)")
+    for f in output_files(inputs, out):
+        check_file(f, overwrite, "report --out" if f == out else "report table")
+    if out.suffix.lower() not in (".html", ".htm"):
+        raise KoopsumoError(f"--out {str(out)!r}: allowed: an .html file name, e.g. report.html")
     sweeps = [p for p in inputs if is_sweep(p)]
     run_dirs = [p for p in inputs if not is_sweep(p)]
     runs = [read_run(p) for p in run_dirs]
@@ -136,6 +155,7 @@ def build(inputs: list[Path], out: Path, baseline: Path | None = None) -> Path:
         sections.append(sweep_section(Path(s), out.with_name(f"{out.stem}_sweep_{Path(s).name}.csv")))
     names = ", ".join(Path(p).name for p in inputs)
     _write(out, page(f"koopsumo report: {names}", sections))
+    record(out.parent, [f for f in output_files(inputs, out) if f.is_file()])
     return out
 
 
@@ -145,7 +165,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("inputs", nargs="+", type=Path, metavar="RUN", help="run folder(s) and/or sweep folder(s)")
     ap.add_argument("--baseline", type=Path, default=None, help="run folder to compare against (default: the first)")
     ap.add_argument("--out", type=Path, default=Path("report.html"), help="HTML file to write (default report.html)")
+    ap.add_argument("--overwrite", action="store_true", help="replace koopsumo's earlier report (never other files)")
     args = ap.parse_args(argv)
-    out = build(list(args.inputs), args.out, args.baseline)
+    out = build(list(args.inputs), args.out, args.baseline, args.overwrite)
     print(f"report: {out}")
     return 0

@@ -32,6 +32,8 @@ from koopsumo.writes import MANIFEST, check_folder, clashes, read_manifest, reco
 
 #: file in a staging folder that says koopsumo made it (so only koopsumo's is ever reused)
 STAGE_MARK = ".koopsumo-stage"
+#: staging folder -> the parent folders create_stage made for it (removed again on failure)
+_MADE: dict[Path, list[Path]] = {}
 
 #: gasoline density used to turn SUMO's fuel mass [mg] into litres [g/l]
 FUEL_DENSITY_G_PER_L = 745.0
@@ -120,6 +122,7 @@ def create_stage(out_dir: Path) -> Path:
             shutil.rmtree(stage)
         stage.mkdir()
         (stage / STAGE_MARK).write_text("koopsumo staging folder\n")
+        _MADE[stage] = made
     except OSError as exc:
         shutil.rmtree(stage, ignore_errors=True)
         for p in reversed(made):
@@ -134,7 +137,13 @@ def create_stage(out_dir: Path) -> Path:
 
 
 def discard_stage(stage: Path) -> None:
+    """Remove the staging folder and the (still empty) parents :func:`create_stage` made."""
     shutil.rmtree(stage, ignore_errors=True)
+    for p in reversed(_MADE.pop(stage, [])):
+        try:
+            p.rmdir()
+        except OSError:
+            break
 
 
 def move_into_place(stage: Path, out_dir: Path) -> None:
@@ -150,6 +159,7 @@ def move_into_place(stage: Path, out_dir: Path) -> None:
     out = Path(os.path.abspath(out_dir))
     if not out.is_dir() or not any(out.iterdir()):
         os.replace(stage, out)
+        _MADE.pop(stage, None)
         return
     new = read_manifest(stage) or {}
     bad = clashes(out, new)
@@ -169,3 +179,4 @@ def move_into_place(stage: Path, out_dir: Path) -> None:
         os.replace(stage / rel, out / rel)
     os.replace(stage / MANIFEST, out / MANIFEST)
     shutil.rmtree(stage, ignore_errors=True)
+    _MADE.pop(stage, None)

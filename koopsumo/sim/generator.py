@@ -32,6 +32,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import tempfile
 from pathlib import Path
@@ -39,11 +40,14 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from tqdm import tqdm
 
+from koopsumo.config import read_yaml
+from koopsumo.config.dotted import apply_all, parse_assignment
+from koopsumo.config.messages import validation_message
 from koopsumo.errors import ConfigError, exit_on_bad_input
+from koopsumo.writes import check_file, check_folder, record, record_tree
 
 
 class GeneratorConfig(BaseModel):
@@ -235,19 +239,39 @@ def run_scenario(data: dict[str, Any], folder: Path, extras: dict[str, Any] | No
     return df.reset_index(drop=True)
 
 
-def generate(cfg: GeneratorConfig, base: Path = Path(".")) -> Path:
+def out_paths(cfg: GeneratorConfig, base: Path = Path(".")) -> tuple[Path, Path]:
+    """The events file and its ``.json`` card."""
+    out = Path(cfg.out).expanduser()
+    out = out if out.is_absolute() else base / out
+    return out, out.with_suffix(".json")
+
+
+def check_outputs(cfg: GeneratorConfig, base: Path = Path("."), overwrite: bool = False) -> None:
+    """The write rule (:mod:`koopsumo.writes`): the events file and its card new, or
+    koopsumo's with ``overwrite``; ``work_dir`` new, empty or koopsumo's."""
+    for p in out_paths(cfg, base):
+        check_file(p, overwrite, "generator out")
+    if cfg.work_dir:
+        check_folder(Path(cfg.work_dir), True, "generator work_dir", resume=True)
+
+
+def generate(cfg: GeneratorConfig, base: Path = Path("."), overwrite: bool = False) -> Path:
     """Run all scenarios and write the events parquet; returns its path."""
     from koopsumo.data.events import summarize_events, write_events
 
-    out = Path(cfg.out) if Path(cfg.out).is_absolute() else base / cfg.out
+    check_outputs(cfg, base, overwrite)
+    out, card = out_paths(cfg, base)
     frames = []
     with tempfile.TemporaryDirectory(prefix="koopsumo_gen_") as tmp:
         work = Path(cfg.work_dir) if cfg.work_dir else Path(tmp)
+        work.mkdir(parents=True, exist_ok=True)
         for k in tqdm(range(cfg.n_scenarios), desc="SUMO scenarios", unit="scenario"):
             folder = work / f"{cfg.name}{k:04d}"
             folder.mkdir(parents=True, exist_ok=True)
             data, extras = scenario_parts(cfg, k)
             frames.append(run_scenario(data, folder, extras))
+        if cfg.work_dir:
+            record_tree(work)
     ev = pd.concat(frames, ignore_index=True)
     write_events(ev, out)
     meta = {
@@ -255,7 +279,10 @@ def generate(cfg: GeneratorConfig, base: Path = Path(".")) -> Path:
         "summary": summarize_events(ev, cfg.dt),
         "command": "python -m koopsumo.sim.generator " + " ".join(sys.argv[1:]),
     }
-    out.with_suffix(".json").write_text(json.dumps(meta, indent=2))
+    tmp_card = card.with_name(f".{card.name}.tmp")
+    tmp_card.write_text(json.dumps(meta, indent=2))
+    os.replace(tmp_card, card)
+    record(out.parent, [out, card])
     return out
 
 
@@ -264,22 +291,18 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m koopsumo.sim.generator")
     ap.add_argument("config", help="generator YAML")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--overwrite", action="store_true", help="replace koopsumo's earlier events file (never others)")
     args = ap.parse_args(argv)
     path = Path(args.config)
-    if not path.is_file():
-        raise ConfigError(f"generator config {path} not found")
-    raw = yaml.safe_load(path.read_text()) or {}
-    for item in args.set:
-        if "=" not in item:
-            raise ConfigError(f"--set {item!r}: expected KEY=VALUE")
-        k, v = item.split("=", 1)
-        raw[k] = yaml.safe_load(v)
+    raw = read_yaml(path, "generator config") or {}
+    if not isinstance(raw, dict):
+        raise ConfigError(f"generator config {str(path)!r}: top level must be a mapping of keys")
+    apply_all(raw, [parse_assignment(item, "--set") for item in args.set], "--set")
     try:
         cfg = GeneratorConfig(**raw)
     except ValidationError as exc:
-        err = exc.errors()[0]
-        raise ConfigError(f"generator config {path}: {'.'.join(map(str, err['loc']))}: {err['msg']}") from None
-    out = generate(cfg, base=path.resolve().parent)
+        raise ConfigError(f"generator config {str(path)!r}: {validation_message(exc, GeneratorConfig)}") from None
+    out = generate(cfg, base=path.resolve().parent, overwrite=args.overwrite)
     print(f"wrote {out}")
     return 0
 
