@@ -99,11 +99,7 @@ def save_model(model: Any, out_dir: str | Path, card: dict[str, Any]) -> Path:
     tmp.mkdir(parents=True)
     save_file(tensors, str(tmp / WEIGHTS_FILE))
     (tmp / CARD_FILE).write_text(json.dumps(full, indent=2, default=float))
-    for f in (tmp / WEIGHTS_FILE, tmp / CARD_FILE):
-        os.chmod(f, 0o644)  # safetensors writes 0600; other tools/users read these
-    record(tmp, [WEIGHTS_FILE, CARD_FILE], replace=True)  # koopsumo's files (koopsumo.writes)
-    if out.is_dir():
-        _carry_users_files(out, tmp)
+    _finish_tmp(tmp, out)
     # swap in so that a reader never sees a half-written folder: on Linux one atomic
     # renameat2(RENAME_EXCHANGE) of tmp and out (no moment without a model at all);
     # elsewhere the old folder is renamed aside, the new one renamed in (a window of two
@@ -126,6 +122,14 @@ def save_model(model: Any, out_dir: str | Path, card: dict[str, Any]) -> Path:
     if old.exists():
         shutil.rmtree(old)
     return out
+
+
+def _finish_tmp(tmp: Path, out: Path) -> None:
+    for f in (tmp / WEIGHTS_FILE, tmp / CARD_FILE):
+        os.chmod(f, 0o644)  # safetensors writes 0600; other tools/users read these
+    record(tmp, [WEIGHTS_FILE, CARD_FILE], replace=True)  # koopsumo's files (koopsumo.writes)
+    if out.is_dir():
+        _carry_users_files(out, tmp)
 
 
 def _carry_users_files(old: Path, new: Path) -> None:
