@@ -82,6 +82,12 @@ def _warn(m: dict) -> None:
             f"{m.get('nonfinite_commands', 0)} non-finite commands (first: {m.get('controller_first_error')})",
             file=sys.stderr,
         )
+    if m.get("unknown_command_ids"):
+        print(
+            f"warning: the controller sent {m['unknown_command_ids']} command(s) for vehicles that are not there; "
+            "they were ignored",
+            file=sys.stderr,
+        )
     if m.get("stalls"):
         print(
             f"warning: {m['stalls']} stall(s): a controlled vehicle stood still for {m.get('stall_time_s', 0):.1f} s "

@@ -26,7 +26,12 @@ class ControllerGuard:
 
     def __init__(self, controller: Any) -> None:
         self.controller = controller
-        self.counts = {"controller_errors": 0, "nonfinite_observations": 0, "nonfinite_commands": 0}
+        self.counts = {
+            "controller_errors": 0,
+            "nonfinite_observations": 0,
+            "nonfinite_commands": 0,
+            "unknown_command_ids": 0,
+        }
         self.first_error: str | None = None
 
     def act(self, obs: Any) -> tuple[dict[str, float], dict[str, Any]]:
@@ -46,13 +51,19 @@ class ControllerGuard:
         try:
             commands = dict(self.controller.act(obs))
             stats = dict(self.controller.stats())
-        except Exception as exc:  # the controller's own fault only: fall back, count, go on
+            commands = {vid: _number(v) for vid, v in commands.items()}
+        except (Exception, SystemExit) as exc:  # the controller's own fault only (SystemExit too): fall back
             self.counts["controller_errors"] += 1
             text = str(exc).splitlines()[0] if str(exc) else ""
             self._note(f"t={obs.t:.2f} s: {type(exc).__name__}: {text}")
             return fallback, {"fallback": 1}
+        known = set(obs.ids)
+        unknown = [vid for vid in commands if vid not in known]
+        if unknown:  # a command for a vehicle that is not there: ignored, counted
+            self.counts["unknown_command_ids"] += len(unknown)
+            self._note(f"t={obs.t:.2f} s: command for {unknown[0]!r}, which is not a vehicle of this system")
         cav_set = set(cavs)
-        commands = {vid: float(v) for vid, v in commands.items() if vid in cav_set}
+        commands = {vid: v for vid, v in commands.items() if vid in cav_set}
         bad = [vid for vid, v in commands.items() if not np.isfinite(v)]
         if bad:
             self.counts["nonfinite_commands"] += 1
@@ -61,8 +72,17 @@ class ControllerGuard:
         return commands, stats
 
     def _note(self, msg: str) -> None:
+        """Keep the first message."""
         if self.first_error is None:
             self.first_error = msg
 
     def summary(self) -> dict[str, Any]:
         return {**self.counts, "controller_first_error": self.first_error}
+
+
+def _number(v: Any) -> float:
+    """A command as a float; TypeError for anything that is not a real number (a string,
+    None, a bool), which the guard counts as the controller's error."""
+    if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
+        raise TypeError(f"act() returned {v!r} ({type(v).__name__}) as a speed; allowed: a number in m/s")
+    return float(v)

@@ -106,6 +106,11 @@ def resolve(name: str) -> Callable[..., Any]:
             f"controller.type: {name!r}: cannot import {mod_name!r} ({exc}); "
             "allowed: an importable package.module:ClassName"
         ) from None
+    except (Exception, SystemExit) as exc:  # a SyntaxError in it, or its own code raising on import
+        raise ConfigError(
+            f"controller.type: {name!r}: importing {mod_name!r} failed: {_one_line(exc)}; "
+            "allowed: a module that imports without error"
+        ) from None
     obj: object = getattr(mod, attr, None)
     if obj is None or not callable(obj):
         raise ConfigError(
@@ -115,7 +120,36 @@ def resolve(name: str) -> Callable[..., Any]:
     return obj
 
 
+#: what the runner calls on every controller (:class:`koopsumo.control.base.Controller`)
+REQUIRED = ("reset", "act", "stats", "summary")
+
+
+def _one_line(exc: BaseException) -> str:
+    text = str(exc).strip().splitlines()
+    where = f" ({exc.filename}, line {exc.lineno})" if isinstance(exc, SyntaxError) else ""
+    return f"{type(exc).__name__}: {text[0] if text else ''}{where}"[:300]
+
+
 def make_controller(name: str, params: dict[str, Any] | None, scenario: Any) -> Any:
     """Build controller ``name`` for a resolved scenario; ConfigError for a bad name or
-    parameter (the controller validates its own ``Settings``)."""
-    return resolve(name)(dict(params or {}), scenario)
+    parameter (the controller validates its own ``Settings``).
+
+    A ``module:Class`` or registered controller that raises while it is made (also
+    ``SystemExit``), or that lacks one of :data:`REQUIRED`, is a ConfigError (one line,
+    nothing written); a built-in one's own errors pass as they are."""
+    factory = resolve(name)
+    if name in BUILTIN:
+        return factory(dict(params or {}), scenario)
+    try:
+        ctrl = factory(dict(params or {}), scenario)
+    except ConfigError:
+        raise
+    except (Exception, SystemExit) as exc:
+        raise ConfigError(f"controller.type: {name!r}: making the controller failed: {_one_line(exc)}") from None
+    missing = [m for m in REQUIRED if not callable(getattr(ctrl, m, None))]
+    if missing:
+        raise ConfigError(
+            f"controller.type: {name!r} has no {missing[0]}(); allowed: a class with "
+            f"{', '.join(REQUIRED)} (koopsumo.control.base.ZeroTimingMixin gives stats and summary)"
+        )
+    return ctrl

@@ -45,8 +45,9 @@ def runs_section(runs: list[Run], baseline: Run, csv_path: Path) -> str:
     shown = runs[:MAX_RUNS_PER_FIGURE]
     parts = [
         f'<h2>Runs</h2><p class="note">Baseline: <b>{esc(baseline.name)}</b>. Changes in % of the '
-        f"baseline (green: better, red: worse). Table as CSV: {esc(csv_path.name)}. Metric definitions: "
-        "docs/OUTPUTS.md.</p>",
+        f"baseline (green: better, red: worse); controller time as a difference in ms. Throughput n/a: no "
+        f"vehicle left the network. A run marked partial ended early: its numbers cover only the part it "
+        f"ran. Table as CSV: {esc(csv_path.name)}. Metric definitions: docs/OUTPUTS.md.</p>",
         headline_html(tab, baseline.name),
         "<h3>Time-space diagrams (colour = speed)</h3>",
         img(time_space(shown), "time-space diagrams"),
@@ -139,11 +140,13 @@ def build(inputs: list[Path], out: Path, baseline: Path | None = None, overwrite
     sweeps = [p for p in inputs if is_sweep(p)]
     run_dirs = [p for p in inputs if not is_sweep(p)]
     runs = [read_run(p) for p in run_dirs]
+    _unique_names(runs)
     base = None
     if baseline is not None:
         base = next((r for r in runs if r.path.resolve() == Path(baseline).resolve()), None) or read_run(baseline)
         if base not in runs:
             runs.insert(0, base)
+            _unique_names(runs)
     elif runs:
         base = runs[0]
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -157,6 +160,15 @@ def build(inputs: list[Path], out: Path, baseline: Path | None = None, overwrite
     _write(out, page(f"koopsumo report: {names}", sections))
     record(out.parent, [f for f in output_files(inputs, out) if f.is_file()])
     return out
+
+
+def _unique_names(runs: list[Run]) -> None:
+    """Two run folders of one name (a/run, b/run) get their parent in front, so the
+    table's columns, and its baseline column, stay apart."""
+    names = [r.name for r in runs]
+    for r in runs:
+        if names.count(r.name) > 1:
+            r.name = f"{r.path.parent.name}/{r.path.name}"
 
 
 @exit_on_bad_input

@@ -12,6 +12,8 @@ from typing import Any
 
 import pandas as pd
 
+from koopsumo.report.tables import ABSOLUTE
+
 STYLE = """
 body{font-family:system-ui,-apple-system,Segoe UI,Helvetica,Arial,sans-serif;margin:24px;color:#222;max-width:1700px}
 h1{font-size:22px} h2{font-size:18px;margin-top:32px;border-bottom:1px solid #ccc} h3{font-size:15px}
@@ -84,18 +86,33 @@ def _delta_class(metric: str, d: float | None) -> str:
     return ""
 
 
+def _finite(v: Any) -> float | None:
+    try:
+        f = float(v)
+    except (TypeError, ValueError):
+        return None
+    return f if math.isfinite(f) else None
+
+
 def headline_html(tab: pd.DataFrame, baseline: str) -> str:
     """Rows = metrics, columns = runs; 'value (+x.x %)' against the baseline run."""
     runs = list(dict.fromkeys(tab["run"]))
-    head = "".join(f"<th>{esc(r)}{' (baseline)' if r == baseline else ''}</th>" for r in runs)
+    partial = set(tab.loc[tab["partial"].astype(bool), "run"]) if "partial" in tab else set()
+    head = "".join(
+        f"<th>{esc(r)}{' (baseline)' if r == baseline else ''}"
+        f"{' <span class=worse>(partial: ended early)</span>' if r in partial else ''}</th>"
+        for r in runs
+    )
     rows = []
     for metric, g in tab.groupby("metric", sort=False):
         cells = []
         for r in runs:
             row = g[g["run"] == r].iloc[0]
-            d = row["delta_pct"]
-            d = None if d is None or (isinstance(d, float) and not math.isfinite(d)) else float(d)
+            d = _finite(row["delta_pct"])
             extra = f' <span class="{_delta_class(metric, d)}">({d:+.1f} %)</span>' if d is not None else ""
+            a = _finite(row.get("delta"))
+            if d is None and a is not None and metric in ABSOLUTE:
+                extra = f" ({a:+.3g} {esc(row['unit'])})"
             cells.append(f"<td>{fmt(row['value'])}{extra}</td>")
         first = g.iloc[0]
         rows.append(

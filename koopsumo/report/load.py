@@ -62,9 +62,11 @@ def read_trajectories(path: Path) -> pd.DataFrame:
     """trajectories.csv, only the report's columns, sampled every :data:`SAMPLE_S` s."""
     f = Path(path) / "trajectories.csv"
     if not f.is_file():
-        return pd.DataFrame(columns=["t", "id", "role", "pos", "speed"])
-    head = pd.read_csv(f, nrows=0).columns
-    df = pd.read_csv(f, usecols=[c for c in TRAJ_COLS if c in head], low_memory=False)
+        raise DataError(f"{path}: no trajectories.csv; allowed: a run folder as koopsumo writes it (docs/OUTPUTS.md)")
+    df = _read_csv(f, list(TRAJ_COLS))
+    missing = [c for c in ("t", "id", "pos", "speed") if c not in df]
+    if missing:
+        raise DataError(f"{f}: no column {missing[0]!r}; allowed: trajectories.csv as koopsumo writes it")
     if len(df):
         steps = np.sort(df["t"].unique())
         dt = float(np.median(np.diff(steps))) if len(steps) > 1 else 1.0
@@ -72,6 +74,17 @@ def read_trajectories(path: Path) -> pd.DataFrame:
         keep = set(steps[::every])
         df = df[df["t"].isin(keep)].reset_index(drop=True)
     return df
+
+
+def _read_csv(f: Path, cols: list[str] | None = None) -> pd.DataFrame:
+    """A CSV file; DataError (one line) when it is empty, binary or not a table."""
+    try:
+        head = pd.read_csv(f, nrows=0).columns
+        use = [c for c in cols if c in head] if cols is not None else None
+        return pd.read_csv(f, usecols=use, low_memory=False)
+    except (pd.errors.EmptyDataError, pd.errors.ParserError, UnicodeDecodeError, ValueError, OSError) as exc:
+        first = str(exc).strip().splitlines()[0][:120] if str(exc).strip() else type(exc).__name__
+        raise DataError(f"{f}: not a readable CSV table ({first}); allowed: the file as koopsumo writes it") from None
 
 
 def read_run(path: Path) -> Run:
@@ -87,7 +100,7 @@ def read_run(path: Path) -> Run:
     if (path / "network_metrics.json").is_file():
         run.network = read_json(path / "network_metrics.json")
     if (path / "network_edges_t.csv").is_file():
-        run.edges_t = pd.read_csv(path / "network_edges_t.csv")
+        run.edges_t = _read_csv(path / "network_edges_t.csv")
     if run.own_network and len(run.traj) and "lane" in run.traj:
         run.corridor = corridor(run)
         run.traj = along_corridor(run.traj, run.corridor)
@@ -145,8 +158,9 @@ def along_corridor(traj: pd.DataFrame, corr: list[tuple[str, float]]) -> pd.Data
 
 
 def read_sweep(path: Path) -> pd.DataFrame:
-    """results.csv of a sweep folder (only runs with status ok / cached)."""
-    df = pd.read_csv(Path(path) / "results.csv")
+    """results.csv of a sweep folder (only runs with status ok / cached); DataError for
+    an empty, binary or damaged file."""
+    df = _read_csv(Path(path) / "results.csv")
     if "status" in df:
         df = df[df["status"].isin(["ok", "cached"])]
     return df.reset_index(drop=True)

@@ -34,11 +34,20 @@ HEADLINE = (
 )
 
 
+#: metrics compared as a difference in their unit, not in %: a controller's time per step
+#: against ``none``'s near-zero time is not a percentage change
+ABSOLUTE = frozenset({"ctrl_total_median_ms"})
+
+
 def flat_metrics(m: dict[str, Any]) -> dict[str, Any]:
-    """metrics.json with the controller's total time as ``ctrl_total_median_ms``."""
+    """metrics.json with the controller's total time as ``ctrl_total_median_ms``; the
+    throughput is left out (None, shown as n/a) when no vehicle left the network (a
+    platoon on the generated road never does: 0 veh/h would say nothing)."""
     out = dict(m)
     total = (m.get("controller_ms") or {}).get("total") or {}
     out["ctrl_total_median_ms"] = total.get("median")
+    if _num(m.get("net_arrived")) == 0:
+        out["net_throughput_veh_h"] = None
     return out
 
 
@@ -57,7 +66,9 @@ def delta_pct(value: float | None, base: float | None) -> float | None:
 
 
 def headline_table(runs: list[Run], baseline: Run) -> pd.DataFrame:
-    """Long table: metric, label, unit, run, controller, value, baseline, delta_pct."""
+    """Long table: metric, label, unit, run, controller, partial, value, baseline,
+    delta_pct (the change in % of the baseline run, wherever that run is in ``runs``),
+    delta (value - baseline, in the unit; the only change given for :data:`ABSOLUTE`)."""
     base = flat_metrics(baseline.metrics)
     rows = []
     for key, label, unit in HEADLINE:
@@ -73,14 +84,28 @@ def headline_table(runs: list[Run], baseline: Run) -> pd.DataFrame:
                     "unit": unit,
                     "run": r.name,
                     "controller": r.metrics.get("controller"),
+                    "partial": bool(r.metrics.get("partial")),
                     "value": v,
                     "baseline": b,
-                    "delta_pct": None if r is baseline else delta_pct(v, b),
+                    "delta_pct": None if r is baseline or key in ABSOLUTE else delta_pct(v, b),
+                    "delta": None if r is baseline or v is None or b is None else v - b,
                 }
             )
-    return pd.DataFrame(
-        rows, columns=["metric", "label", "unit", "run", "controller", "value", "baseline", "delta_pct"]
-    )
+    return pd.DataFrame(rows, columns=HEADLINE_COLUMNS)
+
+
+HEADLINE_COLUMNS = [
+    "metric",
+    "label",
+    "unit",
+    "run",
+    "controller",
+    "partial",
+    "value",
+    "baseline",
+    "delta_pct",
+    "delta",
+]
 
 
 #: metrics of the sweep summary and curves: (results.csv column, label with unit)
