@@ -21,7 +21,7 @@ given as dotted paths (``vehicles.penetration``, ``controller.params.communicati
   with its one-line error, and the other runs go on.
 
 Exit status: 0 all runs ok, 1 some failed (or the table could not be written: disk full),
-2 bad input, 130 interrupted.
+2 bad input, 128 + the signal's number when stopped (130 Ctrl-C, 143 SIGTERM, 129 SIGHUP).
 """
 from __future__ import annotations
 
@@ -53,11 +53,21 @@ __all__ = ["expand_sweep", "load_sweep", "main", "run_sweep"]
 
 
 class SweepInterrupted(KeyboardInterrupt):
-    """Raised (from SIGTERM or Ctrl-C) after the table of finished runs is written."""
+    """Raised (from SIGTERM, SIGHUP or Ctrl-C) after the table of finished runs is
+    written; ``signum`` is the signal (SIGINT for Ctrl-C)."""
+
+    def __init__(self, msg: str = "interrupted", signum: int = signal.SIGINT) -> None:
+        super().__init__(msg)
+        self.signum = int(signum)
+
+
+#: the signal that stopped the sweep (the exit status is 128 + its number)
+_STOPPED_BY: list[int] = []
 
 
 def _raise_interrupt(signum: int, frame: Any) -> None:
-    raise SweepInterrupted(f"signal {signum}")
+    _STOPPED_BY.append(signum)
+    raise SweepInterrupted(f"signal {signum}", signum)
 
 
 def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False, overwrite: bool = False) -> pd.DataFrame:
@@ -90,7 +100,9 @@ def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False, o
         bar.set_postfix(failed=n_failed)
         write_table(_table(sweep, rows), sweep.out)
 
+    _STOPPED_BY.clear()
     old = signal.signal(signal.SIGTERM, _raise_interrupt) if _main_thread() else None
+    old_hup = signal.signal(signal.SIGHUP, _raise_interrupt) if _main_thread() else None
     old_int = signal.getsignal(signal.SIGINT)
     t0 = time.perf_counter()
     try:
@@ -105,11 +117,12 @@ def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False, o
                 rows[task.index] = (make_row(task, "ok", read_metrics(found), found) if found else
                                     make_row(task, "not_run", error="sweep interrupted before this run"))
         write_table(_table(sweep, rows), sweep.out)
-        raise SweepInterrupted("interrupted") from None
+        raise SweepInterrupted("interrupted", _STOPPED_BY[0] if _STOPPED_BY else signal.SIGINT) from None
     finally:
         bar.close()
         if old is not None:  # the engines ignore both signals while they clean up
             signal.signal(signal.SIGTERM, old)
+            signal.signal(signal.SIGHUP, old_hup)
             signal.signal(signal.SIGINT, old_int)
     df = _table(sweep, rows)
     write_table(df, sweep.out)
@@ -226,10 +239,10 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     try:
         df = run_sweep(sweep, progress=False if args.quiet else None, rerun=args.rerun, overwrite=args.overwrite)
-    except SweepInterrupted:
+    except SweepInterrupted as exc:
         print(f"interrupted; finished runs kept, table in {sweep.out}; run the same command to resume",
               file=sys.stderr)
-        return 130
+        return 128 + exc.signum
     except TableWriteError as exc:  # disk full mid-sweep: the workers were stopped
         print(f"error: {exc}", file=sys.stderr)
         return 1

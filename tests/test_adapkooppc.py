@@ -32,7 +32,12 @@ class SpyModel(LinearIdmKoopman):
 def make_obs(
     roles: str, speed: float = 25.0, gap: float = H_EQ, H: int = 31, lead_hist: np.ndarray | None = None
 ) -> Observation:
-    """roles: one letter per vehicle behind the head, c = CAV, h = car HDV, t = truck HDV."""
+    """roles: one letter per vehicle behind the head, c = CAV, h = car HDV, t = truck HDV.
+
+    ``lead_hist``: the head's speed history (oldest first); the observation stays one a
+    run could produce: the head's current speed is its newest sample, its acceleration
+    the history's last difference, and the first follower's dv and gap histories follow
+    from it (gap(k+1) = gap(k) + dt dv(k), ending at ``gap``)."""
     n = len(roles)
     is_cav = np.array([False] + [r == "c" for r in roles])
     vtype = ["car"] + ["truck" if r == "t" else "car" for r in roles]
@@ -45,8 +50,17 @@ def make_obs(
         pos[i] = pos[i - 1] - length[i - 1] - gp[i]
     feat = np.stack([sp, np.nan_to_num(gp), np.zeros(n + 1), np.zeros(n + 1), length], axis=1)
     hist = np.repeat(feat[:, None, :], H, axis=1)
+    acc, dv = np.zeros(n + 1), np.zeros(n + 1)
     if lead_hist is not None:
-        hist[0, :, 0] = lead_hist
+        lead = np.asarray(lead_hist, float)
+        hist[0, :, 0] = lead
+        hist[0, 1:, 3] = np.diff(lead) / DT
+        sp[0], acc[0] = lead[-1], hist[0, -1, 3]
+        if n:
+            hist[1, :, 2] = lead - hist[1, :, 0]
+            for k in range(H - 2, -1, -1):
+                hist[1, k, 1] = hist[1, k + 1, 1] - DT * hist[1, k, 2]
+            dv[1] = sp[0] - sp[1]
     return Observation(
         t=10.0,
         dt=DT,
@@ -56,9 +70,9 @@ def make_obs(
         length=length,
         pos=pos,
         speed=sp.copy(),
-        accel=np.zeros(n + 1),
+        accel=acc,
         gap=gp,
-        dv=np.zeros(n + 1),
+        dv=dv,
         history=hist,
         speed_history=hist[:, :, 0].copy(),
     )
@@ -189,8 +203,20 @@ def test_composition_change_rebuilds_and_reuses_cached_predictors():
     assert s["rebuilds"] == 2 and len(c._predictors) == 2
 
 
+def test_fixture_observations_are_ones_a_run_could_produce():
+    lead = np.full(31, 25.0)
+    lead[-10:] = 27.0
+    for obs in (make_obs("chh"), make_obs("ch", lead_hist=lead)):
+        assert np.array_equal(obs.speed, obs.history[:, -1, 0])  # current speed = newest sample
+        assert np.allclose(obs.gap[1:], obs.history[1:, -1, 1])
+        assert np.allclose(obs.dv[1:], obs.speed[:-1] - obs.speed[1:])
+        h = obs.history[1]
+        assert np.allclose(np.diff(h[:, 1]), DT * h[:-1, 2])  # the gap follows the speed difference
+
+
 def test_reference_is_the_leaders_mean_speed():
-    """The leader averaged 27 m/s over the last N_P steps: the CAV speeds up."""
+    """The leader averaged 27 m/s over the last N_P steps (and drives 27 m/s now, as its
+    newest history sample says): the CAV speeds up."""
     lead = np.full(31, 25.0)
     lead[-10:] = 27.0
     c = ctrl({"q_hdv_dv": 0.0})

@@ -192,12 +192,12 @@ def test_run_into_an_unwritable_folder_is_a_clean_error(tmp_path):
 def test_sweep_signal_at_a_step_keeps_finished_runs(tmp_path, reference, sig, extra):
     """The sweep process gets the signal at step 15 of the seed-3 run (sent from its
     worker; with SIGTERM that run then ignores the SIGTERM the sweep passes on, as a run
-    whose controller swallowed it): exit 130, runs in progress end partial, whatever
+    whose controller swallowed it): exit 128 + the signal (130, 143), runs in progress end partial, whatever
     they made of the signal, and are redone on resume."""
     yml, out = sweep_file(tmp_path), tmp_path / "out"
     rc, err, tag = sweep(yml, out, f"step=15,signal={sig},target=parent,seed=3{extra}")
     assert none_left(tag) == []
-    assert rc == 130, err
+    assert rc == (130 if sig == "SIGINT" else 143), err
     folders, before = run_folders(out), complete(out)
     # the run in progress is not complete: partial, or only its staging folder is left
     assert not any(r.startswith("seed=3-") and not m["partial"] for r, m in folders.items())

@@ -128,7 +128,7 @@ def test_killed_sweep_resumes_where_it_stopped(tmp_path):
         time.sleep(0.05)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130, err
+    assert proc.returncode == 143, err  # 128 + SIGTERM's number, as the shell reports a kill
     finished = {
         p.parent.name: p.stat().st_mtime_ns
         for p in (out / "runs").glob("*/metrics.json")

@@ -41,6 +41,10 @@ class HeadSpec(Strict):
         """The speed profile for the validated scenario ``sc`` (seed, duration, paths)."""
         raise NotImplementedError
 
+    def warnings(self, sc: Any) -> list[str]:
+        """Legal but almost surely a mistake (e.g. a trace no car can drive)."""
+        return []
+
     def check(self, sc: Any) -> None:
         """Load-time checks that need the whole scenario; ConfigError when wrong."""
 
@@ -209,6 +213,9 @@ def load_trace(path: Path) -> tuple[np.ndarray, np.ndarray]:
 #: largest difference between a trace's first speed and ``initial_speed`` [m/s]
 #: accepted without ``head.allow_jump``
 MAX_JUMP = 1.0
+#: a trace whose speed changes faster than this [m/s^2] is warned about: beyond about
+#: 0.9 g no car brakes or accelerates, so the followers' answer would be meaningless
+MAX_TRACE_ACCEL = 9.0
 
 
 @register
@@ -227,6 +234,18 @@ class TraceHead(HeadSpec):
     def profile(self, sc: Any) -> Profile:
         t, v = load_trace(sc.resolve_path(self.file))
         return Trace(t, v, self.time_offset)
+
+    def warnings(self, sc: Any) -> list[str]:
+        t, v = load_trace(sc.resolve_path(self.file))
+        a = np.diff(v) / np.diff(t)
+        k = int(np.argmax(np.abs(a)))
+        if abs(a[k]) <= MAX_TRACE_ACCEL:
+            return []
+        return [
+            f"head.file: the trace's speed changes by {v[k + 1] - v[k]:+.1f} m/s in {t[k + 1] - t[k]:g} s at "
+            f"t = {t[k]:g} s ({a[k]:+.0f} m/s^2, more than any car can, |a| <= {MAX_TRACE_ACCEL:g}): "
+            "the followers' answer to it is not realistic; check the trace's units and time column"
+        ]
 
     def check(self, sc: Any) -> None:
         """The file is a valid trace, and its speed at t = 0 is within :data:`MAX_JUMP`

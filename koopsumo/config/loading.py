@@ -90,13 +90,25 @@ def yaml_load(text: str) -> Any:
     return yaml.load(text, Loader=_UniqueKeyLoader)
 
 
+#: the largest YAML file read [bytes]: a scenario, sweep or training file is a few kB;
+#: parsing tens of MB (e.g. a data table pasted as a list) would take minutes
+MAX_YAML_BYTES = 2_000_000
+
+
 def read_yaml(p: Path, what: str) -> Any:
-    """Parse a YAML file; ConfigError ``<what>: ...`` when missing, a folder, not valid
-    YAML, or with a key given twice in one mapping."""
+    """Parse a YAML file; ConfigError ``<what>: ...`` when missing, a folder, larger than
+    :data:`MAX_YAML_BYTES`, not valid YAML, or with a key given twice in one mapping."""
+    p = Path(p)
     if p.is_dir():
         raise ConfigError(f"{what}: {str(p)!r} is a folder; allowed: a path to a .yaml file")
     if not p.is_file():
         raise ConfigError(f"{what}: {str(p)!r} does not exist; allowed: a path to a .yaml file")
+    size = p.stat().st_size
+    if size > MAX_YAML_BYTES:
+        raise ConfigError(
+            f"{what}: {str(p)!r} is {size / 1e6:.1f} MB; allowed: at most {MAX_YAML_BYTES / 1e6:g} MB "
+            "(data belongs in a CSV or Parquet file that the YAML names)"
+        )
     try:
         return yaml_load(p.read_text())
     except _DuplicateKey as exc:
@@ -112,6 +124,8 @@ def load_scenario(path: str | Path, overrides: list[str] | None = None) -> Scena
     ``path`` may also name a shipped example scenario (``small``, ``large``, ...).
     """
     p = resolve_scenario(path)
+    if p.is_dir():
+        raise ConfigError(f"scenario file: {str(path)!r} is a folder; allowed: a path to a .yaml file")
     if not p.is_file():
         names = ", ".join(n for n in shipped_scenarios() if "/" not in n)
         raise ConfigError(
@@ -173,9 +187,9 @@ def _check_sumo(sc: Scenario) -> None:
     ):
         for p in paths:
             if not sc.resolve_path(p).is_file():
+                what = "is a folder" if sc.resolve_path(p).is_dir() else "does not exist"
                 raise ConfigError(
-                    f"sumo.{key}: {p!r} does not exist (resolved against {sc.base_dir}); "
-                    "allowed: a path to an existing file"
+                    f"sumo.{key}: {p!r} {what} (resolved against {sc.base_dir}); allowed: a path to an existing file"
                 )
     if sc.dt > sc.duration:
         raise ConfigError(f"dt: {sc.dt} is longer than duration {sc.duration}; allowed: dt < duration")

@@ -16,9 +16,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
+from koopsumo.config import read_yaml
 from koopsumo.config.dotted import apply_mapping
 from koopsumo.config.messages import validation_message
 from koopsumo.errors import ConfigError
@@ -118,12 +118,7 @@ def _resolve_item(base: Path, item: str) -> str:
 def load_run_config(path: str | Path, overrides: dict[str, Any] | None = None) -> RunConfig:
     """Read and validate a training YAML; resolve paths against its folder."""
     path = Path(path)
-    if not path.is_file():
-        raise ConfigError(f"training config {path} not found")
-    try:
-        raw = yaml.safe_load(path.read_text()) or {}
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"training config {path}: invalid YAML ({str(exc).splitlines()[0]})") from exc
+    raw = read_yaml(path, "training config") or {}
     if not isinstance(raw, dict):
         raise ConfigError(f"training config {path}: top level must be a mapping")
     apply_mapping(raw, dict(overrides or {}), "--set")

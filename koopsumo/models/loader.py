@@ -70,9 +70,17 @@ def read_weights(path: str | Path) -> dict[str, np.ndarray]:
     if not p.is_file():
         raise DataError(f"model {Path(path)}: {WEIGHTS_FILE} not found")
     try:
-        return load_file(str(p))
+        w = load_file(str(p))
     except (SafetensorError, OSError, ValueError) as exc:
         raise DataError(f"model {Path(path)}: {WEIGHTS_FILE} is corrupt or truncated ({exc})") from exc
+    for key, arr in w.items():  # a NaN weight makes every prediction, and so every QP, fail
+        if np.issubdtype(arr.dtype, np.floating) and not np.all(np.isfinite(arr)):
+            n = int(np.sum(~np.isfinite(arr)))
+            raise DataError(
+                f"model {Path(path)}: tensor {key!r} has {n} non-finite value(s) of {arr.size} in {WEIGHTS_FILE}; "
+                "allowed: finite weights (retrain or re-export the model)"
+            )
+    return w
 
 
 class ExportedModel:

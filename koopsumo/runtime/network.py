@@ -164,8 +164,16 @@ class NetworkControl:
         }
 
     def warnings(self) -> list[str]:
-        """Human-readable warnings (vehicles without a trained model class, ...)."""
+        """Human-readable warnings (no vehicle or no CAV in the whole run, vehicles
+        without a trained model class, ...)."""
         out = []
+        if self.reader.n_seen == 0:
+            out.append("no vehicle was in the network during the run: every metric is empty; check the routes")
+        elif self.reader.n_cav == 0:
+            out.append(
+                f"none of the {self.reader.n_seen} vehicles was a CAV (sumo.cav matched none of them): "
+                "the controller never acted; check sumo.cav against the routes' vTypes"
+            )
         for key, v in self.reader.fallbacks.items():
             vclass, vtype = key.split("/", 1)
             out.append(

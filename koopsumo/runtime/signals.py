@@ -1,6 +1,6 @@
-"""SIGTERM / SIGINT during a run: always honoured, never swallowed.
+"""SIGTERM / SIGINT / SIGHUP / SIGQUIT during a run: always honoured, never swallowed.
 
-While a run steps, :func:`catch_signals` replaces the handlers of SIGTERM and SIGINT
+While a run steps, :func:`catch_signals` replaces the handlers of these signals
 (in the main thread; a signal that the process ignores stays ignored, e.g. SIGINT in
 a sweep worker, whose parent decides what an interrupt means). The handler
 
@@ -13,7 +13,7 @@ a sweep worker, whose parent decides what an interrupt means). The handler
 Inside :meth:`SignalState.deferred` (the recorder's row append, the writing of the
 outputs) the handler only records: a row is either appended whole or not at all, and
 outputs are finished (with ``partial: true``) rather than cut. The exit status of an
-interrupted CLI run is ``128 + signal number`` (130 for SIGINT, 143 for SIGTERM).
+interrupted CLI run is ``128 + signal number`` (130 SIGINT, 143 SIGTERM, 129 SIGHUP, 131 SIGQUIT).
 """
 
 from __future__ import annotations
@@ -24,7 +24,10 @@ import threading
 from collections.abc import Iterator
 from typing import Any
 
-SIGNALS = (signal.SIGTERM, signal.SIGINT)
+#: the signals a run ends on cleanly (outputs marked partial): also SIGHUP (the terminal
+#: closed) and SIGQUIT (Ctrl-\\), which by default would kill it with nothing but the
+#: hidden staging folder left
+SIGNALS = tuple(getattr(signal, n) for n in ("SIGTERM", "SIGINT", "SIGHUP", "SIGQUIT") if hasattr(signal, n))
 
 
 class RunInterrupted(BaseException):

@@ -187,6 +187,7 @@ class PlatoonSource(_Source):
         m = dict(self.pool.controller_summary())
         m.setdefault("solver_failures", 0)
         m.update(self.pool.guard.summary())
+        m["warnings"] = list(m.get("warnings") or []) + self.sc.head.warnings(self.sc)
         return m
 
     def resolved_duration(self) -> float | None:

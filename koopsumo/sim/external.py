@@ -125,7 +125,8 @@ def input_files(sc: Scenario) -> tuple[dict[str, str], Path | None, dict[str, li
     for key, paths in files.items():
         for p in paths:
             if not p.is_file():
-                raise ConfigError(f"sumo.{key}: {str(p)!r} does not exist; allowed: an existing file")
+                what = "is a folder" if p.is_dir() else "does not exist"
+                raise ConfigError(f"sumo.{key}: {str(p)!r} {what}; allowed: an existing file")
     return opts, cfg, files
 
 
@@ -134,13 +135,19 @@ def run_window(sc: Scenario, opts: dict[str, str] | None = None) -> tuple[float,
     ``duration`` when set, else the config's end - begin, else the default duration.
 
     Raises ConfigError when the metrics window would be empty (``sumo.warmup`` not
-    shorter than the duration), before anything is written.
+    shorter than the duration) or the config's end is not after its begin (without
+    ``duration``), before anything is written.
     """
     if opts is None:
         opts = input_files(sc)[0]
     begin = float(_time(opts.get("begin"), "begin", 0.0) or 0.0)  # the default: never None
     end = _time(opts.get("end"), "end", None)
-    if "duration" in sc.model_fields_set or end is None or end < 0 or end <= begin:
+    if "duration" not in sc.model_fields_set and end is not None and 0 <= end <= begin:
+        raise ConfigError(
+            f"sumo.config: the config's end {end:g} s is not after its begin {begin:g} s (sumo -c refuses it); "
+            "allowed: end > begin, or set duration in the scenario"
+        )
+    if "duration" in sc.model_fields_set or end is None or end < 0:
         duration = float(sc.duration)
     else:
         duration = float(end - begin)
