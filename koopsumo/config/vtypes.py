@@ -18,6 +18,8 @@ from koopsumo.idm import equilibrium_gap as equilibrium_gap
 def _admits_bool(ann: Any) -> bool:
     if ann is bool or ann is Any or ann is object:
         return True
+    if ann is type(None):
+        return False
     if typing.get_origin(ann) is typing.Literal:
         return any(isinstance(a, bool) for a in typing.get_args(ann))
     if isinstance(ann, type):

@@ -125,9 +125,10 @@ REQUIRED = ("reset", "act", "stats", "summary")
 
 
 def _one_line(exc: BaseException) -> str:
+    if isinstance(exc, SyntaxError):
+        return f"SyntaxError: {exc.msg} ({exc.filename}, line {exc.lineno})"[:300]
     text = str(exc).strip().splitlines()
-    where = f" ({exc.filename}, line {exc.lineno})" if isinstance(exc, SyntaxError) else ""
-    return f"{type(exc).__name__}: {text[0] if text else ''}{where}"[:300]
+    return f"{type(exc).__name__}: {text[0] if text else ''}"[:300]
 
 
 def make_controller(name: str, params: dict[str, Any] | None, scenario: Any) -> Any:
