@@ -1,0 +1,78 @@
+"""network_metrics against a hand-built tripinfo: every total derived by hand below."""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+import pytest
+
+from koopsumo.netmetrics import TRIPINFO, summarise
+
+#: id, vType, depart, arrival, duration, routeLength, timeLoss, waitingCount, fuel_abs [mg], CO2_abs [mg]
+TRIPS = [
+    ("h", "car", 0, 300, 300, 6000, 5, 0, 100000, 300000),  # the head: never counted
+    ("a", "car", 12, 212, 200, 4000, 20, 2, 200000, 600000),
+    ("b", "cav", 20, 320, 300, 5000, 40, 1, 300000, 900000),
+    ("c", "truck", 30, -1, 340, 3000, 100, 3, 500000, 1500000),  # still driving at the end
+    ("d", "car", 5, 105, 100, 2000, 10, 0, 100000, 300000),  # departed before the window
+]
+
+
+def tripinfo_xml() -> str:
+    rows = [
+        f'<tripinfo id="{i}" vType="{vt}" depart="{d}" arrival="{a}" duration="{du}" routeLength="{rl}" '
+        f'timeLoss="{tl}" waitingCount="{wc}" waitingTime="0" departDelay="0">'
+        f'<emissions fuel_abs="{f}" CO2_abs="{co2}"/></tripinfo>'
+        for i, vt, d, a, du, rl, tl, wc, f, co2 in TRIPS
+    ]
+    return "<tripinfos>" + "".join(rows) + "</tripinfos>"
+
+
+def traj() -> pd.DataFrame:
+    rows = [(t, "h", "head", "car", 0) for t in (10, 11)]
+    rows += [(t, "a", "hdv", "car", 0) for t in (12, 13)] + [(t, "c", "hdv", "truck", 0) for t in (30, 31)]
+    rows += [(9, "b", "cav", "car", 0)] + [(t, "b", "cav", "car", c) for t, c in ((20, 1), (21, 1), (22, 0), (23, 1))]
+    rows += [(5, "d", "hdv", "car", 0)]
+    return pd.DataFrame(rows, columns=["t", "id", "role", "type", "controlled"])
+
+
+def test_totals_by_hand(tmp_path):
+    (tmp_path / TRIPINFO).write_text(tripinfo_xml())
+    s = summarise(tmp_path, traj(), since=10.0, end=370.0)
+    t = s["totals"]
+    # in the window (departed at or after 10 s, not the head): a, b, c
+    assert t["vehicles"] == 3 and t["finished"] == 2
+    assert t["travel_time_mean_s"] == pytest.approx((200 + 300) / 2)  # finished trips only
+    assert t["delay_mean_s"] == pytest.approx((20 + 40) / 2)
+    assert t["stops_mean"] == pytest.approx((2 + 1 + 3) / 3)
+    assert t["vkt_km"] == pytest.approx(12.0)  # 4 + 5 + 3 km
+    assert t["delay_s_per_km"] == pytest.approx(160 / 12)
+    assert t["stops_per_km"] == pytest.approx(6 / 12)
+    assert t["trip_speed_m_s"] == pytest.approx(12000 / 840)
+    assert t["fuel_g_per_vkm"] == pytest.approx(1000 / 12)
+    assert t["fuel_l_per_100km"] == pytest.approx(1000 / 745 * 100 / 12)
+    assert t["co2_g_per_vkm"] == pytest.approx(3000 / 12)
+    # arrivals at or after 10 s of every vehicle but the head: a, b, d; over 360 s = 0.1 h
+    assert t["arrived"] == 3 and t["throughput_veh_h"] == pytest.approx(30.0)
+    assert t["cav_control_share"] == pytest.approx(0.75)  # b: 3 of its 4 steps from 10 s
+    assert s["by_role"]["hdv"]["vehicles"] == 2 and s["by_role"]["hdv"]["finished"] == 1
+    assert s["by_role"]["cav"]["travel_time_mean_s"] == pytest.approx(300.0)
+    assert s["by_vtype"]["truck"]["finished"] == 0 and s["by_vtype"]["truck"]["travel_time_mean_s"] is None
+    veh = s["_tables"]["network_vehicles.csv"].set_index("id")
+    assert veh.loc["a", "fuel_g_per_km"] == pytest.approx(200 / 4) and veh.loc["b", "control_share"] == 0.75
+    assert math.isnan(veh.loc["c", "arrival"]) and veh.loc["c", "finished"] == 0
+
+
+def test_window_from_zero_counts_every_departure(tmp_path):
+    (tmp_path / TRIPINFO).write_text(tripinfo_xml())
+    t = summarise(tmp_path, traj(), since=0.0, end=360.0)["totals"]
+    assert t["vehicles"] == 4 and t["finished"] == 3  # a, b, c, d
+    assert t["arrived"] == 3 and t["throughput_veh_h"] == pytest.approx(30.0)  # 3 in 0.1 h
+    assert t["vkt_km"] == pytest.approx(14.0)
+
+
+def test_truncated_tripinfo_is_noted(tmp_path):
+    (tmp_path / TRIPINFO).write_text(tripinfo_xml()[:-40])
+    s = summarise(tmp_path, traj(), since=10.0, end=370.0)
+    assert any("truncated" in n for n in s["notes"])
