@@ -195,7 +195,7 @@ def test_deep_lcc_says_where_it_caches(tmp_path, monkeypatch, capfd):
         ("koopsumo.train", ["missing.yaml"], "missing.yaml"),
         ("koopsumo.generate", ["missing.yaml"], "missing.yaml"),
         ("koopsumo.report", ["missing_run"], "missing_run"),
-        ("koopsumo.train", ["missing.yaml", "--set", "no_equals"], "KEY=VALUE"),
+        ("koopsumo.train", ["missing.yaml", "--set", "no_equals"], "expected key=value"),
         ("koopsumo.models.distill", ["--teacher", "t", "--config", "c", "--out", "o", "--noise", "1,2"], "--noise"),
     ],
 )

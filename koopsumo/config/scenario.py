@@ -140,7 +140,8 @@ def resolve_platoon(sc: Scenario) -> list[ResolvedVehicle]:
     for i, (role, typ, ov) in enumerate(specs, start=1):
         base = getattr(sc.vtypes, typ)
         custom = ov is not None and any(x is not None for x in ov.model_dump().values())
-        idm = base.model_copy(update={k: x for k, x in (ov.model_dump() if ov else {}).items() if x is not None})
+        upd = {k: x for k, x in (ov.model_dump() if ov else {}).items() if x is not None}
+        idm = IDMParams.model_validate({**base.model_dump(), **upd}) if upd else base  # merged, validated again
         out.append(
             ResolvedVehicle(
                 index=i, vid=f"{'cav' if role == 'cav' else typ}_{i}", role=role, type=typ, idm=idm, custom=custom

@@ -42,7 +42,7 @@ class Strict(BaseModel):
     """Base of every scenario section: unknown keys are refused, defaults validated,
     NaN and infinity refused for every number."""
 
-    model_config = ConfigDict(extra="forbid", validate_default=True, allow_inf_nan=False)
+    model_config = ConfigDict(extra="forbid", validate_default=True, allow_inf_nan=False, validate_assignment=True)
 
     @model_validator(mode="before")
     @classmethod

@@ -132,15 +132,19 @@ class SafetyFilter:
         v_top: np.ndarray | None = None,
     ) -> dict[str, float]:
         """Filter the commands of several vehicles of one chain (head at index 0);
-        ``v_top`` the vehicles' maxSpeed [m/s], same order (None: no speed cap)."""
+        ``v_top`` the vehicles' maxSpeed [m/s], same order (None: no speed cap).
+
+        Each vehicle's leader is the one before it in the chain (``speed[i - 1]``),
+        whatever the order of ``commands``; the chain's first vehicle has no leader in
+        it, so its own speed stands for its leader's (never the chain's last vehicle,
+        which ``speed[-1]`` would be)."""
         out: dict[str, float] = {}
         self.last_kinds = {}
         for vid, v_cmd in commands.items():
             i = idx[vid]
             top = math.inf if v_top is None else float(v_top[i])
-            out[vid], kind = self.filter_kind(
-                float(v_cmd), float(speed[i]), float(gap[i]), float(speed[i - 1]), dt, top
-            )
+            v_lead = float(speed[i - 1]) if i > 0 else float(speed[i])
+            out[vid], kind = self.filter_kind(float(v_cmd), float(speed[i]), float(gap[i]), v_lead, dt, top)
             if kind is not None:
                 self.last_kinds[vid] = kind
         return out
