@@ -18,14 +18,18 @@ PY=${PYTHON:-$ROOT/.venv/bin/python}
 
 declare -A SRC TESTS
 SRC[metrics]=koopsumo/metrics.py;                 TESTS[metrics]="tests/test_metrics_known.py"
-SRC[safety]=koopsumo/control/safety.py;           TESTS[safety]="tests/test_safety_filter.py"
+SRC[safety]=koopsumo/control/safety.py;           TESTS[safety]="tests/test_safety_filter.py tests/test_safety_boundaries.py"
 SRC[mpc]=koopsumo/predictor/mpc_problem.py;       TESTS[mpc]="tests/test_predictor_qp.py tests/test_mpc_problem_layout.py"
 SRC[condensed]=koopsumo/predictor/condensed.py;   TESTS[condensed]="tests/test_predictor.py tests/test_condensed_checks.py"
 SRC[config]="koopsumo/config/loading.py koopsumo/config/sections.py koopsumo/config/vtypes.py"
 TESTS[config]="tests/test_config_bounds.py tests/test_config.py tests/test_config_heads.py"
+SRC[netmetrics]=koopsumo/netmetrics.py;           TESTS[netmetrics]="tests/test_netmetrics_hand.py"
+SRC[report]=koopsumo/report/tables.py;            TESTS[report]="tests/test_report_tables.py"
+SRC[overrides]="koopsumo/config/dotted.py koopsumo/config/messages.py"
+TESTS[overrides]="tests/test_config_bounds.py tests/test_config_messages.py"
 SRC[baselines]="koopsumo/control/deep_lcc/core.py koopsumo/predictor/lcc.py"
 TESTS[baselines]="tests/test_baselines_deep_lcc.py tests/test_baselines_models.py tests/test_deep_lcc_core_edges.py"
-ORDER=(metrics safety mpc condensed config baselines)
+ORDER=(metrics safety mpc condensed config overrides netmetrics report baselines)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${ORDER[@]}")
 min=${MUTATION_MIN_SCORE:-0}

@@ -76,3 +76,76 @@ def test_truncated_tripinfo_is_noted(tmp_path):
     (tmp_path / TRIPINFO).write_text(tripinfo_xml()[:-40])
     s = summarise(tmp_path, traj(), since=10.0, end=370.0)
     assert any("truncated" in n for n in s["notes"])
+
+
+def edge(eid: str, **kv) -> str:
+    return f'<edge id="{eid}" ' + " ".join(f'{k}="{v}"' for k, v in kv.items()) + "/>"
+
+
+EDGES = (
+    '<meandata><interval begin="0" end="10">'
+    + edge("e", sampledSeconds=50, density=99, speed=99, traveltime=1, entered=100)
+    + '</interval><interval begin="10" end="40">'
+    + edge("e", sampledSeconds=100, density=10, speed=20, traveltime=50, entered=5, occupancy=1)
+    + edge("f", sampledSeconds=0, density=0, entered=0)
+    + '</interval><interval begin="40" end="100">'
+    + edge("e", sampledSeconds=300, density=20, speed=10, traveltime=100, entered=7, occupancy=4)
+    + "</interval></meandata>"
+)
+
+
+def test_edges_by_hand(tmp_path):
+    from koopsumo.netmetrics import EDGEDATA
+
+    (tmp_path / TRIPINFO).write_text(tripinfo_xml())
+    (tmp_path / EDGEDATA).write_text(EDGES)
+    s = summarise(tmp_path, traj(), since=10.0, end=100.0)
+    e = s["_tables"]["network_edges.csv"].set_index("edge")
+    # the interval before 10 s is left out; density by interval length (30 s, 60 s)
+    assert e.loc["e", "density_veh_km"] == pytest.approx((10 * 30 + 20 * 60) / 90)
+    assert e.loc["e", "occupancy_pct"] == pytest.approx((1 * 30 + 4 * 60) / 90)
+    assert e.loc["e", "speed_m_s"] == pytest.approx((20 * 100 + 10 * 300) / 400)  # by sampled seconds
+    assert e.loc["e", "entered"] == 12 and e.loc["e", "sampled_s"] == 400
+    # length = traveltime x speed = 1000 m in both intervals; over the window's 12.5 m/s: 80 s
+    assert e.loc["e", "traveltime_s"] == pytest.approx(80.0)
+    assert (e.loc["e", "begin"], e.loc["e", "end"]) == (10.0, 100.0)
+    assert math.isnan(e.loc["f", "speed_m_s"]) and math.isnan(e.loc["f", "traveltime_s"])
+    assert s["edges"]["n"] == 2 and s["edges"]["speed_mean_m_s"] == pytest.approx(12.5)
+    assert s["edges"]["density_mean_veh_km"] == pytest.approx(e.loc["e", "density_veh_km"])  # f weighs 0
+    assert s["edge_period_s"] == pytest.approx(30.0)  # median of 10, 30, 60
+    assert len(s["_tables"]["network_edges_t.csv"]) == 4 and s["notes"] == []
+
+
+def test_missing_outputs_are_notes_and_written_as_null(tmp_path):
+    import json
+
+    from koopsumo.netmetrics import write_network_metrics
+
+    h = write_network_metrics(tmp_path, traj(), 10.0, 100.0)
+    doc = json.loads((tmp_path / "network_metrics.json").read_text())
+    assert doc["notes"] == ["no tripinfo output (tripinfo.xml)", "no edgeData output (edgedata.xml)"]
+    assert h["net_vehicles"] == 0 and h["net_travel_time_mean_s"] is None and h["net_edge_speed_mean_m_s"] is None
+    assert h["net_cav_control_share"] == pytest.approx(0.75) and "_tables" not in doc
+    for name in ("network_vehicles.csv", "network_edges.csv", "network_edges_t.csv"):
+        assert (tmp_path / name).is_file()
+
+
+def test_options_and_period(tmp_path):
+    from koopsumo.netmetrics import ADDITIONAL, EDGEDATA, config_tripinfo, edge_period, sumo_output_options
+
+    assert [edge_period(d) for d in (10, 100, 210, 600, 2000)] == [5.0, 5.0, 10.0, 30.0, 60.0]
+    assert config_tripinfo(tmp_path) is None
+    opts = sumo_output_options(tmp_path, 0.0, 600.0, additional=["/x/a.add.xml"])
+    add = (tmp_path / ADDITIONAL).read_text()
+    assert f'file="{EDGEDATA}" period="30"' in add and 'excludeEmpty="true"' in add
+    assert opts[:2] == ["--tripinfo-output", str(tmp_path.resolve() / TRIPINFO)]
+    assert opts[opts.index("--additional-files") + 1] == f"/x/a.add.xml,{tmp_path.resolve() / ADDITIONAL}"
+    assert opts[opts.index("--device.emissions.probability") + 1] == "1"
+    assert 'period="7"' in ((sumo_output_options(tmp_path, 0, 10, period=7.0)), (tmp_path / ADDITIONAL).read_text())[1]
+    (tmp_path / "run.sumocfg").write_text(
+        '<configuration><output><tripinfo-output value="mine.xml, other.xml"/></output></configuration>'
+    )
+    assert config_tripinfo(tmp_path) == "mine.xml"
+    assert sumo_output_options(tmp_path, 0, 10)[1].endswith("mine.xml")
+    (tmp_path / "run.sumocfg").write_text("<configuration><output>")
+    assert config_tripinfo(tmp_path) is None

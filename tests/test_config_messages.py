@@ -1,0 +1,171 @@
+"""The one dotted-override parser and the one validation-error translator, unit by unit."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import pytest
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from koopsumo.config.dotted import apply_all, apply_mapping, parse_assignment, parse_key, set_path
+from koopsumo.config.messages import allowed_words, validation_message
+from koopsumo.errors import ConfigError
+
+
+class Inner(BaseModel):
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+    x: float = Field(1.0, gt=0, le=5)
+    kind: Literal["a", "b"] = "a"
+
+
+class Outer(BaseModel):
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+    inner: Inner = Field(default_factory=Inner)
+    n: int = 3
+    name: str
+    items: list[Inner] = Field(default_factory=list)
+
+
+def msg(data: dict, prefix: str = "") -> str:
+    with pytest.raises(ValidationError) as exc:
+        Outer.model_validate(data)
+    return validation_message(exc.value, Outer, prefix=prefix)
+
+
+def test_messages_name_key_value_and_what_is_allowed():
+    assert msg({"name": "a", "inner": {"x": 0}}) == "inner.x: 0 is not allowed; allowed: > 0.0"
+    assert msg({"name": "a", "inner": {"x": 7}}) == "inner.x: 7 is not allowed; allowed: <= 5.0"
+    assert msg({"name": "a", "inner": {"x": float("nan")}}) == "inner.x: nan must be a finite number"
+    assert msg({"name": "a", "inner": {"kind": "c"}}) == "inner.kind: 'c' is not allowed; allowed: a, b"
+    assert msg({"name": "a", "n": "many"}) == "n: 'many' is not allowed; allowed: an integer"
+    assert msg({"name": "a", "inner": {"y": 1}}) == "inner.y: unknown key; allowed: kind, x"
+    assert msg({"name": "a", "zz": 1}) == "zz: unknown key; allowed: inner, items, n, name"
+    assert msg({"name": "a", "items": [{"x": 1}, {"q": 2}]}) == "items.1.q: unknown key; allowed: kind, x"
+    assert msg({}) == "name: required key is missing"
+    assert msg({}, prefix="sweep") == "sweep.name: required key is missing"
+    long = "y" * 200
+    assert msg({"name": "a", "n": long}).startswith(f"n: '{'y' * 59}...")
+    assert msg({"name": "a", "inner": 3}) == "inner: 3 is not allowed; allowed: a mapping of keys"
+
+
+def test_allowed_words_joins_distinct_words():
+    errs = [
+        {"type": "greater_than", "ctx": {"gt": 0}},
+        {"type": "greater_than", "ctx": {"gt": 0}},
+        {"type": "less_than_equal", "ctx": {"le": 1}},
+        {"type": "value_error", "msg": "Value error, Odd"},
+    ]
+    assert allowed_words(errs) == "> 0 or <= 1 or odd"
+    assert (
+        allowed_words([{"type": "less_than", "ctx": {"lt": 2}}, {"type": "greater_than_equal", "ctx": {"ge": 1}}])
+        == "< 2 or >= 1"
+    )
+    assert allowed_words([{"type": "bool_type"}]) == "true, false"
+
+
+@pytest.mark.parametrize(
+    "key,parts",
+    [
+        ("a", ["a"]),
+        ("a.b_2.c", ["a", "b_2", "c"]),
+        (" a.b ", ["a", "b"]),
+        ("order.0.role", ["order", "0", "role"]),
+        ("x-y", ["x-y"]),
+    ],
+)
+def test_parse_key(key, parts):
+    assert parse_key(key) == parts
+
+
+@pytest.mark.parametrize(
+    "key,needle",
+    [
+        ("", "empty key"),
+        ("a..b", "an empty part"),
+        (".a", "an empty part"),
+        ("a.", "an empty part"),
+        ("a b", "the part 'a b'"),
+        ("2x", "the part '2x'"),
+        (None, "empty key"),
+        ("a.-b", "the part '-b'"),
+    ],
+)
+def test_parse_key_refuses(key, needle):
+    with pytest.raises(ConfigError, match=needle):
+        parse_key(key, "--set")
+
+
+def test_parse_assignment_values_are_yaml():
+    assert parse_assignment("a=3") == (["a"], 3)
+    assert parse_assignment("a={type: b, d: 2}") == (["a"], {"type": "b", "d": 2})
+    assert parse_assignment("a=x=y") == (["a"], "x=y")
+    assert parse_assignment("a=  ") == (["a"], "")
+    assert parse_assignment("a=: bad: [") == (["a"], ": bad: [")  # not YAML: the raw text
+    with pytest.raises(ConfigError, match=r"--set 'a': expected key=value, e.g. --set duration=60"):
+        parse_assignment("a")
+
+
+DEFAULTS = {"head": {"type": "sin", "amp": 5}, "vt": {"car": {"a": 1, "T": 1.1}}, "lst": [{"r": "h"}]}
+
+
+def test_set_path_takes_missing_blocks_from_the_defaults():
+    d: dict = {}
+    set_path(d, ["vt", "car", "T"], 1.5, defaults=DEFAULTS)
+    assert d == {"vt": {"car": {"a": 1, "T": 1.5}}}
+    assert DEFAULTS["vt"]["car"]["T"] == 1.1  # the defaults are copied, never changed
+    d = {}
+    set_path(d, ["new", "k"], 1, defaults=DEFAULTS)
+    assert d == {"new": {"k": 1}}
+    d = {"head": None}
+    set_path(d, ["head", "amp"], 2, defaults=None)
+    assert d == {"head": {"amp": 2}}
+
+
+def test_type_switch_resets_the_block_against_the_default_type():
+    d = {"head": {"amp": 3}}  # type not written: the default's, sin
+    set_path(d, ["head", "type"], "sin", defaults=DEFAULTS)
+    assert d == {"head": {"amp": 3, "type": "sin"}}
+    d = {"head": {"amp": 3}}
+    set_path(d, ["head", "type"], "brake", defaults=DEFAULTS)
+    assert d == {"head": {"type": "brake"}}
+    d = {"type": "x", "k": 1}
+    set_path(d, ["type"], "y")  # at the top level too
+    assert d == {"type": "y"}
+
+
+def test_apply_all_puts_type_keys_first_and_copies_values():
+    v = {"deep": [1]}
+    d = apply_all(
+        {"head": {"type": "sin", "amp": 1}}, [(["head", "depth"], 7), (["head", "type"], "brake"), (["head", "v"], v)]
+    )
+    assert d == {"head": {"type": "brake", "depth": 7, "v": {"deep": [1]}}}
+    v["deep"].append(2)
+    assert d["head"]["v"] == {"deep": [1]}
+    assert apply_mapping({}, {"a.b": 1, "c": 2}, "sweep key") == {"a": {"b": 1}, "c": 2}
+    with pytest.raises(ConfigError, match=r"sweep key 'a\.\.b'"):
+        apply_mapping({}, {"a..b": 1}, "sweep key")
+
+
+def test_lists_by_index():
+    d = {"lst": [{"r": "h"}, {"r": "h"}]}
+    set_path(d, ["lst", "1", "r"], "c")
+    assert d == {"lst": [{"r": "h"}, {"r": "c"}]}
+    set_path(d, ["lst", "0"], {"r": "x"})
+    assert d["lst"][0] == {"r": "x"}
+    for parts, needle in (
+        (["lst", "2", "r"], r"lst has 2 items; allowed: an index 0\.\.1"),
+        (["lst", "5"], r"index out of range; allowed: 0\.\.1"),
+        (["lst", "r", "x"], "an index"),
+    ):
+        with pytest.raises(ConfigError, match=needle):
+            set_path(d, parts, 1)
+    d = {"lst": [3]}
+    set_path(d, ["lst", "0", "k"], 1)
+    assert d == {"lst": [{"k": 1}]}
+
+
+def test_a_value_on_the_way_is_not_silently_replaced():
+    with pytest.raises(ConfigError, match=r"--set 'x\.y': x is 1, not a mapping"):
+        set_path({"x": 1}, ["x", "y"], 2)
+    with pytest.raises(ConfigError, match=r"a\.b is 'text', not a mapping"):
+        set_path({"a": {"b": "text"}}, ["a", "b", "c"], 2)
