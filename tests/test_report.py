@@ -4,6 +4,7 @@ is opened in headless Chromium, which must decode every figure."""
 from __future__ import annotations
 
 import io
+import os
 import re
 import shutil
 import subprocess
@@ -26,6 +27,8 @@ from koopsumo.sweeps.spec import expand_sweep
 ROOT = Path(__file__).resolve().parents[1]
 CHROMIUM = next((shutil.which(b) for b in ("chromium", "chromium-browser", "google-chrome") if shutil.which(b)), None)
 NO_BROWSER = "no Chromium on PATH (Debian: apt-get install -y chromium)"
+#: set (CI does) to make a missing browser fail the browser test instead of skipping it
+REQUIRE_BROWSER = os.environ.get("KOOPSUMO_REQUIRE_BROWSER") == "1"
 
 
 @pytest.fixture(scope="module")
@@ -121,8 +124,9 @@ def test_report_is_self_contained_and_has_every_section(folders, tmp_path):
     assert got["v_std_delta_pct_std"] == pytest.approx(want.std(ddof=1), abs=1e-3)
 
 
-@pytest.mark.skipif(CHROMIUM is None, reason=NO_BROWSER)
+@pytest.mark.skipif(CHROMIUM is None and not REQUIRE_BROWSER, reason=NO_BROWSER)
 def test_every_figure_renders_in_headless_chromium(folders, tmp_path):
+    assert CHROMIUM is not None, f"KOOPSUMO_REQUIRE_BROWSER=1 but {NO_BROWSER}"
     out = tmp_path / "report.html"
     assert main([str(folders["none"]), str(folders["net"]), str(folders["sweep"]), "--out", str(out)]) == 0
     n = len(re.findall(r"<img ", out.read_text()))
