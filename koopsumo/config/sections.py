@@ -26,6 +26,8 @@ class Vehicles(Strict):
     """Either an explicit ``order`` or a generated platoon (``count`` + shares)."""
 
     order: list[VehicleSpec] | None = None
+    # 5000: issue 27 measured over 150 s of wall time for 5 s simulated with adapkooppc at
+    # this count; the limit is left to the performance work (it decides what ratio holds)
     count: int | None = Field(None, ge=1, le=5000)
     truck_share: float = Field(0.0, ge=0, le=1)
     penetration: float = Field(0.0, ge=0, le=1)

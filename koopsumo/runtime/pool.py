@@ -78,7 +78,10 @@ class ControllerPool:
                 ctrl, self._probe = self._probe, None
             else:
                 ctrl = self._new_controller()
-            ctrl.reset(system.obs)
+            try:
+                ctrl.reset(system.obs)
+            except SystemExit as exc:  # the controller's, not the program's: the run ends early, written
+                raise RuntimeError(f"the controller's reset() raised SystemExit({exc.code!r})") from None
             self.pool[system.key] = ctrl
             self.controllers_created += 1
         return ctrl
