@@ -65,7 +65,7 @@ PYEOF
   score=$("$PY" -c "print(f'{100.0 * $killed / max($total, 1):.1f}')")
   echo "$t: $src: killed $killed/$total = $score %"
   ( cd "$work" && for m in $("$PY" -m mutmut results 2>/dev/null | awk -F: '/survived/{print $1}'); do
-      echo "  survived $m"; "$PY" -m mutmut show "$m" 2>/dev/null | grep -E '^[-+] ' | sed 's/^/    /'; done )
+      echo "  survived $m"; "$PY" -m mutmut show "$m" 2>/dev/null | grep -E '^[-+] ' | sed 's/^/    /' || true; done )
   if "$PY" -c "import sys; sys.exit(0 if $score >= $min else 1)"; then :; else
     echo "$t: score $score % below the threshold $min %" >&2; status=1; fi
   rm -rf "$work"

@@ -96,3 +96,55 @@ def test_run_without_trajectories_is_one_line(tmp_path, capsys):
     assert main([str(tmp_path / "r"), "--out", str(tmp_path / "x.html")]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("error: ") and "\n" not in err and "no trajectories.csv" in err
+
+
+def test_table_columns_and_values_by_hand():
+    base, other = run("base", 4.0, 1.0), run("p", 2.0, 3.0, partial=True)
+    tab = headline_table([base, other], base)
+    assert list(tab.columns) == ["metric", "label", "unit", "run", "controller", "partial", "value", "baseline",
+                                 "delta_pct", "delta"]
+    row = tab[(tab["metric"] == "v_std") & (tab["run"] == "p")].iloc[0]
+    assert (row["controller"], bool(row["partial"]), row["value"], row["baseline"]) == ("p", True, 2.0, 4.0)
+    assert row["delta"] == pytest.approx(-2.0) and row["unit"] == "m/s"
+    assert pd.isna(cell(tab, "v_std", "base", "delta")) and not cell(tab, "v_std", "base", "partial")
+    empty = headline_table([Run(path=Path("x"), name="x", metrics={}, traj=pd.DataFrame())], base)
+    assert len(empty) == 0 and list(empty.columns) == list(tab.columns)
+
+
+def test_non_finite_values_and_zero_baselines():
+    base = run("base", 0.0, 1.0)
+    tab = headline_table([base, run("inf", math.inf, 1.0), run("one", 1.0, 1.0)], base)
+    assert pd.isna(cell(tab, "v_std", "inf", "value"))  # inf is no value
+    assert pd.isna(cell(tab, "v_std", "one", "delta_pct"))  # no % of a zero baseline
+    from koopsumo.report.tables import delta_pct
+
+    assert delta_pct(3.0, 1.0) == pytest.approx(200.0) and delta_pct(-3.0, -1.0) == pytest.approx(-200.0)
+    assert delta_pct(None, 1.0) is None and delta_pct(1.0, None) is None and delta_pct(1.0, 0.0) is None
+
+
+def test_baseline_group_by_name_or_by_controller():
+    from koopsumo.report.tables import baseline_group
+
+    df = pd.DataFrame({"label": ["x", "y", "z"], "controller": ["mpc", "none", "none"]})
+    assert baseline_group(df, "label") == "y"  # the first group whose controller is none
+    assert baseline_group(pd.DataFrame({"label": ["a", "none"]}), "label") == "none"
+    assert baseline_group(pd.DataFrame({"label": ["a", "b"], "controller": ["m", "n"]}), "label") is None
+    assert baseline_group(pd.DataFrame({"label": ["a", "b"]}), "label") is None
+
+
+def test_sweep_table_keeps_group_order_and_pools_without_seeds():
+    df = pd.DataFrame({
+        "label": ["z", "z", "none", "none"], "vehicles.penetration": [0.5, 0.5, 0.5, 0.5],
+        "v_std": [3.0, "n/a", 2.0, 4.0], "h_std": [1.0, 1.0, 0.0, 0.0],
+    }, index=[10, 11, 12, 13])  # an index that is not 0..n-1
+    tab = sweep_table(df, "vehicles.penetration", "label")
+    assert list(tab.columns[:3]) == ["label", "vehicles.penetration", "n"]
+    assert list(tab["label"]) == ["z", "none"] and list(tab["n"]) == [2, 2]  # first seen first, not sorted
+    z = tab.set_index("label").loc["z"]
+    assert z["v_std_mean"] == pytest.approx(3.0)  # 'n/a' is no number
+    # no seed column: each run against the baseline group's mean, 3.0 -> (3 - 3) / 3 = 0 %
+    assert z["v_std_delta_pct"] == pytest.approx(0.0)
+    # a zero baseline (h_std 0): +inf and -inf alike are no percentage
+    assert pd.isna(z["h_std_delta_pct"])
+    neg = df.assign(h_std=[-1.0, -1.0, 0.0, 0.0])
+    assert pd.isna(sweep_table(neg, "vehicles.penetration", "label").set_index("label").loc["z", "h_std_delta_pct"])
