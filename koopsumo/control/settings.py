@@ -13,6 +13,7 @@ from typing import Any, ClassVar, Literal, TypeVar
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from koopsumo.config.messages import allowed_words
 from koopsumo.errors import ConfigError
 
 __all__ = ["ControllerSettings", "EnvelopeSettings", "PresetSettings", "check_order", "parse_settings"]
@@ -27,38 +28,9 @@ class ControllerSettings(BaseModel):
 S = TypeVar("S", bound=BaseModel)
 
 
-_TYPE_WORDS = {
-    "int_type": "an integer",
-    "int_from_float": "an integer",
-    "float_type": "a finite number",
-    "finite_number": "a finite number",
-    "bool_type": "true, false",
-    "string_type": "a string",
-}
-_BOUND_WORDS = {
-    "greater_than": ("gt", ">"),
-    "greater_than_equal": ("ge", ">="),
-    "less_than": ("lt", "<"),
-    "less_than_equal": ("le", "<="),
-}
-
-
 def _allowed(errors: Sequence[Mapping[str, Any]]) -> str:
-    """'allowed: ...' text from the pydantic errors of one field."""
-    words: list[str] = []
-    for err in errors:
-        kind, ctx = err.get("type", ""), err.get("ctx") or {}
-        if kind == "literal_error":
-            w = str(ctx.get("expected", "")).replace("'", "").replace(" or ", ", ")
-        elif kind in _BOUND_WORDS:
-            key, sym = _BOUND_WORDS[kind]
-            w = f"{sym} {ctx.get(key)}"
-        else:
-            msg = str(err.get("msg", "a valid value")).removeprefix("Value error, ")
-            w = _TYPE_WORDS.get(kind, msg[:1].lower() + msg[1:])
-        if w not in words:
-            words.append(w)
-    return " or ".join(words)
+    """'allowed: ...' text from the pydantic errors of one field (the one translator's words)."""
+    return allowed_words(errors)
 
 
 def parse_settings(model: type[S], name: str, params: Mapping[str, Any] | BaseModel | None) -> S:
