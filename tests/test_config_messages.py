@@ -169,3 +169,86 @@ def test_a_value_on_the_way_is_not_silently_replaced():
         set_path({"x": 1}, ["x", "y"], 2)
     with pytest.raises(ConfigError, match=r"a\.b is 'text', not a mapping"):
         set_path({"a": {"b": "text"}}, ["a", "b", "c"], 2)
+
+
+def refused(fn, *args) -> str:
+    with pytest.raises(ConfigError) as exc:
+        fn(*args)
+    return str(exc.value)
+
+
+def test_parser_messages_word_for_word():
+    allowed = "allowed: names (letters, digits, '_') joined by single dots, e.g. head.type or vehicles.order.0.role"
+    assert refused(parse_key, "a..b", "--set") == f"--set 'a..b': an empty part is not a key; {allowed}"
+    assert refused(parse_key, "a.b c", "sweep key") == f"sweep key 'a.b c': the part 'b c' is not a key; {allowed}"
+    assert refused(parse_key, "", "--set") == "--set '': empty key; allowed: a dotted key, e.g. head.type"
+    assert refused(parse_assignment, "=3") == "--set '': empty key; allowed: a dotted key, e.g. head.type"
+    assert refused(set_path, {"l": [1]}, ["l", "3", "k"], 1) == ("--set 'l.3.k': l has 1 items; allowed: an index 0..0")
+    assert refused(set_path, {"l": [1, 2]}, ["l", "x"], 1) == "--set 'l.x': index out of range; allowed: 0..1"
+    assert refused(set_path, {"a": {"b": 2}}, ["a", "b", "c"], 1, "sweep key") == (
+        "sweep key 'a.b.c': a.b is 2, not a mapping; allowed: keys that lead through mappings"
+    )
+
+
+def test_defaults_are_found_through_lists_and_only_there():
+    d: dict = {}
+    set_path(d, ["lst", "0", "r"], "c", defaults=DEFAULTS)  # the default list, its first item changed
+    assert d == {"lst": [{"r": "c"}]} and DEFAULTS["lst"] == [{"r": "h"}]
+    d = {}
+    set_path(d, ["vt", "truck", "a"], 2, defaults=DEFAULTS)  # no default truck: a new block
+    assert d == {"vt": {"car": {"a": 1, "T": 1.1}, "truck": {"a": 2}}}
+    with pytest.raises(ConfigError, match="head.amp is 5, not a mapping"):
+        set_path({}, ["head", "amp", "x"], 1, defaults={"head": {"type": "sin", "amp": 5}})
+    d = {}
+    set_path(d, ["x", "y"], 1, defaults={"x": 3})  # a default that is no mapping: a new one
+    assert d == {"x": {"y": 1}}
+
+
+def test_type_keys_go_first_only_when_the_last_part_is_type():
+    d = apply_all({}, [(["a", "kind"], 1), (["a", "type"], "t"), (["type_of"], 2), (["b", "c"], 3)])
+    assert d == {"a": {"type": "t", "kind": 1}, "type_of": 2, "b": {"c": 3}}
+    assert list(d) == ["a", "type_of", "b"]  # the others keep their order
+    d = apply_mapping({"h": {"type": "s", "x": 1}}, {"h.x": 2, "h.type": "s"}, "k")
+    assert d == {"h": {"type": "s", "x": 2}}  # the same type: nothing reset
+    d = apply_mapping({}, {"h.type": "b"}, "k", {"h": {"type": "s", "amp": 5}})
+    assert d == {"h": {"type": "b"}}  # the default block, reset by the new type
+
+
+def test_translator_word_for_word():
+    with pytest.raises(ValidationError) as exc:
+        Outer.model_validate({"name": "a", "inner": {"x": 9, "kind": "q"}})
+    assert validation_message(exc.value, Outer) == "inner.x: 9 is not allowed; allowed: <= 5.0"
+    with pytest.raises(ValidationError) as exc:
+        Outer.model_validate({"name": "a", "extra": 1})
+    assert validation_message(exc.value, None) == "extra: unknown key; allowed: (none)"
+    assert validation_message(exc.value, Outer, hidden=("inner", "items")) == "extra: unknown key; allowed: n, name"
+    with pytest.raises(ValidationError) as exc:
+        Outer.model_validate({"name": "a", "n": "y" * 100})
+    assert validation_message(exc.value, Outer) == f"n: '{'y' * 59}... is not allowed; allowed: an integer"
+    with pytest.raises(ValidationError) as exc:
+        Outer.model_validate({"name": "a", "n": "y" * 77})  # repr 79 characters: shown whole
+    assert validation_message(exc.value, Outer) == f"n: '{'y' * 77}' is not allowed; allowed: an integer"
+    with pytest.raises(ValidationError) as exc:
+        Outer.model_validate({"name": "a", "n": "y" * 78})  # repr 80 characters: cut
+    assert validation_message(exc.value, Outer).startswith(f"n: '{'y' * 59}... is")
+    with pytest.raises(ValidationError) as exc:
+        Outer.model_validate([1])
+    assert validation_message(exc.value, Outer, prefix="cfg") == "cfg: [1] is not allowed; allowed: a mapping of keys"
+    assert validation_message(exc.value, Outer).startswith("top level: [1] is not allowed")
+
+
+class Tagged(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    head: Inner | Outer | int | None = None
+    u: float | Literal["auto"] = 1.0
+
+
+def test_union_member_names_are_not_keys():
+    with pytest.raises(ValidationError) as exc:
+        Tagged.model_validate({"u": "x"})
+    assert validation_message(exc.value, Tagged) == "u: 'x' is not allowed; allowed: a finite number or auto"
+    with pytest.raises(ValidationError) as exc:
+        Tagged.model_validate({"head": {"x": 1, "zz": 2}})
+    # pydantic's location is ('head', 'Inner', 'zz'): the member's name is dropped, its keys listed
+    m = validation_message(exc.value, Tagged, tags={"Inner": Inner, "Outer": Outer})
+    assert m == "head.zz: unknown key; allowed: kind, x"

@@ -101,8 +101,18 @@ def test_run_without_trajectories_is_one_line(tmp_path, capsys):
 def test_table_columns_and_values_by_hand():
     base, other = run("base", 4.0, 1.0), run("p", 2.0, 3.0, partial=True)
     tab = headline_table([base, other], base)
-    assert list(tab.columns) == ["metric", "label", "unit", "run", "controller", "partial", "value", "baseline",
-                                 "delta_pct", "delta"]
+    assert list(tab.columns) == [
+        "metric",
+        "label",
+        "unit",
+        "run",
+        "controller",
+        "partial",
+        "value",
+        "baseline",
+        "delta_pct",
+        "delta",
+    ]
     row = tab[(tab["metric"] == "v_std") & (tab["run"] == "p")].iloc[0]
     assert (row["controller"], bool(row["partial"]), row["value"], row["baseline"]) == ("p", True, 2.0, 4.0)
     assert row["delta"] == pytest.approx(-2.0) and row["unit"] == "m/s"
@@ -133,10 +143,15 @@ def test_baseline_group_by_name_or_by_controller():
 
 
 def test_sweep_table_keeps_group_order_and_pools_without_seeds():
-    df = pd.DataFrame({
-        "label": ["z", "z", "none", "none"], "vehicles.penetration": [0.5, 0.5, 0.5, 0.5],
-        "v_std": [3.0, "n/a", 2.0, 4.0], "h_std": [1.0, 1.0, 0.0, 0.0],
-    }, index=[10, 11, 12, 13])  # an index that is not 0..n-1
+    df = pd.DataFrame(
+        {
+            "label": ["z", "z", "none", "none"],
+            "vehicles.penetration": [0.5, 0.5, 0.5, 0.5],
+            "v_std": [3.0, "n/a", 2.0, 4.0],
+            "h_std": [1.0, 1.0, 0.0, 0.0],
+        },
+        index=[10, 11, 12, 13],
+    )  # an index that is not 0..n-1
     tab = sweep_table(df, "vehicles.penetration", "label")
     assert list(tab.columns[:3]) == ["label", "vehicles.penetration", "n"]
     assert list(tab["label"]) == ["z", "none"] and list(tab["n"]) == [2, 2]  # first seen first, not sorted
