@@ -197,7 +197,7 @@ def test_defaults_are_found_through_lists_and_only_there():
     d = {}
     set_path(d, ["vt", "truck", "a"], 2, defaults=DEFAULTS)  # no default truck: a new block
     assert d == {"vt": {"car": {"a": 1, "T": 1.1}, "truck": {"a": 2}}}
-    with pytest.raises(ConfigError, match="head.amp is 5, not a mapping"):
+    with pytest.raises(ConfigError, match=r"head\.amp is 5, not a mapping"):
         set_path({}, ["head", "amp", "x"], 1, defaults={"head": {"type": "sin", "amp": 5}})
     d = {}
     set_path(d, ["x", "y"], 1, defaults={"x": 3})  # a default that is no mapping: a new one
