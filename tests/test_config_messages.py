@@ -252,3 +252,76 @@ def test_union_member_names_are_not_keys():
     # pydantic's location is ('head', 'Inner', 'zz'): the member's name is dropped, its keys listed
     m = validation_message(exc.value, Tagged, tags={"Inner": Inner, "Outer": Outer})
     assert m == "head.zz: unknown key; allowed: kind, x"
+
+
+def test_defaults_of_the_where_and_the_defaults_are_passed_on():
+    assert refused(parse_key, "a..b").startswith("--set 'a..b': an empty part")
+    assert refused(apply_all, {"x": 1}, [(["x", "y"], 2)]).startswith("--set 'x.y': x is 1")
+    assert refused(apply_mapping, {"x": 1}, {"x.y": 2}, "sweep key").startswith("sweep key 'x.y': x is 1")
+    assert refused(apply_all, {"x": 1}, [(["x", "y"], 2)], "sweep key").startswith("sweep key 'x.y'")
+    assert refused(parse_assignment, "a..b=1", "cases").startswith("cases 'a..b': an empty part")
+    assert apply_all({}, [(["vt", "car", "T"], 2)], "--set", DEFAULTS) == {"vt": {"car": {"a": 1, "T": 2}}}
+    assert apply_mapping({}, {"vt.car.T": 2}, "k", DEFAULTS) == {"vt": {"car": {"a": 1, "T": 2}}}
+
+
+def test_list_ends_and_copies():
+    with pytest.raises(ConfigError, match=r"index out of range; allowed: 0\.\.1"):
+        set_path({"l": [1, 2]}, ["l", "2"], 9)  # one past the end
+    v = {"deep": [1]}
+    d = {"l": [0]}
+    set_path(d, ["l", "0"], v)
+    v["deep"].append(2)
+    assert d == {"l": [{"deep": [1]}]}  # a copy, not the caller's object
+    d = {"lst": {}}  # a mapping where the default has a list: the default's index is not reached
+    set_path(d, ["lst", "1", "r"], "c", defaults=DEFAULTS)
+    assert d == {"lst": {"1": {"r": "c"}}}
+
+
+def test_type_switch_looks_up_the_default_of_its_own_block():
+    defaults = {"a": {"type": "zz", "h": {"type": "s"}}, "type": "b"}
+    d = {"a": {"h": {"amp": 1}}}
+    set_path(d, ["a", "h", "type"], "s", defaults=defaults)  # the default of a.h is s: no reset
+    assert d == {"a": {"h": {"amp": 1, "type": "s"}}}
+    d = {"k": 1}
+    set_path(d, ["type"], "b", defaults=defaults)  # the top level has no block default: reset
+    assert d == {"type": "b"}
+
+
+class Brake(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    type: Literal["brake"]
+    depth: float = 1.0
+
+
+class Sine(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    type: Literal["sine"]
+
+
+class Holder(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    head: Brake | Sine = Field(discriminator="type")
+
+
+def test_discriminated_union_tag_and_its_keys():
+    with pytest.raises(ValidationError) as exc:
+        Holder.model_validate({"head": {"type": "nope"}})
+    assert validation_message(exc.value, Holder) == "head: unknown type 'nope'; allowed: brake, sine"
+    with pytest.raises(ValidationError) as exc:
+        Holder.model_validate({"head": {"type": "brake", "depth": "deep"}})
+    tags = {"brake": Brake, "sine": Sine}
+    assert (
+        validation_message(exc.value, Holder, tags=tags)
+        == "head.depth: 'deep' is not allowed; allowed: a finite number"
+    )
+    with pytest.raises(ValidationError) as exc:
+        Holder.model_validate({"head": {"type": "brake", "zz": 1}})
+    assert validation_message(exc.value, Holder, tags=tags) == "head.zz: unknown key; allowed: depth, type"
+
+
+def test_unknown_key_below_a_list_item_names_that_items_keys():
+    from koopsumo.config import scenario_from_dict
+
+    with pytest.raises(ConfigError) as exc:
+        scenario_from_dict({"vehicles": {"order": [{"idm": {"zz": 1}}]}})
+    assert str(exc.value) == "vehicles.order.0.idm.zz: unknown key; allowed: T, a, b, delta, length, s0, v0"
