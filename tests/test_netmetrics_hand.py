@@ -149,3 +149,47 @@ def test_options_and_period(tmp_path):
     assert sumo_output_options(tmp_path, 0, 10)[1].endswith("mine.xml")
     (tmp_path / "run.sumocfg").write_text("<configuration><output>")
     assert config_tripinfo(tmp_path) is None
+
+
+def test_tripinfo_fields_edges_of_the_arrival_and_missing_attributes(tmp_path):
+    from koopsumo.netmetrics import TRIP_COLUMNS, read_tripinfo
+
+    p = tmp_path / "t.xml"
+    p.write_text(
+        "<tripinfos>"
+        '<tripinfo id="z" vType="car" depart="0" arrival="0" duration="0" routeLength="0" timeLoss="0"'
+        ' waitingCount="0" waitingTime="4.5" departDelay="1.25"><emissions fuel_abs="7" CO2_abs="9"/></tripinfo>'
+        '<tripinfo depart="3" arrival="0.5"/>'  # no id, no vType, no emissions
+        "</tripinfos>"
+    )
+    df, complete = read_tripinfo(p)
+    assert complete and list(df.columns) == TRIP_COLUMNS
+    z, bare = df.iloc[0], df.iloc[1]
+    assert z["arrival"] == 0.0 and z["finished"] == 1  # arriving at t = 0 is arriving
+    assert bare["arrival"] == 0.5 and bare["finished"] == 1
+    assert (z["waiting_time_s"], z["depart_delay_s"], z["fuel_mg"], z["co2_mg"]) == (4.5, 1.25, 7.0, 9.0)
+    assert (bare["id"], bare["vtype"]) == ("", "") and math.isnan(bare["fuel_mg"]) and math.isnan(bare["co2_mg"])
+    assert math.isnan(bare["travel_time_s"])
+    (tmp_path / "e.xml").write_text("<tripinfos></tripinfos>")
+    empty, _ = read_tripinfo(tmp_path / "e.xml")
+    assert len(empty) == 0 and list(empty.columns) == TRIP_COLUMNS
+
+
+def test_edgedata_columns_and_an_edge_without_id(tmp_path):
+    from koopsumo.netmetrics import EDGE_FIELDS, read_edgedata
+
+    (tmp_path / "e.xml").write_text('<meandata><interval begin="0" end="5"><edge speed="3"/></interval></meandata>')
+    df, complete = read_edgedata(tmp_path / "e.xml")
+    assert complete and list(df.columns) == ["begin", "end", "edge", *EDGE_FIELDS.values()]
+    assert df["edge"].iloc[0] == "" and df["speed_m_s"].iloc[0] == 3.0 and math.isnan(df["density_veh_km"].iloc[0])
+    (tmp_path / "n.xml").write_text("<meandata></meandata>")
+    assert list(read_edgedata(tmp_path / "n.xml")[0].columns) == list(df.columns)
+
+
+def test_vehicles_without_trajectories_are_unknown(tmp_path):
+    (tmp_path / TRIPINFO).write_text(tripinfo_xml())
+    for empty in (None, pd.DataFrame(columns=["t", "id", "role", "type"])):
+        s = summarise(tmp_path, empty, since=0.0, end=360.0)
+        veh = s["_tables"]["network_vehicles.csv"]
+        assert set(veh["role"]) == {"unknown"} and set(veh["class"]) == {"unknown"}
+        assert s["totals"]["vehicles"] == 5 and s["totals"]["cav_control_share"] is None  # the head too: no roles
