@@ -193,3 +193,53 @@ def test_vehicles_without_trajectories_are_unknown(tmp_path):
         veh = s["_tables"]["network_vehicles.csv"]
         assert set(veh["role"]) == {"unknown"} and set(veh["class"]) == {"unknown"}
         assert s["totals"]["vehicles"] == 5 and s["totals"]["cav_control_share"] is None  # the head too: no roles
+
+
+def test_everything_exactly_at_the_window_start_counts(tmp_path):
+    """since = 10: a departure, an arrival, a CAV step and an edge interval at exactly 10 s
+    count; 1 s earlier they do not."""
+    trips = (
+        '<tripinfos><tripinfo id="p" vType="car" depart="10" arrival="10" duration="0" routeLength="0"'
+        ' timeLoss="0" waitingCount="0"><emissions fuel_abs="5" CO2_abs="8"/></tripinfo>'
+        '<tripinfo id="q" vType="car" depart="9" arrival="9.5" duration="0.5" routeLength="10" timeLoss="0"'
+        ' waitingCount="0"/>'
+        '<tripinfo id="r" vType="cav" depart="10.5" arrival="-1" duration="50" routeLength="1500" timeLoss="3"'
+        ' waitingCount="1"><emissions fuel_abs="1500000" CO2_abs="4500000"/></tripinfo></tripinfos>'
+    )
+    (tmp_path / TRIPINFO).write_text(trips)
+    from koopsumo.netmetrics import EDGEDATA
+
+    (tmp_path / EDGEDATA).write_text(
+        '<meandata><interval begin="9" end="10">'
+        + edge("e", sampledSeconds=7, density=50, speed=1, entered=9)
+        + '</interval><interval begin="10" end="20">'
+        + edge("e", sampledSeconds=0, density=5, entered=2)
+        + "</interval></meandata>"
+    )
+    tr = pd.DataFrame(
+        [(10.0, "r", "cav", "car"), (9.0, "r", "cav", "car"), (11.0, "r", "cav", "car")],
+        columns=["t", "id", "role", "type"],
+    )
+    tr["applied"] = [20.0, 20.0, None]  # the generated road's form: a command was applied
+    s = summarise(tmp_path, tr, since=10.0, end=46.0)
+    t = s["totals"]
+    assert t["vehicles"] == 2 and t["finished"] == 1  # p (departs at 10) and r; not q
+    assert t["arrived"] == 1 and t["throughput_veh_h"] == pytest.approx(1 / 0.01)  # p, over 36 s
+    assert t["cav_control_share"] == pytest.approx(0.5)  # r at 10 s (applied) and 11 s (not)
+    assert t["co2_g_per_vkm"] == pytest.approx(4500.008 / 1.5) and t["delay_s_per_km"] == pytest.approx(2.0)
+    veh = s["_tables"]["network_vehicles.csv"].set_index("id")
+    assert math.isnan(veh.loc["p", "fuel_g_per_km"]) and math.isnan(veh.loc["p", "co2_g_per_km"])  # 0 km
+    assert veh.loc["r", "co2_g_per_km"] == pytest.approx(3000.0) and veh.loc["r", "fuel_g_per_km"] == 1000.0
+    assert (veh.loc["p", "role"], veh.loc["p", "class"], veh.loc["r", "class"]) == ("unknown", "unknown", "car")
+    assert list(s["by_vtype"]) == ["car", "cav"] and list(s["by_role"]) == ["cav", "unknown"]  # sorted
+    e = s["_tables"]["network_edges.csv"].iloc[0]
+    assert e["density_veh_km"] == pytest.approx(5.0) and e["entered"] == 2  # the interval at 10 s only
+    assert math.isnan(e["speed_m_s"])  # no sampled second in the window
+
+
+def test_ratio_and_mean_edges():
+    from koopsumo.netmetrics import _mean, _ratio
+
+    assert _ratio(3.0, 2.0) == 1.5 and _ratio(3.0, 0.0) is None and _ratio(3.0, -2.0) is None
+    assert _ratio(math.nan, 2.0) is None and _ratio(3.0, math.inf) is None
+    assert _mean(pd.Series(["1", "x", 3.0])) == pytest.approx(2.0) and _mean(pd.Series([], dtype=float)) is None
