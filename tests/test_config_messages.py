@@ -325,3 +325,12 @@ def test_unknown_key_below_a_list_item_names_that_items_keys():
     with pytest.raises(ConfigError) as exc:
         scenario_from_dict({"vehicles": {"order": [{"idm": {"zz": 1}}]}})
     assert str(exc.value) == "vehicles.order.0.idm.zz: unknown key; allowed: T, a, b, delta, length, s0, v0"
+
+
+def test_default_found_through_a_list_where_the_file_has_a_mapping():
+    d = {"lst": {}}
+    set_path(d, ["lst", "0", "x"], 1, defaults=DEFAULTS)  # the default's item 0, x added
+    assert d == {"lst": {"0": {"r": "h", "x": 1}}}
+    assert refused(set_path, {"a": {"l": [1]}}, ["a", "l", "3", "k"], 1) == (
+        "--set 'a.l.3.k': a.l has 1 items; allowed: an index 0..0"
+    )
