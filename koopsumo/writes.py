@@ -82,9 +82,19 @@ def record(folder: Path, paths: Iterable[str | Path], replace: bool = False) -> 
         rel = Path(p).relative_to(folder).as_posix() if Path(p).is_absolute() else Path(p).as_posix()
         if (folder / rel).is_file():
             files[rel] = _stamp(folder / rel)
-    tmp = folder / f".{MANIFEST}.tmp"
-    tmp.write_text(json.dumps({"written_by": "koopsumo", "files": files}, indent=1, sort_keys=True))
-    os.replace(tmp, folder / MANIFEST)
+    write_manifest(folder, files)
+
+
+def write_manifest(folder: Path, files: dict[str, list[int]]) -> None:
+    """Replace ``folder``'s manifest atomically; on a full disk no temporary file is left
+    and the old manifest stays."""
+    tmp = Path(folder) / f".{MANIFEST}.tmp"
+    try:
+        tmp.write_text(json.dumps({"written_by": "koopsumo", "files": files}, indent=1, sort_keys=True))
+        os.replace(tmp, Path(folder) / MANIFEST)
+    except OSError:
+        tmp.unlink(missing_ok=True)
+        raise
 
 
 def record_tree(folder: Path) -> None:

@@ -26,6 +26,8 @@ import pandas as pd
 import pytest
 import yaml
 
+from koopsumo.writes import MANIFEST
+
 ROOT = Path(__file__).resolve().parents[1]
 FAULTS = ROOT / "tests" / "faults"
 LARGE = ROOT / "sumo_scenarios" / "large.yaml"
@@ -159,7 +161,7 @@ def resume_and_check(yml: Path, out: Path, before: dict[str, tuple[int, dict]], 
     for r, (mtime, _m) in before.items():
         assert (out / "runs" / r / "metrics.json").stat().st_mtime_ns == mtime
     same_results(df, ref)
-    assert not [p for p in (out / "runs").iterdir() if p.name.startswith(".")]
+    assert not [p for p in (out / "runs").iterdir() if p.name.startswith(".") and p.name != MANIFEST]
     assert none_left(tag) == []
 
 
@@ -229,7 +231,7 @@ def test_sweep_parent_killed_leaves_no_worker(tmp_path):
     assert (df.loc[[r for r in df.index if r not in before], "status"] == "ok").all()
     for r, (mtime, _m) in before.items():
         assert (out / "runs" / r / "metrics.json").stat().st_mtime_ns == mtime
-    assert not [p for p in (out / "runs").iterdir() if p.name.startswith(".")]
+    assert not [p for p in (out / "runs").iterdir() if p.name.startswith(".") and p.name != MANIFEST]
     assert none_left(tag) == []
 
 
@@ -291,7 +293,7 @@ def test_corrupt_cache_entries_are_redone(tmp_path, reference):
     mapping, binary) are not taken as complete: the resume redoes exactly those."""
     yml, out = sweep_file(tmp_path), tmp_path / "out"
     ref_out = Path(reference["out_dir"].iloc[0]).parents[1]
-    shutil.copytree(ref_out / "runs", out / "runs")
+    shutil.copytree(ref_out, out)  # the finished sweep's folder, as it was left
     folders = sorted(p for p in (out / "runs").iterdir() if not p.name.startswith("."))
     text = (folders[0] / "metrics.json").read_text()
     for folder, bad in zip(

@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 
 from koopsumo.errors import ConfigError
-from koopsumo.writes import MANIFEST, check_folder, clashes, read_manifest, record_tree, remove_owned
+from koopsumo.writes import MANIFEST, check_folder, clashes, read_manifest, record_tree, remove_owned, write_manifest
 
 #: file in a staging folder that says koopsumo made it (so only koopsumo's is ever reused)
 STAGE_MARK = ".koopsumo-stage"
@@ -168,10 +168,8 @@ def move_into_place(stage: Path, out_dir: Path) -> None:
             f"output folder {str(out_dir)!r} holds {bad[0]!r}, which koopsumo did not write (or which was "
             "changed since); nothing was replaced; allowed: move that file away, or another output folder"
         )
-    union = {**(read_manifest(out) or {}), **new}
-    tmp = out / f".{MANIFEST}.tmp"
-    tmp.write_text(json.dumps({"written_by": "koopsumo", "files": union}, indent=1, sort_keys=True))
-    os.replace(tmp, out / MANIFEST)  # old and new: a kill from here leaves all of them koopsumo's
+    # old and new listed first: a kill from here on leaves all of them koopsumo's
+    write_manifest(out, {**(read_manifest(out) or {}), **new})
     remove_owned(out, keep=())
     order = sorted(new, key=lambda rel: rel == "metrics.json")
     for rel in order:

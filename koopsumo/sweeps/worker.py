@@ -76,6 +76,8 @@ def clear_incomplete(run_dir: Path) -> None:
     m = read_metrics(run_dir)
     if m is not None and m.get("partial") is False:
         return
+    if m is None and "metrics.json" in (read_manifest(run_dir) or {}):
+        (run_dir / "metrics.json").unlink(missing_ok=True)  # koopsumo's, damaged (truncated, not JSON)
     remove_owned(run_dir)
     (run_dir / MANIFEST).unlink(missing_ok=True)
     try:
