@@ -7,7 +7,9 @@ networks' 15 steps (1.8 s) each model rolls on (:mod:`koopsumo.models.horizon`) 
 column counts the windows whose piece is measured that far ahead.
 TYPE is sumo / events (events parquet), highd (folder) or field (CSV, folder; several
 paths separated by commas). Prints how many rows, pieces and windows were kept and
-dropped and why. Defaults: stride 2 (as the project's field evaluation), every window
+dropped and why. The output folder follows koopsumo's write rule (:mod:`koopsumo.writes`:
+new, empty, or an earlier evaluation with ``--overwrite``; written whole at the end).
+Defaults: stride 2 (as the project's field evaluation), every window
 of the split (``--max-windows N`` takes a seeded random subset and says so). Errors:
 one line, exit status 2.
 """
@@ -45,10 +47,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", required=True, help="output folder (table2.csv, per_step.csv, plots)")
     ap.add_argument("--no-plots", action="store_true")
     _refuse_removed(sys.argv[1:] if argv is None else argv)
+    ap.add_argument("--overwrite", action="store_true",
+                    help="replace koopsumo's earlier evaluation in --out (only its files; yours are kept)")
     args = ap.parse_args(argv)
     import torch
 
     from koopsumo.models.evaluation import check_eval_args, evaluate, find_models, format_table
+    from koopsumo.runtime.outputs import check_out_dir, create_stage, discard_stage, move_into_place
 
     check_eval_args(args.split, args.split_seed, args.stride, args.max_windows, args.calib_windows,
                     args.max_events)
@@ -58,11 +63,18 @@ def main(argv: list[str] | None = None) -> int:
     ctrl = controller_horizon()
     horizons = _horizons(args.horizons, ctrl)
     models = [Path(m) for m in args.models] if args.models else find_models(args.models_dir)
-    table = evaluate(models, kind, path, args.out, split=args.split, split_seed=args.split_seed,
-                     stride=args.stride, max_windows=args.max_windows,
-                     calib_windows=args.calib_windows, plots=not args.no_plots,
-                     calibrate_on=calib, echo=print, max_events=args.max_events, horizons=horizons,
-                     controller_horizon=ctrl, progress=sys.stderr.isatty())
+    check_out_dir(Path(args.out), args.overwrite)  # the write rule, koopsumo.writes
+    stage = create_stage(Path(args.out))
+    try:
+        table = evaluate(models, kind, path, stage, split=args.split, split_seed=args.split_seed,
+                         stride=args.stride, max_windows=args.max_windows,
+                         calib_windows=args.calib_windows, plots=not args.no_plots,
+                         calibrate_on=calib, echo=print, max_events=args.max_events, horizons=horizons,
+                         controller_horizon=ctrl, progress=sys.stderr.isatty())
+        move_into_place(stage, Path(args.out))
+    except BaseException:
+        discard_stage(stage)
+        raise
     print(format_table(table))
     print(f"wrote {args.out}/table2.csv")
     return 0

@@ -21,7 +21,7 @@ given as dotted paths (``vehicles.penetration``, ``controller.params.communicati
   with its one-line error, and the other runs go on.
 
 Exit status: 0 all runs ok, 1 some failed (or the table could not be written: disk full),
-2 bad input, 130 interrupted.
+2 bad input, 128 + the signal's number when stopped (130 Ctrl-C, 143 SIGTERM, 129 SIGHUP).
 """
 from __future__ import annotations
 
@@ -38,6 +38,7 @@ import json
 import signal
 import sys
 import time
+from pathlib import Path
 from typing import Any
 
 import pandas as pd
@@ -46,19 +47,30 @@ from tqdm import tqdm
 from koopsumo.errors import ConfigError, KoopsumoError
 from koopsumo.sweeps.results import TableWriteError, find_complete, make_row, read_metrics, results_frame, write_table
 from koopsumo.sweeps.spec import Sweep, expand_sweep, load_sweep, load_sweep_file
+from koopsumo.writes import check_folder, clashes, owned, read_manifest, record
 
 __all__ = ["expand_sweep", "load_sweep", "main", "run_sweep"]
 
 
 class SweepInterrupted(KeyboardInterrupt):
-    """Raised (from SIGTERM or Ctrl-C) after the table of finished runs is written."""
+    """Raised (from SIGTERM, SIGHUP or Ctrl-C) after the table of finished runs is
+    written; ``signum`` is the signal (SIGINT for Ctrl-C)."""
+
+    def __init__(self, msg: str = "interrupted", signum: int = signal.SIGINT) -> None:
+        super().__init__(msg)
+        self.signum = int(signum)
+
+
+#: the signal that stopped the sweep (the exit status is 128 + its number)
+_STOPPED_BY: list[int] = []
 
 
 def _raise_interrupt(signum: int, frame: Any) -> None:
-    raise SweepInterrupted(f"signal {signum}")
+    _STOPPED_BY.append(signum)
+    raise SweepInterrupted(f"signal {signum}", signum)
 
 
-def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False) -> pd.DataFrame:
+def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False, overwrite: bool = False) -> pd.DataFrame:
     """Run every task of ``sweep`` not already complete on disk; return the results table.
 
     The table (rows in grid order) is rewritten atomically after each finished run, and
@@ -66,7 +78,7 @@ def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False) -
     """
     from koopsumo.sweeps.engines import run_dask, run_local
 
-    _make_folders(sweep)
+    _make_folders(sweep, overwrite)
     rows: dict[int, dict[str, Any]] = {}
     todo = []
     for task in sweep.tasks:
@@ -88,7 +100,9 @@ def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False) -
         bar.set_postfix(failed=n_failed)
         write_table(_table(sweep, rows), sweep.out)
 
+    _STOPPED_BY.clear()
     old = signal.signal(signal.SIGTERM, _raise_interrupt) if _main_thread() else None
+    old_hup = signal.signal(signal.SIGHUP, _raise_interrupt) if _main_thread() else None
     old_int = signal.getsignal(signal.SIGINT)
     t0 = time.perf_counter()
     try:
@@ -103,11 +117,12 @@ def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False) -
                 rows[task.index] = (make_row(task, "ok", read_metrics(found), found) if found else
                                     make_row(task, "not_run", error="sweep interrupted before this run"))
         write_table(_table(sweep, rows), sweep.out)
-        raise SweepInterrupted("interrupted") from None
+        raise SweepInterrupted("interrupted", _STOPPED_BY[0] if _STOPPED_BY else signal.SIGINT) from None
     finally:
         bar.close()
         if old is not None:  # the engines ignore both signals while they clean up
             signal.signal(signal.SIGTERM, old)
+            signal.signal(signal.SIGHUP, old_hup)
             signal.signal(signal.SIGINT, old_int)
     df = _table(sweep, rows)
     write_table(df, sweep.out)
@@ -115,12 +130,40 @@ def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False) -
     return df
 
 
-def _make_folders(sweep: Sweep) -> None:
-    """Create the results and run folders and write sweep.json; ConfigError (nothing
-    else written) when a folder cannot be made there (under a file, read-only, full)."""
+#: the files a sweep writes into its results folder
+SWEEP_FILES = ("results.csv", "results.parquet", "sweep.json")
+
+
+def check_sweep_folders(sweep: Sweep, overwrite: bool = False) -> None:
+    """The write rule (:mod:`koopsumo.writes`) for the results folder and the runs folder:
+    each new, empty or koopsumo's. The same sweep's folder is resumed; another sweep's
+    table is replaced only with ``overwrite``. ConfigError, nothing written, else."""
+    same = _sweep_name(sweep.out) in (None, sweep.name)
+    check_folder(sweep.out, overwrite, "sweep out", resume=same)
+    bad = clashes(sweep.out, SWEEP_FILES) if sweep.out.is_dir() else []
+    if bad:
+        raise ConfigError(f"sweep out: {str(sweep.out / bad[0])!r} was not written by koopsumo; nothing was "
+                          "changed; allowed: move it away, or another out")
+    check_folder(sweep.runs_dir, True, "sweep runs_dir", resume=True)
+
+
+def _sweep_name(out: Path) -> str | None:
+    try:
+        return str(json.loads((out / "sweep.json").read_text())["name"]) if owned(out, "sweep.json") else None
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+def _make_folders(sweep: Sweep, overwrite: bool = False) -> None:
+    """Check (:func:`check_sweep_folders`) and create the results and run folders and
+    write sweep.json; ConfigError (nothing else written) when a folder cannot be made
+    there (under a file, read-only, full)."""
+    check_sweep_folders(sweep, overwrite)
     for key, folder in (("out", sweep.out), ("runs_dir", sweep.runs_dir)):
         try:
             folder.mkdir(parents=True, exist_ok=True)
+            if read_manifest(folder) is None:
+                record(folder, [])
         except OSError as exc:
             raise ConfigError(f"sweep {key}: cannot create {str(folder)!r} ({exc.strerror or exc}); "
                               "allowed: a folder you can write") from None
@@ -148,6 +191,7 @@ def _write_spec(sweep: Sweep) -> None:
     doc = {"name": sweep.name, "spec": sweep.spec, "runs_dir": str(sweep.runs_dir),
            "runs": [{"index": t.index, "run_id": t.run_id, "params": t.params} for t in sweep.tasks]}
     atomic_write_text(sweep.out / "sweep.json", json.dumps(doc, indent=1, default=str))
+    record(sweep.out, ["sweep.json"])
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -160,6 +204,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="extra fixed scenario key for every run, e.g. --set duration=30")
     p.add_argument("--rerun", action="store_true", help="run every point again, even if complete on disk")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace another sweep's table in --out (only koopsumo's files; the same sweep resumes)")
     p.add_argument("--dry-run", action="store_true", help="validate and list the runs, run nothing")
     p.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
     return p
@@ -182,6 +228,7 @@ def main(argv: list[str] | None = None) -> int:
             raw["set"] = fixed
         sweep = expand_sweep(raw, folder, out=args.out, workers=args.workers, engine=args.engine,
                              scheduler=args.scheduler)
+        check_sweep_folders(sweep, args.overwrite)
     except KoopsumoError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -191,11 +238,11 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{len(sweep.tasks)} runs valid; runs in {sweep.runs_dir}")
         return 0
     try:
-        df = run_sweep(sweep, progress=False if args.quiet else None, rerun=args.rerun)
-    except SweepInterrupted:
+        df = run_sweep(sweep, progress=False if args.quiet else None, rerun=args.rerun, overwrite=args.overwrite)
+    except SweepInterrupted as exc:
         print(f"interrupted; finished runs kept, table in {sweep.out}; run the same command to resume",
               file=sys.stderr)
-        return 130
+        return 128 + exc.signum
     except TableWriteError as exc:  # disk full mid-sweep: the workers were stopped
         print(f"error: {exc}", file=sys.stderr)
         return 1

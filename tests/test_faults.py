@@ -26,6 +26,8 @@ import pandas as pd
 import pytest
 import yaml
 
+from koopsumo.writes import MANIFEST
+
 ROOT = Path(__file__).resolve().parents[1]
 FAULTS = ROOT / "tests" / "faults"
 LARGE = ROOT / "sumo_scenarios" / "large.yaml"
@@ -159,7 +161,7 @@ def resume_and_check(yml: Path, out: Path, before: dict[str, tuple[int, dict]], 
     for r, (mtime, _m) in before.items():
         assert (out / "runs" / r / "metrics.json").stat().st_mtime_ns == mtime
     same_results(df, ref)
-    assert not [p for p in (out / "runs").iterdir() if p.name.startswith(".")]
+    assert not [p for p in (out / "runs").iterdir() if p.name.startswith(".") and p.name != MANIFEST]
     assert none_left(tag) == []
 
 
@@ -192,12 +194,12 @@ def test_run_into_an_unwritable_folder_is_a_clean_error(tmp_path):
 def test_sweep_signal_at_a_step_keeps_finished_runs(tmp_path, reference, sig, extra):
     """The sweep process gets the signal at step 15 of the seed-3 run (sent from its
     worker; with SIGTERM that run then ignores the SIGTERM the sweep passes on, as a run
-    whose controller swallowed it): exit 130, runs in progress end partial, whatever
+    whose controller swallowed it): exit 128 + the signal (130, 143), runs in progress end partial, whatever
     they made of the signal, and are redone on resume."""
     yml, out = sweep_file(tmp_path), tmp_path / "out"
     rc, err, tag = sweep(yml, out, f"step=15,signal={sig},target=parent,seed=3{extra}")
     assert none_left(tag) == []
-    assert rc == 130, err
+    assert rc == (130 if sig == "SIGINT" else 143), err
     folders, before = run_folders(out), complete(out)
     # the run in progress is not complete: partial, or only its staging folder is left
     assert not any(r.startswith("seed=3-") and not m["partial"] for r, m in folders.items())
@@ -229,7 +231,7 @@ def test_sweep_parent_killed_leaves_no_worker(tmp_path):
     assert (df.loc[[r for r in df.index if r not in before], "status"] == "ok").all()
     for r, (mtime, _m) in before.items():
         assert (out / "runs" / r / "metrics.json").stat().st_mtime_ns == mtime
-    assert not [p for p in (out / "runs").iterdir() if p.name.startswith(".")]
+    assert not [p for p in (out / "runs").iterdir() if p.name.startswith(".") and p.name != MANIFEST]
     assert none_left(tag) == []
 
 
@@ -291,7 +293,7 @@ def test_corrupt_cache_entries_are_redone(tmp_path, reference):
     mapping, binary) are not taken as complete: the resume redoes exactly those."""
     yml, out = sweep_file(tmp_path), tmp_path / "out"
     ref_out = Path(reference["out_dir"].iloc[0]).parents[1]
-    shutil.copytree(ref_out / "runs", out / "runs")
+    shutil.copytree(ref_out, out)  # the finished sweep's folder, as it was left
     folders = sorted(p for p in (out / "runs").iterdir() if not p.name.startswith("."))
     text = (folders[0] / "metrics.json").read_text()
     for folder, bad in zip(

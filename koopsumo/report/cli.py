@@ -9,6 +9,9 @@ Writes one self-contained HTML page and its tables as CSV beside it
 - sweep folders (with results.csv): mean ± std over seeds per case and CAV share
   against the baseline case (``none``), metric-versus-CAV-share curves with min-max
   bands, and time-space diagrams of one run per case at the largest share.
+
+Each file is new, or replaced with ``--overwrite`` when koopsumo wrote it (its folder's
+manifest, :mod:`koopsumo.writes`); a file of the user's of that name is never replaced.
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ from koopsumo.report.figures import edge_heatmap, evolution, speed_std_along, sw
 from koopsumo.report.html import esc, headline_html, img, page, sweep_html
 from koopsumo.report.load import Run, is_sweep, read_run, read_sweep, sweep_axes
 from koopsumo.report.tables import SWEEP_METRICS, headline_table, sweep_table
+from koopsumo.writes import check_file, record
 
 #: at most this many runs per figure
 MAX_RUNS_PER_FIGURE = 6
@@ -41,8 +45,9 @@ def runs_section(runs: list[Run], baseline: Run, csv_path: Path) -> str:
     shown = runs[:MAX_RUNS_PER_FIGURE]
     parts = [
         f'<h2>Runs</h2><p class="note">Baseline: <b>{esc(baseline.name)}</b>. Changes in % of the '
-        f"baseline (green: better, red: worse). Table as CSV: {esc(csv_path.name)}. Metric definitions: "
-        "docs/OUTPUTS.md.</p>",
+        f"baseline (green: better, red: worse); controller time as a difference in ms. Throughput n/a: no "
+        f"vehicle left the network. A run marked partial ended early: its numbers cover only the part it "
+        f"ran. Table as CSV: {esc(csv_path.name)}. Metric definitions: docs/OUTPUTS.md.</p>",
         headline_html(tab, baseline.name),
         "<h3>Time-space diagrams (colour = speed)</h3>",
         img(time_space(shown), "time-space diagrams"),
@@ -112,19 +117,36 @@ def sweep_section(sweep_dir: Path, csv_path: Path) -> str:
     return "\n".join(parts)
 
 
-def build(inputs: list[Path], out: Path, baseline: Path | None = None) -> Path:
-    """Write the report for ``inputs`` (run and/or sweep folders) to ``out``."""
+def output_files(inputs: list[Path], out: Path) -> list[Path]:
+    """The files a report writes: the page and its CSV tables beside it."""
+    sweeps = [p for p in inputs if is_sweep(p)]
+    files = [out]
+    if len(sweeps) < len(inputs):
+        files.append(out.with_name(f"{out.stem}_headline.csv"))
+    files += [out.with_name(f"{out.stem}_sweep_{Path(s).name}.csv") for s in sweeps]
+    return files
+
+
+def build(inputs: list[Path], out: Path, baseline: Path | None = None, overwrite: bool = False) -> Path:
+    """Write the report for ``inputs`` (run and/or sweep folders) to ``out``; each file
+    new, or koopsumo's with ``overwrite`` (:mod:`koopsumo.writes`)."""
     for p in inputs + ([baseline] if baseline else []):
         if not Path(p).is_dir():
             raise KoopsumoError(f"{p}: no such folder; allowed: run folders or sweep folders (with results.csv)")
+    for f in output_files(inputs, out):
+        check_file(f, overwrite, "report --out" if f == out else "report table")
+    if out.suffix.lower() not in (".html", ".htm"):
+        raise KoopsumoError(f"--out {str(out)!r}: allowed: an .html file name, e.g. report.html")
     sweeps = [p for p in inputs if is_sweep(p)]
     run_dirs = [p for p in inputs if not is_sweep(p)]
     runs = [read_run(p) for p in run_dirs]
+    _unique_names(runs)
     base = None
     if baseline is not None:
         base = next((r for r in runs if r.path.resolve() == Path(baseline).resolve()), None) or read_run(baseline)
         if base not in runs:
             runs.insert(0, base)
+            _unique_names(runs)
     elif runs:
         base = runs[0]
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -136,7 +158,17 @@ def build(inputs: list[Path], out: Path, baseline: Path | None = None) -> Path:
         sections.append(sweep_section(Path(s), out.with_name(f"{out.stem}_sweep_{Path(s).name}.csv")))
     names = ", ".join(Path(p).name for p in inputs)
     _write(out, page(f"koopsumo report: {names}", sections))
+    record(out.parent, [f for f in output_files(inputs, out) if f.is_file()])
     return out
+
+
+def _unique_names(runs: list[Run]) -> None:
+    """Two run folders of one name (a/run, b/run) get their parent in front, so the
+    table's columns, and its baseline column, stay apart."""
+    names = [r.name for r in runs]
+    for r in runs:
+        if names.count(r.name) > 1:
+            r.name = f"{r.path.parent.name}/{r.path.name}"
 
 
 @exit_on_bad_input
@@ -145,7 +177,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("inputs", nargs="+", type=Path, metavar="RUN", help="run folder(s) and/or sweep folder(s)")
     ap.add_argument("--baseline", type=Path, default=None, help="run folder to compare against (default: the first)")
     ap.add_argument("--out", type=Path, default=Path("report.html"), help="HTML file to write (default report.html)")
+    ap.add_argument("--overwrite", action="store_true", help="replace koopsumo's earlier report (never other files)")
     args = ap.parse_args(argv)
-    out = build(list(args.inputs), args.out, args.baseline)
+    out = build(list(args.inputs), args.out, args.baseline, args.overwrite)
     print(f"report: {out}")
     return 0
