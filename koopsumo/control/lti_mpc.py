@@ -48,19 +48,39 @@ CAV gap bounds (Table 3: 20 <= h <= 150 m), shared with adapkooppc.
 
 from __future__ import annotations
 
+import operator
 import time
 from typing import Any, ClassVar, Literal
 
 import numpy as np
+import scipy.linalg as sl
 from pydantic import Field
 
 from koopsumo.control.base import Observation
 from koopsumo.control.common import past_window, shifted, timings
 from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
 from koopsumo.control.settings import LccSettings, check_order, parse_settings
-from koopsumo.idm import linearization
-from koopsumo.predictor.lcc import euler, lcc_continuous, lifted, output_matrix
-from koopsumo.predictor.qp import DenseQP
+from koopsumo.predictor.lcc import IDM_KEYS, euler, lcc_continuous, lifted, linearize, output_matrix
+from koopsumo.predictor.lcc_qp import CondensedLccQP, SpacingRows, SparseLccQP, rollout
+
+
+def _least_squares(O: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """argmin ||O x - rhs||: normal equations (O has full column rank and cond(O) ~ 20 at
+    50 vehicles: ~0.4 ms against lstsq's SVD, ~7 ms); lstsq when O'O is near singular."""
+    G = O.T @ O
+    try:
+        c = sl.cho_factor(G)
+        d = np.abs(np.diag(c[0]))
+        if d.min() > 1e-6 * d.max():
+            x: np.ndarray = sl.cho_solve(c, O.T @ rhs)
+            return x
+    except np.linalg.LinAlgError:
+        pass
+    x = np.linalg.lstsq(O, rhs, rcond=None)[0]
+    return x
+
+
+_IDM_ITEMS = operator.itemgetter(*IDM_KEYS)
 
 
 class LtiMpcSettings(LccSettings):
@@ -82,6 +102,8 @@ class LtiMpc:
     name = "lti_mpc"
     drives_cavs = True
     Settings: ClassVar[type[LtiMpcSettings]] = LtiMpcSettings
+    #: the QP's form: None = sparse on OSQP, condensed on a dense backend; "condensed" forces it
+    formulation: ClassVar[str | None] = None
 
     def __init__(self, params: dict[str, Any] | None = None, scenario: Any = None) -> None:
         cfg = parse_settings(self.Settings, self.name, params)
@@ -123,56 +145,28 @@ class LtiMpc:
         s_rows = np.array([k * (n + m) + n + j for k, j, _, _ in spec], dtype=int)
         v_rows = np.array([k * (n + m) + self.cav[j] for k, j, _, _ in spec], dtype=int)
         coef = np.array([c for _, _, c, _ in spec])
-        comb = T[s_rows] - coef[:, None] * T[v_rows]
-        keep = np.abs(comb).max(axis=1) > 0
+        keep = np.abs(T[s_rows] - coef[:, None] * T[v_rows]).max(axis=1) > 0
         self.s_rows, self.v_rows, self.coef = s_rows[keep], v_rows[keep], coef[keep]
         self.s_cav = np.array([x[1] for x in spec], dtype=int)[keep]
         self.s_step = np.array([x[0] for x in spec])[keep]
         self.s_kind = np.array([x[3] for x in spec])[keep]
         self.ns = int(keep.sum()) if self._soft else 0
-        nv = N * m
-        mask_s = np.abs(comb[keep]) > 0
-        A_mask = np.vstack(
-            [
-                np.hstack([np.eye(nv, dtype=bool), np.zeros((nv, self.ns), bool)]),
-                np.hstack([mask_s, np.eye(len(mask_s), self.ns, dtype=bool)]),
-            ]
+        settings = (
+            {"eps_abs": p["eps_abs"], "eps_rel": p["eps_rel"], "max_iter": p["max_iter"], "scaling": p["osqp_scaling"]}
+            if p["qp_backend"] == "osqp"
+            else {}
         )
-        self.qp = DenseQP(
-            p["qp_backend"],
-            **(
-                {
-                    "eps_abs": p["eps_abs"],
-                    "eps_rel": p["eps_rel"],
-                    "max_iter": p["max_iter"],
-                    "scaling": p["osqp_scaling"],
-                }
-                if p["qp_backend"] == "osqp"
-                else {}
-            ),
-        )
-        P, A_qp = self._matrices(T)
-        self.qp.setup(
-            P,
-            np.zeros(nv + self.ns),
-            A_qp,
-            np.full(A_qp.shape[0], -np.inf),
-            np.full(A_qp.shape[0], np.inf),
-            A_mask=A_mask,
-        )
+        if p["qp_backend"] == "osqp" and self.formulation != "condensed":
+            rows = SpacingRows(self.s_step, 2 * self.cav[self.s_cav], 2 * self.cav[self.s_cav] + 1, self.coef)
+            state_w = np.diag(self.C.T @ (self.q_out[:, None] * self.C)).copy()
+            self.form: SparseLccQP | CondensedLccQP = SparseLccQP(
+                np.abs(Ad) > 0, Bd, state_w, rows, N, p["weight_u"], p["slack_weight"], self._soft, settings
+            )
+        else:  # a dense backend: the condensed form (few variables)
+            sel = (self.s_rows, self.v_rows, self.coef)
+            weights = (p["weight_u"], p["slack_weight"])
+            self.form = CondensedLccQP(self.C, self.q_out, sel, T, N, m, weights, self._soft, p["qp_backend"], settings)
         self._plan = None
-
-    def _matrices(self, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        N, m, ns = self.p["horizon"], self.m, self.ns
-        nv = N * m
-        Qd = np.tile(self.q_out, N)
-        P = 2.0 * (T.T @ (Qd[:, None] * T)) + 2.0 * self.p["weight_u"] * np.eye(nv)
-        S = T[self.s_rows] - self.coef[:, None] * T[self.v_rows]
-        if ns:
-            P = np.block([[P, np.zeros((nv, ns))], [np.zeros((ns, nv)), 2.0 * self.p["slack_weight"] * np.eye(ns)]])
-            S = np.hstack([S, np.eye(len(S), ns)])
-            return P, np.vstack([np.hstack([np.eye(nv), np.zeros((nv, ns))]), S])
-        return P, np.vstack([np.eye(nv), S])
 
     # ---- protocol ------------------------------------------------------------------
     def reset(self, obs: Observation) -> None:
@@ -185,11 +179,11 @@ class LtiMpc:
         self, obs: Observation, is_cav: np.ndarray, v_star: float
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """s* (n,) and the Euler matrices Ad, Bd, Hd of the platoon linearised at v*."""
-        lin = []
-        for i in range(1, self.n + 1):
-            prm = obs.idm[i]
-            lin.append(linearization(prm, min(v_star, 0.999 * prm["v0"])))
-        lin_a = np.array(lin)  # (n, 4): s*, alpha1..3
+        try:
+            prm = np.array([_IDM_ITEMS(obs.idm[i]) for i in range(1, self.n + 1)])
+        except KeyError:  # an entry without delta: IDM's 4
+            prm = np.array([[obs.idm[i].get(k, 4.0) for k in IDM_KEYS] for i in range(1, self.n + 1)])
+        lin_a = linearize(prm, np.minimum(v_star, 0.999 * prm[:, 4]))  # (n, 4): s*, alpha1..3
         A, B, H = lcc_continuous(is_cav, lin_a[:, 1:])
         Ad, Bd, Hd = euler(A, B, H, self.dt)
         return lin_a[:, 0], Ad, Bd, Hd
@@ -204,20 +198,19 @@ class LtiMpc:
         w = np.vstack([a_next[1 + cav], v[:1] - v_star])  # (m+1, Tini): u(j), eps(j)
         O, Tw = lifted(Ad, W, self.C, Tini)
         rhs = y.T.reshape(-1) - Tw @ w.T.reshape(-1)
-        x = np.linalg.lstsq(O, rhs, rcond=None)[0]
+        x = _least_squares(O, rhs)
         for j in range(Tini):
             x = Ad @ x + W @ w[:, j]
         state: np.ndarray = x
         return state
 
     def _bounds(
-        self, free: np.ndarray, y_bar: np.ndarray, eps: np.ndarray, v_star: float, s_star_cav: np.ndarray
+        self, y_bar: np.ndarray, eps: np.ndarray, v_star: float, s_star_cav: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray]:
-        """Bounds of the spacing rows (in the row's error units) for this step."""
+        """Bounds of the spacing rows ``s~ - c v~`` (in the row's error units) for this step."""
         p, j = self.p, self.s_cav
-        f_s = free[self.s_rows] - self.coef * free[self.v_rows]
         if self.policy.fixed:
-            return p["s_min"] - s_star_cav[j] - f_s, p["s_max"] - s_star_cav[j] - f_s
+            return p["s_min"] - s_star_cav[j], p["s_max"] - s_star_cav[j]
         lo = np.full(len(j), -np.inf)
         hi = np.full(len(j), np.inf)
         is_lo = self.s_kind == "lo"
@@ -230,7 +223,7 @@ class LtiMpc:
             v_l = np.where(lead < 0, eps[self.s_step[is_lo]], y_bar[rows_l]) + v_star
             need = safe_gap(v_bar, v_l, *self.filter)
             lo[is_lo] = np.maximum(lo[is_lo], need - s_star_cav[j[is_lo]] - self.coef[is_lo] * (v_bar - v_star))
-        return lo - f_s, hi - f_s
+        return lo, hi
 
     def act(self, obs: Observation) -> dict[str, float]:
         t0 = time.perf_counter()
@@ -248,33 +241,25 @@ class LtiMpc:
         t1 = time.perf_counter()
         x = self.last_state = self._estimate(obs, v_star, s_star, Ad, np.hstack([Bd, Hd]))
         t2 = time.perf_counter()
-        O_N, T_N = lifted(Ad, Bd, self.C, N)
-        free = O_N @ x
         a0 = obs.accel[:1] if self.cfg.leader == "decay" else np.zeros(1)
         eps = predict_leader(obs.speed[:1], a0, N, dt, self.cfg.leader_tau)[0] - v_star  # head, steps k..
-        if self.cfg.leader == "decay":  # the head's predicted speed error enters the prediction
-            free = free + lifted(Ad, Hd, self.C, N)[1] @ eps
-        P, A_qp = self._matrices(T_N)
-        Qd = np.tile(self.q_out, N)
+        # the head's predicted speed error enters the prediction only with leader: decay
+        eps_model = eps if self.cfg.leader == "decay" else np.zeros(N)
+        self._rollout = lambda U: rollout(Ad, Bd, Hd, x, U, eps_model)
         guess = shifted(self._plan, N, m)
-        y_bar = free + T_N @ guess.reshape(-1)
-        s_lo, s_hi = self._bounds(free, y_bar, eps, v_star, s_star[cav])
-        nv = N * m
-        q = np.concatenate([2.0 * T_N.T @ (Qd * free), np.zeros(self.ns)])
-        self.qp.update(
-            q=q,
-            l=np.concatenate([np.full(nv, p["u_min"]), s_lo]),
-            u=np.concatenate([np.full(nv, p["u_max"]), s_hi]),
-            P=P,
-            A=A_qp,
-        )
-        self.qp.warm_start(x=np.concatenate([guess.reshape(-1), np.zeros(self.ns)]))
+        X_guess = self._rollout(guess)
+        y_bar = (X_guess @ self.C.T).reshape(-1)
+        bounds = (*self._bounds(y_bar, eps, v_star, s_star[cav]), p["u_min"], p["u_max"])
         t3 = time.perf_counter()
-        res = self.qp.solve()
-        out = self._apply(obs, res, guess, free, T_N)
+        if isinstance(self.form, SparseLccQP):
+            res = self.form.solve(Ad, Hd, x, eps_model, X_guess, guess, bounds)
+        else:
+            res = self.form.solve(Ad, Bd, Hd, x, eps_model, guess, bounds)
         t4 = time.perf_counter()
+        out = self._apply(obs, res, guess)
+        t5 = time.perf_counter()
         self._last = {
-            **timings((t2 - t1) * 1e3, (t1 - t0 + t3 - t2) * 1e3, res.solve_ms, (t4 - t0) * 1e3),
+            **timings((t2 - t1) * 1e3, (t1 - t0 + t3 - t2 + t5 - t4) * 1e3, (t4 - t3) * 1e3, (t5 - t0) * 1e3),
             "solver_status": res.status,
             "iterations": res.iterations,
             "solver_failed": int(not res.ok),
@@ -282,21 +267,20 @@ class LtiMpc:
         }
         return out
 
-    def _apply(
-        self, obs: Observation, res: Any, guess: np.ndarray, free: np.ndarray, T_N: np.ndarray
-    ) -> dict[str, float]:
+    def _apply(self, obs: Observation, res: Any, guess: np.ndarray) -> dict[str, float]:
         """Commands from the solution (or the shifted plan); counters; stalls."""
         p, N, m, dt, cav = self.p, self.p["horizon"], self.m, self.dt, self.cav
         self.steps += 1
         if res.ok:
             plan = res.x[: N * m].reshape(N, m)
-            self.slack_steps += int(self.ns > 0 and np.max(np.abs(res.x[N * m :])) > 1e-2)
+            slack = self.form.slack(res.x)
+            self.slack_steps += int(len(slack) > 0 and np.max(np.abs(slack)) > 1e-2)
         else:
             self.failures += 1
             plan = guess
         plan = np.clip(plan, p["u_min"], p["u_max"])
         self._plan = plan
-        self.last_prediction = (free + T_N @ plan.reshape(-1)).reshape(N, self.n + m)
+        self.last_prediction = self._rollout(plan) @ self.C.T
         v_cmd = obs.speed[1 + cav] + dt * plan[0]
         self.clipped += int(np.sum(v_cmd < 0))
         ids = [obs.ids[1 + c] for c in cav]

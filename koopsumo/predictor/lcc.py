@@ -101,3 +101,30 @@ def lifted(Ad: np.ndarray, Bd: np.ndarray, C: np.ndarray, steps: int) -> tuple[n
         for j in range(k):
             T[k * p : (k + 1) * p, j * nw : (j + 1) * nw] = marks[k - 1 - j]
     return O, T
+
+
+#: the IDM parameters :func:`linearize` takes, in its column order
+IDM_KEYS = ("a", "b", "s0", "T", "v0", "delta")
+
+
+def linearize(prm: np.ndarray, v_star: np.ndarray) -> np.ndarray:
+    """:func:`koopsumo.idm.linearization` for many vehicles at once.
+
+    Args:
+        prm: (n, 6) IDM parameters in :data:`IDM_KEYS` order. v_star: (n,) speeds [m/s],
+            below each v0.
+    Returns:
+        (n, 4): s* [m], alpha1 [1/s^2], alpha2, alpha3 [1/s].
+    """
+    a, b, s0, T, v0, delta = prm.T
+    v = np.maximum(np.asarray(v_star, float), 0.0)
+    r = 1.0 - (v / v0) ** delta
+    if np.any(r <= 0):
+        raise ValueError(f"v_star {v[r <= 0][0]} has no IDM equilibrium (v0 = {v0[r <= 0][0]})")
+    sd = s0 + T * v
+    s = sd / np.sqrt(r)
+    alpha1 = 2.0 * a * sd**2 / s**3
+    alpha3 = np.sqrt(a / b) * v * sd / s**2
+    free = np.where(v > 0, a * delta * np.where(v > 0, v, 1.0) ** (delta - 1.0) / v0**delta, 0.0)
+    alpha2 = alpha3 + free + 2.0 * a * T * sd / s**2
+    return np.stack([s, alpha1, alpha2, alpha3], axis=1)

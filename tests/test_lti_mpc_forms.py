@@ -1,0 +1,75 @@
+"""lti_mpc's sparse state-space QP (the default on OSQP) gives the commands of the
+condensed QP it replaced (kept for dense backends) within solver tolerance, at 50
+vehicles, 20 % CAVs, on a fixed sequence of constructed states (no SUMO): near
+equilibrium with seeded speed and gap errors, and a hard brake inside the platoon where
+many soft spacing rows are active. Per preset (default, paper) and leader prediction."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import SCENARIOS, platoon_observation
+
+from koopsumo.config import load_scenario
+from koopsumo.control.lti_mpc import LtiMpc
+from koopsumo.idm import equilibrium_gap
+from koopsumo.observation import Observation
+from koopsumo.predictor.lcc_qp import CondensedLccQP, SparseLccQP
+
+#: commands [m/s] of the first two CAVs (ids sorted) for the sequence below, recorded
+#: with the code before the sparse form (git 05a6205, ``LtiMpc({})``, same sequence)
+RECORDED = {0: (24.217734, 24.601037), 3: (25.402472, 25.561663), 5: (23.679657, 25.199608)}
+
+
+def _sequence(n_obs: int = 6) -> tuple[object, list[Observation]]:
+    sc = load_scenario(SCENARIOS / "large.yaml", ["vehicles.penetration=0.2"])
+    plat = sc.platoon()
+    gap0 = np.array([np.nan] + [equilibrium_gap(rv.idm, 25.0) for rv in plat])
+    rng = np.random.default_rng(3)
+    out = []
+    for k in range(n_obs):
+        speed = 25.0 + rng.normal(0.0, 0.4, len(plat) + 1)
+        gap = gap0 + np.concatenate([[np.nan], rng.normal(0.0, 1.0, len(plat))])
+        accel = rng.normal(0.0, 0.3, len(plat) + 1)
+        if k == n_obs - 1:  # a hard brake: each CAV 4 m behind a leader at 8 m/s
+            cav = np.flatnonzero([False] + [rv.role == "cav" for rv in plat])
+            speed[cav - 1], gap[cav] = 8.0, 4.0
+            speed[0], accel = 25.0, np.where(speed < 20.0, -5.0, 0.0)
+        out.append(platoon_observation(sc, speed, gap, accel, t=20.0 + k * sc.dt))
+    return sc, out
+
+
+class _Condensed(LtiMpc):
+    formulation = "condensed"
+
+
+def _commands(cls: type[LtiMpc], params: dict, sc: object, seq: list[Observation]) -> np.ndarray:
+    ctl = cls(params, sc)
+    rows = []
+    for obs in seq:
+        cmd = ctl.act(obs)
+        assert ctl.stats()["solver_failed"] == 0, ctl.stats()
+        rows.append([cmd[k] for k in sorted(cmd)])
+    kind = CondensedLccQP if cls is _Condensed else SparseLccQP
+    assert isinstance(ctl.form, kind)
+    return np.array(rows)
+
+
+@pytest.mark.parametrize(
+    "params", [{}, {"preset": "paper", "max_iter": 20000}, {"leader": "hold"}, {"safety_row": False}]
+)
+def test_sparse_form_gives_the_condensed_commands(params: dict) -> None:
+    sc, seq = _sequence()
+    if params.get("preset") == "paper":
+        seq = seq[:-1]  # the paper's hard 20 m rows are infeasible in the brake
+    sparse = _commands(LtiMpc, params, sc, seq)
+    dense = _commands(_Condensed, params, sc, seq)
+    assert sparse.shape == dense.shape and sparse.shape[1] == 10
+    np.testing.assert_allclose(sparse, dense, rtol=0, atol=2e-4)  # m/s; |du| <= 2e-3 m/s^2
+
+
+def test_commands_match_the_recorded_old_code() -> None:
+    sc, seq = _sequence()
+    cmds = _commands(LtiMpc, {}, sc, seq)
+    for k, (first, second) in RECORDED.items():
+        np.testing.assert_allclose(cmds[k, :2], [first, second], rtol=0, atol=2e-4)
