@@ -18,7 +18,9 @@ Online QP in ``g`` (T-L+1,), OSQP form ``0.5 g'Pg + q'g``::
 
 ``Qbar = I_N kron diag(weight_v I_n, weight_s I_m)``, ``Rbar = I_N kron weight_u I_m``.
 P and the constraint matrix are constant: OSQP is set up once, each step updates q, l,
-u (warm-started from the previous solution). Scale as the reference's ``quadprog``
+u (warm-started from the previous solution). On OSQP the QP is solved in the values of
+its constraint rows (:mod:`.reduced`: same minimiser, ~25 x fewer KKT entries at 50
+vehicles); ``reduce=False`` keeps the problem in g. Scale as the reference's ``quadprog``
 call: P = H, q = -lambda_y Yp' y_ini (the objective above halved). The Hessian is badly conditioned
 (lambda_y Yp'Yp next to lambda_g I); docs/DESIGN.md §8: eps_abs = eps_rel = 1e-4 with
 polishing off solves every step; tighter tolerances were much slower.
@@ -31,6 +33,7 @@ from typing import Any
 
 import numpy as np
 
+from koopsumo.control.deep_lcc.reduced import ReducedQP
 from koopsumo.predictor.qp import DenseQP, QPResult
 
 #: OSQP settings of docs/DESIGN.md §8 for DeeP-LCC
@@ -111,6 +114,7 @@ class DeepLccCore:
         v_index: np.ndarray | None = None,
         soft: bool = False,
         slack_weight: float = 1e4,
+        reduce: bool = True,
     ) -> None:
         s = settings or DeepLccSettings()
         self.s = s
@@ -153,9 +157,17 @@ class DeepLccCore:
             ng = self.ng
             self.A = np.hstack([self.A, np.vstack([np.zeros((self.A.shape[0] - self.ns, self.ns)), np.eye(self.ns)])])
             self.P = np.block([[P, np.zeros((ng, self.ns))], [np.zeros((self.ns, ng)), slack_weight * np.eye(self.ns)]])
-        self.qp = DenseQP(backend, **(s.osqp if backend == "osqp" else {}))
-        rows = self.A.shape[0]
-        self.qp.setup(self.P, np.zeros(self.ng + self.ns), self.A, np.full(rows, -np.inf), np.full(rows, np.inf))
+        self.reduced: ReducedQP | None = None
+        if backend == "osqp" and reduce:
+            try:  # the same QP in the values of its rows (:mod:`.reduced`)
+                Mc = np.vstack([self.Up, self.Ep, self.Ef, self.Uf, S])
+                self.reduced = ReducedQP(P, Mc, self.n_eq, self.ns, slack_weight, self.Yp, s.lambda_y, s.osqp)
+            except (ValueError, np.linalg.LinAlgError):
+                self.reduced = None  # more rows than columns, or dependent rows: solve in g
+        if self.reduced is None:
+            self.qp = DenseQP(backend, **(s.osqp if backend == "osqp" else {}))
+            rows = self.A.shape[0]
+            self.qp.setup(self.P, np.zeros(self.ng + self.ns), self.A, np.full(rows, -np.inf), np.full(rows, np.inf))
         self._u_lo = np.full(N * m, s.u_min)
         self._u_hi = np.full(N * m, s.u_max)
         self.g: np.ndarray | None = None
@@ -202,20 +214,26 @@ class DeepLccCore:
         """
         N, m = self.s.horizon, self.m
         y_col = np.asarray(y_ini, float).reshape(-1)
-        q = np.concatenate([-self.s.lambda_y * (self.Yp.T @ y_col), np.zeros(self.ns)])
         ef = np.zeros(N) if e_future is None else np.asarray(e_future, float).reshape(N)
         eq = np.concatenate([np.asarray(u_ini, float).reshape(-1), np.asarray(e_ini, float).reshape(-1), ef])
         s_lo, s_hi = (np.asarray(b, float).reshape(-1) for b in (s_lo, s_hi))
         if len(s_lo) != self.n_rows:
             s_lo, s_hi = np.tile(s_lo, N), np.tile(s_hi, N)
-        lo = np.concatenate([eq, self._u_lo, s_lo])
-        hi = np.concatenate([eq, self._u_hi, s_hi])
-        self.qp.update(q=q, l=lo, u=hi)
-        res = self.qp.solve()
-        if res.x is None:
+        if self.reduced is not None:
+            lo, hi = np.concatenate([self._u_lo, s_lo]), np.concatenate([self._u_hi, s_hi])
+            res, g = self.reduced.solve(eq, y_col, lo, hi)
+        else:
+            lo = np.concatenate([eq, self._u_lo, s_lo])
+            hi = np.concatenate([eq, self._u_hi, s_hi])
+            q = np.concatenate([-self.s.lambda_y * (self.Yp.T @ y_col), np.zeros(self.ns)])
+            self.qp.update(q=q, l=lo, u=hi)
+            res = self.qp.solve()
+            g = None if res.x is None else res.x[: self.ng]
+        if res.x is None or g is None:
             return np.full((N, m), np.nan), np.full((N, self.p), np.nan), res
-        self.g = res.x[: self.ng]
-        self.slack_max = float(np.max(np.abs(res.x[self.ng :]))) if self.ns else 0.0
+        self.g = g
+        slack = self.reduced.slack(res.x) if self.reduced is not None else res.x[self.ng :]
+        self.slack_max = float(np.max(np.abs(slack))) if self.ns else 0.0
         return (self.Uf @ self.g).reshape(N, m), (self.Yf @ self.g).reshape(N, self.p), res
 
     def predict(
