@@ -2,6 +2,8 @@
 
     python experiments/bench_performance.py --goals ...   (issue 29's goal figures beside
         ``none``: experiments/benchperf/goals.py)
+    python experiments/bench_performance.py --forms ...   (lti_mpc / deep_lcc QP forms on the
+        same observations: experiments/benchperf/forms.py)
     python experiments/bench_performance.py [--duration 20] [--sizes 10,50,200,1000]
         [--pens 0.1,0.2] [--encoders AdapKoopnet-K:numpy,AdapKoopnet-KD:numpy]
         [--current-max-n 200] [--qp-samples 3] [--startup-repeats 3] [--extra]
@@ -151,6 +153,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--goals", action="store_true", help="issue 29's goal figures beside none (benchperf/goals.py)")
     p.add_argument("--goal-sizes", default="200,1000", help="--goals: vehicle counts of the large cases")
     p.add_argument("--goal-controllers", default="adapkooppc,lti_mpc,deep_lcc", help="--goals: controllers to run")
+    p.add_argument("--forms", action="store_true", help="lti_mpc / deep_lcc QP forms side by side (benchperf/forms.py)")
+    p.add_argument("--forms-n", type=int, default=50, help="--forms: vehicles")
     p.add_argument("--child", help=argparse.SUPPRESS)
     p.add_argument("--goal-child", help=argparse.SUPPRESS)
     args = p.parse_args(argv)
@@ -159,6 +163,16 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     if args.goal_child:
         print("RESULT " + json.dumps(run_goal(json.loads(args.goal_child))), flush=True)
+        return 0
+    if args.forms:
+        from benchperf.forms import compare_forms, forms_report
+
+        print(f"bench forms: uptime {os.popen('uptime').read().strip()}; {args.duration:g} s recorded", flush=True)
+        rows = compare_forms(args.duration, args.forms_n)
+        forms_report(rows, args.forms_n)
+        out = Path(args.out if args.out != p.get_default("out") else ROOT / "results" / "bench_forms.json")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(json.dumps({"uptime_end": os.popen("uptime").read().strip(), "rows": rows}, indent=1))
         return 0
     if args.goals:
         if args.out == p.get_default("out"):
