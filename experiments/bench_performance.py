@@ -165,6 +165,7 @@ def main(argv: list[str] | None = None) -> int:
         print("RESULT " + json.dumps(run_goal(json.loads(args.goal_child))), flush=True)
         return 0
     if args.forms:
+        _pin_threads()
         from benchperf.forms import compare_forms, forms_report
 
         print(f"bench forms: uptime {os.popen('uptime').read().strip()}; {args.duration:g} s recorded", flush=True)

@@ -1,5 +1,5 @@
-"""DeeP-LCC's reduced QP (koopsumo/control/deep_lcc/reduced.py, the default on OSQP)
-solves the QP in g it replaced (``reduce=False``) to the same tolerance: a known linear
+"""DeeP-LCC's reduced QP (koopsumo/control/deep_lcc/reduced.py, ``qp_form: reduced``)
+solves the QP in g (``reduce=False``, the default) to the same tolerance: a known linear
 platoon's data (exactly dependent rows) with a little measurement noise (a fuzzy rank, as
 SUMO's data have), soft speed-dependent spacing rows, a sequence of past windows in which
 CAV 1 starts too close (active spacing rows).
@@ -26,7 +26,7 @@ def _cores() -> tuple[DeepLccCore, DeepLccCore]:
     yd = _simulate(Ad, Bd, Hd, C, np.zeros(Ad.shape[0]), ud, ed) + rng.normal(0, 1e-6, (T, C.shape[0]))
     kw = {"spacing": np.array([[0.6, 2.5], [0.6, 2.5]]), "v_index": np.array([0, 3]), "soft": True}
     s = DeepLccSettings(t_ini=8, horizon=15)
-    return DeepLccCore(ud, ed, yd, s, **kw), DeepLccCore(ud, ed, yd, s, reduce=False, **kw)
+    return DeepLccCore(ud, ed, yd, s, reduce=True, **kw), DeepLccCore(ud, ed, yd, s, **kw)
 
 
 def _objective(core: DeepLccCore, g: np.ndarray, y_past: np.ndarray, lo: np.ndarray, hi: np.ndarray, eq: np.ndarray):

@@ -6,7 +6,7 @@ Records the observations ``lti_mpc`` and ``deep_lcc`` see in a short closed loop
 large.yaml (``--forms-n`` vehicles, 20 % CAVs), then runs each controller over that
 sequence twice per form, in the same process, alternating the order: ``lti_mpc`` with
 its sparse state-space QP (the default) and with the condensed QP it replaced;
-``deep_lcc`` with the reduced QP (the default) and with the QP in g (``reduce=False``).
+``deep_lcc`` with the reduced QP (``qp_form: reduced``) and with the QP in g (the default).
 Per form: CPU and wall milliseconds per step (median, p99), OSQP iterations, the largest
 difference of the speed commands from the old form [m/s]. CPU time is what one unshared
 core needs; on a shared machine compare the forms' ratio.
@@ -49,20 +49,9 @@ def _make(controller: str, form: str, sc: Any) -> Any:
 
         cls = type("CondensedLtiMpc", (LtiMpc,), {"formulation": "condensed"}) if form == "old" else LtiMpc
         return cls(sc.controller.params, sc)
-    import koopsumo.control.deep_lcc.core as core
     from koopsumo.control.deep_lcc.controller import DeepLcc
 
-    real = core.ReducedQP
-    if form == "old":
-
-        def off(*a: Any, **k: Any) -> Any:
-            raise ValueError("the QP in g (benchmark)")
-
-        core.ReducedQP = off  # type: ignore[misc,assignment]
-    try:
-        return DeepLcc(sc.controller.params, sc)
-    finally:
-        core.ReducedQP = real  # type: ignore[misc]
+    return DeepLcc({**sc.controller.params, "qp_form": "g" if form == "old" else "reduced"}, sc)
 
 
 def _run(ctrl: Any, seq: list) -> dict:
@@ -80,9 +69,9 @@ def _run(ctrl: Any, seq: list) -> dict:
 
 
 def compare_forms(duration: float, n: int) -> list[dict]:
+    _pin_threads()  # before numpy is imported: one BLAS thread
     import numpy as np
 
-    _pin_threads()
     rows = []
     for controller in ("lti_mpc", "deep_lcc"):
         sc, seq = record(controller, n, duration)
@@ -128,7 +117,7 @@ def forms_report(rows: list[dict], n: int) -> None:
         [
             [
                 r["controller"],
-                "new (default)" if r["form"] == "new" else "old",
+                r["form"],
                 str(r["steps"]),
                 f"{r['cpu_ms'][0]:.2f} / {r['cpu_ms'][1]:.2f}",
                 f"{r['wall_ms'][0]:.2f} / {r['wall_ms'][1]:.2f}",

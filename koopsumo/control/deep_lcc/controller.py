@@ -33,13 +33,16 @@ Measured on the small scenario (seed 7): the input Hankel ``[U; E]`` has full ro
 87/87 (persistently exciting); the full ``[U; E; Y]`` has numerical rank 324/435 (an
 LTI platoon of order 20 would give 87 + 20 = 107; IDM's nonlinearity adds the rest).
 OSQP: eps 1e-4, polishing off (docs/DESIGN.md §8), ``check_termination`` 5 (see
-:data:`~koopsumo.control.deep_lcc.core.DEEP_LCC_OSQP`).
+:data:`~koopsumo.control.deep_lcc.core.DEEP_LCC_OSQP`). ``qp_form: reduced`` solves the
+same QP in the values of its constraint rows (:mod:`koopsumo.control.deep_lcc.reduced`):
+~10 x less CPU per step at 50 vehicles, but its rank truncation changes the closed loop
+measurably (docs/PERFORMANCE.md), so it is opt-in.
 """
 from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Literal
 
 import numpy as np
 from pydantic import Field
@@ -69,6 +72,8 @@ class DeepLccParams(LccSettings):
     max_iter: int = Field(10000, gt=0)
     check_termination: int = Field(5, gt=0)
     cache_dir: str = ""
+    qp_form: Literal["g", "reduced"] = Field(
+        "g", description="g: the QP in g (the reference's); reduced: in its rows' values (faster, opt-in)")
 
 
 class DeepLcc:
@@ -119,7 +124,8 @@ class DeepLcc:
         t1 = time.perf_counter()
         self.core = DeepLccCore(raw["u"], raw["eps"], yd, settings,
                                 spacing=None if self.policy.fixed else self.lines[:, [1, 3]],
-                                v_index=cav - 1, soft=p["soft"], slack_weight=p["slack_weight"])
+                                v_index=cav - 1, soft=p["soft"], slack_weight=p["slack_weight"],
+                                reduce=p["qp_form"] == "reduced")
         self.setup_s = time.perf_counter() - t1
         self.rank = self.core.rank
         self._plan: np.ndarray | None = None

@@ -18,9 +18,9 @@ Online QP in ``g`` (T-L+1,), OSQP form ``0.5 g'Pg + q'g``::
 
 ``Qbar = I_N kron diag(weight_v I_n, weight_s I_m)``, ``Rbar = I_N kron weight_u I_m``.
 P and the constraint matrix are constant: OSQP is set up once, each step updates q, l,
-u (warm-started from the previous solution). On OSQP the QP is solved in the values of
-its constraint rows (:mod:`.reduced`: same minimiser, ~25 x fewer KKT entries at 50
-vehicles); ``reduce=False`` keeps the problem in g. Scale as the reference's ``quadprog``
+u (warm-started from the previous solution). ``reduce=True`` (OSQP only) solves it in the
+values of its constraint rows instead (:mod:`.reduced`: ~10 x less CPU per step at 50
+vehicles; opt-in, as its rank truncation changes the closed loop measurably). Scale as the reference's ``quadprog``
 call: P = H, q = -lambda_y Yp' y_ini (the objective above halved). The Hessian is badly conditioned
 (lambda_y Yp'Yp next to lambda_g I); docs/DESIGN.md §8: eps_abs = eps_rel = 1e-4 with
 polishing off solves every step; tighter tolerances were much slower.
@@ -114,7 +114,7 @@ class DeepLccCore:
         v_index: np.ndarray | None = None,
         soft: bool = False,
         slack_weight: float = 1e4,
-        reduce: bool = True,
+        reduce: bool = False,
     ) -> None:
         s = settings or DeepLccSettings()
         self.s = s
