@@ -157,21 +157,26 @@ class DeepLccCore:
             ng = self.ng
             self.A = np.hstack([self.A, np.vstack([np.zeros((self.A.shape[0] - self.ns, self.ns)), np.eye(self.ns)])])
             self.P = np.block([[P, np.zeros((ng, self.ns))], [np.zeros((self.ns, ng)), slack_weight * np.eye(self.ns)]])
+        self._setup_qp(P, S, backend, reduce, slack_weight)
+        self._u_lo = np.full(N * m, s.u_min)
+        self._u_hi = np.full(N * m, s.u_max)
+        self.g: np.ndarray | None = None
+        self.slack_max = 0.0
+
+    def _setup_qp(self, P: np.ndarray, S: np.ndarray, backend: str, reduce: bool, slack_weight: float) -> None:
+        """OSQP (or the dense backend) on the QP in g, or on the reduced QP (``reduce``)."""
+        s = self.s
         self.reduced: ReducedQP | None = None
         if backend == "osqp" and reduce:
             try:  # the same QP in the values of its rows (:mod:`.reduced`)
                 Mc = np.vstack([self.Up, self.Ep, self.Ef, self.Uf, S])
                 self.reduced = ReducedQP(P, Mc, self.n_eq, self.ns, slack_weight, self.Yp, s.lambda_y, s.osqp)
             except (ValueError, np.linalg.LinAlgError):
-                self.reduced = None  # more rows than columns, or dependent rows: solve in g
+                self.reduced = None  # no null space left (rank >= len(g)): solve in g
         if self.reduced is None:
             self.qp = DenseQP(backend, **(s.osqp if backend == "osqp" else {}))
             rows = self.A.shape[0]
             self.qp.setup(self.P, np.zeros(self.ng + self.ns), self.A, np.full(rows, -np.inf), np.full(rows, np.inf))
-        self._u_lo = np.full(N * m, s.u_min)
-        self._u_hi = np.full(N * m, s.u_max)
-        self.g: np.ndarray | None = None
-        self.slack_max = 0.0
 
     def _spacing_rows(
         self, spacing: np.ndarray | None, v_index: np.ndarray | None
