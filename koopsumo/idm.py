@@ -23,7 +23,20 @@ from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from typing import Any
 
-__all__ = ["IdmParams", "accel", "as_idm", "equilibrium_gap", "linearization"]
+__all__ = [
+    "EQ_SPEED_SHARE",
+    "IdmParams",
+    "accel",
+    "as_idm",
+    "equilibrium_gap",
+    "equilibrium_speed_cap",
+    "linearization",
+]
+
+#: the one clamp of every equilibrium taken at a given speed (gap targets, linearisation
+#: points): at most this share of the driver's desired speed v0, where the equilibrium
+#: gap is still finite (it grows without bound as v -> v0)
+EQ_SPEED_SHARE = 0.999
 
 
 @dataclass(frozen=True)
@@ -70,6 +83,15 @@ def equilibrium_gap(p: Any, v: float) -> float:
     q = as_idm(p)
     r = 1.0 - (max(float(v), 0.0) / q.v0) ** q.delta
     return (q.s0 + q.T * max(float(v), 0.0)) / math.sqrt(r) if r > 0 else math.inf
+
+
+def equilibrium_speed_cap(v: Any, v0: Any) -> Any:
+    """``min(v, EQ_SPEED_SHARE v0)`` (scalars or numpy arrays): the speed an equilibrium
+    (gap target, linearisation point) is taken at."""
+    import numpy as np
+
+    out = np.minimum(v, EQ_SPEED_SHARE * np.asarray(v0, float))
+    return float(out) if np.ndim(out) == 0 else out
 
 
 def linearization(p: Any, v_star: float) -> tuple[float, float, float, float]:

@@ -60,6 +60,7 @@ from koopsumo.control.base import Observation
 from koopsumo.control.common import past_window, shifted, timings
 from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
 from koopsumo.control.settings import LccSettings, check_order, parse_settings
+from koopsumo.idm import equilibrium_speed_cap
 from koopsumo.predictor.lcc import IDM_KEYS, euler, lcc_continuous, lifted, linearize, output_matrix
 from koopsumo.predictor.lcc_qp import CondensedLccQP, SpacingRows, SparseLccQP, rollout
 
@@ -183,7 +184,7 @@ class LtiMpc:
             prm = np.array([_IDM_ITEMS(obs.idm[i]) for i in range(1, self.n + 1)])
         except KeyError:  # an entry without delta: IDM's 4
             prm = np.array([[obs.idm[i].get(k, 4.0) for k in IDM_KEYS] for i in range(1, self.n + 1)])
-        lin_a = linearize(prm, np.minimum(v_star, 0.999 * prm[:, 4]))  # (n, 4): s*, alpha1..3
+        lin_a = linearize(prm, equilibrium_speed_cap(v_star, prm[:, 4]))  # (n, 4): s*, alpha1..3
         A, B, H = lcc_continuous(is_cav, lin_a[:, 1:])
         Ad, Bd, Hd = euler(A, B, H, self.dt)
         return lin_a[:, 0], Ad, Bd, Hd

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from koopsumo.control.envelope import predict_leader, safe_gap
-from koopsumo.idm import equilibrium_gap
+from koopsumo.idm import equilibrium_gap, equilibrium_speed_cap
 from koopsumo.observation import Observation
 from koopsumo.predictor.mpc_batch import MpcBatch
 from koopsumo.predictor.mpc_problem import MpcProblem
@@ -190,5 +190,5 @@ def gap_targets(v_ref: np.ndarray, drivers: list[Any]) -> np.ndarray:
     reference speed (what lti_mpc and deep_lcc steer the spacing error to)."""
     out = np.empty(len(drivers))
     for j, p in enumerate(drivers):
-        out[j] = equilibrium_gap(p, min(float(v_ref[j]), 0.999 * float(p.v0)))
+        out[j] = equilibrium_gap(p, equilibrium_speed_cap(float(v_ref[j]), p.v0))
     return out

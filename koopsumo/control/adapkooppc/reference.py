@@ -42,7 +42,7 @@ from typing import Any
 import numpy as np
 
 from koopsumo.control.envelope import braking_speed
-from koopsumo.idm import equilibrium_gap
+from koopsumo.idm import equilibrium_gap, equilibrium_speed_cap
 from koopsumo.observation import Observation
 
 __all__ = ["ReferenceSpeed", "ahead_mean_speed"]
@@ -92,7 +92,7 @@ class ReferenceSpeed:
             prev = self._ema.get(vid, v_ahead)
             ref = self._ema[vid] = prev + g * (v_ahead - prev)
             if k > 0 and math.isfinite(gap):
-                h_eq = equilibrium_gap(p, min(ref, 0.95 * float(p.v0)))
+                h_eq = equilibrium_gap(p, equilibrium_speed_cap(ref, p.v0))
                 ref += float(np.clip(k * (gap - h_eq), -clip, clip))
             if share > 0 and math.isfinite(gap):
                 ref = min(ref, self.closing_cap(gap, vl, share * float(p.b), p, kappa))

@@ -25,7 +25,7 @@ from pydantic import Field, field_validator
 from koopsumo.config import CAR, TRUCK
 from koopsumo.control.settings import EnvelopeSettings, parse_settings
 from koopsumo.errors import ConfigError, DataError
-from koopsumo.idm import as_idm, equilibrium_gap
+from koopsumo.idm import as_idm, equilibrium_gap, equilibrium_speed_cap
 from koopsumo.models.lookup import resolve_model
 from koopsumo.predictor.linear_idm import LinearIdmKoopman
 from koopsumo.predictor.systems import COMMUNICATION, PARTITION
@@ -210,7 +210,7 @@ def linear_idm_model(scenario: Any, react: bool = True) -> Any:
     v_eq = getattr(scenario, "initial_speed", 25.0) if scenario is not None else 25.0
     v_eq = float(v_eq) if isinstance(v_eq, (int, float)) else 25.0
     dt = float(getattr(scenario, "dt", 0.12)) if scenario is not None else 0.12
-    return LinearIdmKoopman(car.model_dump(), v_eq=min(v_eq, 0.95 * float(car.v0)), dt=dt, react=react)
+    return LinearIdmKoopman(car.model_dump(), v_eq=equilibrium_speed_cap(v_eq, car.v0), dt=dt, react=react)
 
 
 def equilibrium_speed(p: Any, gap: float) -> float:
@@ -237,7 +237,7 @@ def oracle_model(obs: Any, dt: float, fallback: Any) -> Any:
     gaps = gaps[np.isfinite(gaps)]
     p = as_idm(med)
     v_eq = equilibrium_speed(p, float(np.mean(gaps))) if len(gaps) else 0.5 * p.v0
-    return LinearIdmKoopman(med, v_eq=min(v_eq, 0.95 * p.v0), dt=dt, P=int(fallback.P))
+    return LinearIdmKoopman(med, v_eq=equilibrium_speed_cap(v_eq, p.v0), dt=dt, P=int(fallback.P))
 
 
 def speed_limits(v_max: Any, scenario: Any) -> dict[str, float]:

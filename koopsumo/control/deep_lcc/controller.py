@@ -54,7 +54,7 @@ from koopsumo.control.deep_lcc.data import data_spec, load_or_collect
 from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
 from koopsumo.control.settings import LccSettings, check_order, parse_settings
 from koopsumo.errors import ConfigError
-from koopsumo.idm import equilibrium_gap
+from koopsumo.idm import equilibrium_gap, equilibrium_speed_cap
 
 
 class DeepLccParams(LccSettings):
@@ -136,7 +136,7 @@ class DeepLcc:
 
     def _s_star(self, vtype: str, v: float) -> float:
         prm = getattr(self.vtypes, vtype).model_dump()
-        return equilibrium_gap(prm, min(v, 0.999 * prm["v0"]))
+        return equilibrium_gap(prm, equilibrium_speed_cap(v, prm["v0"]))
 
     def reset(self, obs: Observation) -> None:
         self._plan = self._y_prev = None
