@@ -22,7 +22,7 @@ from koopsumo.data.sources import load_events
 from koopsumo.data.splits import windows_by_split
 from koopsumo.data.windows import Normalizer, Windows, cap_windows, extend_future
 from koopsumo.errors import DataError
-from koopsumo.models.export import load_torch_model
+from koopsumo.models.export import load_torch_model, portable_paths, project_root
 from koopsumo.models.horizon import DEFAULT_HORIZONS, check_reach, eval_horizon, horizon_steps
 from koopsumo.models.metrics import horizon_label, predict_physical, rmse_per_step, table_row, true_future
 from koopsumo.models.reference import calibrate_idm_cached, constant_speed, idm_rollout
@@ -172,6 +172,7 @@ def evaluate(model_dirs: list[Path], data_type: str, path: str | list[str], out_
             "table": table.reset_index().to_dict(orient="records")}
     if split == "all":
         meta["note"] = IN_SAMPLE_NOTE
+    meta = portable_paths(meta, project_root(out))  # no machine path in a file that may be shipped
     (out / "eval.json").write_text(json.dumps(meta, indent=2, default=str))
     if plots:
         _plots(preds, true, per_step, loaded, w, out, data_type, steps, controller_horizon)

@@ -158,6 +158,16 @@ def portable_paths(obj: Any, root: Path) -> Any:
     return _portable_path(obj, root) if os.path.isabs(obj) else obj
 
 
+def project_root(start: str | Path) -> Path:
+    """The project that ``start`` lies in: its nearest folder (itself included) holding a
+    pyproject.toml or .git; the working directory when there is none (a scratch folder)."""
+    p = Path(start).resolve()
+    for d in (p, *p.parents):
+        if (d / "pyproject.toml").is_file() or (d / ".git").exists():
+            return d
+    return Path.cwd().resolve()
+
+
 def _portable_path(path: str, root: Path) -> str:
     if not os.path.isabs(path):
         return path
