@@ -21,6 +21,7 @@ which pieces belong together (one pair, or pairs that share a vehicle) goes to
 ``events.attrs["groups"]`` (:mod:`koopsumo.data.groups`), so that splits keep them in
 one split.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -33,8 +34,16 @@ from koopsumo.data.events import DEFAULT_CAR_LENGTH_M, contiguous_runs, resample
 from koopsumo.data.groups import field_groups
 from koopsumo.errors import DataError
 
-FIELD_COLUMNS = ("pair_id", "t", "follower_speed", "follower_accel", "gap", "leader_speed",
-                 "follower_length", "leader_length")
+FIELD_COLUMNS = (
+    "pair_id",
+    "t",
+    "follower_speed",
+    "follower_accel",
+    "gap",
+    "leader_speed",
+    "follower_length",
+    "leader_length",
+)
 #: why a source row is dropped (keys of the report), checked in this order
 DROP_REASONS = ("pair_has_negative_gap", "missing_value", "gap_le_0.5m", "not_following", "run_too_short")
 
@@ -50,10 +59,15 @@ def _csv_files(path: Path) -> list[Path]:
     return [path]
 
 
-def read_field_csv(path: str | Path | list[str] | list[Path] | list[str | Path], dt: float = DT,
-                   max_gap_m: float = 80.0, max_time_gap_s: float = 4.0, min_duration_s: float = 10.0,
-                   default_length_m: float = DEFAULT_CAR_LENGTH_M,
-                   max_rows: int | None = None) -> pd.DataFrame:
+def read_field_csv(
+    path: str | Path | list[str] | list[Path] | list[str | Path],
+    dt: float = DT,
+    max_gap_m: float = 80.0,
+    max_time_gap_s: float = 4.0,
+    min_duration_s: float = 10.0,
+    default_length_m: float = DEFAULT_CAR_LENGTH_M,
+    max_rows: int | None = None,
+) -> pd.DataFrame:
     """Read one or more field CSVs (or folders) into the event format.
 
     Args:
@@ -79,16 +93,22 @@ def read_field_csv(path: str | Path | list[str] | list[Path] | list[str | Path],
                 raise DataError(f"field data: {f} lacks columns {missing}; required: {list(FIELD_COLUMNS)}")
             frames.append(df)
     raw = pd.concat(frames, ignore_index=True)
-    report = {"rows_read": len(raw), "pairs_read": int(raw["pair_id"].nunique()),
-              "rows_dropped": {r: 0 for r in DROP_REASONS}, "rows_kept": 0, "pieces_kept": 0}
+    report = {
+        "rows_read": len(raw),
+        "pairs_read": int(raw["pair_id"].nunique()),
+        "rows_dropped": {r: 0 for r in DROP_REASONS},
+        "rows_kept": 0,
+        "pieces_kept": 0,
+    }
     out = []
     for pid, g in raw.groupby("pair_id", sort=False):
         out += _pair_events(str(pid), g, dt, max_gap_m, max_time_gap_s, min_duration_s, default_length_m, report)
     report["pairs_kept"] = len({e["event_id"].iloc[0].rsplit(":", 1)[0] for e in out})
     if not out:
         cols = ["event_id", "t", "v", "a", "h", "v_leader", "length", "leader_length", "vtype", "leader_vtype"]
-        ev = pd.DataFrame({c: pd.Series(dtype=object if c in ("event_id", "vtype", "leader_vtype") else float)
-                           for c in cols})
+        ev = pd.DataFrame(
+            {c: pd.Series(dtype=object if c in ("event_id", "vtype", "leader_vtype") else float) for c in cols}
+        )
     else:
         ev = validate_events(pd.concat(out, ignore_index=True), where="field data")
     ev.attrs["report"] = report
@@ -96,19 +116,28 @@ def read_field_csv(path: str | Path | list[str] | list[Path] | list[str | Path],
     return ev
 
 
-def _pair_events(pid: str, g: pd.DataFrame, dt: float, max_gap_m: float, max_time_gap_s: float,
-                 min_duration_s: float, default_length_m: float, report: dict) -> list[pd.DataFrame]:
+def _pair_events(
+    pid: str,
+    g: pd.DataFrame,
+    dt: float,
+    max_gap_m: float,
+    max_time_gap_s: float,
+    min_duration_s: float,
+    default_length_m: float,
+    report: dict,
+) -> list[pd.DataFrame]:
     g = g.sort_values("t")
-    num = {c: pd.to_numeric(g[c], errors="coerce").to_numpy(np.float64)
-           for c in FIELD_COLUMNS if c != "pair_id"}
+    num = {c: pd.to_numeric(g[c], errors="coerce").to_numpy(np.float64) for c in FIELD_COLUMNS if c != "pair_id"}
     drop = report["rows_dropped"]
     t = num["t"]
     if np.any(num["gap"] < 0) or len(t) < 3:
         drop["pair_has_negative_gap" if np.any(num["gap"] < 0) else "run_too_short"] += len(t)
         return []
     step = float(np.nanmedian(np.diff(t)))
-    ok = np.all(np.isfinite(np.stack([num[c] for c in ("t", "follower_speed", "follower_accel",
-                                                        "gap", "leader_speed")])), axis=0)
+    ok = np.all(
+        np.isfinite(np.stack([num[c] for c in ("t", "follower_speed", "follower_accel", "gap", "leader_speed")])),
+        axis=0,
+    )
     drop["missing_value"] += int((~ok).sum())
     v, h = num["follower_speed"], num["gap"]
     with np.errstate(invalid="ignore"):
@@ -120,27 +149,45 @@ def _pair_events(pid: str, g: pd.DataFrame, dt: float, max_gap_m: float, max_tim
     # a time jump splits the series: mark the sample after the jump as a run start
     jump = np.concatenate([[False], np.diff(t) > 1.5 * step])
     seg_id = np.cumsum(jump)
-    lengths = {c: num[c] for c in ("follower_length", "leader_length")}
-    events = []
-    k = kept = 0
+    events: list[pd.DataFrame] = []
+    kept = 0
     for sid in np.unique(seg_id):
         idx = np.flatnonzero(seg_id == sid)
         for i, j in contiguous_runs(ok[idx], max(2, int(np.ceil(min_duration_s / step)))):
-            sel = idx[i:j]
-            kept += len(sel)
-            tt, vals = resample_series(t[sel], {"v": v[sel], "a": num["follower_accel"][sel], "h": h[sel],
-                                                "v_leader": num["leader_speed"][sel]}, dt)
-            lf = _fill_length(lengths["follower_length"][sel], default_length_m)
-            ll = _fill_length(lengths["leader_length"][sel], default_length_m)
-            n = len(tt)
-            events.append(pd.DataFrame({"event_id": f"field:{pid}:{k}", "t": tt, **vals,
-                                        "length": np.full(n, lf), "leader_length": np.full(n, ll),
-                                        "vtype": "car", "leader_vtype": "car"}))
-            k += 1
+            kept += j - i
+            events.append(_piece(f"field:{pid}:{len(events)}", num, idx[i:j], dt, default_length_m))
     drop["run_too_short"] += int(ok.sum()) - kept
     report["rows_kept"] += kept
     report["pieces_kept"] += len(events)
     return events
+
+
+def _piece(
+    event_id: str, num: dict[str, np.ndarray], sel: np.ndarray, dt: float, default_length_m: float
+) -> pd.DataFrame:
+    """One kept run (rows ``sel`` of a pair's columns ``num``) resampled to ``dt`` as an event."""
+    tt, vals = resample_series(
+        num["t"][sel],
+        {
+            "v": num["follower_speed"][sel],
+            "a": num["follower_accel"][sel],
+            "h": num["gap"][sel],
+            "v_leader": num["leader_speed"][sel],
+        },
+        dt,
+    )
+    n = len(tt)
+    return pd.DataFrame(
+        {
+            "event_id": event_id,
+            "t": tt,
+            **vals,
+            "length": np.full(n, _fill_length(num["follower_length"][sel], default_length_m)),
+            "leader_length": np.full(n, _fill_length(num["leader_length"][sel], default_length_m)),
+            "vtype": "car",
+            "leader_vtype": "car",
+        }
+    )
 
 
 def _fill_length(x: np.ndarray, default: float) -> float:

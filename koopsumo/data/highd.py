@@ -27,6 +27,7 @@ their exact values could not be checked in this workspace):
 Resampling: every 3rd frame of 25 Hz, i.e. dt = 0.12 s. Speeds are |xVelocity|;
 acceleration is xAcceleration signed along the driving direction.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -37,8 +38,18 @@ import pandas as pd
 from koopsumo.data.events import contiguous_runs, validate_events
 from koopsumo.errors import DataError
 
-TRACK_COLUMNS = ("frame", "id", "x", "width", "xVelocity", "xAcceleration", "dhw",
-                 "precedingXVelocity", "precedingId", "laneId")
+TRACK_COLUMNS = (
+    "frame",
+    "id",
+    "x",
+    "width",
+    "xVelocity",
+    "xAcceleration",
+    "dhw",
+    "precedingXVelocity",
+    "precedingId",
+    "laneId",
+)
 META_COLUMNS = ("id", "width", "class", "drivingDirection")
 
 
@@ -48,8 +59,9 @@ def recording_ids(folder: str | Path) -> list[str]:
     if not folder.is_dir():
         raise DataError(f"HighD: folder {folder} not found")
     ids = sorted(p.name.split("_")[0] for p in folder.glob("*_tracks.csv"))
-    ids = [i for i in ids if (folder / f"{i}_tracksMeta.csv").is_file()
-           and (folder / f"{i}_recordingMeta.csv").is_file()]
+    ids = [
+        i for i in ids if (folder / f"{i}_tracksMeta.csv").is_file() and (folder / f"{i}_recordingMeta.csv").is_file()
+    ]
     if not ids:
         raise DataError(f"HighD: no NN_tracks.csv + NN_tracksMeta.csv + NN_recordingMeta.csv in {folder}")
     return ids
@@ -66,8 +78,9 @@ def _read(path: Path, cols: tuple[str, ...]) -> pd.DataFrame:
     return df
 
 
-def read_highd_recording(folder: str | Path, rec: str, min_duration_s: float = 15.0,
-                         max_gap_m: float = 100.0, every: int = 3) -> tuple[pd.DataFrame, dict]:
+def read_highd_recording(
+    folder: str | Path, rec: str, min_duration_s: float = 15.0, max_gap_m: float = 100.0, every: int = 3
+) -> tuple[pd.DataFrame, dict]:
     """Car-following events of one recording, resampled to every ``every``-th frame.
 
     Returns:
@@ -84,7 +97,8 @@ def read_highd_recording(folder: str | Path, rec: str, min_duration_s: float = 1
     t = tracks.loc[:, list(TRACK_COLUMNS)].copy()
     t["dir"] = t["id"].map(m["drivingDirection"])
     lead = t.loc[:, ["frame", "id", "x", "width", "xVelocity", "laneId"]].rename(
-        columns={"id": "precedingId", "x": "x_l", "width": "w_l", "xVelocity": "vx_l", "laneId": "lane_l"})
+        columns={"id": "precedingId", "x": "x_l", "width": "w_l", "xVelocity": "vx_l", "laneId": "lane_l"}
+    )
     t = t[t["precedingId"] != 0].merge(lead, on=["frame", "precedingId"], how="inner")
     t = t.sort_values(["id", "frame"]).reset_index(drop=True)
     sgn = np.where(t["dir"].to_numpy() == 2, 1.0, -1.0)
@@ -93,8 +107,12 @@ def read_highd_recording(folder: str | Path, rec: str, min_duration_s: float = 1
     t["gap"] = gap
     report = _check_dhw(rec, gap, t["dhw"].to_numpy(np.float64), w_l)
     # runs: same follower, same leader, same lane for both, consecutive frames
-    new = ((t["id"] != t["id"].shift()) | (t["precedingId"] != t["precedingId"].shift())
-           | (t["laneId"] != t["laneId"].shift()) | (t["frame"].diff() != 1))
+    new = (
+        (t["id"] != t["id"].shift())
+        | (t["precedingId"] != t["precedingId"].shift())
+        | (t["laneId"] != t["laneId"].shift())
+        | (t["frame"].diff() != 1)
+    )
     run = new.cumsum().to_numpy()
     ok = (t["laneId"] == t["lane_l"]).to_numpy() & (gap > 0) & (gap < max_gap_m)
     min_frames = int(np.ceil(min_duration_s * fps))
@@ -104,27 +122,36 @@ def read_highd_recording(folder: str | Path, rec: str, min_duration_s: float = 1
         idx = np.flatnonzero(run == r)
         for i, j in contiguous_runs(ok[idx], min_frames):
             sel = idx[i:j][::every]
-            g = t.iloc[sel]
-            fid, lid = int(g["id"].iloc[0]), int(g["precedingId"].iloc[0])
-            s = sgn[sel]
-            events.append(pd.DataFrame({
-                "event_id": f"highd:{rec}:{fid}-{lid}:{int(g['frame'].iloc[0])}",
-                "t": (g["frame"].to_numpy() - g["frame"].iloc[0]) / fps,
-                "v": np.abs(g["xVelocity"].to_numpy(np.float64)),
-                "a": s * g["xAcceleration"].to_numpy(np.float64),
-                "h": g["gap"].to_numpy(np.float64),
-                "v_leader": np.abs(g["vx_l"].to_numpy(np.float64)),
-                "length": g["width"].to_numpy(np.float64),
-                "leader_length": g["w_l"].to_numpy(np.float64),
-                "vtype": cls.get(fid, "car"), "leader_vtype": cls.get(lid, "car")}))
+            events.append(_piece(rec, t.iloc[sel], sgn[sel], fps, cls))
     if not events:
-        return pd.DataFrame(columns=["event_id", "t", "v", "a", "h", "v_leader", "length",
-                                     "leader_length", "vtype", "leader_vtype"]), report
+        return pd.DataFrame(
+            columns=["event_id", "t", "v", "a", "h", "v_leader", "length", "leader_length", "vtype", "leader_vtype"]
+        ), report
     return validate_events(pd.concat(events, ignore_index=True), where=f"HighD {rec}"), report
 
 
-def _check_dhw(rec: str, gap: np.ndarray, dhw: np.ndarray, w_l: np.ndarray, tol_m: float = 0.5,
-               min_share: float = 0.9) -> dict:
+def _piece(rec: str, g: pd.DataFrame, s: np.ndarray, fps: float, cls: pd.Series) -> pd.DataFrame:
+    """One run's rows ``g`` (follower-leader frames, ``s`` the driving direction's sign) as an event."""
+    fid, lid = int(g["id"].iloc[0]), int(g["precedingId"].iloc[0])
+    return pd.DataFrame(
+        {
+            "event_id": f"highd:{rec}:{fid}-{lid}:{int(g['frame'].iloc[0])}",
+            "t": (g["frame"].to_numpy() - g["frame"].iloc[0]) / fps,
+            "v": np.abs(g["xVelocity"].to_numpy(np.float64)),
+            "a": s * g["xAcceleration"].to_numpy(np.float64),
+            "h": g["gap"].to_numpy(np.float64),
+            "v_leader": np.abs(g["vx_l"].to_numpy(np.float64)),
+            "length": g["width"].to_numpy(np.float64),
+            "leader_length": g["w_l"].to_numpy(np.float64),
+            "vtype": cls.get(fid, "car"),
+            "leader_vtype": cls.get(lid, "car"),
+        }
+    )
+
+
+def _check_dhw(
+    rec: str, gap: np.ndarray, dhw: np.ndarray, w_l: np.ndarray, tol_m: float = 0.5, min_share: float = 0.9
+) -> dict:
     valid = dhw > 0
     if not np.any(valid):
         return {"recording": rec, "dhw_convention": "unchecked (no dhw)", "dhw_match_share": float("nan")}
@@ -132,13 +159,16 @@ def _check_dhw(rec: str, gap: np.ndarray, dhw: np.ndarray, w_l: np.ndarray, tol_
     share_f2f = float(np.mean(np.abs(gap[valid] + w_l[valid] - dhw[valid]) < tol_m))
     conv, share = ("gap", share_gap) if share_gap >= share_f2f else ("front_to_front", share_f2f)
     if share < min_share:
-        raise DataError(f"HighD {rec}: bounding-box gap matches dhw for only {share:.0%} of frames "
-                        f"(either convention); check x/width/drivingDirection")
+        raise DataError(
+            f"HighD {rec}: bounding-box gap matches dhw for only {share:.0%} of frames "
+            f"(either convention); check x/width/drivingDirection"
+        )
     return {"recording": rec, "dhw_convention": conv, "dhw_match_share": share}
 
 
-def read_highd(folder: str | Path, recordings: list[str] | None = None, min_duration_s: float = 15.0,
-               max_gap_m: float = 100.0) -> pd.DataFrame:
+def read_highd(
+    folder: str | Path, recordings: list[str] | None = None, min_duration_s: float = 15.0, max_gap_m: float = 100.0
+) -> pd.DataFrame:
     """Events of all (or the listed) recordings in a HighD ``data`` folder."""
     recs = recordings or recording_ids(folder)
     frames = [read_highd_recording(folder, r, min_duration_s, max_gap_m)[0] for r in recs]

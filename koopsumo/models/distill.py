@@ -24,6 +24,7 @@ Same data, normalisation and 7:1:2 split (seed) as the teacher's training config
 the test windows are the teacher's; training windows may be more (the teacher labels
 them for free). Adam, exponential learning-rate decay, best epoch on validation kept.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -72,8 +73,9 @@ def response_maps(model: KoopmanNet, F: int) -> tuple[torch.Tensor, torch.Tensor
 
 def make_student(teacher: KoopmanNet, overrides: dict[str, Any]) -> KoopmanNet:
     """A KD student with the teacher's Koopman tensors copied and frozen."""
-    spec = replace(VARIANTS["AdapKoopnet-KD"], d_koop=teacher.spec.d_koop, P=teacher.spec.P,
-                   F=teacher.spec.F, **overrides)
+    spec = replace(
+        VARIANTS["AdapKoopnet-KD"], d_koop=teacher.spec.d_koop, P=teacher.spec.P, F=teacher.spec.F, **overrides
+    )
     student = build_model(spec)
     assert isinstance(student, KoopmanNet)  # a KD spec builds a Koopman net
     t_state = teacher.state_dict()
@@ -89,7 +91,7 @@ def make_student(teacher: KoopmanNet, overrides: dict[str, Any]) -> KoopmanNet:
 
 @torch.inference_mode()
 def teacher_states(teacher: KoopmanNet, xh: torch.Tensor, batch: int = 512) -> torch.Tensor:
-    return torch.cat([teacher.encode(xh[i:i + batch])[0] for i in range(0, len(xh), batch)])
+    return torch.cat([teacher.encode(xh[i : i + batch])[0] for i in range(0, len(xh), batch)])
 
 
 def horizon_weights(s_t, es_t, vl, phi, gam) -> torch.Tensor:
@@ -105,7 +107,7 @@ def _losses(student, xh, s_t, es_t, vl, phi, gam, w) -> tuple[torch.Tensor, torc
     s, _ = student.encode(xh)
     e_d = torch.einsum("fkd,nd->nfk", phi, s - s_t)
     pred = torch.einsum("fkd,nd->nfk", phi, s) + torch.einsum("fkj,nj->nfk", gam, vl)
-    return (w * e_d ** 2).mean(), (w * (pred - es_t[:, 1:]) ** 2).mean()
+    return (w * e_d**2).mean(), (w * (pred - es_t[:, 1:]) ** 2).mean()
 
 
 def _val(student, w, norm) -> float:
@@ -114,8 +116,21 @@ def _val(student, w, norm) -> float:
     return float(np.mean((pred[:, :, :2] - true[:, :, :2]) ** 2))
 
 
-def fit(student, teacher, parts, norm, epochs: int, lr: float, decay: float, batch: int, seed: int,
-        log: list, relative: bool = True, ld_weight: float = 1.0, noise: np.ndarray | None = None) -> None:
+def fit(
+    student,
+    teacher,
+    parts,
+    norm,
+    epochs: int,
+    lr: float,
+    decay: float,
+    batch: int,
+    seed: int,
+    log: list,
+    relative: bool = True,
+    ld_weight: float = 1.0,
+    noise: np.ndarray | None = None,
+) -> None:
     """Train the student's encoder; keeps the best validation epoch's weights."""
     torch.manual_seed(seed)
     xw, es_t, vl = to_tensors(parts["train"], norm)
@@ -139,7 +154,7 @@ def fit(student, teacher, parts, norm, epochs: int, lr: float, decay: float, bat
         perm = torch.randperm(len(xh))
         t0, sums = time.perf_counter(), [0.0, 0.0]
         for i in range(0, len(xh), batch):
-            idx = perm[i:i + batch]
+            idx = perm[i : i + batch]
             l_d, l_p = _losses(student, xh[idx], s_t[idx], es_t[idx], vl[idx], phi, gam, w)
             opt.zero_grad(set_to_none=True)
             (ld_weight * l_d + l_p).backward()
@@ -148,8 +163,13 @@ def fit(student, teacher, parts, norm, epochs: int, lr: float, decay: float, bat
             sums[1] += float(l_p.detach()) * len(idx)
         sched.step()
         val = _val(student, parts["val"], norm)
-        entry = {"epoch": ep + 1, "L_D": sums[0] / len(xh), "L_P": sums[1] / len(xh), "val_mse": val,
-                 "seconds": time.perf_counter() - t0}
+        entry = {
+            "epoch": ep + 1,
+            "L_D": sums[0] / len(xh),
+            "L_P": sums[1] / len(xh),
+            "val_mse": val,
+            "seconds": time.perf_counter() - t0,
+        }
         log.append(entry)
         print(json.dumps(entry), flush=True)
         if val < best:
@@ -157,9 +177,22 @@ def fit(student, teacher, parts, norm, epochs: int, lr: float, decay: float, bat
     student.load_state_dict(best_state)
 
 
-def distill(teacher_dir: str, config: str, out: str, train_windows: int, epochs: int, lr: float = 2e-3,
-            decay: float = 0.9, batch: int = 256, seed: int = 0, width: int = 128, layers: int = 2,
-            relative: bool = True, ld_weight: float = 1.0, noise: np.ndarray | None = None) -> Path:
+def distill(
+    teacher_dir: str,
+    config: str,
+    out: str,
+    train_windows: int,
+    epochs: int,
+    lr: float = 2e-3,
+    decay: float = 0.9,
+    batch: int = 256,
+    seed: int = 0,
+    width: int = 128,
+    layers: int = 2,
+    relative: bool = True,
+    ld_weight: float = 1.0,
+    noise: np.ndarray | None = None,
+) -> Path:
     """Distil ``teacher_dir`` on the data of its training ``config``; export to ``out``."""
     teacher, tcard = load_torch_model(teacher_dir)
     if not teacher.spec.kinematic_rows:
@@ -177,20 +210,24 @@ def distill(teacher_dir: str, config: str, out: str, train_windows: int, epochs:
     metrics = table_row(predict_physical(student, norm, test), truth)
     teacher_metrics = table_row(predict_physical(teacher, norm, test), truth)
     card = {
-        "variant": "AdapKoopnet-KD", "normalization": norm.to_dict(), "dt": float(tcard["dt"]),
-        "description": (f"AdapKoopnet-K distilled into a window-MLP encoder ({layers} x {width} ReLU on the "
-                        f"flattened {teacher.spec.P}-step window, then the GLU fusion); A, B, C and the state "
-                        f"layout are the teacher's ({tcard.get('name', 'teacher')}), copied and frozen"),
+        "variant": "AdapKoopnet-KD",
+        "normalization": norm.to_dict(),
+        "dt": float(tcard["dt"]),
+        "description": _description(layers, width, teacher.spec.P, tcard.get("name", "teacher")),
         "distilled_from": {"name": tcard.get("name"), "test_metrics_same_windows": teacher_metrics},
         "training_data": desc,
-        "training": {"method": "distillation: L_D (teacher's F-step predictions) + L_P (true F-step "
-                               "es), A, B, C frozen", "horizon_weights": "relative" if relative else "uniform",
-                     "loss": f"{ld_weight:g} L_D + L_P",
-                     "input_noise_std": None if noise is None else dict(zip("v h dv a l".split(), map(float, noise),
-                                                                            strict=False)),
-                     "train_windows": len(parts["train"]), "epochs": epochs,
-                     "lr": lr, "lr_decay": decay, "batch_size": batch, "seed": seed, "threads": torch.get_num_threads(),
-                     "seconds": time.perf_counter() - t0, "log": log},
+        "training": {
+            **_method(relative, ld_weight, noise),
+            "train_windows": len(parts["train"]),
+            "epochs": epochs,
+            "lr": lr,
+            "lr_decay": decay,
+            "batch_size": batch,
+            "seed": seed,
+            "threads": torch.get_num_threads(),
+            "seconds": time.perf_counter() - t0,
+            "log": log,
+        },
         "test_metrics": {"split": "test", "windows": len(test), **metrics},
         "departure_from_paper": KINEMATIC_NOTE + " Encoder: a window MLP distilled from the attention encoder.",
         "command": "python -m koopsumo.models.distill " + " ".join(shlex.quote(a) for a in sys.argv[1:]),
@@ -198,6 +235,24 @@ def distill(teacher_dir: str, config: str, out: str, train_windows: int, epochs:
     path = save_model(student, out, card)
     print(f"saved {path}\n  student: {metrics}\n  teacher: {teacher_metrics}")
     return path
+
+
+def _description(layers: int, width: int, P: int, teacher: str) -> str:
+    return (
+        f"AdapKoopnet-K distilled into a window-MLP encoder ({layers} x {width} ReLU on the "
+        f"flattened {P}-step window, then the GLU fusion); A, B, C and the state "
+        f"layout are the teacher's ({teacher}), copied and frozen"
+    )
+
+
+def _method(relative: bool, ld_weight: float, noise: np.ndarray | None) -> dict[str, Any]:
+    """The card's description of the distillation loss (first entries of ``training``)."""
+    return {
+        "method": "distillation: L_D (teacher's F-step predictions) + L_P (true F-step es), A, B, C frozen",
+        "horizon_weights": "relative" if relative else "uniform",
+        "loss": f"{ld_weight:g} L_D + L_P",
+        "input_noise_std": None if noise is None else dict(zip("v h dv a l".split(), map(float, noise), strict=False)),
+    }
 
 
 @exit_on_bad_input
@@ -214,8 +269,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--uniform", action="store_true", help="uniform horizon weights (default: relative)")
     ap.add_argument("--ld-weight", type=float, default=1.0, help="weight of L_D (teacher) against L_P (data)")
-    ap.add_argument("--noise", help="v,h,dv,a,l: std of white noise on a noisy copy of each training "
-                                    "window's history (physical units), e.g. 0.005,0.01,0.005,0.03,0")
+    ap.add_argument(
+        "--noise",
+        help="v,h,dv,a,l: std of white noise on a noisy copy of each training "
+        "window's history (physical units), e.g. 0.005,0.01,0.005,0.03,0",
+    )
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
     noise = None
@@ -223,9 +281,19 @@ def main(argv: list[str] | None = None) -> int:
         noise = np.array([float(v) for v in args.noise.split(",")])
         if noise.shape != (5,) or (noise < 0).any():
             raise KoopsumoError(f"--noise {args.noise!r}: expected five stds >= 0 (v, h, dv, a, l)")
-    distill(args.teacher, args.config, args.out, args.train_windows, args.epochs, args.lr,
-            width=args.width, layers=args.layers, relative=not args.uniform, ld_weight=args.ld_weight,
-            noise=noise)
+    distill(
+        args.teacher,
+        args.config,
+        args.out,
+        args.train_windows,
+        args.epochs,
+        args.lr,
+        width=args.width,
+        layers=args.layers,
+        relative=not args.uniform,
+        ld_weight=args.ld_weight,
+        noise=noise,
+    )
     return 0
 
 

@@ -15,6 +15,7 @@ Card paths: absolute paths in the card (training data, ``init_from``) are writte
 relative to the project folder (the parent of the models folder), or as the bare
 file name when outside it, so that no card carries a machine's paths.
 """
+
 from __future__ import annotations
 
 import json
@@ -43,12 +44,14 @@ from koopsumo.models.spec import kinematic_rows
 def _weight(state: dict[str, np.ndarray], name: str) -> np.ndarray:
     if f"{name}.weight" in state:
         return np.asarray(state[f"{name}.weight"], np.float64)
-    return np.concatenate([np.asarray(state[f"{name}.fixed"], np.float64),
-                           np.asarray(state[f"{name}.free"], np.float64)], axis=0)
+    return np.concatenate(
+        [np.asarray(state[f"{name}.fixed"], np.float64), np.asarray(state[f"{name}.free"], np.float64)], axis=0
+    )
 
 
-def physical_abc(state: dict[str, np.ndarray], norm: dict, spec: dict | None = None,
-                 dt: float = 0.12) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def physical_abc(
+    state: dict[str, np.ndarray], norm: dict, spec: dict | None = None, dt: float = 0.12
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Fold the scales into B and C: returns A (d,d), B (d,1), C (3,d) float64, physical units.
 
     With ``spec["kinematic_rows"]`` the fixed h, v, dv rows of A, B and C = [I_3, 0] are
@@ -86,12 +89,20 @@ def save_model(model: Any, out_dir: str | Path, card: dict[str, Any]) -> Path:
         A, B, C = physical_abc(state, card["normalization"], spec, float(card.get("dt", 0.12)))
         tensors.update({"A": A, "B": B, "C": C})
     full = portable_paths(dict(card), out.resolve().parent.parent)
-    full.update({
-        "format_version": FORMAT_VERSION, "name": card.get("name", out.name), "spec": spec,
-        "linear_koopman": linear, "d": spec["d_koop"], "P": spec["P"], "F": spec["F"],
-        "dt": float(card.get("dt", 0.12)), "features": ["v", "h", "dv", "a", "l"],
-        "es_rows": ["h", "v", "dv"],
-    })
+    full.update(
+        {
+            "format_version": FORMAT_VERSION,
+            "name": card.get("name", out.name),
+            "spec": spec,
+            "linear_koopman": linear,
+            "d": spec["d_koop"],
+            "P": spec["P"],
+            "F": spec["F"],
+            "dt": float(card.get("dt", 0.12)),
+            "features": ["v", "h", "dv", "a", "l"],
+            "es_rows": ["h", "v", "dv"],
+        }
+    )
     tmp = out.with_name(out.name + ".tmp")
     if tmp.exists():
         shutil.rmtree(tmp)
@@ -100,14 +111,19 @@ def save_model(model: Any, out_dir: str | Path, card: dict[str, Any]) -> Path:
     (tmp / CARD_FILE).write_text(json.dumps(full, indent=2, default=float))
     for f in (tmp / WEIGHTS_FILE, tmp / CARD_FILE):
         os.chmod(f, 0o644)  # safetensors writes 0600; other tools/users read these
-    # swap in so that a reader never sees a half-written folder: on Linux one atomic
-    # renameat2(RENAME_EXCHANGE) of tmp and out (no moment without a model at all);
-    # elsewhere the old folder is renamed aside, the new one renamed in (a window of two
-    # rename syscalls without ``out``), then the old one deleted. A reader that already
-    # opened files of the old folder keeps reading them until it closes them.
+    _swap_in(tmp, out)
+    return out
+
+
+def _swap_in(tmp: Path, out: Path) -> None:
+    """Put the folder ``tmp`` in place of ``out`` so that a reader never sees a half-written
+    folder: on Linux one atomic renameat2(RENAME_EXCHANGE) of tmp and out (no moment without
+    a model at all); elsewhere the old folder is renamed aside, the new one renamed in (a
+    window of two rename syscalls without ``out``), then the old one deleted. A reader that
+    already opened files of the old folder keeps reading them until it closes them."""
     if out.exists() and _exchange(tmp, out):
         shutil.rmtree(tmp)  # now holds the previous model
-        return out
+        return
     old = out.with_name(out.name + ".old")
     if old.exists():
         shutil.rmtree(old)
@@ -121,7 +137,6 @@ def save_model(model: Any, out_dir: str | Path, card: dict[str, Any]) -> Path:
         raise
     if old.exists():
         shutil.rmtree(old)
-    return out
 
 
 def _exchange(a: Path, b: Path) -> bool:
