@@ -18,7 +18,7 @@ PY=${PYTHON:-$ROOT/.venv/bin/python}
 
 declare -A SRC TESTS
 SRC[metrics]=koopsumo/metrics.py;                 TESTS[metrics]="tests/test_metrics_known.py"
-SRC[safety]=koopsumo/control/safety.py;           TESTS[safety]="tests/test_safety_filter.py tests/test_safety_boundaries.py"
+SRC[safety]=koopsumo/control/safety.py;           TESTS[safety]="tests/test_safety_filter.py tests/test_safety_boundaries.py tests/test_merges_and_indices.py"
 SRC[mpc]=koopsumo/predictor/mpc_problem.py;       TESTS[mpc]="tests/test_predictor_qp.py tests/test_mpc_problem_layout.py"
 SRC[condensed]=koopsumo/predictor/condensed.py;   TESTS[condensed]="tests/test_predictor.py tests/test_condensed_checks.py"
 SRC[config]="koopsumo/config/loading.py koopsumo/config/sections.py koopsumo/config/vtypes.py"
