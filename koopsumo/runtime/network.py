@@ -166,8 +166,9 @@ class NetworkControl:
 
     def warnings(self) -> list[str]:
         """Human-readable warnings (no vehicle or no CAV in the whole run, vehicles
-        without a trained model class, ...)."""
-        out = []
+        without a trained model class, a ``vtypes`` block that disagrees with the
+        network's vTypes, ...)."""
+        out = vtype_disagreements(self.sc, self.reader.info)
         if self.reader.n_seen == 0:
             out.append("no vehicle was in the network during the run: every metric is empty; check the routes")
         elif self.reader.n_cav == 0:
@@ -183,3 +184,32 @@ class NetworkControl:
                 f"{v['as']!r}; set sumo.class_map to choose"
             )
         return out
+
+
+#: IDM keys compared between a scenario's ``vtypes`` and the network's vTypes
+_IDM_KEYS = ("a", "b", "s0", "T", "v0")
+
+
+def vtype_disagreements(sc: Any, info: dict[str, Any]) -> list[str]:
+    """Warnings where the scenario sets ``vtypes`` and a vType the network simulates for
+    that model class has other IDM parameters: every controller reads the network's own
+    (``obs.idm``), so the block changes nothing there but is almost surely a mistake."""
+    if "vtypes" not in getattr(sc, "model_fields_set", set()):
+        return []
+    seen: dict[tuple[str, str], dict[str, float]] = {}
+    for v in info.values():
+        seen.setdefault((v.model_class, v.sumo_type), v.idm)
+    out = []
+    for (cls, typ), idm in sorted(seen.items()):
+        mine = getattr(sc.vtypes, cls, None)
+        if mine is None:
+            continue
+        diff = [
+            f"{k} {getattr(mine, k):g} vs {idm[k]:g}" for k in _IDM_KEYS if abs(float(getattr(mine, k)) - idm[k]) > 1e-6
+        ]
+        if diff:
+            out.append(
+                f"vtypes.{cls} disagrees with the network's vType {typ!r} ({', '.join(diff)}); controllers use "
+                "the network's vTypes, so remove the vtypes block or make it agree"
+            )
+    return out
