@@ -33,6 +33,7 @@ from koopsumo.control.base import Observation
 from koopsumo.control.common import shifted, timings
 from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
 from koopsumo.control.settings import EnvelopeSettings, check_order, parse_settings
+from koopsumo.idm import as_idm
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.kinematics import command_speed
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
@@ -80,17 +81,24 @@ class BasicMpc:
         # a one-CAV "composition" behind its leader; the Koopman blocks are unused
         z = np.zeros((1, 1))
         self.pred = CondensedPredictor(("cav",), z, z, np.zeros((3, 1)), self.dt, cfg.horizon)
-        self._probs: dict[str, tuple[MpcProblem, np.ndarray, np.ndarray]] = {}
+        self._probs: dict[Any, tuple[MpcProblem, np.ndarray, np.ndarray]] = {}
         self._qps: dict[str, Any] = {}
         self._plans: dict[str, np.ndarray] = {}
         self._last: dict[str, Any] = timings(0.0, 0.0, 0.0, 0.0)
         self.stall = StallMonitor(self.dt, cfg.stall_s)
         self.failures = self.slack_steps = self.steps = self.clipped = 0
 
-    def _problem(self, vtype: str) -> tuple[MpcProblem, np.ndarray, np.ndarray]:
-        if vtype not in self._probs:
+    def _problem(self, obs: Observation, i: int) -> tuple[MpcProblem, np.ndarray, np.ndarray]:
+        """The CAV's problem; its spacing bounds from its own IDM as SUMO simulates it
+        (``obs.idm``), else its model class's from the scenario's ``vtypes``."""
+        vtype = obs.vtype[i]
+        idm = (
+            as_idm(obs.idm[i])
+            if i < len(obs.idm) and obs.idm[i]
+            else as_idm(self._type_idm.get(vtype, self._type_idm["car"]))
+        )
+        if idm not in self._probs:
             c = self.cfg
-            idm = self._type_idm.get(vtype, self._type_idm["car"])
             lines = None if self.policy.fixed else self.policy.lines([idm])
             prob = MpcProblem(
                 self.pred,
@@ -99,8 +107,8 @@ class BasicMpc:
                 lines,
             )
             lo, hi = prob.state_bounds(np.array([c.v_max]))
-            self._probs[vtype] = (prob, lo, hi)
-        return self._probs[vtype]
+            self._probs[idm] = (prob, lo, hi)
+        return self._probs[idm]
 
     def _qp(self, vid: str, prob: MpcProblem) -> Any:
         if vid not in self._qps:
@@ -114,7 +122,7 @@ class BasicMpc:
         self.stall.reset()
         self.failures = self.slack_steps = self.steps = self.clipped = 0
         for i in obs.cav_indices:
-            self._qp(obs.ids[i], self._problem(obs.vtype[i])[0])
+            self._qp(obs.ids[i], self._problem(obs, int(i))[0])
 
     def _vectors(
         self, obs: Observation, i: int, prob: MpcProblem, lo: np.ndarray, hi: np.ndarray, guess: np.ndarray
@@ -142,7 +150,7 @@ class BasicMpc:
         for i in obs.cav_indices:
             vid = obs.ids[i]
             ta = time.perf_counter()
-            pr, lo, hi = self._problem(obs.vtype[i])
+            pr, lo, hi = self._problem(obs, int(i))
             guess = shifted(self._plans.get(vid), N, 1).reshape(-1)
             q, l, u = self._vectors(obs, int(i), pr, lo, hi, guess)
             qp = self._qp(vid, pr)
@@ -170,7 +178,7 @@ class BasicMpc:
             obs.speed[c],
             obs.speed[c - 1],
             obs.gap[c],
-            np.array([self._problem(obs.vtype[i])[1][0] for i in c]),
+            np.array([self._problem(obs, int(i))[1][0] for i in c]),
         )
         self.steps += 1
         self.slack_steps += slack
