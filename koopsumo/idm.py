@@ -23,6 +23,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from typing import Any
 
+import numpy as np
+
 __all__ = [
     "EQ_SPEED_SHARE",
     "IdmParams",
@@ -88,8 +90,6 @@ def equilibrium_gap(p: Any, v: float) -> float:
 def equilibrium_speed_cap(v: Any, v0: Any) -> Any:
     """``min(v, EQ_SPEED_SHARE v0)`` (scalars or numpy arrays): the speed an equilibrium
     (gap target, linearisation point) is taken at."""
-    import numpy as np
-
     out = np.minimum(v, EQ_SPEED_SHARE * np.asarray(v0, float))
     return float(out) if np.ndim(out) == 0 else out
 

@@ -3,34 +3,14 @@ warning (every controller reads the network's own, ``obs.idm``); none without th
 
 from __future__ import annotations
 
-import json
-import subprocess
-import sys
 from pathlib import Path
 
-RING = Path(__file__).resolve().parents[1] / "sumo_scenarios" / "ring" / "ring.yaml"
+from test_wave_dampers import _ring_run
 
 
 def _warnings(tmp: Path, *sets: str) -> list[str]:
-    cmd = [
-        sys.executable,
-        "-m",
-        "koopsumo.run",
-        str(RING),
-        "--out",
-        str(tmp / "run"),
-        "--set",
-        "duration=10",
-        "--set",
-        "sumo.warmup=0",
-        "--set",
-        "outputs.plots=false",
-    ]
-    for s in sets:
-        cmd += ["--set", s]
-    res = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
-    assert res.returncode == 0, res.stderr[-500:]
-    return list(json.loads((tmp / "run" / "metrics.json").read_text()).get("warnings", []))
+    m = _ring_run(tmp, "none", "duration=10", "sumo.warmup=0", *sets)
+    return list(m.get("warnings", []))
 
 
 def test_disagreeing_vtypes_block_is_a_warning(tmp_path: Path) -> None:

@@ -24,6 +24,7 @@ from pydantic import Field
 from koopsumo.control.base import Observation
 from koopsumo.control.settings import ControllerSettings, parse_settings
 from koopsumo.control.wave_dampers import RunningMean, WaveDamper, clip01, leader_gap_speed, window_steps
+from koopsumo.errors import ConfigError
 
 __all__ = ["PISaturation", "pi_saturation_step"]
 
@@ -57,8 +58,6 @@ class PISaturation(WaveDamper):
     def __init__(self, params: dict[str, Any] | None = None, scenario: Any = None) -> None:
         self.cfg: PISaturationSettings = parse_settings(PISaturationSettings, self.name, params)
         if not self.cfg.g_l < self.cfg.g_u:
-            from koopsumo.errors import ConfigError
-
             raise ConfigError(f"controller.params.g_l: {self.cfg.g_l} >= g_u {self.cfg.g_u}; allowed: g_l < g_u")
         self._start(float(getattr(scenario, "dt", 0.1)))
         self.h_stop = self.cfg.dx_s_min

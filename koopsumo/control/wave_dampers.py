@@ -29,13 +29,14 @@ from collections import deque
 
 import numpy as np
 
+from koopsumo.control.base import ZeroTimingMixin
 from koopsumo.control.envelope import StallMonitor
 from koopsumo.observation import Observation
 
 __all__ = ["RunningMean", "WaveDamper", "leader_gap_speed"]
 
 
-class WaveDamper:
+class WaveDamper(ZeroTimingMixin):
     """What both dampers share: stall counting (a CAV standing still behind a leader that
     drives, with room ahead: a failed run, as for every controller) and empty timings."""
 
@@ -54,9 +55,6 @@ class WaveDamper:
             self.stall.update(
                 [obs.ids[i] for i in c], obs.speed[c], obs.speed[c - 1], obs.gap[c], np.full(len(c), self.h_stop)
             )
-
-    def stats(self) -> dict[str, float]:
-        return {"encode_ms": 0.0, "assemble_ms": 0.0, "solve_ms": 0.0, "total_ms": 0.0}
 
     def summary(self) -> dict[str, int | float]:
         return dict(self.stall.summary())
