@@ -121,3 +121,17 @@ def test_schema_errors_are_one_line(data, message, tmp_path):
     with pytest.raises(ConfigError) as exc:
         scenario_from_dict(data, base_dir=tmp_path)
     assert message in str(exc.value) and "\n" not in str(exc.value)
+
+
+def test_ring_where_each_cav_is_in_range_of_the_other_still_controls_both():
+    # 8 vehicles on a ring (0 follows 7), 20 m gaps, 5 m long: CAVs 0 and 4 are 100 m
+    # apart both ways, so with range 150 each is "behind a CAV in range": neither may be
+    # dropped. The first CAV in index order heads the one system and the other joins it.
+    leader = np.array([7, 0, 1, 2, 3, 4, 5, 6])
+    elig = np.zeros(8, dtype=bool)
+    elig[[0, 4]] = True
+    out = find_systems(leader, np.full(8, 20.0), np.full(8, 5.0), ["L"] * 8, elig, 150.0)
+    assert out == [[7, 0, 1, 2, 3, 4, 5, 6]]
+    # range 60: 4 is 75 m behind 0's rear and out of range: two systems
+    out = find_systems(leader, np.full(8, 20.0), np.full(8, 5.0), ["L"] * 8, elig, 60.0)
+    assert out == [[7, 0, 1, 2], [3, 4, 5, 6]]

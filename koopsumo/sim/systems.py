@@ -129,9 +129,12 @@ def find_systems(
 
     systems: list[list[int]] = []
     taken: set[int] = set()
-    for c_np in np.flatnonzero(eligible):
-        c = int(c_np)
-        if c in taken or _covered(c, leader, follower, gap, length, eligible, comm_range):
+    cavs = [int(c) for c in np.flatnonzero(eligible)]
+    # CAVs behind another CAV within range join its system; on a closed chain (a ring)
+    # every CAV may be covered by the one ahead, so those left over start one each
+    first = [c for c in cavs if not _covered(c, leader, follower, gap, length, eligible, comm_range)]
+    for c in first + cavs:
+        if c in taken:
             continue
         members, cur, d = [int(leader[c]), c], c, 0.0
         taken.add(c)
