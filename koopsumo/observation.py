@@ -38,11 +38,11 @@ class Observation:
             (dict with a, b, s0, T, v0, delta, length), for controllers that are granted
             the true model (lti_mpc). Others must not read it.
         lane_id: lane of this chain (informative).
-        ahead_speed, ahead_dist: the vehicles ahead of the head that its CAVs observe
-            by V2V (own network: within ``communication_range`` of the head's front
-            bumper along the leader chain), nearest first: speed [m/s] and how far their
-            front bumper is ahead of the head's [m]. Empty on the generated road, whose
-            chain starts at the disturbance.
+        ahead_speed, ahead_dist, ahead_length: the vehicles ahead of the head that its
+            CAVs observe by V2V (own network: within ``communication_range`` of the head's
+            front bumper along the leader chain), nearest first: speed [m/s], how far their
+            front bumper is ahead of the head's [m] and their length [m]. Empty on the
+            generated road, whose chain starts at the disturbance.
     """
 
     t: float
@@ -62,6 +62,7 @@ class Observation:
     lane_id: str = ""
     ahead_speed: np.ndarray = field(default_factory=lambda: np.zeros(0))
     ahead_dist: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    ahead_length: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     @property
     def n(self) -> int:

@@ -168,9 +168,37 @@ def test_ahead_of_walks_the_leader_chain_and_stops_on_a_ring() -> None:
         is_cav=np.zeros(4, bool),
         eligible=np.zeros(4, bool),
     )
-    sp, d = ahead_of(st, [1, 2], 1000.0)
-    assert list(sp) == [1.0, 4.0] and list(d) == [15.0, 30.0]
-    sp, d = ahead_of(st, [1, 2], 29.0)
+    sp, d, ln = ahead_of(st, [1, 2], 1000.0)
+    assert list(sp) == [1.0, 4.0] and list(d) == [15.0, 30.0] and list(ln) == [5.0, 5.0]
+    sp, d, _ = ahead_of(st, [1, 2], 29.0)
     assert list(sp) == [1.0]
     st.leader[0] = -1  # the chain ends
     assert list(ahead_of(st, [1, 2], 1000.0)[0]) == [1.0]
+
+
+def test_cap_ahead_holds_against_every_vehicle_it_sees_within_reach() -> None:
+    """Hand numbers. Lines lo0 1, loT 0.5; driver s0 3, T 1.5; kappa 0.5 -> floor f0 = 1 +
+    0.5 (3 - 1) = 2, fT = 0.5 + 0.5 (1.5 - 0.5) = 1; braking b = 1. Chain head (10 m/s),
+    vehicle 1 (20 m/s, gap 30), CAV 2 (20 m/s, gap 30); car length 4.24, so the head's
+    front is 68.48 m ahead of the CAV's. The cap is the highest v with
+    F - f0 >= fT v + (v^2 - v_j^2) / (2 b):
+    - leader, F = 30: v^2 + 2 v - 456 = 0 -> v = -1 + sqrt(457) = 20.378;
+    - head, F = 30 + 30 - f0 (vehicle 1 closed up) = 58: v^2 + 2 v - 212 = 0 -> 13.595;
+    - V2V vehicle at rest, front 20 m ahead of the head's, length 5: gap 15 behind it,
+      F = 58 + 15 - f0 (the head closed up) = 71: v^2 + 2 v - 138 = 0 -> 10.790."""
+    from types import SimpleNamespace
+
+    ref = ReferenceSpeed({}, DT, 10, lambda p: np.array([1.0, 0.5, 10.0, 3.0]))
+    drv = SimpleNamespace(s0=3.0, T=1.5, b=2.0)
+    obs = _obs([10.0, 20.0, 20.0], [30.0, 30.0])
+    obs.ahead_speed, obs.ahead_dist, obs.ahead_length = np.array([0.0]), np.array([20.0]), np.array([5.0])
+    cap = lambda reach: ref.cap_ahead(obs, 2, 1.0, drv, 0.5, reach)  # noqa: E731
+    assert cap(60.0) == pytest.approx(-1 + math.sqrt(457))  # the head is 68.48 m ahead: out
+    assert cap(60.0) == pytest.approx(ref.closing_cap(30.0, 20.0, 1.0, drv, 0.5))
+    assert cap(80.0) == pytest.approx(-1 + math.sqrt(213))  # the V2V one is 88.48 m ahead
+    assert cap(100.0) == pytest.approx(-1 + math.sqrt(139))
+    # the vehicles between close up to their own floors: vehicle 1 a driver with s0 5
+    # (floor 1 + 0.5 (5 - 1) = 3): F to the head = 57 -> v^2 + 2 v - 210 = 0
+    other = SimpleNamespace(s0=5.0, T=1.5, b=2.0)
+    got = ref.cap_ahead(obs, 2, 1.0, drv, 0.5, 80.0, lambda k: other if k == 1 else drv)
+    assert got == pytest.approx(-1 + math.sqrt(211))

@@ -399,5 +399,5 @@ class TrafficReader:
             idm=[dict(self.info[v].idm) for v in ids],
             lane_id=st.lane[m[1]],
         )
-        obs.ahead_speed, obs.ahead_dist = ahead_of(st, m, float(self.spec.communication_range))
+        obs.ahead_speed, obs.ahead_dist, obs.ahead_length = ahead_of(st, m, float(self.spec.communication_range))
         return obs

@@ -16,12 +16,13 @@ import numpy as np
 __all__ = ["ahead_of"]
 
 
-def ahead_of(st: Any, members: list[int], reach: float) -> tuple[np.ndarray, np.ndarray]:
-    """Speeds [m/s] and front-bumper distances [m] ahead of the system's head (members[0])
-    of the vehicles along its leader chain within ``reach`` [m], nearest first; the walk
-    stops at a system member (a ring closes on itself) or where the chain ends."""
+def ahead_of(st: Any, members: list[int], reach: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Speeds [m/s], front-bumper distances ahead of the system's head (members[0]) [m]
+    and lengths [m] of the vehicles along its leader chain within ``reach`` [m], nearest
+    first; the walk stops at a system member (a ring closes on itself) or where the chain
+    ends."""
     own = set(members)
-    speeds, dists = [], []
+    speeds, dists, lengths = [], [], []
     j, d = members[0], 0.0
     while True:
         k = int(st.leader[j])
@@ -32,6 +33,7 @@ def ahead_of(st: Any, members: list[int], reach: float) -> tuple[np.ndarray, np.
             break
         speeds.append(float(st.speed[k]))
         dists.append(d)
+        lengths.append(float(st.length[k]))
         own.add(k)
         j = k
-    return np.array(speeds), np.array(dists)
+    return np.array(speeds), np.array(dists), np.array(lengths)

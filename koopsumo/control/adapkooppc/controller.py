@@ -282,7 +282,7 @@ class AdapKoopPC:
                 free = free + self._chain.leader_correction(vl - obs.speed[self._leaders][:, None])
             self._last_free, self._last_ids = free, obs.ids
             cav_drivers = [self._driver(obs, int(i)) for i in self._cav_pos]
-            v_ref = self._ref(obs, self._cav_pos, cav_drivers)
+            v_ref = self._ref(obs, self._cav_pos, cav_drivers, lambda k: self._driver(obs, k))
             filt = (self._b_safe, self._tau, self._margin)
             lo_of = safety_bounds(self._groups, obs, free, self.cfg, self.dt, filt) if self.cfg["safety_row"] else None
             gap = None

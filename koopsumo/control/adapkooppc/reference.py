@@ -73,9 +73,16 @@ class ReferenceSpeed:
     def reset(self) -> None:
         self._ema.clear()
 
-    def __call__(self, obs: Observation, cav_pos: np.ndarray, drivers: list[Any]) -> np.ndarray:
+    def __call__(
+        self,
+        obs: Observation,
+        cav_pos: np.ndarray,
+        drivers: list[Any],
+        driver_of: Callable[[int], Any] | None = None,
+    ) -> np.ndarray:
         """The reference (G,) of the CAVs at ``cav_pos`` (positions in ``obs``), each CAV's
-        driver parameters (IDM, the vType SUMO simulates) in ``drivers``."""
+        driver parameters (IDM, the vType SUMO simulates) in ``drivers``; ``driver_of(k)``:
+        those of chain vehicle ``k`` (the CAV's own where not given)."""
         c = cav_pos
         tau = self.cfg["v_ref_tau"]
         if tau <= 0:
@@ -87,7 +94,7 @@ class ReferenceSpeed:
         share, kappa = self.cfg["v_ref_brake_share"], self.cfg["v_ref_cap_frac"]
         out = np.empty(len(c))
         for j, i in enumerate(c):
-            vid, vl, gap, p = obs.ids[i], float(obs.speed[i - 1]), float(obs.gap[i]), drivers[j]
+            vid, gap, p = obs.ids[i], float(obs.gap[i]), drivers[j]
             v_ahead = ahead_mean_speed(obs, int(i), reach)
             prev = self._ema.get(vid, v_ahead)
             ref = self._ema[vid] = prev + g * (v_ahead - prev)
@@ -95,7 +102,7 @@ class ReferenceSpeed:
                 h_eq = equilibrium_gap(p, equilibrium_speed_cap(ref, p.v0))
                 ref += float(np.clip(k * (gap - h_eq), -clip, clip))
             if share > 0 and math.isfinite(gap):
-                ref = min(ref, self.closing_cap(gap, vl, share * float(p.b), p, kappa))
+                ref = min(ref, self.cap_ahead(obs, int(i), share * float(p.b), p, kappa, reach, driver_of))
             out[j] = max(ref, 0.0)
         return out
 
@@ -103,11 +110,52 @@ class ReferenceSpeed:
         """The reference over the horizon (N, G): held."""
         return np.broadcast_to(np.asarray(v_ref, float), (self.N, len(v_ref))).copy()
 
-    def closing_cap(self, gap: float, v_leader: float, b: float, p: Any, kappa: float) -> float:
-        """Highest v with ``gap - f0 >= fT v + (v^2 - v_l^2) / (2 b)`` [m/s], the floor line
-        ``f0 + fT v`` a share ``kappa`` of the way from the lower spacing bound
-        ``lo0 + loT v`` (0) to the driver's IDM desired gap ``s0 + T v`` (1)."""
+    def floor(self, p: Any, kappa: float) -> tuple[float, float]:
+        """The floor line ``(f0, fT)`` of a driver: a share ``kappa`` of the way from its
+        lower spacing bound ``lo0 + loT v`` (0) to its IDM desired gap ``s0 + T v`` (1)."""
         lo0, lo_t = (float(x) for x in self.lines_of(p)[:2])
-        f0 = lo0 + kappa * (float(p.s0) - lo0)
-        f_t = lo_t + kappa * (float(p.T) - lo_t)
+        return lo0 + kappa * (float(p.s0) - lo0), lo_t + kappa * (float(p.T) - lo_t)
+
+    def closing_cap(self, gap: float, v_leader: float, b: float, p: Any, kappa: float) -> float:
+        """Highest v with ``gap - f0 >= fT v + (v^2 - v_l^2) / (2 b)`` [m/s] (the floor line
+        ``f0 + fT v`` of :meth:`floor`)."""
+        f0, f_t = self.floor(p, kappa)
         return braking_speed(gap, max(v_leader, 0.0), b, f_t, f0)
+
+    def cap_ahead(
+        self,
+        obs: Observation,
+        i: int,
+        b: float,
+        p: Any,
+        kappa: float,
+        reach: float,
+        driver_of: Callable[[int], Any] | None = None,
+    ) -> float:
+        """The closing cap of chain position ``i`` against every vehicle ahead whose front
+        bumper is within ``reach`` [m] (at least its leader; beyond the head, V2V), as if the
+        vehicles between closed up to their floors at standstill: vehicle ``j`` at free
+        space ``F_j`` = the gaps from ``j`` back to the CAV less those floors ``f0_k``
+        (the CAV's own for V2V vehicles, whose drivers it does not know) gives
+        :meth:`closing_cap` ``(F_j, v_j)``; the lowest of them [m/s]. With the leader alone
+        this is :meth:`closing_cap` of the CAV's gap."""
+        f0_own = self.floor(p, kappa)[0]
+        free, cap, x_i = float(obs.gap[i]), math.inf, float(obs.pos[i])
+        j = i - 1
+        while True:
+            cap = min(cap, self.closing_cap(free, float(obs.speed[j]), b, p, kappa))
+            if j == 0 or obs.pos[j - 1] - x_i > reach or not math.isfinite(float(obs.gap[j])):
+                break
+            f0_j = self.floor(driver_of(j), kappa)[0] if driver_of is not None else f0_own
+            free += float(obs.gap[j]) - f0_j
+            j -= 1
+        if j > 0 or not len(obs.ahead_speed):
+            return cap
+        prev_d, prev_f0 = 0.0, self.floor(driver_of(0), kappa)[0] if driver_of is not None else f0_own
+        for v_m, d_m, len_m in zip(obs.ahead_speed, obs.ahead_dist, obs.ahead_length, strict=True):
+            if float(obs.pos[0]) + float(d_m) - x_i > reach:
+                break
+            free += float(d_m) - float(len_m) - prev_d - prev_f0
+            cap = min(cap, self.closing_cap(free, float(v_m), b, p, kappa))
+            prev_d, prev_f0 = float(d_m), f0_own
+        return cap
