@@ -257,3 +257,17 @@ def test_sumocfg_whose_end_is_before_its_begin_is_refused(line_net, tmp_path, ca
     assert run_main([str(tmp_path / "c.yaml"), "--out", str(tmp_path / "o"), "--quiet"]) == 2
     assert "end 50 s is not after its begin 100 s" in err_line(capsys)
     assert not (tmp_path / "o").exists()
+
+
+def test_no_cav_with_share_zero_is_no_warning(line_net, tmp_path, capsys):
+    # `sumo.cav.share: 0` asks for no CAV (the bottleneck sweep's 0 % case): nothing to warn
+    p = _net_scenario(line_net, "cars.rou.xml", tmp_path)
+    cfg = yaml.safe_load(p.read_text())
+    cfg["sumo"] = {
+        "net": str(line_net / "l.net.xml"),
+        "routes": [str(line_net / "cars.rou.xml")],
+        "cav": {"share": 0.0},
+    }
+    p.write_text(yaml.safe_dump(cfg))
+    assert run_main([str(p), "--out", str(tmp_path / "o"), "--quiet"]) == 0
+    assert "none of the" not in capsys.readouterr().err

@@ -167,11 +167,11 @@ class NetworkControl:
     def warnings(self) -> list[str]:
         """Human-readable warnings (no vehicle or no CAV in the whole run, vehicles
         without a trained model class, a ``vtypes`` block that disagrees with the
-        network's vTypes, ...)."""
+        network's vTypes, ...). No CAV is no warning where ``sumo.cav.share`` is 0 (asked for)."""
         out = vtype_disagreements(self.sc, self.reader.info)
         if self.reader.n_seen == 0:
             out.append("no vehicle was in the network during the run: every metric is empty; check the routes")
-        elif self.reader.n_cav == 0:
+        elif self.reader.n_cav == 0 and self.sc.sumo.cav.share != 0:
             out.append(
                 f"none of the {self.reader.n_seen} vehicles was a CAV (sumo.cav matched none of them): "
                 "the controller never acted; check sumo.cav against the routes' vTypes"
