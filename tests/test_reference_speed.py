@@ -202,3 +202,33 @@ def test_cap_ahead_holds_against_every_vehicle_it_sees_within_reach() -> None:
     other = SimpleNamespace(s0=5.0, T=1.5, b=2.0)
     got = ref.cap_ahead(obs, 2, 1.0, drv, 0.5, 80.0, lambda k: other if k == 1 else drv)
     assert got == pytest.approx(-1 + math.sqrt(211))
+
+
+def test_traffic_gap_is_the_mean_gap_of_the_others_it_observes() -> None:
+    """Chain head, 1 (gap 30), CAV 2 (gap 20), 3 (gap 40); length 4.24, so 1's front is
+    24.24 m and the head's 58.48 m ahead of the CAV's. The CAV's own gap never counts."""
+    from koopsumo.control.adapkooppc.reference import traffic_gap
+
+    obs = _obs([20.0, 20.0, 20.0, 20.0], [30.0, 20.0, 40.0])
+    assert traffic_gap(obs, 2, 150.0) == pytest.approx(35.0)  # (30 + 40) / 2
+    assert traffic_gap(obs, 2, 20.0) == pytest.approx(40.0)  # 1 is 24.24 m ahead: out
+    # V2V beyond the head: front 20 m ahead of the head's, length 5 -> its gap 15, 78.48 m
+    # ahead of the CAV's front
+    obs.ahead_speed, obs.ahead_dist, obs.ahead_length = np.array([20.0]), np.array([20.0]), np.array([5.0])
+    assert traffic_gap(obs, 2, 70.0) == pytest.approx(35.0)
+    assert traffic_gap(obs, 2, 80.0) == pytest.approx((30.0 + 40.0 + 15.0) / 3)
+    # nothing but the CAV's own gap: nan (the anchor falls back to its driver's IDM gap)
+    assert math.isnan(traffic_gap(_obs([20.0, 20.0], [25.0]), 1, 150.0))
+
+
+def test_gap_anchor_pulls_to_the_traffics_own_gap_where_the_cav_sees_one() -> None:
+    """Chain head, CAV 1 (gap 30), follower 2 (gap 50), all at 20 m/s; gain 0.05: the
+    anchor's target is the follower's gap (the only other one), not the CAV driver's IDM
+    gap (about 34.5 m at 20 m/s): 20 + 0.05 (30 - 50) = 19. The target is a slow mean:
+    the follower's gap jumping to 70 moves it by dt / tau of the jump."""
+    ref = _ref(v_ref_tau=30.0, v_ref_gap_gain=0.05, v_ref_gap_clip=2.0, v_ref_brake_share=0.0, v_ref_ahead=0.0)
+    obs = _obs([20.0, 20.0, 20.0], [30.0, 50.0])
+    assert float(ref(obs, np.array([1]), [P_CAR])[0]) == pytest.approx(19.0)
+    obs2 = _obs([20.0, 20.0, 20.0], [30.0, 70.0])
+    h = 50.0 + DT / 30.0 * 20.0
+    assert float(ref(obs2, np.array([1]), [P_CAR])[0]) == pytest.approx(20.0 + 0.05 * (30.0 - h))

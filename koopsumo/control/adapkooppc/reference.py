@@ -8,8 +8,9 @@ rather than at its leader's last seconds, and its gap is the buffer that absorbs
 difference. Three terms, each argued from the dynamics::
 
     v_eq  = EMA over v_ref_tau of the mean speed of the vehicles ahead   (equilibrium)
-    v_ref = v_eq + clip(v_ref_gap_gain (h - h_eq(v_eq)), +- v_ref_gap_clip)  (anchor)
-    v_ref = min(v_ref, braking_speed(h, v_l; b_cap, floor line))          (closing cap)
+    h_eq  = EMA over v_ref_tau of the mean gap of the others it observes   (traffic's gap)
+    v_ref = v_eq + clip(v_ref_gap_gain (h - h_eq), +- v_ref_gap_clip)    (anchor)
+    v_ref = min over the vehicles j ahead of braking_speed(F_j, v_j; b_cap, floor line)
 
 - **Equilibrium estimate** ``v_eq``: a wave passes every vehicle; its mean over a time
   longer than a wave period (``v_ref_tau`` 30 s; a ring's wave comes round every 20-40 s)
@@ -20,17 +21,25 @@ difference. Three terms, each argued from the dynamics::
   leader (the wave-absorbing strategy of Stern et al. 2018 and of FollowerStopper).
 - **Gap anchor**: the CAV's gap drifts with any error of ``v_eq``; a weak pull
   (``v_ref_gap_gain`` 0.02 1/s, a 50 s time constant, slower than a wave) towards the
-  gap its own driver type keeps at ``v_eq`` (the IDM equilibrium gap ``h_eq``, from the
-  vType SUMO simulates) keeps its mean gap at the drivers': on a ring the space the CAV
-  hoards is taken from the others (no anchor: the wave goes but the mean speed is 12 %
-  lower, docs/RESULTS.md "Ring road").
+  traffic's own gap ``h_eq``: the same time average over ``v_ref_tau`` of the mean gap
+  of the other vehicles the CAV observes (its system's members and, by V2V, the vehicles
+  within ``v_ref_ahead`` ahead; :func:`traffic_gap`), or, where it sees no other gap, the
+  IDM equilibrium gap of its own driver type at ``v_eq``. On a ring the two agree (the
+  space the CAV hoards is taken from the others: no anchor, and the wave goes but the
+  mean speed is 12 % lower, docs/RESULTS.md "Ring road"); on an open road the drivers
+  keep more than their IDM equilibrium gap, and a CAV anchored to that would close up
+  tighter than the traffic around it (the bottleneck: throughput +14 % with it, +32 %
+  with the traffic's gap, seed 1).
 - **Closing cap** (the one braking law, :func:`koopsumo.control.envelope.braking_speed`):
   the reference never exceeds the speed from which braking at ``v_ref_brake_share`` of
   the CAV's driver's comfortable deceleration ``b`` (0.5: the CAV plans with half of what
   its drivers find comfortable, so its followers never need more) keeps the gap above a
   floor line ``v_ref_cap_frac`` of the way from the lower spacing bound (0) to the
-  drivers' desired gap ``s0 + T v`` (1); default 0.5. The buffer is the room between
-  that floor and the upper spacing bound.
+  drivers' desired gap ``s0 + T v`` (1); default 0.5. It holds against every vehicle the
+  CAV observes within ``v_ref_ahead`` (the chain ahead of it and, by V2V, beyond the
+  head), as if the vehicles between closed up to their floors (:meth:`ReferenceSpeed.cap_ahead`):
+  a queue ahead lowers the reference before the leader brakes. The buffer is the room
+  between that floor and the upper spacing bound.
 """
 
 from __future__ import annotations
@@ -45,7 +54,7 @@ from koopsumo.control.envelope import braking_speed
 from koopsumo.idm import equilibrium_gap, equilibrium_speed_cap
 from koopsumo.observation import Observation
 
-__all__ = ["ReferenceSpeed", "ahead_mean_speed"]
+__all__ = ["ReferenceSpeed", "ahead_mean_speed", "traffic_gap"]
 
 
 def ahead_mean_speed(obs: Observation, i: int, reach: float) -> float:
@@ -62,6 +71,22 @@ def ahead_mean_speed(obs: Observation, i: int, reach: float) -> float:
     return float(np.mean(speeds))
 
 
+def traffic_gap(obs: Observation, i: int, reach: float) -> float:
+    """Mean gap [m] of the vehicles that chain position ``i`` observes, itself excepted:
+    the chain's members (behind it: within communication range, by construction; ahead:
+    front bumper at most ``reach`` [m] ahead of its own) and, beyond the head, the
+    vehicles seen by V2V within ``reach``; nan when none has a gap."""
+    x_i = float(obs.pos[i])
+    k = np.arange(1, len(obs.ids))
+    keep = (k != i) & (obs.pos[k] - x_i <= reach) & np.isfinite(obs.gap[k])
+    gaps = obs.gap[k[keep]]
+    if len(obs.ahead_speed):
+        d = np.asarray(obs.ahead_dist, float)
+        far = d - np.asarray(obs.ahead_length, float) - np.concatenate([[0.0], d[:-1]])
+        gaps = np.concatenate([gaps, far[float(obs.pos[0]) + d - x_i <= reach]])
+    return float(np.mean(gaps)) if len(gaps) else math.nan
+
+
 class ReferenceSpeed:
     """Per-CAV reference speeds [m/s]; keeps each CAV's equilibrium estimate between steps."""
 
@@ -69,9 +94,11 @@ class ReferenceSpeed:
         self.cfg, self.dt, self.N = cfg, dt, horizon
         self.lines_of = lines_of  #: driver -> (4,) spacing lines [lo0, loT, hi0, hiT]
         self._ema: dict[str, float] = {}  #: per CAV: its equilibrium estimate v_eq
+        self._gap_ema: dict[str, float] = {}  #: per CAV: the traffic's own gap h_eq
 
     def reset(self) -> None:
         self._ema.clear()
+        self._gap_ema.clear()
 
     def __call__(
         self,
@@ -99,7 +126,12 @@ class ReferenceSpeed:
             prev = self._ema.get(vid, v_ahead)
             ref = self._ema[vid] = prev + g * (v_ahead - prev)
             if k > 0 and math.isfinite(gap):
-                h_eq = equilibrium_gap(p, equilibrium_speed_cap(ref, p.v0))
+                h_seen = traffic_gap(obs, int(i), reach)
+                if math.isfinite(h_seen):
+                    h_prev = self._gap_ema.get(vid, h_seen)
+                    h_eq = self._gap_ema[vid] = h_prev + g * (h_seen - h_prev)
+                else:
+                    h_eq = equilibrium_gap(p, equilibrium_speed_cap(ref, p.v0))
                 ref += float(np.clip(k * (gap - h_eq), -clip, clip))
             if share > 0 and math.isfinite(gap):
                 ref = min(ref, self.cap_ahead(obs, int(i), share * float(p.b), p, kappa, reach, driver_of))

@@ -92,7 +92,7 @@ class AdapKoopPCSettings(EnvelopeSettings):
         150.0, ge=0, description="v_ref_tau > 0: vehicles ahead within this [m] are averaged (V2V); 0: the leader"
     )
     v_ref_gap_gain: float = Field(
-        0.02, ge=0, description="v_ref_tau > 0: reference + this x (gap - IDM equilibrium gap) [1/s]"
+        0.02, ge=0, description="v_ref_tau > 0: reference + this x (gap - the traffic's own gap) [1/s]"
     )
     v_ref_gap_clip: float = Field(2.0, ge=0, description="largest gap correction of the reference [m/s]")
     v_ref_brake_share: float = Field(
