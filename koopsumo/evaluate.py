@@ -13,6 +13,7 @@ Defaults: stride 2 (as the project's field evaluation), every window
 of the split (``--max-windows N`` takes a seeded random subset and says so). Errors:
 one line, exit status 2.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -25,8 +26,7 @@ from koopsumo.errors import KoopsumoError, exit_on_bad_input
 REMOVED_FLAGS = ("--online", "--online-persistence")
 
 
-@exit_on_bad_input
-def main(argv: list[str] | None = None) -> int:
+def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="python -m koopsumo.evaluate", description=__doc__.splitlines()[0])
     ap.add_argument("--data", required=True, help="TYPE:PATH, e.g. sumo:cache/sumo_events.parquet")
     ap.add_argument("--models", nargs="*", help="model folders (default: all in --models-dir)")
@@ -34,29 +34,55 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--split", default="test", choices=["test", "val", "all"])
     ap.add_argument("--split-seed", type=int, default=0)
     ap.add_argument("--stride", type=int, default=2, help="steps between window starts (default 2)")
-    ap.add_argument("--max-windows", type=int, default=None,
-                    help="evaluate a seeded random subset of at most this many windows (default: all)")
-    ap.add_argument("--max-events", type=int, default=None,
-                    help="evaluate only a seeded random subset of this many pieces of the split (default: all)")
+    ap.add_argument(
+        "--max-windows",
+        type=int,
+        default=None,
+        help="evaluate a seeded random subset of at most this many windows (default: all)",
+    )
+    ap.add_argument(
+        "--max-events",
+        type=int,
+        default=None,
+        help="evaluate only a seeded random subset of this many pieces of the split (default: all)",
+    )
     ap.add_argument("--calib-windows", type=int, default=4000, help="training windows for the IDM fit")
-    ap.add_argument("--calibrate-on", default=None, metavar="TYPE:PATH",
-                    help="also an IDM calibrated on this other data set's training split (transfer row)")
-    ap.add_argument("--horizons", nargs="+", type=float, default=None, metavar="S",
-                    help="prediction horizons [s], whole steps of 0.12 s (default 0.6 1.2 1.8 3.6 6.0); "
-                         "the horizon of adapkooppc's default settings is always added")
+    ap.add_argument(
+        "--calibrate-on",
+        default=None,
+        metavar="TYPE:PATH",
+        help="also an IDM calibrated on this other data set's training split (transfer row)",
+    )
+    ap.add_argument(
+        "--horizons",
+        nargs="+",
+        type=float,
+        default=None,
+        metavar="S",
+        help="prediction horizons [s], whole steps of 0.12 s (default 0.6 1.2 1.8 3.6 6.0); "
+        "the horizon of adapkooppc's default settings is always added",
+    )
     ap.add_argument("--out", required=True, help="output folder (table2.csv, per_step.csv, plots)")
     ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument(
+        "--overwrite",
+        action="store_true",
+        help="replace koopsumo's earlier evaluation in --out (only its files; yours are kept)",
+    )
+    return ap
+
+
+@exit_on_bad_input
+def main(argv: list[str] | None = None) -> int:
+    ap = _parser()
     _refuse_removed(sys.argv[1:] if argv is None else argv)
-    ap.add_argument("--overwrite", action="store_true",
-                    help="replace koopsumo's earlier evaluation in --out (only its files; yours are kept)")
     args = ap.parse_args(argv)
     import torch
 
     from koopsumo.models.evaluation import check_eval_args, evaluate, find_models, format_table
     from koopsumo.runtime.outputs import check_out_dir, create_stage, discard_stage, move_into_place
 
-    check_eval_args(args.split, args.split_seed, args.stride, args.max_windows, args.calib_windows,
-                    args.max_events)
+    check_eval_args(args.split, args.split_seed, args.stride, args.max_windows, args.calib_windows, args.max_events)
     torch.set_num_threads(1)  # see TrainConfig.threads
     kind, path = _data_arg("--data", args.data)
     calib = _data_arg("--calibrate-on", args.calibrate_on) if args.calibrate_on else None
@@ -66,11 +92,24 @@ def main(argv: list[str] | None = None) -> int:
     check_out_dir(Path(args.out), args.overwrite)  # the write rule, koopsumo.writes
     stage = create_stage(Path(args.out))
     try:
-        table = evaluate(models, kind, path, stage, split=args.split, split_seed=args.split_seed,
-                         stride=args.stride, max_windows=args.max_windows,
-                         calib_windows=args.calib_windows, plots=not args.no_plots,
-                         calibrate_on=calib, echo=print, max_events=args.max_events, horizons=horizons,
-                         controller_horizon=ctrl, progress=sys.stderr.isatty())
+        table = evaluate(
+            models,
+            kind,
+            path,
+            stage,
+            split=args.split,
+            split_seed=args.split_seed,
+            stride=args.stride,
+            max_windows=args.max_windows,
+            calib_windows=args.calib_windows,
+            plots=not args.no_plots,
+            calibrate_on=calib,
+            echo=print,
+            max_events=args.max_events,
+            horizons=horizons,
+            controller_horizon=ctrl,
+            progress=sys.stderr.isatty(),
+        )
         move_into_place(stage, Path(args.out))
     except BaseException:
         discard_stage(stage)
@@ -104,8 +143,10 @@ def _horizons(given: list[float] | None, ctrl: float) -> list[float]:
 def _refuse_removed(argv: list[str]) -> None:
     for flag in REMOVED_FLAGS:
         if any(a == flag or a.startswith(flag + "=") for a in argv):
-            raise KoopsumoError(f"{flag}: removed (online adaptation made every model's predictions worse in every "
-                                "setting measured; CHANGELOG, docs/RESULTS.md); allowed: leave it out")
+            raise KoopsumoError(
+                f"{flag}: removed (online adaptation made every model's predictions worse in every "
+                "setting measured; CHANGELOG, docs/RESULTS.md); allowed: leave it out"
+            )
 
 
 def _data_arg(flag: str, value: str) -> tuple[str, str | list[str]]:

@@ -23,6 +23,7 @@ given as dotted paths (``vehicles.penetration``, ``controller.params.communicati
 Exit status: 0 all runs ok, 1 some failed (or the table could not be written: disk full),
 2 bad input, 128 + the signal's number when stopped (130 Ctrl-C, 143 SIGTERM, 129 SIGHUP).
 """
+
 from __future__ import annotations
 
 import os
@@ -46,7 +47,7 @@ from tqdm import tqdm
 
 from koopsumo.errors import ConfigError, KoopsumoError
 from koopsumo.sweeps.results import TableWriteError, find_complete, make_row, read_metrics, results_frame, write_table
-from koopsumo.sweeps.spec import Sweep, expand_sweep, load_sweep, load_sweep_file
+from koopsumo.sweeps.spec import RunTask, Sweep, expand_sweep, load_sweep, load_sweep_file
 from koopsumo.writes import check_folder, clashes, owned, read_manifest, record
 
 __all__ = ["expand_sweep", "load_sweep", "main", "run_sweep"]
@@ -70,6 +71,32 @@ def _raise_interrupt(signum: int, frame: Any) -> None:
     raise SweepInterrupted(f"signal {signum}", signum)
 
 
+def _cached_rows(sweep: Sweep, rerun: bool) -> tuple[dict[int, dict[str, Any]], list[RunTask]]:
+    """The rows of the tasks found complete on disk (none with ``rerun``), and the tasks to run."""
+    rows: dict[int, dict[str, Any]] = {}
+    todo = []
+    for task in sweep.tasks:
+        found = None if rerun else find_complete(sweep.runs_dir, task)
+        if found is None:
+            todo.append(task)
+        else:
+            rows[task.index] = make_row(task, "cached", read_metrics(found), found)
+    return rows, todo
+
+
+def _rows_left(sweep: Sweep, rows: dict[int, dict[str, Any]]) -> None:
+    """After an interrupt: a row for every task without one (``ok`` when its run finished
+    after its row was last seen, else ``not_run``)."""
+    for task in sweep.tasks:
+        if task.index not in rows:
+            found = find_complete(sweep.runs_dir, task)
+            rows[task.index] = (
+                make_row(task, "ok", read_metrics(found), found)
+                if found
+                else make_row(task, "not_run", error="sweep interrupted before this run")
+            )
+
+
 def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False, overwrite: bool = False) -> pd.DataFrame:
     """Run every task of ``sweep`` not already complete on disk; return the results table.
 
@@ -79,16 +106,14 @@ def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False, o
     from koopsumo.sweeps.engines import run_dask, run_local
 
     _make_folders(sweep, overwrite)
-    rows: dict[int, dict[str, Any]] = {}
-    todo = []
-    for task in sweep.tasks:
-        found = None if rerun else find_complete(sweep.runs_dir, task)
-        if found is None:
-            todo.append(task)
-        else:
-            rows[task.index] = make_row(task, "cached", read_metrics(found), found)
-    bar = tqdm(total=len(sweep.tasks), initial=len(rows), desc=f"sweep {sweep.name}", unit="run",
-               disable=(not progress) if progress is not None else None)
+    rows, todo = _cached_rows(sweep, rerun)
+    bar = tqdm(
+        total=len(sweep.tasks),
+        initial=len(rows),
+        desc=f"sweep {sweep.name}",
+        unit="run",
+        disable=(not progress) if progress is not None else None,
+    )
     n_failed = 0
 
     def on_row(row: dict[str, Any]) -> None:
@@ -111,11 +136,7 @@ def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False, o
         else:
             run_local(todo, sweep.workers, on_row)
     except KeyboardInterrupt:
-        for task in sweep.tasks:
-            if task.index not in rows:  # a run may have finished after its row was last seen
-                found = find_complete(sweep.runs_dir, task)
-                rows[task.index] = (make_row(task, "ok", read_metrics(found), found) if found else
-                                    make_row(task, "not_run", error="sweep interrupted before this run"))
+        _rows_left(sweep, rows)
         write_table(_table(sweep, rows), sweep.out)
         raise SweepInterrupted("interrupted", _STOPPED_BY[0] if _STOPPED_BY else signal.SIGINT) from None
     finally:
@@ -142,8 +163,10 @@ def check_sweep_folders(sweep: Sweep, overwrite: bool = False) -> None:
     check_folder(sweep.out, overwrite, "sweep out", resume=same)
     bad = clashes(sweep.out, SWEEP_FILES) if sweep.out.is_dir() else []
     if bad:
-        raise ConfigError(f"sweep out: {str(sweep.out / bad[0])!r} was not written by koopsumo; nothing was "
-                          "changed; allowed: move it away, or another out")
+        raise ConfigError(
+            f"sweep out: {str(sweep.out / bad[0])!r} was not written by koopsumo; nothing was "
+            "changed; allowed: move it away, or another out"
+        )
     check_folder(sweep.runs_dir, True, "sweep runs_dir", resume=True)
 
 
@@ -165,13 +188,15 @@ def _make_folders(sweep: Sweep, overwrite: bool = False) -> None:
             if read_manifest(folder) is None:
                 record(folder, [])
         except OSError as exc:
-            raise ConfigError(f"sweep {key}: cannot create {str(folder)!r} ({exc.strerror or exc}); "
-                              "allowed: a folder you can write") from None
+            raise ConfigError(
+                f"sweep {key}: cannot create {str(folder)!r} ({exc.strerror or exc}); allowed: a folder you can write"
+            ) from None
     try:
         _write_spec(sweep)
     except OSError as exc:
-        raise ConfigError(f"sweep out: cannot write into {str(sweep.out)!r} ({exc.strerror or exc}); "
-                          "allowed: a folder you can write") from None
+        raise ConfigError(
+            f"sweep out: cannot write into {str(sweep.out)!r} ({exc.strerror or exc}); allowed: a folder you can write"
+        ) from None
 
 
 def _main_thread() -> bool:
@@ -188,8 +213,12 @@ def _write_spec(sweep: Sweep) -> None:
     """``sweep.json``: the spec and every run's id and parameters (for reproduction)."""
     from koopsumo.runtime.outputs import atomic_write_text
 
-    doc = {"name": sweep.name, "spec": sweep.spec, "runs_dir": str(sweep.runs_dir),
-           "runs": [{"index": t.index, "run_id": t.run_id, "params": t.params} for t in sweep.tasks]}
+    doc = {
+        "name": sweep.name,
+        "spec": sweep.spec,
+        "runs_dir": str(sweep.runs_dir),
+        "runs": [{"index": t.index, "run_id": t.run_id, "params": t.params} for t in sweep.tasks],
+    }
     atomic_write_text(sweep.out / "sweep.json", json.dumps(doc, indent=1, default=str))
     record(sweep.out, ["sweep.json"])
 
@@ -201,11 +230,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--engine", choices=["local", "dask"], help="local processes (default) or a Dask cluster")
     p.add_argument("--scheduler", help="Dask scheduler address (default with --engine dask: a LocalCluster)")
     p.add_argument("--out", help="results folder (default: the YAML's out, else results/sweeps/<name>)")
-    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
-                   help="extra fixed scenario key for every run, e.g. --set duration=30")
+    p.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="extra fixed scenario key for every run, e.g. --set duration=30",
+    )
     p.add_argument("--rerun", action="store_true", help="run every point again, even if complete on disk")
-    p.add_argument("--overwrite", action="store_true",
-                   help="replace another sweep's table in --out (only koopsumo's files; the same sweep resumes)")
+    p.add_argument(
+        "--overwrite",
+        action="store_true",
+        help="replace another sweep's table in --out (only koopsumo's files; the same sweep resumes)",
+    )
     p.add_argument("--dry-run", action="store_true", help="validate and list the runs, run nothing")
     p.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
     return p
@@ -226,8 +264,9 @@ def main(argv: list[str] | None = None) -> int:
                 parts, value = parse_override(item)
                 fixed[".".join(parts)] = value
             raw["set"] = fixed
-        sweep = expand_sweep(raw, folder, out=args.out, workers=args.workers, engine=args.engine,
-                             scheduler=args.scheduler)
+        sweep = expand_sweep(
+            raw, folder, out=args.out, workers=args.workers, engine=args.engine, scheduler=args.scheduler
+        )
         check_sweep_folders(sweep, args.overwrite)
     except KoopsumoError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -240,8 +279,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         df = run_sweep(sweep, progress=False if args.quiet else None, rerun=args.rerun, overwrite=args.overwrite)
     except SweepInterrupted as exc:
-        print(f"interrupted; finished runs kept, table in {sweep.out}; run the same command to resume",
-              file=sys.stderr)
+        print(f"interrupted; finished runs kept, table in {sweep.out}; run the same command to resume", file=sys.stderr)
         return 128 + exc.signum
     except TableWriteError as exc:  # disk full mid-sweep: the workers were stopped
         print(f"error: {exc}", file=sys.stderr)
@@ -251,8 +289,10 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     counts = df["status"].value_counts().to_dict()
     if not args.quiet:
-        print(f"sweep {sweep.name}: {len(df)} runs ({', '.join(f'{v} {k}' for k, v in counts.items())}); "
-              f"table {sweep.out / 'results.csv'}")
+        print(
+            f"sweep {sweep.name}: {len(df)} runs ({', '.join(f'{v} {k}' for k, v in counts.items())}); "
+            f"table {sweep.out / 'results.csv'}"
+        )
         for _, r in df[df["status"] == "failed"].iterrows():
             print(f"  failed {r['run_id']}: {r['error']}", file=sys.stderr)
     return 1 if counts.get("failed") else 0

@@ -15,6 +15,7 @@ Card paths: absolute paths in the card (training data, ``init_from``) are writte
 relative to the project folder (the parent of the models folder), or as the bare
 file name when outside it, so that no card carries a machine's paths.
 """
+
 from __future__ import annotations
 
 import json
@@ -44,12 +45,14 @@ from koopsumo.writes import MANIFEST, read_manifest, record
 def _weight(state: dict[str, np.ndarray], name: str) -> np.ndarray:
     if f"{name}.weight" in state:
         return np.asarray(state[f"{name}.weight"], np.float64)
-    return np.concatenate([np.asarray(state[f"{name}.fixed"], np.float64),
-                           np.asarray(state[f"{name}.free"], np.float64)], axis=0)
+    return np.concatenate(
+        [np.asarray(state[f"{name}.fixed"], np.float64), np.asarray(state[f"{name}.free"], np.float64)], axis=0
+    )
 
 
-def physical_abc(state: dict[str, np.ndarray], norm: dict, spec: dict | None = None,
-                 dt: float = 0.12) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def physical_abc(
+    state: dict[str, np.ndarray], norm: dict, spec: dict | None = None, dt: float = 0.12
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Fold the scales into B and C: returns A (d,d), B (d,1), C (3,d) float64, physical units.
 
     With ``spec["kinematic_rows"]`` the fixed h, v, dv rows of A, B and C = [I_3, 0] are
@@ -87,12 +90,20 @@ def save_model(model: Any, out_dir: str | Path, card: dict[str, Any]) -> Path:
         A, B, C = physical_abc(state, card["normalization"], spec, float(card.get("dt", 0.12)))
         tensors.update({"A": A, "B": B, "C": C})
     full = portable_paths(dict(card), out.resolve().parent.parent)
-    full.update({
-        "format_version": FORMAT_VERSION, "name": card.get("name", out.name), "spec": spec,
-        "linear_koopman": linear, "d": spec["d_koop"], "P": spec["P"], "F": spec["F"],
-        "dt": float(card.get("dt", 0.12)), "features": ["v", "h", "dv", "a", "l"],
-        "es_rows": ["h", "v", "dv"],
-    })
+    full.update(
+        {
+            "format_version": FORMAT_VERSION,
+            "name": card.get("name", out.name),
+            "spec": spec,
+            "linear_koopman": linear,
+            "d": spec["d_koop"],
+            "P": spec["P"],
+            "F": spec["F"],
+            "dt": float(card.get("dt", 0.12)),
+            "features": ["v", "h", "dv", "a", "l"],
+            "es_rows": ["h", "v", "dv"],
+        }
+    )
     tmp = out.with_name(out.name + ".tmp")
     if tmp.exists():
         shutil.rmtree(tmp)
@@ -100,6 +111,11 @@ def save_model(model: Any, out_dir: str | Path, card: dict[str, Any]) -> Path:
     save_file(tensors, str(tmp / WEIGHTS_FILE))
     (tmp / CARD_FILE).write_text(json.dumps(full, indent=2, default=float))
     _finish_tmp(tmp, out)
+    return _swap_in(tmp, out)
+
+
+def _swap_in(tmp: Path, out: Path) -> Path:
+    """Put the finished folder ``tmp`` in the place of ``out``; returns ``out``."""
     # swap in so that a reader never sees a half-written folder: on Linux one atomic
     # renameat2(RENAME_EXCHANGE) of tmp and out (no moment without a model at all);
     # elsewhere the old folder is renamed aside, the new one renamed in (a window of two

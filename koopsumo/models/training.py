@@ -7,6 +7,7 @@ weights 1 for the first two epochs. Baselines have L_P only.
 Checkpoints (``work_dir/last.pt``, ``best.pt``) are torch files used only to resume
 this training; the exported model (``out_dir/<name>``) is safetensors + card.json.
 """
+
 from __future__ import annotations
 
 import json
@@ -50,13 +51,20 @@ def prepare_data(cfg: RunConfig, norm: Normalizer | None = None) -> tuple[dict[s
     if len(parts["train"]) == 0 or len(parts["val"]) == 0:
         raise DataError(f"data {cfg.data.path}: too few events of >= {spec.P + spec.F} steps for a 7:1:2 split")
     norm = norm or Normalizer.fit(parts["train"])
-    desc = {"type": cfg.data.type, "path": cfg.data.path, "split_seed": cfg.data.split_seed,
-            "stride": cfg.data.stride, "events": summarize_events(ev),
-            "windows": {k: len(v) for k, v in parts.items()},
-            "events_per_split": {k: v["events"] for k, v in report["split"].items()},
-            "groups_per_split": {k: v["groups"] for k, v in report["split"].items()},
-            "split_by": "group (koopsumo.data.groups), 7:1:2 of the steps per source",
-            "sources": _per_source(parts), "reader": report["reader"], "generators": _generators(cfg.data)}
+    desc = {
+        "type": cfg.data.type,
+        "path": cfg.data.path,
+        "split_seed": cfg.data.split_seed,
+        "stride": cfg.data.stride,
+        "events": summarize_events(ev),
+        "windows": {k: len(v) for k, v in parts.items()},
+        "events_per_split": {k: v["events"] for k, v in report["split"].items()},
+        "groups_per_split": {k: v["groups"] for k, v in report["split"].items()},
+        "split_by": "group (koopsumo.data.groups), 7:1:2 of the steps per source",
+        "sources": _per_source(parts),
+        "reader": report["reader"],
+        "generators": _generators(cfg.data),
+    }
     return parts, norm, desc
 
 
@@ -149,8 +157,9 @@ def _make_model(cfg: RunConfig, norm: Normalizer, init_model: Any, device: Any) 
         try:
             model.load_state_dict(init_model.state_dict())
         except RuntimeError as exc:
-            raise ConfigError(f"training.init_from {cfg.training.init_from}: weights do not fit variant "
-                              f"{cfg.variant}") from exc
+            raise ConfigError(
+                f"training.init_from {cfg.training.init_from}: weights do not fit variant {cfg.variant}"
+            ) from exc
     return model
 
 
@@ -167,18 +176,32 @@ def _resume(work: Path, model: Any, opt: Any, sched: Any, device: Any, name: str
     return dict(ck["state"])
 
 
-def _epoch(model: Any, opt: Any, tensors: tuple[Any, Any, Any], names: list[str], weights: dict[str, float],
-           tc: Any, epoch: int, label: str, device: Any) -> dict[str, float]:
+def _epoch(
+    model: Any,
+    opt: Any,
+    tensors: tuple[Any, Any, Any],
+    names: list[str],
+    weights: dict[str, float],
+    tc: Any,
+    epoch: int,
+    label: str,
+    device: Any,
+) -> dict[str, float]:
     """One pass over the training windows; mean of each loss term."""
     xw, es_t, vl = tensors
     n = xw.shape[0]
     model.train()
     perm = torch.randperm(n, generator=torch.Generator().manual_seed(tc.seed * 1000 + epoch))
     sums = {k: 0.0 for k in names}
-    bar = tqdm(range(0, n, tc.batch_size), desc=f"{label} epoch {epoch + 1}/{tc.epochs}",
-               unit="batch", leave=False, mininterval=2.0)
+    bar = tqdm(
+        range(0, n, tc.batch_size),
+        desc=f"{label} epoch {epoch + 1}/{tc.epochs}",
+        unit="batch",
+        leave=False,
+        mininterval=2.0,
+    )
     for i in bar:
-        idx = perm[i:i + tc.batch_size]
+        idx = perm[i : i + tc.batch_size]
         terms = model.loss_terms(xw[idx].to(device), es_t[idx].to(device), vl[idx].to(device), tc.lc_windows)
         loss = sum(weights[k] * v for k, v in terms.items())
         opt.zero_grad(set_to_none=True)
@@ -192,21 +215,41 @@ def _epoch(model: Any, opt: Any, tensors: tuple[Any, Any, Any], names: list[str]
     return {k: v / n for k, v in sums.items()}
 
 
-def _card(cfg: RunConfig, norm: Normalizer, data_desc: dict[str, Any], state: dict[str, Any], seconds: float,
-          n_train: int, test_windows: int, metrics: dict[str, float], command: str | None, model: Any) -> dict:
+def _card(
+    cfg: RunConfig,
+    norm: Normalizer,
+    data_desc: dict[str, Any],
+    state: dict[str, Any],
+    seconds: float,
+    n_train: int,
+    test_windows: int,
+    metrics: dict[str, float],
+    command: str | None,
+    model: Any,
+) -> dict:
     tc = cfg.training
     card = {
-        "name": cfg.name, "variant": cfg.variant, "description": cfg.description,
-        "normalization": norm.to_dict(), "dt": 0.12,
+        "name": cfg.name,
+        "variant": cfg.variant,
+        "description": cfg.description,
+        "normalization": norm.to_dict(),
+        "dt": 0.12,
         "training_data": data_desc,
-        "training": {**tc.model_dump(), "epochs_done": state["epoch"], "best_val_mse": state["best"],
-                     "train_seconds_this_session": seconds, "log": state["log"],
-                     "note": (f"budget training on a shared 2-core CPU: {n_train} windows x "
-                              f"{state['epoch']} epochs, batch {tc.batch_size}, lr {tc.lr:g} decayed "
-                              f"x{tc.lr_decay:g} per epoch, "
-                              f"L_C on {tc.lc_windows if tc.lc_windows is not None else 'all'}"
-                              " random + the two end windows; the paper's lr 1e-5 over 25 epochs "
-                              "(batch 256) was not affordable here")},
+        "training": {
+            **tc.model_dump(),
+            "epochs_done": state["epoch"],
+            "best_val_mse": state["best"],
+            "train_seconds_this_session": seconds,
+            "log": state["log"],
+            "note": (
+                f"budget training on a shared 2-core CPU: {n_train} windows x "
+                f"{state['epoch']} epochs, batch {tc.batch_size}, lr {tc.lr:g} decayed "
+                f"x{tc.lr_decay:g} per epoch, "
+                f"L_C on {tc.lc_windows if tc.lc_windows is not None else 'all'}"
+                " random + the two end windows; the paper's lr 1e-5 over 25 epochs "
+                "(batch 256) was not affordable here"
+            ),
+        },
         "test_metrics": {"split": "test", "windows": test_windows, **metrics},
         "command": command or "python -m koopsumo.train " + " ".join(shlex.quote(a) for a in sys.argv[1:]),
     }
@@ -217,6 +260,34 @@ def _card(cfg: RunConfig, norm: Normalizer, data_desc: dict[str, Any], state: di
     return card
 
 
+def _work_dir(cfg: RunConfig) -> Path:
+    """The checkpoint folder (``work_dir``, default ``runs/train``), created and marked koopsumo's."""
+    work = Path(cfg.work_dir or "runs/train")
+    work.mkdir(parents=True, exist_ok=True)
+    if read_manifest(work) is None:
+        record(work, [])  # koopsumo's folder (koopsumo.writes)
+    return work
+
+
+def _checkpoint(work: Path, model: Any, opt: Any, sched: Any, state: dict[str, Any], val: float) -> None:
+    """After an epoch: ``best.pt`` when ``val`` is the best validation MSE so far, always
+    ``last.pt`` (model, optimiser, schedule, state, RNG: what ``--resume`` reads)."""
+    if val < state["best"]:
+        state["best"] = val
+        torch.save(model.state_dict(), work / "best.pt")
+    torch.save(
+        {
+            "model": model.state_dict(),
+            "opt": opt.state_dict(),
+            "sched": sched.state_dict(),
+            "state": state,
+            "rng": torch.get_rng_state(),
+        },
+        work / "last.pt",
+    )
+    record(work, [p for p in (work / "best.pt", work / "last.pt") if p.is_file()])
+
+
 def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> Path:
     """Run one training; returns the exported model folder."""
     tc = cfg.training
@@ -224,16 +295,13 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
     torch.manual_seed(tc.seed)
     np.random.seed(tc.seed)
     device = _device(tc.device)
-    init_model, init_card = (load_torch_model(tc.init_from) if tc.init_from else (None, None))
+    init_model, init_card = load_torch_model(tc.init_from) if tc.init_from else (None, None)
     init_norm = Normalizer.from_dict(init_card["normalization"]) if init_card else None
     parts, norm, data_desc = prepare_data(cfg, init_norm)
     model = _make_model(cfg, norm, init_model, device)
     opt = torch.optim.Adam(model.parameters(), lr=tc.lr)
     sched = torch.optim.lr_scheduler.ExponentialLR(opt, gamma=tc.lr_decay)
-    work = Path(cfg.work_dir or "runs/train")
-    work.mkdir(parents=True, exist_ok=True)
-    if read_manifest(work) is None:
-        record(work, [])  # koopsumo's folder (koopsumo.writes)
+    work = _work_dir(cfg)
     state: dict[str, Any] = {"epoch": 0, "history": [], "best": math.inf, "log": []}
     if resume:
         state = _resume(work, model, opt, sched, device, cfg.name) or state
@@ -250,22 +318,33 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
         dt_ep = time.perf_counter() - t0
         state["history"].append(means)
         state["epoch"] = epoch + 1
-        entry = {"epoch": epoch + 1, **means, "val_mse": val, "weights": weights,
-                 "seconds": dt_ep, "windows_per_s": n / dt_ep}
+        entry = {
+            "epoch": epoch + 1,
+            **means,
+            "val_mse": val,
+            "weights": weights,
+            "seconds": dt_ep,
+            "windows_per_s": n / dt_ep,
+        }
         state["log"].append(entry)
         print(json.dumps(entry), flush=True)
-        if val < state["best"]:
-            state["best"] = val
-            torch.save(model.state_dict(), work / "best.pt")
-        torch.save({"model": model.state_dict(), "opt": opt.state_dict(), "sched": sched.state_dict(),
-                    "state": state, "rng": torch.get_rng_state()}, work / "last.pt")
-        record(work, [p for p in (work / "best.pt", work / "last.pt") if p.is_file()])
+        _checkpoint(work, model, opt, sched, state, val)
     model.load_state_dict(torch.load(work / "best.pt", map_location=device, weights_only=True))
     model = model.cpu().eval()
     test = parts["test"]
     metrics = table_row(predict_physical(model, norm, test), true_future(test)) if len(test) else {}
-    card = _card(cfg, norm, data_desc, state, time.perf_counter() - t_start, len(parts["train"]), len(test),
-                 metrics, command, model)
+    card = _card(
+        cfg,
+        norm,
+        data_desc,
+        state,
+        time.perf_counter() - t_start,
+        len(parts["train"]),
+        len(test),
+        metrics,
+        command,
+        model,
+    )
     out = save_model(model, Path(cfg.out_dir) / cfg.name, card)
     print(f"saved {out}  test: " + ", ".join(f"{k}={v:.3f}" for k, v in metrics.items()))
     return out

@@ -33,6 +33,7 @@ finished run of another sweep in the same ``runs_dir``. Not covered: the code. A
 change of the schema's defaults changes every hash (runs are redone); a change of a
 controller's code does not (use ``--rerun``).
 """
+
 from __future__ import annotations
 
 import copy
@@ -65,8 +66,9 @@ class SweepSpec(BaseModel):
 
     name: str | None = Field(None, description="sweep name (default: the YAML file's stem)")
     base: str | dict[str, Any] = Field(description="base scenario: a YAML path or an inline mapping")
-    fixed: dict[str, Any] = Field(default_factory=dict, alias="set",
-                                  description="dotted scenario keys applied to every run")
+    fixed: dict[str, Any] = Field(
+        default_factory=dict, alias="set", description="dotted scenario keys applied to every run"
+    )
     grid: dict[str, list[Any]] = Field(default_factory=dict, description="dotted key -> values (cartesian)")
     cases: list[dict[str, Any]] = Field(default_factory=list, description="explicit override mappings")
     out: str | None = Field(None, description="results folder (default results/sweeps/<name>)")
@@ -153,7 +155,7 @@ def referenced_files(data: Any, roots: list[Path]) -> dict[str, str]:
                 walk(v)
         elif isinstance(obj, str) and ("/" in obj or "." in obj) and len(obj) < 1000 and obj not in found:
             cand = Path(obj).expanduser()
-            for root in ([Path("/")] if cand.is_absolute() else roots):
+            for root in [Path("/")] if cand.is_absolute() else roots:
                 p = cand if cand.is_absolute() else root / cand
                 if p.exists():
                     found[obj] = _fingerprint(p)
@@ -166,8 +168,11 @@ def referenced_files(data: Any, roots: list[Path]) -> dict[str, str]:
 def _short(value: Any) -> str:
     if isinstance(value, dict):
         tag = value.get("type")
-        return str(tag) if tag is not None else hashlib.sha1(
-            json.dumps(value, sort_keys=True, default=str).encode()).hexdigest()[:6]
+        return (
+            str(tag)
+            if tag is not None
+            else hashlib.sha1(json.dumps(value, sort_keys=True, default=str).encode()).hexdigest()[:6]
+        )
     if isinstance(value, float):
         return f"{value:g}"
     if isinstance(value, (list, tuple)):
@@ -211,9 +216,11 @@ def _base_mapping(spec: SweepSpec, sweep_dir: Path) -> tuple[dict[str, Any], Pat
     if not path.is_file():
         path = resolve_scenario(spec.base)  # a shipped example scenario by name ('small', ...)
     if not path.is_file():
-        raise ConfigError(f"sweep.base: {spec.base!r} does not exist (looked at {str(sweep_dir / spec.base)!r}); "
-                          "allowed: a scenario YAML path relative to the sweep file, a shipped scenario name "
-                          "(small, large, ...), or a mapping")
+        raise ConfigError(
+            f"sweep.base: {spec.base!r} does not exist (looked at {str(sweep_dir / spec.base)!r}); "
+            "allowed: a scenario YAML path relative to the sweep file, a shipped scenario name "
+            "(small, large, ...), or a mapping"
+        )
     data = read_yaml(path, f"sweep.base {spec.base!r}")  # ConfigError: not YAML, a key twice
     if not isinstance(data, dict):
         raise ConfigError(f"sweep.base: {spec.base!r}: top level must be a mapping of keys")
@@ -246,9 +253,17 @@ def scenario_hash(sc: Any, base_dir: str | Path) -> str:
     return run_hash(dump, referenced_files(dump, roots))
 
 
-def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str | None = None,
-                 runs_dir: str | None = None, workers: int | None = None, engine: str | None = None,
-                 scheduler: str | None = None, check_controllers: bool = True) -> Sweep:
+def expand_sweep(
+    raw: dict[str, Any],
+    sweep_dir: str | Path = ".",
+    *,
+    out: str | None = None,
+    runs_dir: str | None = None,
+    workers: int | None = None,
+    engine: str | None = None,
+    scheduler: str | None = None,
+    check_controllers: bool = True,
+) -> Sweep:
     """Validate a sweep mapping and every run's scenario; return the expanded :class:`Sweep`.
 
     Raises ConfigError (one line) before anything runs or is written.
@@ -265,14 +280,34 @@ def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str |
     param_keys = case_keys + list(spec.grid)
     out_dir = Path(out or spec.out or Path("results") / "sweeps" / name).expanduser().resolve()
     runs_dir_p = Path(runs_dir or spec.runs_dir or out_dir / "runs").expanduser().resolve()
+    tasks = _tasks(spec, base, base_dir, runs_dir_p)
+    if check_controllers:
+        check_controller_specs(tasks)
+    return Sweep(
+        name=name,
+        out=out_dir,
+        runs_dir=runs_dir_p,
+        workers=int(workers or spec.workers or os.cpu_count() or 1),
+        engine=engine or spec.engine,
+        scheduler=scheduler if scheduler is not None else spec.scheduler,
+        param_keys=param_keys,
+        tasks=tasks,
+        spec=spec.model_dump(mode="json", by_alias=True),
+    )
+
+
+def _tasks(spec: SweepSpec, base: dict[str, Any], base_dir: Path, runs_dir_p: Path) -> list[RunTask]:
+    """One validated task per case x grid point; ConfigError (one line) for a bad run or
+    two runs of one scenario."""
     grid_points = [dict(zip(spec.grid, combo, strict=False)) for combo in itertools.product(*spec.grid.values())]
     tasks: list[RunTask] = []
     seen: dict[str, int] = {}
     for case, point in itertools.product(spec.cases or [{}], grid_points):
         params = {**case, **point}
         data = copy.deepcopy(base)  # set, case and grid point: one batch (type keys first)
-        apply_mapping(data, {**spec.fixed, **{k: v for k, v in params.items() if k != "label"}}, "sweep key",
-                      scenario_defaults())
+        apply_mapping(
+            data, {**spec.fixed, **{k: v for k, v in params.items() if k != "label"}}, "sweep key", scenario_defaults()
+        )
         shown = ", ".join(f"{k}={_short(v)}" for k, v in params.items()) or "base"
         idx = len(tasks)
         try:
@@ -281,18 +316,23 @@ def expand_sweep(raw: dict[str, Any], sweep_dir: str | Path = ".", *, out: str |
             raise ConfigError(f"sweep run {idx} ({shown}): {exc}") from None
         h = scenario_hash(sc, base_dir)
         if h in seen:
-            raise ConfigError(f"sweep run {idx} ({shown}): same scenario as run {seen[h]}; "
-                              "allowed: every run different")
+            raise ConfigError(
+                f"sweep run {idx} ({shown}): same scenario as run {seen[h]}; allowed: every run different"
+            )
         seen[h] = idx
         run_id = f"{readable_name(params)}-{h}"
-        tasks.append(RunTask(index=idx, run_id=run_id, run_hash=h, params=params, data=data,
-                             base_dir=str(base_dir), out_dir=str(runs_dir_p / run_id)))
-    if check_controllers:
-        check_controller_specs(tasks)
-    return Sweep(name=name, out=out_dir, runs_dir=runs_dir_p,
-                 workers=int(workers or spec.workers or os.cpu_count() or 1),
-                 engine=engine or spec.engine, scheduler=scheduler if scheduler is not None else spec.scheduler,
-                 param_keys=param_keys, tasks=tasks, spec=spec.model_dump(mode="json", by_alias=True))
+        tasks.append(
+            RunTask(
+                index=idx,
+                run_id=run_id,
+                run_hash=h,
+                params=params,
+                data=data,
+                base_dir=str(base_dir),
+                out_dir=str(runs_dir_p / run_id),
+            )
+        )
+    return tasks
 
 
 def check_controller_specs(tasks: list[RunTask]) -> None:
