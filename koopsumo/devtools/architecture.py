@@ -27,6 +27,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
         "koopsumo.errors",
         "koopsumo.observation",
         "koopsumo.idm",
+        "koopsumo.metric_registry",
         "koopsumo.threads",
         "koopsumo.procs",
         "koopsumo.writes",

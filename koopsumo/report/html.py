@@ -12,6 +12,7 @@ from typing import Any
 
 import pandas as pd
 
+from koopsumo.metric_registry import METRICS
 from koopsumo.report.tables import ABSOLUTE
 
 STYLE = """
@@ -35,23 +36,6 @@ function koopsumoCheckFigures(){
 }
 window.addEventListener('load',koopsumoCheckFigures);
 """
-
-#: metrics where a lower value is better (for colouring the change against the baseline)
-LOWER_IS_BETTER = (
-    "v_std",
-    "h_std",
-    "travel_time",
-    "delay",
-    "stops",
-    "fuel",
-    "co2",
-    "collisions",
-    "interventions",
-    "max_abs_accel",
-    "ctrl_",
-)
-#: metrics where a higher value is better
-HIGHER_IS_BETTER = ("throughput", "mean_speed", "edge_speed", "trip_speed")
 
 
 def esc(x: Any) -> str:
@@ -79,9 +63,10 @@ def fmt(v: Any) -> str:
 def _delta_class(metric: str, d: float | None) -> str:
     if d is None or abs(d) < 1e-9:
         return ""
-    if any(k in metric for k in HIGHER_IS_BETTER):
+    better = METRICS[metric].better if metric in METRICS else "none"  # koopsumo.metric_registry
+    if better == "higher":
         return "better" if d > 0 else "worse"
-    if any(k in metric for k in LOWER_IS_BETTER):
+    if better == "lower":
         return "better" if d < 0 else "worse"
     return ""
 

@@ -10,33 +10,17 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from koopsumo import metric_registry as registry
+from koopsumo.metric_registry import METRICS, metric
 from koopsumo.report.load import Run
 
 #: (metrics.json key, label, unit) of the headline table, in order; missing keys are skipped
-HEADLINE = (
-    ("v_std", "speed std, pooled over vehicles and steps", "m/s"),
-    ("v_std_mean_per_vehicle", "speed std, mean of per-vehicle", "m/s"),
-    ("h_std", "gap std", "m"),
-    ("mean_speed", "mean speed (trajectories)", "m/s"),
-    ("net_throughput_veh_h", "throughput (vehicles leaving the network)", "veh/h"),
-    ("net_travel_time_mean_s", "travel time, finished trips", "s"),
-    ("net_delay_mean_s", "delay (SUMO timeLoss), finished trips", "s"),
-    ("net_delay_s_per_km", "delay per vehicle-km", "s/km"),
-    ("net_stops_mean", "stops per vehicle", "-"),
-    ("net_fuel_g_per_vkm", "fuel per vehicle-km", "g/km"),
-    ("net_co2_g_per_vkm", "CO2 per vehicle-km", "g/km"),
-    ("net_edge_speed_mean_m_s", "edge speed (edgeData)", "m/s"),
-    ("net_cav_control_share", "CAV control share", "-"),
-    ("max_abs_accel", "max |acceleration|", "m/s^2"),
-    ("collisions", "collisions", "-"),
-    ("safety_interventions", "safety-filter interventions", "-"),
-    ("ctrl_total_median_ms", "controller time per step, median", "ms"),
-)
+HEADLINE = tuple((k, metric(k).label, metric(k).unit) for k in registry.HEADLINE)
 
-
-#: metrics compared as a difference in their unit, not in %: a controller's time per step
-#: against ``none``'s near-zero time is not a percentage change
-ABSOLUTE = frozenset({"ctrl_total_median_ms"})
+#: metrics compared as a difference in their unit, not in % (the registry's ``relative``
+#: False: a controller's time per step against ``none``'s near-zero time is not a
+#: percentage change)
+ABSOLUTE = frozenset(k for k, m in METRICS.items() if not m.relative)
 
 
 def flat_metrics(m: dict[str, Any]) -> dict[str, Any]:
@@ -109,20 +93,7 @@ HEADLINE_COLUMNS = [
 
 
 #: metrics of the sweep summary and curves: (results.csv column, label with unit)
-SWEEP_METRICS = (
-    ("net_throughput_veh_h", "throughput [veh/h]"),
-    ("net_travel_time_mean_s", "travel time [s]"),
-    ("v_std", "speed std, pooled [m/s]"),
-    ("v_std_mean_per_vehicle", "speed std, per vehicle [m/s]"),
-    ("net_fuel_g_per_vkm", "fuel [g/veh-km]"),
-    ("net_co2_g_per_vkm", "CO2 [g/veh-km]"),
-    ("net_delay_s_per_km", "delay [s/veh-km]"),
-    ("net_stops_mean", "stops per vehicle [-]"),
-    ("h_std", "gap std [m]"),
-    ("net_cav_control_share", "CAV control share [-]"),
-    ("safety_interventions", "safety interventions [-]"),
-    ("ctrl_total_median_ms", "controller ms/step, median"),
-)
+SWEEP_METRICS = tuple((k, metric(k).axis_label) for k in registry.SWEEP_SUMMARY)
 
 
 def baseline_group(df: pd.DataFrame, group: str) -> str | None:
@@ -143,7 +114,8 @@ def sweep_table(df: pd.DataFrame, share: str | None, group: str) -> pd.DataFrame
     (seeds). ``<metric>_delta_pct`` (and ``_delta_pct_std``): the change against the
     baseline group, paired by seed where the table has a ``seed`` column (each run
     against the baseline runs of its own seed, then mean and std over the runs), else
-    the group mean against the baseline mean."""
+    the group mean against the baseline mean; empty for the :data:`ABSOLUTE` metrics
+    (timings: no percentage of ``none``'s near-zero time)."""
     keys = [group] + ([share] if share else [])
     mets = [m for m, _ in SWEEP_METRICS if m in df]
     extra = ["seed"] if "seed" in df and "seed" not in keys else []
@@ -164,6 +136,7 @@ def sweep_table(df: pd.DataFrame, share: str | None, group: str) -> pd.DataFrame
     with np.errstate(divide="ignore", invalid="ignore"):
         rel = pd.DataFrame((num[mets].to_numpy(float) - ref) / np.abs(ref) * 100.0, columns=mets, index=num.index)
     rel = rel.replace([np.inf, -np.inf], np.nan)
+    rel[[m for m in mets if m in ABSOLUTE]] = np.nan
     for k in keys:
         rel[k] = num[k]
     d = rel.groupby(keys, sort=False)[mets].agg(["mean", "std"])

@@ -2,7 +2,9 @@
 
 Row columns, in order: ``run_id``, ``status`` (``ok`` ran now, ``cached`` found complete
 on disk, ``failed``, ``not_run`` when the sweep was interrupted first), ``error`` (one
-line), the sweep's varied parameters under their dotted keys, then the metrics:
+line), the sweep's varied parameters under their dotted keys, then the metrics
+(:data:`koopsumo.metric_registry.RESULT_COLUMNS`; units and meanings there and in
+docs/OUTPUTS.md):
 
 - ``v_std`` [m/s], ``h_std`` [m], ``max_abs_accel`` [m/s^2], ``min_gap`` [m],
   ``min_ttc`` [s], ``mean_speed`` [m/s], ``collisions``, ``emergency_brakes``,
@@ -27,42 +29,12 @@ import numpy as np
 import pandas as pd
 
 from koopsumo.errors import KoopsumoError
+from koopsumo.metric_registry import RESULT_COLUMNS
 from koopsumo.sweeps.spec import RunTask
 from koopsumo.writes import owned, read_manifest, record
 
-METRIC_COLUMNS = (
-    "v_std",
-    "h_std",
-    "max_abs_accel",
-    "min_gap",
-    "min_ttc",
-    "mean_speed",
-    "collisions",
-    "emergency_brakes",
-    "safety_interventions",
-    "solver_failures",
-    "fuel_l",
-    "co2_g",
-    "ctrl_total_median_ms",
-    "ctrl_total_p99_ms",
-    "ctrl_total_mean_ms",
-    "act_mean_ms",
-    "act_p99_ms",
-    "ctrl_encode_median_ms",
-    "ctrl_encode_p99_ms",
-    "ctrl_assemble_median_ms",
-    "ctrl_assemble_p99_ms",
-    "ctrl_solve_median_ms",
-    "ctrl_solve_p99_ms",
-    "wall_s",
-    "real_time_factor",
-    "steps",
-    "duration_s",
-    "n_vehicles",
-    "n_cav",
-    "teleports",
-    "partial",
-)
+#: the metric columns, in order (koopsumo.metric_registry.RESULT_COLUMNS)
+METRIC_COLUMNS = RESULT_COLUMNS
 #: metrics.json entries that are not one number per run
 _SKIP = {"controller_ms", "events", "v_std_per_vehicle", "vehicle_order", "out_dir", "error"}
 
