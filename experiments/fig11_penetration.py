@@ -22,19 +22,15 @@ import numpy as np
 import pandas as pd
 import paperlib as pl
 
+from koopsumo.metric_registry import keys
+
 EXP = "fig11_penetration"
+#: registry metrics and the per-vehicle means paperlib adds (``v_std_veh``, ``h_std_veh``)
 COLS = (
-    "v_std",
-    "h_std",
+    *keys("v_std", "h_std"),
     "v_std_veh",
     "h_std_veh",
-    "max_abs_accel",
-    "min_gap",
-    "collisions",
-    "safety_interventions",
-    "solver_failures",
-    "act_mean_ms",
-    "wall_s",
+    *keys("max_abs_accel", "min_gap", "collisions", "safety_interventions", "solver_failures", "act_mean_ms", "wall_s"),
 )
 
 

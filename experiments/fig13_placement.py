@@ -17,6 +17,8 @@ import numpy as np
 import paperlib as pl
 from fig11_penetration import COLS, metric_rows
 
+from koopsumo.metric_registry import metric
+
 EXP = "fig13_placement"
 KEY = "vehicles.placement"
 
@@ -40,12 +42,12 @@ def main() -> None:
     pl.time_space_panels(runs, d / "fig13_time_space.png", "Fig. 13: CAV placement, 10 % (seed 1)")
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
     x = np.arange(len(agg))
-    for ax, m, lab in zip(axes, ("v_std", "h_std"), ("v_std [m/s]", "h_std [m]"), strict=False):
+    for ax, m in zip(axes, ("v_std", "h_std"), strict=True):
         mean, lo, hi = (agg[f"{m}_{s}"].to_numpy(float) for s in ("mean", "min", "max"))
         ax.bar(x, mean, alpha=0.7)
         ax.errorbar(x, mean, yerr=[mean - lo, hi - mean], fmt="none", ecolor="k", capsize=4)
         ax.set_xticks(x, agg[KEY])
-        ax.set_ylabel(lab)
+        ax.set_ylabel(metric(m).axis_label)
         ax.grid(alpha=0.3, axis="y")
     fig.suptitle("Fig. 13: mean, min-max over seeds", fontsize=10)
     fig.tight_layout()

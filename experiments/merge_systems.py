@@ -21,7 +21,9 @@ import pandas as pd
 import yaml
 from own_loop_example import build_network  # same folder
 
-KEYS = (
+from koopsumo.metric_registry import keys
+
+KEYS = keys(
     "v_std",
     "h_std",
     "v_std_mean_per_vehicle",

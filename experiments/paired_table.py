@@ -7,7 +7,8 @@ Reads the sweep's ``results.csv``; each run of a controller other than ``none`` 
 with the ``none`` run of the same ``seed`` (and the same value of every other varied key
 except ``controller.type``, the CAV share keys and the controller's parameters, whose
 varied values label the row); the change of each metric is
-``100 (x / x_none - 1)`` [%]. Printed as one markdown table: a row per seed, then
+``100 (x / x_none - 1)`` [%], or ``x - x_none`` in its unit for a metric that
+koopsumo/metric_registry.py marks not ``relative`` (the timings). Printed as one markdown table: a row per seed, then
 ``mean ± std`` (sample std over seeds) per controller and CAV share, with the solver
 failures, safety-filter interventions and collisions of each run.
 """
@@ -20,9 +21,11 @@ from pathlib import Path
 
 import pandas as pd
 
-DEFAULT_METRICS = ("net_throughput_veh_h", "v_std", "net_fuel_g_per_vkm", "net_travel_time_mean_s")
+from koopsumo import metric_registry as registry
+
+DEFAULT_METRICS = registry.keys("net_throughput_veh_h", "v_std", "net_fuel_g_per_vkm", "net_travel_time_mean_s")
 SHARE_KEYS = ("sumo.cav.share", "vehicles.penetration")
-COUNTS = ("solver_failures", "safety_interventions", "collisions")
+COUNTS = registry.keys("solver_failures", "safety_interventions", "collisions")
 
 
 def variant(r: pd.Series) -> str:
@@ -36,11 +39,25 @@ def variant(r: pd.Series) -> str:
     return ", ".join(cells) or "-"
 
 
+def _relative(m: str) -> bool:
+    """A change in % (True for a column the registry does not know)."""
+    return registry.METRICS[m].relative if m in registry.METRICS else True
+
+
+def _change(x: float, base: float, m: str) -> float:
+    return 100.0 * (x / base - 1.0) if _relative(m) else x - base
+
+
+def _unit(m: str) -> str:
+    return " %" if _relative(m) else f" {registry.METRICS[m].unit}"
+
+
 def paired(df: pd.DataFrame, metrics: tuple[str, ...]) -> pd.DataFrame:
     """One row per non-``none`` run: its keys, the change of each metric [%], its counts."""
     df = df[df["status"].isin(["ok", "cached"])]
     shares = [k for k in SHARE_KEYS if k in df.columns]
-    keys = [c for c in df.columns[3 : list(df.columns).index("v_std")] if c not in ("controller.type", *shares)]
+    first_metric = list(df.columns).index(registry.RESULT_COLUMNS[0])
+    keys = [c for c in df.columns[3:first_metric] if c not in ("controller.type", *shares)]
     base = df[df["controller.type"] == "none"].set_index(keys)
     rows = []
     for _, r in df[df["controller.type"] != "none"].iterrows():
@@ -50,7 +67,7 @@ def paired(df: pd.DataFrame, metrics: tuple[str, ...]) -> pd.DataFrame:
         b = base.loc[k]
         row = {"controller": r["controller.type"], "params": variant(r), **{s: r[s] for s in shares}}
         row.update({c: r[c] for c in keys})
-        row.update({m: 100.0 * (float(r[m]) / float(b[m]) - 1.0) for m in metrics})
+        row.update({m: _change(float(r[m]), float(b[m]), m) for m in metrics})
         row.update({c: r.get(c, 0) for c in COUNTS})
         rows.append(row)
     return pd.DataFrame(rows)
@@ -65,10 +82,10 @@ def markdown(p: pd.DataFrame, metrics: tuple[str, ...]) -> str:
         g = g if isinstance(g, tuple) else (g,)
         for _, r in d.iterrows():
             cells = [str(x) for x in g] + [str(r[c]) for c in seed_cols]
-            cells += [f"{r[m]:+.1f} %" for m in metrics] + [str(int(r[c])) for c in COUNTS]
+            cells += [f"{r[m]:+.1f}{_unit(m)}" for m in metrics] + [str(int(r[c])) for c in COUNTS]
             out.append("| " + " | ".join(cells) + " |")
         cells = [str(x) for x in g] + ["mean ± std"] + [""] * (len(seed_cols) - 1)
-        cells += [f"{d[m].mean():+.1f} ± {d[m].std(ddof=1):.1f} %" if len(d) > 1 else "" for m in metrics]
+        cells += [f"{d[m].mean():+.1f} ± {d[m].std(ddof=1):.1f}{_unit(m)}" if len(d) > 1 else "" for m in metrics]
         out.append("| " + " | ".join(cells + [""] * len(COUNTS)) + " |")
     return "\n".join(out) + "\n"
 

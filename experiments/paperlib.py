@@ -33,6 +33,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.collections import LineCollection
 
+from koopsumo.metric_registry import keys
 from koopsumo.sweep import run_sweep
 from koopsumo.sweeps.spec import expand_sweep, load_sweep_file
 
@@ -40,7 +41,7 @@ ROOT = Path(__file__).resolve().parents[1]
 SWEEPS = ROOT / "sumo_scenarios" / "sweeps"
 QUICK_DURATION = 30.0
 #: metrics summarised with their spread over seeds
-MAIN_METRICS = (
+MAIN_METRICS = keys(
     "v_std",
     "h_std",
     "max_abs_accel",

@@ -22,6 +22,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from koopsumo.metric_registry import metric
+
 ROOT = Path(__file__).resolve().parents[1]
 CASES = [
     ("none", "none", {}),
@@ -69,12 +71,9 @@ def main() -> int:
         rows.append(
             {
                 "controller": label,
-                "v_std [m/s]": round(m["v_std"], 3),
-                "h_std [m]": round(m["h_std"], 3),
-                "max |a| [m/s²]": round(m["max_abs_accel"], 3),
-                "min gap [m]": round(m["min_gap"], 2),
-                "collisions": m["collisions"],
-                "solver failures": m.get("solver_failures", 0),
+                **{metric(k).axis_label: round(m[k], 3) for k in ("v_std", "h_std", "max_abs_accel", "min_gap")},
+                metric("collisions").label: m["collisions"],
+                metric("solver_failures").label: m.get("solver_failures", 0),
                 "median / p99 ms per step": f"{ms['median']:.2f} / {ms['p99']:.2f}",
                 "paper ms (Table 4)": PAPER_MS.get(ctrl, "—"),
             }

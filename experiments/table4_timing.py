@@ -17,10 +17,12 @@ import matplotlib.pyplot as plt
 import numpy as np
 import paperlib as pl
 
+from koopsumo.metric_registry import keys
+
 EXP = "table4_timing"
 #: paper Table 4 [s per step]
 PAPER_S = {"lti_mpc": 0.004, "deep_lcc": 0.326, "adapkooppc": 0.009}
-METRICS = (
+METRICS = keys(
     "act_mean_ms",
     "act_p99_ms",
     "ctrl_total_median_ms",

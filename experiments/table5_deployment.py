@@ -17,6 +17,8 @@ import matplotlib.pyplot as plt
 import paperlib as pl
 from fig11_penetration import COLS
 
+from koopsumo.metric_registry import metric
+
 EXP = "table5_deployment"
 KEY = "vehicles.deployed"
 #: paper Table 5: deployed -> (v_std [m/s], h_std [m])
@@ -89,7 +91,8 @@ def main() -> None:
     )
     fig, axes = plt.subplots(1, 2, figsize=(11, 3.8))
     x = agg[KEY].to_numpy(float)
-    for ax, m, k, lab in zip(axes, ("v_std", "h_std"), (0, 1), ("v_std [m/s]", "h_std [m]"), strict=False):
+    for ax, m, k in zip(axes, ("v_std", "h_std"), (0, 1), strict=True):
+        lab = metric(m).axis_label
         ax.plot(x, agg[f"{m}_mean"], marker="o", label="measured (mean)")
         ax.fill_between(x, agg[f"{m}_min"], agg[f"{m}_max"], alpha=0.25, label="measured min-max over seeds")
         ax.plot(list(PAPER), [v[k] for v in PAPER.values()], "k--", marker="x", label="paper Table 5")

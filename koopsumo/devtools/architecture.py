@@ -1,7 +1,8 @@
 """Structure checks for koopsumo's own source: import cycles, layers, file and function size.
 
 ``python -m koopsumo.devtools.architecture [--root DIR]`` prints every finding and exits 1
-when there is one. The test suite runs the same checks (tests/test_architecture.py).
+when there is one. In a source checkout the code files of experiments/ and scripts/ are
+held to the file limit as well. The test suite runs the same checks (tests/test_architecture.py).
 
 Every ``import`` / ``from ... import`` statement counts, also those inside functions or
 under ``if TYPE_CHECKING:``, because a cycle hidden in a function is still a cycle: the
@@ -207,10 +208,32 @@ def size_findings(root: Path) -> list[Finding]:
     return out
 
 
+#: folders beside the package, in a source checkout, whose code files are held to the
+#: file limit too (not to the layers or the function limit: experiments are scripts)
+BESIDE = ("experiments", "scripts")
+CODE_SUFFIXES = (".py", ".sh")
+
+
+def beside_findings(root: Path) -> list[Finding]:
+    """Files over :data:`MAX_FILE_LINES` in the :data:`BESIDE` folders of the checkout
+    that holds ``root`` (none outside a checkout: an installed package has no such folders)."""
+    repo = root.parent
+    if not (repo / "pyproject.toml").is_file():
+        return []
+    out = []
+    for name in BESIDE:
+        for p in sorted((repo / name).rglob("*")) if (repo / name).is_dir() else []:
+            if p.suffix in CODE_SUFFIXES and p.is_file():
+                n = p.read_text().count("\n")
+                if n > MAX_FILE_LINES:
+                    out.append(Finding("file-size", str(p.relative_to(repo)), f"{n} lines > {MAX_FILE_LINES}"))
+    return out
+
+
 def check(root: Path) -> list[Finding]:
     graph = import_graph(root)
     found = [Finding("cycle", " <-> ".join(c), "import cycle") for c in cycles(graph)]
-    return found + layer_findings(graph) + size_findings(root)
+    return found + layer_findings(graph) + size_findings(root) + beside_findings(root)
 
 
 def main(argv: list[str] | None = None) -> int:
