@@ -2,20 +2,13 @@
 
 Row columns, in order: ``run_id``, ``status`` (``ok`` ran now, ``cached`` found complete
 on disk, ``failed``, ``not_run`` when the sweep was interrupted first), ``error`` (one
-line), the sweep's varied parameters under their dotted keys, then the metrics
-(:data:`koopsumo.metric_registry.RESULT_COLUMNS`; units and meanings there and in
-docs/OUTPUTS.md):
-
-- ``v_std`` [m/s], ``h_std`` [m], ``max_abs_accel`` [m/s^2], ``min_gap`` [m],
-  ``min_ttc`` [s], ``mean_speed`` [m/s], ``collisions``, ``emergency_brakes``,
-  ``safety_interventions``, ``solver_failures``, ``fuel_l``, ``co2_g``;
-- controller time per step [ms] from metrics.json: ``ctrl_<phase>_median_ms`` and
-  ``ctrl_<phase>_p99_ms`` for phase in encode, assemble, solve, total; and from
-  timings.csv: ``ctrl_total_mean_ms`` and ``act_mean_ms`` / ``act_p99_ms`` (wall time of
-  the controller's ``act`` call as the runner measured it, the same for every controller);
-- ``wall_s``, ``real_time_factor``, ``steps``, ``duration_s``, ``n_vehicles``, ``n_cav``,
-  ``teleports``, ``partial``; further scalar entries of metrics.json (controller
-  summaries) follow; ``out_dir`` last.
+line), the sweep's varied parameters under their dotted keys, then the metric columns of
+:data:`koopsumo.metric_registry.RESULT_COLUMNS` (``v_std`` ... ``partial``: the run's
+metrics.json entries, its controller's time per step from ``controller_ms`` as
+``ctrl_<phase>_median_ms`` / ``_p99_ms``, and from timings.csv ``ctrl_total_mean_ms``,
+``act_mean_ms``, ``act_p99_ms``; units and meanings in the registry and in
+docs/OUTPUTS.md), further scalar entries of metrics.json (controller summaries), and
+``out_dir`` last.
 """
 
 from __future__ import annotations
