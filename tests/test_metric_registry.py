@@ -5,6 +5,7 @@ number per run. The sweep table and the report read the registry."""
 
 from __future__ import annotations
 
+import html
 import re
 from pathlib import Path
 
@@ -14,7 +15,7 @@ import pytest
 
 from koopsumo import metric_registry as registry
 from koopsumo.metric_registry import METRICS, NOT_METRICS
-from koopsumo.report.html import _delta_class
+from koopsumo.report.html import _delta_class, headline_html
 from koopsumo.report.tables import ABSOLUTE, HEADLINE, SWEEP_METRICS, sweep_table
 from koopsumo.sweeps.results import METRIC_COLUMNS
 
@@ -99,6 +100,19 @@ def test_the_sweep_table_and_report_read_the_registry() -> None:
     # colour of a change follows the registry's direction
     assert _delta_class("v_std", -1.0) == "better" and _delta_class("net_throughput_veh_h", -1.0) == "worse"
     assert _delta_class("net_cav_control_share", 5.0) == "" and _delta_class("not_a_metric", 5.0) == ""
+
+
+def test_the_page_names_each_metric_with_its_description() -> None:
+    tab = pd.DataFrame(
+        [
+            {"metric": "v_std", "label": "speed std, pooled", "unit": "m/s", "run": r, "partial": False}
+            | {"value": v, "delta_pct": d, "delta": None}
+            for r, v, d in (("none", 2.0, None), ("mpc", 1.0, -50.0))
+        ]
+    )
+    page = headline_html(tab, "none")
+    assert f'title="v_std: {html.escape(METRICS["v_std"].description)}"' in page
+    assert '<span class="better">(-50.0 %)</span>' in page
 
 
 def test_an_unknown_key_is_refused() -> None:

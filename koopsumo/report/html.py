@@ -71,6 +71,12 @@ def _delta_class(metric: str, d: float | None) -> str:
     return ""
 
 
+def _title(metric: str) -> str:
+    """`` title="key: description"`` of a registry metric (shown on hovering its name)."""
+    m = METRICS.get(metric)
+    return f' title="{esc(m.key)}: {esc(m.description)}"' if m else ""
+
+
 def _finite(v: Any) -> float | None:
     try:
         f = float(v)
@@ -101,7 +107,8 @@ def headline_html(tab: pd.DataFrame, baseline: str) -> str:
             cells.append(f"<td>{fmt(row['value'])}{extra}</td>")
         first = g.iloc[0]
         rows.append(
-            f'<tr><td class="l">{esc(first["label"])}</td><td class="l">{esc(first["unit"])}</td>{"".join(cells)}</tr>'
+            f'<tr><td class="l"{_title(metric)}>{esc(first["label"])}</td><td class="l">{esc(first["unit"])}</td>'
+            f"{''.join(cells)}</tr>"
         )
     return f'<table><tr><th class="l">metric</th><th class="l">unit</th>{head}</tr>' + "".join(rows) + "</table>"
 
@@ -109,7 +116,7 @@ def headline_html(tab: pd.DataFrame, baseline: str) -> str:
 def sweep_html(tab: pd.DataFrame, keys: list[str], metrics: list[tuple[str, str]]) -> str:
     """Per group and share: mean ± std (n), change of the mean against the baseline group."""
     mets = [(m, lab) for m, lab in metrics if f"{m}_mean" in tab]
-    head = "".join(f"<th>{esc(lab)}</th>" for _, lab in mets)
+    head = "".join(f"<th{_title(m)}>{esc(lab)}</th>" for m, lab in mets)
     rows = []
     for _, r in tab.iterrows():
         cells = []
