@@ -22,7 +22,7 @@ import numpy as np
 import pandas as pd
 import paperlib as pl
 
-from koopsumo.metric_registry import keys
+from koopsumo.metric_registry import keys, metric
 
 EXP = "fig11_penetration"
 #: registry metrics and the per-vehicle means paperlib adds (``v_std_veh``, ``h_std_veh``)
@@ -85,8 +85,8 @@ def report(
     x = 100 * agg[key].to_numpy(float)
     pl.errorbar_plot(axes[0], x, agg, "v_std", "measured")
     pl.errorbar_plot(axes[1], x, agg, "h_std", "measured", color="tab:green")
-    axes[0].set_ylabel("v_std [m/s]")
-    axes[1].set_ylabel("h_std [m]")
+    axes[0].set_ylabel(metric("v_std").axis_label)
+    axes[1].set_ylabel(metric("h_std").axis_label)
     for ax in axes[:2]:
         ax.set_xlabel("CAV penetration [%]")
         ax.grid(alpha=0.3)

@@ -19,6 +19,8 @@ import matplotlib.pyplot as plt
 import paperlib as pl
 from fig11_penetration import COLS, metric_rows
 
+from koopsumo.metric_registry import metric
+
 EXP = "fig12_communication"
 KEY = "vehicles.penetration"
 
@@ -52,9 +54,9 @@ def main() -> None:
         x = 100 * g[KEY].to_numpy(float)
         pl.errorbar_plot(axes[0], x, g, "v_std", mode)
         pl.errorbar_plot(axes[1], x, g, "h_std", mode)
-    for ax, lab in zip(axes, ("v_std [m/s]", "h_std [m]"), strict=False):
+    for ax, m in zip(axes, ("v_std", "h_std"), strict=True):
         ax.set_xlabel("CAV penetration [%]")
-        ax.set_ylabel(lab)
+        ax.set_ylabel(metric(m).axis_label)
         ax.grid(alpha=0.3)
         ax.legend()
     fig.suptitle("Fig. 12: mean, min-max over seeds", fontsize=10)
