@@ -70,13 +70,20 @@ _LIST = (
     _m("partial", "partial", "bool", "none", "the run did not finish"),
     # run bookkeeping
     _m("teleports", "teleports", "-", "lower", "SUMO teleports"),
-    _m("controller_errors", "controller errors", "-", "lower", "exceptions or non-numbers from the controller"),
+    _m("n_events", "events", "-", "lower", "collision, teleport and vehicle-lost events"),
+    _m("controller_errors", "controller errors", "-", "lower", "controller calls that raised"),
+    _m("nonfinite_observations", "non-finite observations", "-", "lower", "steps with a non-finite observation"),
+    _m("nonfinite_commands", "non-finite commands", "-", "lower", "steps with a command that is no finite number"),
+    _m("unknown_command_ids", "unknown command ids", "-", "lower", "commands for ids not in the system, ignored"),
+    _m("safety_nonfinite_commands", "safety: non-finite commands", "-", "lower", "no finite command at the filter"),
+    _m("slack_active_steps", "slack-active steps", "-", "lower", "steps with a QP slack active"),
     _m("n_vehicles", "vehicles", "-", "none", "vehicles in the chain / in the network"),
     _m("n_cav", "CAVs", "-", "none", "CAVs in the chain / in the network"),
     _m("duration_s", "simulated time", "s", "none", "simulated duration"),
     _m("steps", "steps", "-", "none", "simulation steps"),
     _m("wall_s", "wall time", "s", "lower", "wall-clock time of the run", relative=False),
     _m("real_time_factor", "real-time factor", "-", "higher", "simulated s per wall s", relative=False),
+    _m("sumo_ms_median", "SUMO step, median", "ms", "lower", "wall time of one simulationStep", relative=False),
     # own scenario only
     _m("begin_s", "begin", "s", "none", "the simulation's begin time"),
     _m("metrics_from_s", "metrics from", "s", "none", "t0: begin + sumo.warmup"),
@@ -140,7 +147,8 @@ METRICS: dict[str, Metric] = {m.key: m for m in _LIST}
 if len(METRICS) != len(_LIST):  # pragma: no cover - a key listed twice
     raise RuntimeError("koopsumo.metric_registry: a metric key is listed twice")
 
-#: entries of the metrics tables of docs/OUTPUTS.md that are not one number per run
+#: entries of the metrics tables of docs/OUTPUTS.md that are not one number per run (the
+#: page names a few more, in words: vehicle_order, events, error, controller, out_dir)
 NOT_METRICS = frozenset(
     {
         "v_std_per_vehicle",

@@ -14,12 +14,15 @@ import pandas as pd
 import pytest
 
 from koopsumo import metric_registry as registry
+from koopsumo.config import load_scenario
 from koopsumo.metric_registry import METRICS, NOT_METRICS
 from koopsumo.report.html import _delta_class, headline_html
 from koopsumo.report.tables import ABSOLUTE, HEADLINE, SWEEP_METRICS, sweep_table
+from koopsumo.runtime import run_scenario
 from koopsumo.sweeps.results import METRIC_COLUMNS
 
-DOC = Path(__file__).resolve().parents[1] / "docs" / "OUTPUTS.md"
+ROOT = Path(__file__).resolve().parents[1]
+DOC = ROOT / "docs" / "OUTPUTS.md"
 #: the page's sections that document metrics (a "## " section with its "### " parts)
 METRIC_SECTIONS = ("## metrics.json", "## Flow metrics", "### In metrics.json", "## results.csv")
 UNIT_SPELLING = {"–": "-", "count": "-", "m/s²": "m/s^2", "l/100 km": "l/100km"}
@@ -133,3 +136,27 @@ def test_the_sweep_summary_gives_no_percentage_for_timings() -> None:
     assert tab.loc["mpc", "v_std_delta_pct"] == pytest.approx(-25.0)  # (-50 % + 0 %) / 2, paired by seed
     assert "ctrl_total_median_ms_delta_pct" in tab and np.isnan(tab.loc["mpc", "ctrl_total_median_ms_delta_pct"])
     assert tab.loc["mpc", "ctrl_total_median_ms_mean"] == pytest.approx(4.0)
+
+
+#: metrics.json entries that docs/OUTPUTS.md names in words, not in a metrics table
+IN_WORDS = {"vehicle_order", "events", "error", "controller", "controller_first_error", "out_dir"}
+
+
+@pytest.mark.parametrize(
+    ("scenario", "sets"),
+    [
+        ("small.yaml", ["duration=6", "controller.type=none"]),  # generated road
+        ("ring/ring.yaml", ["duration=20", "sumo.warmup=5", "controller.type=lti_mpc"]),  # own network
+    ],
+)
+def test_a_run_reports_no_metric_outside_the_registry(tmp_path: Path, scenario: str, sets: list[str]) -> None:
+    """Every entry of a real run's metrics.json is a registry metric, or documented as no
+    number per run (on the generated road a controller's own summary keys would join them:
+    ``none`` has none)."""
+    off = ["outputs.fcd=false", "outputs.plots=false", "outputs.parquet=false"]
+    m = run_scenario(load_scenario(ROOT / "sumo_scenarios" / scenario, sets + off), tmp_path / "run", progress=False)
+    assert m["partial"] is False
+    assert IN_WORDS <= MENTIONED
+    unknown = sorted(k for k in m if k not in METRICS and k not in NOT_METRICS and k not in IN_WORDS)
+    assert not unknown, f"metrics.json entries neither in koopsumo/metric_registry.py nor documented: {unknown}"
+    assert {"v_std", "net_vkt_km", "flow_v_std", "teleports"} <= set(m)
