@@ -12,6 +12,7 @@ from typing import Any
 
 import pandas as pd
 
+from koopsumo.metric_registry import METRICS
 from koopsumo.report.tables import ABSOLUTE
 
 STYLE = """
@@ -35,23 +36,6 @@ function koopsumoCheckFigures(){
 }
 window.addEventListener('load',koopsumoCheckFigures);
 """
-
-#: metrics where a lower value is better (for colouring the change against the baseline)
-LOWER_IS_BETTER = (
-    "v_std",
-    "h_std",
-    "travel_time",
-    "delay",
-    "stops",
-    "fuel",
-    "co2",
-    "collisions",
-    "interventions",
-    "max_abs_accel",
-    "ctrl_",
-)
-#: metrics where a higher value is better
-HIGHER_IS_BETTER = ("throughput", "mean_speed", "edge_speed", "trip_speed")
 
 
 def esc(x: Any) -> str:
@@ -79,11 +63,18 @@ def fmt(v: Any) -> str:
 def _delta_class(metric: str, d: float | None) -> str:
     if d is None or abs(d) < 1e-9:
         return ""
-    if any(k in metric for k in HIGHER_IS_BETTER):
+    better = METRICS[metric].better if metric in METRICS else "none"  # koopsumo.metric_registry
+    if better == "higher":
         return "better" if d > 0 else "worse"
-    if any(k in metric for k in LOWER_IS_BETTER):
+    if better == "lower":
         return "better" if d < 0 else "worse"
     return ""
+
+
+def _title(metric: str) -> str:
+    """`` title="key: description"`` of a registry metric (shown on hovering its name)."""
+    m = METRICS.get(metric)
+    return f' title="{esc(m.key)}: {esc(m.description)}"' if m else ""
 
 
 def _finite(v: Any) -> float | None:
@@ -116,7 +107,8 @@ def headline_html(tab: pd.DataFrame, baseline: str) -> str:
             cells.append(f"<td>{fmt(row['value'])}{extra}</td>")
         first = g.iloc[0]
         rows.append(
-            f'<tr><td class="l">{esc(first["label"])}</td><td class="l">{esc(first["unit"])}</td>{"".join(cells)}</tr>'
+            f'<tr><td class="l"{_title(metric)}>{esc(first["label"])}</td><td class="l">{esc(first["unit"])}</td>'
+            f"{''.join(cells)}</tr>"
         )
     return f'<table><tr><th class="l">metric</th><th class="l">unit</th>{head}</tr>' + "".join(rows) + "</table>"
 
@@ -124,7 +116,7 @@ def headline_html(tab: pd.DataFrame, baseline: str) -> str:
 def sweep_html(tab: pd.DataFrame, keys: list[str], metrics: list[tuple[str, str]]) -> str:
     """Per group and share: mean ± std (n), change of the mean against the baseline group."""
     mets = [(m, lab) for m, lab in metrics if f"{m}_mean" in tab]
-    head = "".join(f"<th>{esc(lab)}</th>" for _, lab in mets)
+    head = "".join(f"<th{_title(m)}>{esc(lab)}</th>" for m, lab in mets)
     rows = []
     for _, r in tab.iterrows():
         cells = []
