@@ -87,13 +87,13 @@ def ctrl(params=None, model=None) -> AdapKoopPC:
     "params, match",
     [
         ({"bogus": 1}, "unknown key"),
-        ({"communication": "radio"}, "allowed: full, follower_only"),
-        ({"partition": "all"}, "allowed: none, per_cav"),
+        ({"systems": {"communication": "radio"}}, "allowed: full, follower_only"),
+        ({"systems": {"partition": "all"}}, "allowed: none, per_cav"),
         ({"horizon": 0}, ">= 1"),
-        ({"r_u": 0}, "> 0"),
-        ({"h_min": 200}, "h_min < h_max"),
-        ({"warm_start": "yes"}, "true, false"),
-        ({"v_max": "fast"}, "finite number"),
+        ({"weights": {"r_u": 0}}, "> 0"),
+        ({"bounds": {"h_min": 200}}, "h_min < h_max"),
+        ({"solver": {"warm_start": "yes"}}, "true, false"),
+        ({"bounds": {"v_max": "fast"}}, "finite number"),
     ],
 )
 def test_bad_params_raise_config_error(params, match):

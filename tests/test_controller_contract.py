@@ -102,11 +102,11 @@ def test_unknown_key_is_refused_naming_the_allowed_keys(name, scenario) -> None:
     "name, params, match",
     [
         ("basic_mpc", {"horizon": 0}, "controller.params.horizon: 0 is not allowed for 'basic_mpc'; allowed: > 0"),
-        ("basic_mpc", {"q_cav_v": True}, "allowed: a finite number"),
-        ("lti_mpc", {"s_min": 200.0}, "allowed: < s_max"),
-        ("lti_mpc", {"qp_backend": "cplex"}, "allowed: osqp, daqp"),
-        ("deep_lcc", {"lambda_g": float("nan")}, "lambda_g"),
-        ("adapkooppc", {"v_max": -1}, "allowed: > 0 or auto"),
+        ("basic_mpc", {"weights": {"q_cav_v": True}}, "allowed: a finite number"),
+        ("lti_mpc", {"bounds": {"s_min": 200.0}}, "allowed: < bounds.s_max"),
+        ("lti_mpc", {"solver": {"backend": "cplex"}}, "allowed: osqp, daqp"),
+        ("deep_lcc", {"weights": {"lambda_g": float("nan")}}, "weights.lambda_g"),
+        ("adapkooppc", {"bounds": {"v_max": -1}}, "allowed: > 0 or auto"),
         ("adapkooppc", {"preset": "fast"}, "allowed: default, paper"),
     ],
 )

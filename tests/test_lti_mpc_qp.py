@@ -32,9 +32,9 @@ def _braking_observation(H: int = 40) -> tuple[object, Observation]:
 
 
 def test_braking_qp_at_50_vehicles_converges() -> None:
-    """Unscaled: ~350 OSQP iterations here; with Ruiz scaling (osqp_scaling: 10) ~3750."""
+    """Unscaled: ~350 OSQP iterations here; with Ruiz scaling (solver.scaling: 10) ~3750."""
     sc, obs = _braking_observation()
-    ctl = LtiMpc({"max_iter": 1500}, sc)
+    ctl = LtiMpc({"solver": {"max_iter": 1500}}, sc)
     cmd = ctl.act(obs)
     st = ctl.stats()
     assert st["solver_failed"] == 0, (st["solver_status"], st["iterations"])
@@ -44,5 +44,5 @@ def test_braking_qp_at_50_vehicles_converges() -> None:
 
 def test_paper_preset_keeps_osqp_scaling() -> None:
     paper, default = LtiMpc({"preset": "paper"}).cfg, LtiMpc().cfg
-    assert (paper.osqp_scaling, paper.max_iter) == (10, 4000)
-    assert (default.osqp_scaling, default.max_iter) == (0, 10000)
+    assert (paper.solver.scaling, paper.solver.max_iter) == (10, 4000)
+    assert (default.solver.scaling, default.solver.max_iter) == (0, 10000)

@@ -131,7 +131,7 @@ def test_default_slack_penalty_makes_the_gap_bound_win_over_tracking() -> None:
 
     jerk, slack = _first_jerk(MpcWeights())
     assert jerk < -5.0, jerk
-    for default in (BasicMpcSettings().slack, AdapKoopPCSettings().slack_weight):  # the controllers' defaults
+    for default in (BasicMpcSettings().weights.slack, AdapKoopPCSettings().weights.slack):  # the controllers' defaults
         assert _first_jerk(MpcWeights(slack=default))[0] < -5.0, default
     off_jerk, off_slack = _first_jerk(MpcWeights(slack=MpcWeights().slack * 1e-8))
     assert off_jerk > 0.0 and off_slack > slack, (off_jerk, off_slack, slack)

@@ -191,10 +191,10 @@ def test_controller_fast_backend_same_commands(tmp_path):
     obs = make_obs("chhhchth")
     cmds = {}
     for backend in ("torch", "fast"):
-        c = AdapKoopPC({"slack_weight": 1e3}, None, model=load_model(path, backend=backend))
+        c = AdapKoopPC({"weights": {"slack": 1e3}}, None, model=load_model(path, backend=backend))
         c.reset(obs)
         cmds[backend] = c.act(obs)
     assert cmds["torch"].keys() == cmds["fast"].keys()
     for k in cmds["torch"]:
         assert abs(cmds["torch"][k] - cmds["fast"][k]) < 1e-3
-    assert AdapKoopPC({"model": str(path), "encoder_backend": "fast"}, None).model.backend == "fast"
+    assert AdapKoopPC({"model": str(path), "encoder": {"backend": "fast"}}, None).model.backend == "fast"

@@ -50,10 +50,10 @@ def _obs(speeds: list[float], gaps: list[float], hist: np.ndarray | None = None)
     )
 
 
-def _ref(**params: float) -> ReferenceSpeed:
-    cfg = parse_params(params).model_dump()
+def _ref(preset: str = "default", **reference: float) -> ReferenceSpeed:
+    cfg = parse_params({"preset": preset, "reference": reference})
     pol = SpacingPolicy()
-    return ReferenceSpeed(cfg, DT, int(cfg["horizon"]), lambda p: pol.lines([p])[0])
+    return ReferenceSpeed(cfg.reference, DT, cfg.horizon, lambda p: pol.lines([p])[0])
 
 
 def _call(ref: ReferenceSpeed, obs: Observation) -> float:
@@ -70,12 +70,12 @@ def test_equilibrium_estimate_is_a_slow_mean_of_the_vehicles_ahead() -> None:
     """No anchor, no cap: the first call starts the estimate at the mean of the vehicles
     ahead (leader 20, the one before it 24 within reach: 22); then a leader jump to 26
     moves it by dt / tau of the new mean's change per step."""
-    ref = _ref(v_ref_tau=30.0, v_ref_gap_gain=0.0, v_ref_brake_share=0.0)
+    ref = _ref(tau=30.0, gap_gain=0.0, brake_share=0.0)
     obs = _obs([24.0, 20.0, 20.0], [30.0, 30.0])
     assert _call(ref, obs) == pytest.approx(22.0)
     obs2 = _obs([24.0, 26.0, 20.0], [30.0, 30.0])
     assert _call(ref, obs2) == pytest.approx(22.0 + DT / 30.0 * (25.0 - 22.0))
-    leader_only = _ref(v_ref_tau=30.0, v_ref_gap_gain=0.0, v_ref_brake_share=0.0, v_ref_ahead=0.0)
+    leader_only = _ref(tau=30.0, gap_gain=0.0, brake_share=0.0, ahead=0.0)
     assert _call(leader_only, obs) == pytest.approx(20.0)
 
 
@@ -93,7 +93,7 @@ def test_gap_anchor_raises_the_reference_with_the_gap_and_is_clipped() -> None:
     h_eq = equilibrium_gap(CAR, 20.0)
     out = []
     for dh in (0.0, 10.0, 200.0):
-        ref = _ref(v_ref_tau=30.0, v_ref_gap_gain=0.05, v_ref_gap_clip=2.0, v_ref_brake_share=0.0, v_ref_ahead=0.0)
+        ref = _ref(tau=30.0, gap_gain=0.05, gap_clip=2.0, brake_share=0.0, ahead=0.0)
         out.append(_call(ref, _obs([20.0, 20.0], [h_eq + dh])))
     assert out == pytest.approx([20.0, 20.5, 22.0], abs=1e-9)
 
@@ -102,14 +102,14 @@ def test_closing_cap_is_the_braking_law_at_half_the_drivers_comfortable_decelera
     """Behind a leader at 5 m/s, 25 m ahead: the reference is the highest v from which
     braking at 0.5 b = 2 m/s^2 keeps the gap above the floor half way from the lower
     spacing bound to s0 + T v."""
-    ref = _ref(v_ref_tau=30.0, v_ref_gap_gain=0.0, v_ref_ahead=0.0)
+    ref = _ref(tau=30.0, gap_gain=0.0, ahead=0.0)
     ref._ema["v1"] = 20.0  # the estimate from before the leader slowed
     v = _call(ref, _obs([5.0, 20.0], [25.0]))
     lo0, lo_t = SpacingPolicy().lines([CAR])[0][:2]
     f0, f_t = lo0 + 0.5 * (CAR.s0 - lo0), lo_t + 0.5 * (CAR.T - lo_t)
     assert 5.0 < v < 20.0
     assert safe_gap(np.array([v]), np.array([5.0]), 2.0, f_t, f0)[0] == pytest.approx(25.0, abs=1e-9)
-    shared = _ref(v_ref_tau=30.0, v_ref_gap_gain=0.0, v_ref_ahead=0.0, v_ref_brake_share=1.0)
+    shared = _ref(tau=30.0, gap_gain=0.0, ahead=0.0, brake_share=1.0)
     shared._ema["v1"] = 20.0
     assert _call(shared, _obs([5.0, 20.0], [25.0])) > v  # braking harder allows more speed
 
@@ -126,8 +126,16 @@ def test_braking_speed_inverts_the_safe_gap_and_floors_at_zero() -> None:
 
 def test_paper_preset_keeps_table_3_weights_and_the_window_reference() -> None:
     p, d = parse_params({"preset": "paper"}), parse_params({})
-    assert (p.q_cav_v, p.q_hdv_dv, p.r_u, p.horizon, p.v_ref_tau, p.max_iter) == (10.0, 20.0, 2.0, 10, 0.0, 4000)
-    assert (d.q_hdv_dv, d.r_u, d.v_ref_tau) != (p.q_hdv_dv, p.r_u, p.v_ref_tau)
+    pw, dw = p.weights, d.weights
+    assert (pw.q_cav_v, pw.q_hdv_dv, pw.r_u, p.horizon, p.reference.tau, p.solver.max_iter) == (
+        10.0,
+        20.0,
+        2.0,
+        10,
+        0.0,
+        4000,
+    )
+    assert (dw.q_hdv_dv, dw.r_u, d.reference.tau) != (pw.q_hdv_dv, pw.r_u, p.reference.tau)
     assert np.all(_ref(preset="paper").horizon(np.array([16.0])) == 16.0)
 
 

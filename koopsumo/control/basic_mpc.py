@@ -23,7 +23,7 @@ set up once per run; each step updates q, l, u.
 from __future__ import annotations
 
 import time
-from typing import Any, ClassVar, Literal
+from typing import Any, ClassVar
 
 import numpy as np
 from pydantic import Field
@@ -31,8 +31,9 @@ from pydantic import Field
 from koopsumo.config import CAR
 from koopsumo.control.base import Observation
 from koopsumo.control.common import shifted, timings
-from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
-from koopsumo.control.settings import EnvelopeSettings, check_order, parse_settings
+from koopsumo.control.envelope import StallMonitor, filter_params, predict_leader, safe_gap
+from koopsumo.control.setting_groups import ENVELOPE_LEGACY, PAPER_ENVELOPE, MpcSettings
+from koopsumo.control.settings import ControllerSettings, check_order, parse_settings
 from koopsumo.idm import as_idm
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.kinematics import command_speed
@@ -40,18 +41,17 @@ from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
 from koopsumo.predictor.qp import make_qp
 
 
-class BasicMpcSettings(EnvelopeSettings):
-    """Parameters of ``basic_mpc`` (paper Table 3 values)."""
+class BasicMpcWeights(ControllerSettings):
+    """``weights`` of ``basic_mpc`` (paper Table 3)."""
 
-    PRESETS: ClassVar[dict[str, dict[str, Any]]] = {
-        "default": {},
-        "paper": {"gap_bounds": "paper", "leader": "hold", "safety_row": False},
-    }
-
-    horizon: int = Field(10, gt=0, description="N_P [steps]")
     q_cav_v: float = Field(10.0, gt=0, description="speed tracking weight")
     r_u: float = Field(2.0, gt=0, description="jerk weight")
     slack: float = Field(1e4, gt=0, description="quadratic slack penalty")
+
+
+class BasicMpcBounds(ControllerSettings):
+    """``bounds`` of ``basic_mpc`` (paper Table 3)."""
+
     h_min: float = Field(20.0, description="gap bounds with gap_bounds: paper [m]")
     h_max: float = 150.0
     v_max: float = Field(150.0, description="speed bound [m/s]")
@@ -59,7 +59,22 @@ class BasicMpcSettings(EnvelopeSettings):
     a_max: float = 6.0
     u_min: float = Field(-6.0, description="jerk bounds [m/s^3]")
     u_max: float = 6.0
-    qp_backend: Literal["osqp", "daqp"] = "osqp"
+
+
+class BasicMpcSettings(MpcSettings):
+    """Parameters of ``basic_mpc`` (paper Table 3 values)."""
+
+    PRESETS: ClassVar[dict[str, dict[str, Any]]] = {"default": {}, "paper": {"envelope": PAPER_ENVELOPE}}
+    LEGACY: ClassVar[dict[str, str]] = {
+        **ENVELOPE_LEGACY,
+        **{k: f"weights.{k}" for k in BasicMpcWeights.model_fields},
+        **{k: f"bounds.{k}" for k in BasicMpcBounds.model_fields},
+        "qp_backend": "solver.backend",
+    }
+
+    horizon: int = Field(10, gt=0, description="N_P [steps]")
+    weights: BasicMpcWeights = BasicMpcWeights()
+    bounds: BasicMpcBounds = BasicMpcBounds()
 
 
 class BasicMpc:
@@ -69,10 +84,11 @@ class BasicMpc:
 
     def __init__(self, params: dict[str, Any] | None = None, scenario: Any = None) -> None:
         cfg = parse_settings(self.Settings, self.name, params)
-        check_order(self.name, cfg, ("h_min", "h_max"), ("a_min", "a_max"), ("u_min", "u_max"))
-        self.cfg = cfg
+        pairs = [(f"bounds.{x}_min", f"bounds.{x}_max") for x in ("h", "a", "u")]
+        check_order(self.name, cfg, *pairs)
+        self.cfg: BasicMpcSettings = cfg
         self.dt = float(getattr(scenario, "dt", 0.12))
-        self.policy = policy_from(cfg)
+        self.policy = cfg.envelope.spacing_policy(cfg.bounds.h_min, cfg.bounds.h_max)
         self.filter = filter_params(scenario)
         vt = getattr(scenario, "vtypes", None)
         self._type_idm = {"car": getattr(vt, "car", CAR)}
@@ -85,7 +101,7 @@ class BasicMpc:
         self._qps: dict[str, Any] = {}
         self._plans: dict[str, np.ndarray] = {}
         self._last: dict[str, Any] = timings(0.0, 0.0, 0.0, 0.0)
-        self.stall = StallMonitor(self.dt, cfg.stall_s)
+        self.stall = StallMonitor(self.dt, cfg.envelope.stall_s)
         self.failures = self.slack_steps = self.steps = self.clipped = 0
 
     def _problem(self, obs: Observation, i: int) -> tuple[MpcProblem, np.ndarray, np.ndarray]:
@@ -98,21 +114,21 @@ class BasicMpc:
             else as_idm(self._type_idm.get(vtype, self._type_idm["car"]))
         )
         if idm not in self._probs:
-            c = self.cfg
+            w, b = self.cfg.weights, self.cfg.bounds
             lines = None if self.policy.fixed else self.policy.lines([idm])
             prob = MpcProblem(
                 self.pred,
-                MpcWeights(q_cav_v=c.q_cav_v, r_u=c.r_u, slack=c.slack),
-                MpcBounds(h_min=c.h_min, h_max=c.h_max, a_min=c.a_min, a_max=c.a_max, u_min=c.u_min, u_max=c.u_max),
+                MpcWeights(q_cav_v=w.q_cav_v, r_u=w.r_u, slack=w.slack),
+                MpcBounds(h_min=b.h_min, h_max=b.h_max, a_min=b.a_min, a_max=b.a_max, u_min=b.u_min, u_max=b.u_max),
                 lines,
             )
-            lo, hi = prob.state_bounds(np.array([c.v_max]))
+            lo, hi = prob.state_bounds(np.array([b.v_max]))
             self._probs[idm] = (prob, lo, hi)
         return self._probs[idm]
 
     def _qp(self, vid: str, prob: MpcProblem) -> Any:
         if vid not in self._qps:
-            qp = make_qp(self.cfg.qp_backend)
+            qp = make_qp(self.cfg.solver.backend, **self.cfg.solver.osqp_options())
             qp.setup(prob.P, np.zeros(prob.nx), prob.A, np.full(prob.m, -np.inf), np.full(prob.m, np.inf))
             self._qps[vid] = qp
         return self._qps[vid]
@@ -128,7 +144,7 @@ class BasicMpc:
         self, obs: Observation, i: int, prob: MpcProblem, lo: np.ndarray, hi: np.ndarray, guess: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """q, l, u of CAV ``i``: free response behind its (predicted) leader."""
-        c, N, dt = self.cfg, self.cfg.horizon, self.dt
+        c, N, dt = self.cfg.envelope, self.cfg.horizon, self.dt
         v_l = float(obs.speed[i - 1])
         a_l = float(obs.accel[i - 1]) if c.leader == "decay" else 0.0
         x0 = np.array([[obs.gap[i], obs.speed[i], obs.accel[i]]])
@@ -167,7 +183,7 @@ class BasicMpc:
                 failed, status = 1, res.status
                 self.failures += 1
                 jerks = guess.reshape(N, 1)
-            jerks = np.clip(jerks, self.cfg.u_min, self.cfg.u_max)
+            jerks = np.clip(jerks, self.cfg.bounds.u_min, self.cfg.bounds.u_max)
             self._plans[vid] = jerks
             v_cmd = command_speed(float(obs.speed[i]), float(obs.accel[i]), float(jerks[0, 0]), dt)
             self.clipped += int(v_cmd < 0)

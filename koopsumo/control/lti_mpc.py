@@ -26,7 +26,7 @@ Each step k:
    reuses the previous plan shifted by one step (counted in ``solver_failures``).
    Stalls are counted.
 
-OSQP runs without its Ruiz equilibration (``osqp_scaling: 0``): when a CAV is closer
+OSQP runs without its Ruiz equilibration (``solver.scaling: 0``): when a CAV is closer
 than its safety gap (a hard brake passing through a long platoon) many soft spacing
 rows are active with slacks of metres at weight 1e4 against jerk weights of order 1;
 scaled, ADMM then stalls at max_iter (23 % of the steps of a 50-vehicle brake case),
@@ -50,7 +50,7 @@ from __future__ import annotations
 
 import operator
 import time
-from typing import Any, ClassVar, Literal
+from typing import Annotated, Any, ClassVar
 
 import numpy as np
 import scipy.linalg as sl
@@ -58,8 +58,9 @@ from pydantic import Field
 
 from koopsumo.control.base import Observation
 from koopsumo.control.common import past_window, shifted, timings
-from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
-from koopsumo.control.settings import LccSettings, check_order, parse_settings
+from koopsumo.control.envelope import StallMonitor, filter_params, predict_leader, safe_gap
+from koopsumo.control.setting_groups import Iterations, LccSettings, Scaling, SolverSettings, Tolerance
+from koopsumo.control.settings import check_order, deep_merge, parse_settings
 from koopsumo.idm import equilibrium_speed_cap
 from koopsumo.predictor.lcc import IDM_KEYS, euler, lcc_continuous, lifted, linearize, output_matrix
 from koopsumo.predictor.lcc_qp import CondensedLccQP, SpacingRows, SparseLccQP, rollout
@@ -84,19 +85,24 @@ def _least_squares(O: np.ndarray, rhs: np.ndarray) -> np.ndarray:
 _IDM_ITEMS = operator.itemgetter(*IDM_KEYS)
 
 
+class LtiMpcSolver(SolverSettings):
+    """``solver`` of ``lti_mpc``: tighter tolerances, no Ruiz scaling (see the module docstring)."""
+
+    eps_abs: Annotated[float, Field(gt=0, description="OSQP absolute tolerance")] = 1e-5
+    eps_rel: Tolerance = 1e-5
+    max_iter: Iterations = 10000
+    scaling: Scaling = 0
+
+
 class LtiMpcSettings(LccSettings):
     """Parameters of ``lti_mpc`` (reference weights, horizons kept in seconds)."""
 
     PRESETS: ClassVar[dict[str, dict[str, Any]]] = {
         **LccSettings.PRESETS,
-        "paper": {**LccSettings.PRESETS["paper"], "osqp_scaling": 10, "max_iter": 4000},
+        "paper": deep_merge(LccSettings.PRESETS["paper"], {"solver": {"scaling": 10, "max_iter": 4000}}),
     }
 
-    qp_backend: Literal["osqp", "daqp"] = "osqp"
-    eps_abs: float = Field(1e-5, gt=0)
-    eps_rel: float = Field(1e-5, ge=0)
-    max_iter: int = Field(10000, gt=0)
-    osqp_scaling: int = Field(0, ge=0, description="OSQP Ruiz scaling iterations (0: off, see the module docstring)")
+    solver: LtiMpcSolver = LtiMpcSolver()
 
 
 class LtiMpc:
@@ -108,29 +114,28 @@ class LtiMpc:
 
     def __init__(self, params: dict[str, Any] | None = None, scenario: Any = None) -> None:
         cfg = parse_settings(self.Settings, self.name, params)
-        check_order(self.name, cfg, ("u_min", "u_max"), ("s_min", "s_max"))
-        self.cfg = cfg
-        self.p = p = cfg.model_dump()
+        check_order(self.name, cfg, ("bounds.u_min", "bounds.u_max"), ("bounds.s_min", "bounds.s_max"))
+        self.cfg: LtiMpcSettings = cfg
         self.dt = float(getattr(scenario, "dt", 0.12))
-        self.policy = policy_from(cfg)
+        self.policy = cfg.envelope.spacing_policy(cfg.bounds.s_min, cfg.bounds.s_max)
         self.filter = filter_params(scenario)
-        self.stall = StallMonitor(self.dt, cfg.stall_s)
+        self.stall = StallMonitor(self.dt, cfg.envelope.stall_s)
         self._key: tuple | None = None
         self._plan: np.ndarray | None = None
         self._last: dict[str, Any] = timings(0.0, 0.0, 0.0, 0.0)
         self.failures = self.steps = self.clipped = self.slack_steps = 0
         self.last_prediction: np.ndarray | None = None
         self.last_state: np.ndarray | None = None
-        self._soft = p["soft"]
+        self._soft = cfg.bounds.soft
 
     # ---- composition-dependent structure -------------------------------------------
     def _build(self, is_cav: np.ndarray, cav_idm: list[dict[str, float]]) -> None:
-        p, N = self.p, self.p["horizon"]
+        w, solver, N = self.cfg.weights, self.cfg.solver, self.cfg.horizon
         n, m = len(is_cav), int(is_cav.sum())
         self.n, self.m = n, m
         self.cav = np.flatnonzero(is_cav)  # positions 0..n-1 among the followers
         self.C = output_matrix(is_cav)
-        self.q_out = np.concatenate([np.full(n, p["weight_v"]), np.full(m, p["weight_s"])])
+        self.q_out = np.concatenate([np.full(n, w.v), np.full(m, w.s)])
         self.lines = self.policy.lines(cav_idm)  # (m, 4) per CAV
         # spacing rows (step k, CAV j, speed coefficient, kind) that U can move
         A, B, H = lcc_continuous(is_cav, np.full((n, 3), 0.5))
@@ -152,21 +157,17 @@ class LtiMpc:
         self.s_step = np.array([x[0] for x in spec])[keep]
         self.s_kind = np.array([x[3] for x in spec])[keep]
         self.ns = int(keep.sum()) if self._soft else 0
-        settings = (
-            {"eps_abs": p["eps_abs"], "eps_rel": p["eps_rel"], "max_iter": p["max_iter"], "scaling": p["osqp_scaling"]}
-            if p["qp_backend"] == "osqp"
-            else {}
-        )
-        if p["qp_backend"] == "osqp" and self.formulation != "condensed":
+        settings = solver.osqp_options()
+        if solver.backend == "osqp" and self.formulation != "condensed":
             rows = SpacingRows(self.s_step, 2 * self.cav[self.s_cav], 2 * self.cav[self.s_cav] + 1, self.coef)
             state_w = np.diag(self.C.T @ (self.q_out[:, None] * self.C)).copy()
             self.form: SparseLccQP | CondensedLccQP = SparseLccQP(
-                np.abs(Ad) > 0, Bd, state_w, rows, N, p["weight_u"], p["slack_weight"], self._soft, settings
+                np.abs(Ad) > 0, Bd, state_w, rows, N, w.u, w.slack, self._soft, settings
             )
         else:  # a dense backend: the condensed form (few variables)
             sel = (self.s_rows, self.v_rows, self.coef)
-            weights = (p["weight_u"], p["slack_weight"])
-            self.form = CondensedLccQP(self.C, self.q_out, sel, T, N, m, weights, self._soft, p["qp_backend"], settings)
+            weights = (w.u, w.slack)
+            self.form = CondensedLccQP(self.C, self.q_out, sel, T, N, m, weights, self._soft, solver.backend, settings)
         self._plan = None
 
     # ---- protocol ------------------------------------------------------------------
@@ -193,7 +194,7 @@ class LtiMpc:
         self, obs: Observation, v_star: float, s_star: np.ndarray, Ad: np.ndarray, W: np.ndarray
     ) -> np.ndarray:
         """x(k) by least squares on the observability matrix from samples k-Tini..k-1."""
-        Tini, cav = self.p["t_ini"], self.cav
+        Tini, cav = self.cfg.t_ini, self.cav
         v, h, a_next, _ = past_window(obs, Tini)
         y = np.vstack([v[1:] - v_star, h[1 + cav] - s_star[cav][:, None]])  # (p, Tini)
         w = np.vstack([a_next[1 + cav], v[:1] - v_star])  # (m+1, Tini): u(j), eps(j)
@@ -209,15 +210,15 @@ class LtiMpc:
         self, y_bar: np.ndarray, eps: np.ndarray, v_star: float, s_star_cav: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray]:
         """Bounds of the spacing rows ``s~ - c v~`` (in the row's error units) for this step."""
-        p, j = self.p, self.s_cav
+        b, j = self.cfg.bounds, self.s_cav
         if self.policy.fixed:
-            return p["s_min"] - s_star_cav[j], p["s_max"] - s_star_cav[j]
+            return b.s_min - s_star_cav[j], b.s_max - s_star_cav[j]
         lo = np.full(len(j), -np.inf)
         hi = np.full(len(j), np.inf)
         is_lo = self.s_kind == "lo"
         lo[is_lo] = self.lines[j[is_lo], 0] + self.coef[is_lo] * v_star - s_star_cav[j[is_lo]]
         hi[~is_lo] = self.lines[j[~is_lo], 2] + self.coef[~is_lo] * v_star - s_star_cav[j[~is_lo]]
-        if self.cfg.safety_row:
+        if self.cfg.envelope.safety_row:
             v_bar = y_bar[self.v_rows[is_lo]] + v_star
             lead = self.cav[j[is_lo]] - 1
             rows_l = self.s_step[is_lo] * (self.n + self.m) + np.maximum(lead, 0)
@@ -228,7 +229,7 @@ class LtiMpc:
 
     def act(self, obs: Observation) -> dict[str, float]:
         t0 = time.perf_counter()
-        p, N, Tini, dt = self.p, self.p["horizon"], self.p["t_ini"], self.dt
+        b, env, N, Tini, dt = self.cfg.bounds, self.cfg.envelope, self.cfg.horizon, self.cfg.t_ini, self.dt
         is_cav = np.asarray(obs.is_cav[1:], bool)
         key = obs.composition()
         if not is_cav.any():
@@ -242,15 +243,15 @@ class LtiMpc:
         t1 = time.perf_counter()
         x = self.last_state = self._estimate(obs, v_star, s_star, Ad, np.hstack([Bd, Hd]))
         t2 = time.perf_counter()
-        a0 = obs.accel[:1] if self.cfg.leader == "decay" else np.zeros(1)
-        eps = predict_leader(obs.speed[:1], a0, N, dt, self.cfg.leader_tau)[0] - v_star  # head, steps k..
+        a0 = obs.accel[:1] if env.leader == "decay" else np.zeros(1)
+        eps = predict_leader(obs.speed[:1], a0, N, dt, env.leader_tau)[0] - v_star  # head, steps k..
         # the head's predicted speed error enters the prediction only with leader: decay
-        eps_model = eps if self.cfg.leader == "decay" else np.zeros(N)
+        eps_model = eps if env.leader == "decay" else np.zeros(N)
         self._rollout = lambda U: rollout(Ad, Bd, Hd, x, U, eps_model)
         guess = shifted(self._plan, N, m)
         X_guess = self._rollout(guess)
         y_bar = (X_guess @ self.C.T).reshape(-1)
-        bounds = (*self._bounds(y_bar, eps, v_star, s_star[cav]), p["u_min"], p["u_max"])
+        bounds = (*self._bounds(y_bar, eps, v_star, s_star[cav]), b.u_min, b.u_max)
         t3 = time.perf_counter()
         if isinstance(self.form, SparseLccQP):
             res = self.form.solve(Ad, Hd, x, eps_model, X_guess, guess, bounds)
@@ -270,7 +271,7 @@ class LtiMpc:
 
     def _apply(self, obs: Observation, res: Any, guess: np.ndarray) -> dict[str, float]:
         """Commands from the solution (or the shifted plan); counters; stalls."""
-        p, N, m, dt, cav = self.p, self.p["horizon"], self.m, self.dt, self.cav
+        b, N, m, dt, cav = self.cfg.bounds, self.cfg.horizon, self.m, self.dt, self.cav
         self.steps += 1
         if res.ok:
             plan = res.x[: N * m].reshape(N, m)
@@ -279,7 +280,7 @@ class LtiMpc:
         else:
             self.failures += 1
             plan = guess
-        plan = np.clip(plan, p["u_min"], p["u_max"])
+        plan = np.clip(plan, b.u_min, b.u_max)
         self._plan = plan
         self.last_prediction = self._rollout(plan) @ self.C.T
         v_cmd = obs.speed[1 + cav] + dt * plan[0]

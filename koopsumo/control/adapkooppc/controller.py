@@ -51,6 +51,7 @@ safety filter runs after this controller.
 Timings (``stats()``): ``encode_ms``, ``assemble_ms`` (rebuilds included), ``solve_ms``
 (OSQP's own, summed), ``total_ms`` (all of ``act``).
 """
+
 from __future__ import annotations
 
 import time
@@ -72,7 +73,6 @@ from koopsumo.control.adapkooppc.reference import ReferenceSpeed
 from koopsumo.control.adapkooppc.settings import (
     BUILTIN_MODELS,
     CONSTANT_SPEED,
-    FALLBACK_GAIN,
     LINEAR_IDM,
     AdapKoopPCSettings,
     check_model,
@@ -83,20 +83,20 @@ from koopsumo.control.adapkooppc.settings import (
     speed_limits,
     type_idm,
 )
+from koopsumo.control.adapkooppc.solving import SolveMixin
 from koopsumo.control.base import Observation
-from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader
+from koopsumo.control.envelope import StallMonitor, filter_params, predict_leader
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.idm import IdmParams, as_idm
 from koopsumo.models.loader import load_model
 from koopsumo.predictor.condensed import CondensedPredictor
-from koopsumo.predictor.kinematics import command_speed
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
 from koopsumo.predictor.systems import split_systems
 
 __all__ = ["AdapKoopPC"]
 
 
-class AdapKoopPC:
+class AdapKoopPC(SolveMixin):
     """Composition-adaptive Koopman MPC. ``AdapKoopPC(params, scenario, model=None)``;
     ``model`` (an object with A, B, C, P, dt, encode) overrides ``params.model``."""
 
@@ -104,14 +104,14 @@ class AdapKoopPC:
     drives_cavs = True
     Settings: ClassVar[type[AdapKoopPCSettings]] = AdapKoopPCSettings
 
-    def __init__(self, params: dict[str, Any] | AdapKoopPCSettings | None = None, scenario: Any = None,
-                 model: Any = None) -> None:
-        self.settings = parse_params(params)
-        self.cfg = c = self.settings.model_dump()
-        if model is None and c["model"] in BUILTIN_MODELS:
-            model = linear_idm_model(scenario, react=c["model"] != CONSTANT_SPEED)
+    def __init__(
+        self, params: dict[str, Any] | AdapKoopPCSettings | None = None, scenario: Any = None, model: Any = None
+    ) -> None:
+        self.settings = self.cfg = c = parse_params(params)
+        if model is None and c.model in BUILTIN_MODELS:
+            model = linear_idm_model(scenario, react=c.model != CONSTANT_SPEED)
         if model is None:
-            model = load_model(resolve_model_path(c["model"], scenario), backend=c["encoder_backend"])
+            model = load_model(resolve_model_path(c.model, scenario), backend=c.encoder.backend)
         check_model(model)
         self.model = model
         self.A, self.B, self.C = (np.asarray(getattr(model, k), np.float64) for k in ("A", "B", "C"))
@@ -119,16 +119,19 @@ class AdapKoopPC:
         self.dt = float(getattr(scenario, "dt", getattr(model, "dt", 0.12)))
         mdt = getattr(model, "dt", None)
         if mdt is not None and abs(float(mdt) - self.dt) > 1e-9:
-            raise ConfigError(f"controller.params.model: {getattr(model, 'name', '?')} has dt {mdt} s but the "
-                              f"scenario runs dt {self.dt} s; allowed: a model trained at the scenario's dt")
-        self.N = int(c["horizon"])
-        self.weights = MpcWeights(c["q_cav_v"], c["q_hdv_dv"], c["r_u"], c["slack_weight"], q_cav_h=c["q_cav_h"])
-        self.bounds = MpcBounds(c["h_min"], c["h_max"], c["v_min"], c["a_min"], c["a_max"], c["u_min"], c["u_max"])
-        self.policy = policy_from(self.settings)
+            raise ConfigError(
+                f"controller.params.model: {getattr(model, 'name', '?')} has dt {mdt} s but the "
+                f"scenario runs dt {self.dt} s; allowed: a model trained at the scenario's dt"
+            )
+        self.N = c.horizon
+        w, b = c.weights, c.bounds
+        self.weights = MpcWeights(w.q_cav_v, w.q_hdv_dv, w.r_u, w.slack, q_cav_h=w.q_cav_h)
+        self.bounds = MpcBounds(b.h_min, b.h_max, b.v_min, b.a_min, b.a_max, b.u_min, b.u_max)
+        self.policy = c.envelope.spacing_policy(b.h_min, b.h_max)
         self._vtype_idm, self._lines_cache = type_idm(scenario), dict[IdmParams, np.ndarray]()
         self._b_safe, self._tau, self._margin = filter_params(scenario)
-        self._ref = ReferenceSpeed(c, self.dt, self.N, self._lines_of)
-        self._vmax_type = speed_limits(c["v_max"], scenario)
+        self._ref = ReferenceSpeed(c.reference, self.dt, self.N, self._lines_of)
+        self._vmax_type = speed_limits(b.v_max, scenario)
         self._vmax_of: dict[str, float] = {}  #: per vehicle of the systems: its speed bound [m/s]
         self._predictors: dict[tuple, tuple[CondensedPredictor, MpcProblem]] = {}
         self._chains: dict[tuple, CondensedPredictor] = {}
@@ -145,18 +148,29 @@ class AdapKoopPC:
         self._vl_prev = np.zeros(0)
         self._plans: dict[str, tuple[np.ndarray, int]] = {}
         self._last: dict[str, Any] = empty_stats()
-        self.stall = StallMonitor(self.dt, c["stall_s"])
-        self._counts = {"steps": 0, "solves": 0, "solver_failures": 0, "solver_failed_steps": 0,
-                        "slack_active_steps": 0, "fallback_shifted_plan": 0, "fallback_track": 0, "rebuilds": 0,
-                        "qp_setups": 0, "iterations_total": 0, "negative_commands_clipped": 0}
+        self.stall = StallMonitor(self.dt, c.envelope.stall_s)
+        self._counts = {
+            "steps": 0,
+            "solves": 0,
+            "solver_failures": 0,
+            "solver_failed_steps": 0,
+            "slack_active_steps": 0,
+            "fallback_shifted_plan": 0,
+            "fallback_track": 0,
+            "rebuilds": 0,
+            "qp_setups": 0,
+            "iterations_total": 0,
+            "negative_commands_clipped": 0,
+        }
 
     def set_hdv_blocks(self, A: np.ndarray, B: np.ndarray) -> None:
         """Adaptation hook: new HDV Koopman blocks A (d, d), B (d, 1) for the coming
         steps (C and the encoder stay); caches are dropped and rebuilt on next act."""
         A, B = np.asarray(A, np.float64), np.asarray(B, np.float64)
         if A.shape != self.A.shape or B.shape != self.B.shape or not (np.isfinite(A).all() and np.isfinite(B).all()):
-            raise DataError(f"set_hdv_blocks: A {A.shape}, B {B.shape}; "
-                            f"expected {self.A.shape}, {self.B.shape}, finite")
+            raise DataError(
+                f"set_hdv_blocks: A {A.shape}, B {B.shape}; expected {self.A.shape}, {self.B.shape}, finite"
+            )
         self.A, self.B = A, B
         self._predictors.clear()
         self._chains.clear()
@@ -178,14 +192,15 @@ class AdapKoopPC:
         lines: np.ndarray = self._lines_cache.setdefault(p, self.policy.lines([p])[0])
         return lines
 
-    def _problem(self, kinds: tuple[str, ...], drivers: tuple[IdmParams, ...],
-                 hdv_ids: list[str]) -> tuple[CondensedPredictor, MpcProblem]:
+    def _problem(
+        self, kinds: tuple[str, ...], drivers: tuple[IdmParams, ...], hdv_ids: list[str]
+    ) -> tuple[CondensedPredictor, MpcProblem]:
         key = (kinds, drivers if not self.policy.fixed or self.weights.q_cav_h > 0 else ())
         if key not in self._predictors:
             pred = CondensedPredictor(kinds, *self._blocks(hdv_ids), self.C, self.dt, self.N)
             idm = list(drivers)
             lines = None if self.policy.fixed else self.policy.lines(idm)
-            des = np.array([[float(p.s0), float(p.T) if self.cfg["gap_ref"] == "speed" else 0.0] for p in idm])
+            des = np.array([[float(p.s0), float(p.T) if self.cfg.reference.gap == "speed" else 0.0] for p in idm])
             self._predictors[key] = (pred, MpcProblem(pred, self.weights, self.bounds, lines, des))
         return self._predictors[key]
 
@@ -198,7 +213,7 @@ class AdapKoopPC:
         kinds) gives its Gamma and QP matrices.
         """
         self._counts["rebuilds"] += 1
-        split = split_systems(obs.is_cav, self.cfg["communication"], self.cfg["partition"])
+        split = split_systems(obs.is_cav, self.cfg.systems.communication, self.cfg.systems.partition)
         systems: list[System] = []
         self._vmax_of = {}
         chain = np.concatenate([m for m, _ in split]) if split else np.zeros(0, dtype=int)
@@ -207,27 +222,37 @@ class AdapKoopPC:
         ny = 3 * len(chain)
         hdv_of = lambda ms: [obs.ids[i] for i in ms if not obs.is_cav[i]]  # noqa: E731
         for (members, _), start in zip(split, starts, strict=False):
-            _, prob = self._problem(kinds[start:start + len(members)],
-                                    tuple(self._driver(obs, int(i)) for i in members), hdv_of(members))
+            _, prob = self._problem(
+                kinds[start : start + len(members)], tuple(self._driver(obs, int(i)) for i in members), hdv_of(members)
+            )
             vmax = np.array([self._vmax(obs, i) for i in members])
             self._vmax_of.update(zip([obs.ids[i] for i in members], vmax.tolist(), strict=True))
             local = (3 * start + np.arange(3 * len(members)))[None, :] + ny * np.arange(self.N)[:, None]
             lo, hi = prob.state_bounds(vmax)
             cav_here = members[obs.is_cav[members]]
             n_before = sum(len(x.cav_pos) for x in systems)
-            systems.append(System(members=members, cav_pos=cav_here,
-                                  cav_sel=np.arange(n_before, n_before + len(cav_here)),
-                                  rows=local.reshape(-1), problem=prob, lo=lo, hi=hi))
+            systems.append(
+                System(
+                    members=members,
+                    cav_pos=cav_here,
+                    cav_sel=np.arange(n_before, n_before + len(cav_here)),
+                    rows=local.reshape(-1),
+                    problem=prob,
+                    lo=lo,
+                    hi=hi,
+                )
+            )
         self._systems = systems
-        batches = [systems] if (self.cfg["batch_systems"] and systems) else [[s] for s in systems]
-        self._groups = [make_group(b, self.cfg) for b in batches]
+        batches = [systems] if (self.cfg.systems.batch and systems) else [[s] for s in systems]
+        self._groups = [make_group(b, self.cfg.solver) for b in batches]
         self._counts["qp_setups"] += len(self._groups)
         self._chain = None
         if split:
             ckey = (kinds, tuple(starts.tolist()))
             if ckey not in self._chains:
-                self._chains[ckey] = CondensedPredictor(kinds, *self._blocks(hdv_of(chain)), self.C, self.dt,
-                                                        self.N, held=starts.tolist())
+                self._chains[ckey] = CondensedPredictor(
+                    kinds, *self._blocks(hdv_of(chain)), self.C, self.dt, self.N, held=starts.tolist()
+                )
             self._chain = self._chains[ckey]
         self._hdv_pos = chain[~obs.is_cav[chain]] if split else np.zeros(0, dtype=int)
         self._cav_pos = chain[obs.is_cav[chain]] if split else np.zeros(0, dtype=int)
@@ -240,7 +265,7 @@ class AdapKoopPC:
         network a truck type may be slower than the scenario's truck, and SUMO brakes a
         released vehicle above its maxSpeed at its emergency deceleration)."""
         v = self._vmax_type.get(obs.vtype[i], 150.0)
-        if self.cfg["v_max"] == "auto" and i < len(obs.idm) and "v0" in obs.idm[i]:
+        if self.cfg.bounds.v_max == "auto" and i < len(obs.idm) and "v0" in obs.idm[i]:
             v = min(v, float(obs.idm[i]["v0"]))
         return v
 
@@ -248,13 +273,17 @@ class AdapKoopPC:
     def reset(self, obs: Observation) -> None:
         H = obs.history.shape[1]
         if H < self.P:
-            raise ConfigError(f"controller.params.model: needs P = {self.P} history steps, the session keeps "
-                              f"{H}; allowed: a model with P <= {H}")
-        win = max(self.N, self.cfg["v_ref_window"])
+            raise ConfigError(
+                f"controller.params.model: needs P = {self.P} history steps, the session keeps "
+                f"{H}; allowed: a model with P <= {H}"
+            )
+        win = max(self.N, self.cfg.reference.window)
         if obs.speed_history.shape[1] < win:
-            raise ConfigError(f"controller.params.horizon/v_ref_window: {win} exceeds the speed history "
-                              f"({obs.speed_history.shape[1]} steps); allowed: <= {obs.speed_history.shape[1]}")
-        if self.cfg["model"] == LINEAR_IDM:  # the oracle: the drivers SUMO simulates
+            raise ConfigError(
+                f"controller.params.horizon/v_ref_window: {win} exceeds the speed history "
+                f"({obs.speed_history.shape[1]} steps); allowed: <= {obs.speed_history.shape[1]}"
+            )
+        if self.cfg.model == LINEAR_IDM:  # the oracle: the drivers SUMO simulates
             self.model = oracle_model(obs, self.dt, self.model)
             self.set_hdv_blocks(np.asarray(self.model.A, float), np.asarray(self.model.B, float))
         self._key = None
@@ -276,26 +305,32 @@ class AdapKoopPC:
             c = self._cav_pos
             cav_x = np.stack([obs.gap[c], obs.speed[c], obs.accel[c]], axis=1)
             free = self._chain.free_response(cav_x, s_all, obs.speed[self._leaders])
-            if self.cfg["leader"] == "decay":
-                vl = predict_leader(obs.speed[self._leaders], obs.accel[self._leaders], self.N, self.dt,
-                                    self.cfg["leader_tau"])
+            env = self.cfg.envelope
+            if env.leader == "decay":
+                vl = predict_leader(obs.speed[self._leaders], obs.accel[self._leaders], self.N, self.dt, env.leader_tau)
                 free = free + self._chain.leader_correction(vl - obs.speed[self._leaders][:, None])
             self._last_free, self._last_ids = free, obs.ids
             cav_drivers = [self._driver(obs, int(i)) for i in self._cav_pos]
             v_ref = self._ref(obs, self._cav_pos, cav_drivers)
             filt = (self._b_safe, self._tau, self._margin)
-            lo_of = safety_bounds(self._groups, obs, free, self.cfg, self.dt, filt) if self.cfg["safety_row"] else None
+            lo_of = safety_bounds(self._groups, obs, free, env, self.dt, filt) if env.safety_row else None
             gap = None
-            if self.weights.q_cav_h > 0 and self.cfg["gap_ref"] == "equilibrium":
+            if self.weights.q_cav_h > 0 and self.cfg.reference.gap == "equilibrium":
                 gap = gap_targets(v_ref, cav_drivers)
             v_path = self._ref.horizon(v_ref)
             for grp in self._groups:
-                load_group(grp, free, v_path, self.cfg["warm_start"], lo_of, gap)
+                load_group(grp, free, v_path, self.cfg.solver.warm_start, lo_of, gap)
         t3 = time.perf_counter()
         commands, st = self._solve_all(obs)
         self._count_step(obs, st)
-        st.update({"encode_ms": (t2 - t1) * 1e3, "assemble_ms": ((t1 - t0) + (t3 - t2)) * 1e3,
-                   "total_ms": (time.perf_counter() - t0) * 1e3, "n_systems": len(self._systems)})
+        st.update(
+            {
+                "encode_ms": (t2 - t1) * 1e3,
+                "assemble_ms": ((t1 - t0) + (t3 - t2)) * 1e3,
+                "total_ms": (time.perf_counter() - t0) * 1e3,
+                "n_systems": len(self._systems),
+            }
+        )
         self._last = st
         return commands
 
@@ -312,68 +347,18 @@ class AdapKoopPC:
     def _encode(self, obs: Observation) -> np.ndarray:
         """Koopman states (nh, d) of the chain's HDVs (:func:`encode_chain`)."""
         s, self._s_prev, self._vl_prev = encode_chain(
-            self.model, obs, self._hdv_pos, self.A, self.B, self.P, self.cfg["reencode_every"],
-            self._counts["steps"], self._s_prev, self._vl_prev)
+            self.model,
+            obs,
+            self._hdv_pos,
+            self.A,
+            self.B,
+            self.P,
+            self.cfg.encoder.reencode_every,
+            self._counts["steps"],
+            self._s_prev,
+            self._vl_prev,
+        )
         return s
-
-    def _solve_all(self, obs: Observation) -> tuple[dict[str, float], dict[str, Any]]:
-        commands: dict[str, float] = {}
-        st = empty_stats()
-        status, solve_ms, iters, failed, slack_n, slack_max = "solved", 0.0, 0, 0, 0, 0.0
-        for grp in self._groups:
-            res = grp.qp.solve()
-            self._counts["solves"] += len(grp.systems)
-            solve_ms += res.solve_ms
-            iters += res.iterations
-            ok = res.ok and res.x is not None
-            y = getattr(grp.qp, "last_y", None)
-            if not ok:
-                failed = 1
-                status = res.status if status == "solved" else status
-                self._counts["solver_failures"] += len(grp.systems)
-            for sysm in grp.systems:
-                U = None
-                if ok:
-                    sysm.prev_x, sysm.age = res.x[sysm.xs], 1
-                    sysm.prev_y = None if y is None else y[sysm.ys]
-                    U = sysm.problem.jerks(sysm.prev_x)
-                    sl = np.abs(sysm.problem.slacks(sysm.prev_x))
-                    smax = float(sl.max()) if sl.size else 0.0
-                    slack_max = max(slack_max, smax)
-                    slack_n += int(smax > self.cfg["slack_tol"])
-                else:
-                    sysm.age += 1
-                for g, i in enumerate(sysm.cav_pos):
-                    vid = obs.ids[i]
-                    if U is not None:
-                        self._plans[vid] = (U[:, g].copy(), 0)
-                        u0 = float(U[0, g])
-                    else:
-                        u0 = self._fallback_jerk(vid, obs, int(i))
-                    v_cmd = command_speed(float(obs.speed[i]), float(obs.accel[i]), u0, self.dt)
-                    if v_cmd < 0.0:  # never command a negative speed (standstill)
-                        v_cmd = 0.0
-                        self._counts["negative_commands_clipped"] += 1
-                    # the QP's speed bound holds to the solver's tolerance: hold it exactly
-                    commands[vid] = min(v_cmd, max(self._vmax_of[vid], float(obs.speed[i])))
-        if not self._systems:
-            status = "no_cav"
-        st.update({"solver_status": status, "solve_ms": solve_ms, "iterations": iters,
-                   "solver_failed": failed, "slack_active": slack_n, "slack_max": slack_max})
-        return commands, st
-
-    def _fallback_jerk(self, vid: str, obs: Observation, i: int) -> float:
-        plan = self._plans.get(vid)
-        if plan is not None and plan[1] + 1 < len(plan[0]):
-            u, age = plan[0], plan[1] + 1
-            self._plans[vid] = (u, age)
-            self._counts["fallback_shifted_plan"] += 1
-            return float(u[age])
-        self._plans.pop(vid, None)
-        self._counts["fallback_track"] += 1
-        b = self.bounds
-        a_des = float(np.clip(FALLBACK_GAIN * (obs.speed[i - 1] - obs.speed[i]), b.a_min, b.a_max))
-        return float(np.clip((a_des - obs.accel[i]) / self.dt, b.u_min, b.u_max))
 
     def predicted_states(self) -> dict[str, np.ndarray]:
         """Diagnostics, off the hot path: the last step's planned prediction per vehicle id,
@@ -386,9 +371,15 @@ class AdapKoopPC:
 
     def summary(self) -> dict[str, Any]:
         out: dict[str, Any] = dict(self._counts)
-        out.update({"adapkooppc_model": str(getattr(self.model, "name", "?")),
-                    "adapkooppc_communication": self.cfg["communication"],
-                    "adapkooppc_partition": self.cfg["partition"], "adapkooppc_horizon": self.N,
-                    "adapkooppc_solver": self.cfg["solver"], "adapkooppc_preset": self.cfg["preset"]})
+        out.update(
+            {
+                "adapkooppc_model": str(getattr(self.model, "name", "?")),
+                "adapkooppc_communication": self.cfg.systems.communication,
+                "adapkooppc_partition": self.cfg.systems.partition,
+                "adapkooppc_horizon": self.N,
+                "adapkooppc_solver": self.cfg.solver.backend,
+                "adapkooppc_preset": self.cfg.preset,
+            }
+        )
         out.update(self.stall.summary())
         return out

@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from koopsumo.control.envelope import predict_leader, safe_gap
+from koopsumo.control.setting_groups import EnvelopeSettings, SolverSettings
 from koopsumo.idm import equilibrium_gap, equilibrium_speed_cap
 from koopsumo.observation import Observation
 from koopsumo.predictor.mpc_batch import MpcBatch
@@ -77,24 +78,7 @@ def empty_stats() -> dict[str, Any]:
     }
 
 
-def solver_settings(cfg: dict[str, Any]) -> dict[str, Any]:
-    """Backend settings from the controller's settings (OSQP names)."""
-    if cfg["solver"] != "osqp":
-        return {}
-    out = {
-        "eps_abs": cfg["eps_abs"],
-        "eps_rel": cfg["eps_rel"],
-        "max_iter": cfg["max_iter"],
-        "warm_starting": cfg["warm_start"],
-        "check_termination": cfg["check_termination"],
-        "scaling": cfg["osqp_scaling"],
-    }
-    if cfg["time_limit"] > 0:
-        out["time_limit"] = cfg["time_limit"]
-    return out
-
-
-def make_group(systems: list[System], cfg: dict[str, Any]) -> Group:
+def make_group(systems: list[System], solver: SolverSettings) -> Group:
     """One QP (set up once per composition) over ``systems``."""
     batch = MpcBatch([s.problem for s in systems], [s.rows for s in systems], [s.cav_sel for s in systems])
     for sysm, xs, ys in zip(systems, batch.xs, batch.ys, strict=True):
@@ -104,7 +88,7 @@ def make_group(systems: list[System], cfg: dict[str, Any]) -> Group:
         P, A = systems[0].problem.P, systems[0].problem.A
     else:
         P, A = batch.P, batch.A
-    qp = make_qp(cfg["solver"], **solver_settings(cfg))
+    qp = make_qp(solver.backend, **solver.osqp_options())
     qp.setup(P, np.zeros(x0), A, np.full(y0, -np.inf), np.full(y0, np.inf))
     lo, hi = batch.concat([s.lo for s in systems]), batch.concat([s.hi for s in systems])
     return Group(systems=systems, qp=qp, q=np.zeros(x0), l=np.zeros(y0), u=np.zeros(y0), batch=batch, lo=lo, hi=hi)
@@ -143,7 +127,7 @@ def safety_bounds(
     groups: list[Group],
     obs: Observation,
     free: np.ndarray,
-    cfg: dict[str, Any],
+    env: EnvelopeSettings,
     dt: float,
     filt: tuple[float, float, float],
 ) -> dict[int, np.ndarray]:
@@ -153,8 +137,8 @@ def safety_bounds(
     out: dict[int, np.ndarray] = {}
     for grp in groups:
         lead = np.array([s.members[0] - 1 for s in grp.systems], dtype=int)
-        a0 = obs.accel[lead] if cfg["leader"] == "decay" else np.zeros(len(lead))
-        v_held = predict_leader(obs.speed[lead], a0, grp.batch.N + 1, dt, cfg["leader_tau"])[:, 1:]
+        a0 = obs.accel[lead] if env.leader == "decay" else np.zeros(len(lead))
+        v_held = predict_leader(obs.speed[lead], a0, grp.batch.N + 1, dt, env.leader_tau)[:, 1:]
         v_cav, v_lead = grp.batch.planned_speeds(free, planned_jerks(grp), v_held)
         need = safe_gap(v_cav, v_lead, *filt)
         out[id(grp)] = grp.batch.raise_gap_rows(grp.lo, need, v_cav)

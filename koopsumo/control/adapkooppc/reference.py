@@ -41,6 +41,7 @@ from typing import Any
 
 import numpy as np
 
+from koopsumo.control.adapkooppc.settings import ReferenceSettings
 from koopsumo.control.envelope import braking_speed
 from koopsumo.idm import equilibrium_gap, equilibrium_speed_cap
 from koopsumo.observation import Observation
@@ -65,7 +66,7 @@ def ahead_mean_speed(obs: Observation, i: int, reach: float) -> float:
 class ReferenceSpeed:
     """Per-CAV reference speeds [m/s]; keeps each CAV's equilibrium estimate between steps."""
 
-    def __init__(self, cfg: dict[str, Any], dt: float, horizon: int, lines_of: Callable[[Any], np.ndarray]) -> None:
+    def __init__(self, cfg: ReferenceSettings, dt: float, horizon: int, lines_of: Callable[[Any], np.ndarray]) -> None:
         self.cfg, self.dt, self.N = cfg, dt, horizon
         self.lines_of = lines_of  #: driver -> (4,) spacing lines [lo0, loT, hi0, hiT]
         self._ema: dict[str, float] = {}  #: per CAV: its equilibrium estimate v_eq
@@ -77,14 +78,14 @@ class ReferenceSpeed:
         """The reference (G,) of the CAVs at ``cav_pos`` (positions in ``obs``), each CAV's
         driver parameters (IDM, the vType SUMO simulates) in ``drivers``."""
         c = cav_pos
-        tau = self.cfg["v_ref_tau"]
+        tau = self.cfg.tau
         if tau <= 0:
-            win = self.cfg["v_ref_window"] or self.N
+            win = self.cfg.window or self.N
             v_win: np.ndarray = obs.speed_history[c - 1, -win:].mean(axis=1)
             return v_win
         g = min(1.0, self.dt / tau)
-        k, clip, reach = self.cfg["v_ref_gap_gain"], self.cfg["v_ref_gap_clip"], self.cfg["v_ref_ahead"]
-        share, kappa = self.cfg["v_ref_brake_share"], self.cfg["v_ref_cap_frac"]
+        k, clip, reach = self.cfg.gap_gain, self.cfg.gap_clip, self.cfg.ahead
+        share, kappa = self.cfg.brake_share, self.cfg.cap_frac
         out = np.empty(len(c))
         for j, i in enumerate(c):
             vid, vl, gap, p = obs.ids[i], float(obs.speed[i - 1]), float(obs.gap[i]), drivers[j]

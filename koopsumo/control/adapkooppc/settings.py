@@ -1,29 +1,41 @@
 """Parameters, model lookup and model checks of controller ``adapkooppc``.
 
-Every parameter (``controller.params``) with its default; all are validated with one
--line :class:`~koopsumo.errors.ConfigError` messages naming key, value and allowed.
-Defaults are the paper's (Table 3), except ``v_max: auto`` (see
+Every parameter (``controller.params``) with its default, in groups: ``weights``,
+``bounds``, ``envelope``, ``reference``, ``solver``, ``encoder``, ``systems`` (and
+``model``, ``horizon``, ``slack_tol``, ``preset`` at the top); all are validated with
+one-line :class:`~koopsumo.errors.ConfigError` messages naming key, value and allowed.
+Defaults are the paper's (Table 3), except ``bounds.v_max: auto`` (see
 :mod:`koopsumo.control.adapkooppc.controller`), the solver settings and the operating
 envelope (issue #13): speed-aware soft gap bounds, decaying leader prediction, the
 safety row, the reference speed of :mod:`koopsumo.control.adapkooppc.reference`
-(``v_ref_tau`` 30 s, ``v_ref_follow`` 0.55, ``v_ref_gap_gain`` 0.02 1/s, ``v_ref_brake``
-2 m/s^2 half way down from the IDM desired gap, ``v_ref_cap_frac`` 0.5) and lighter weights
-``q_hdv_dv`` 0.5 (paper 20), ``r_u`` 0.5 (paper 2), chosen
-on a tuning set of the regime suite and checked on held-out cases (docs/RESULTS.md,
-"Operating envelope"); OSQP gets ``max_iter`` 10000 (4000 left 1-6 % of the bottleneck's
-QPs unsolved). ``preset: paper`` restores Table 3 exactly.
+(``reference.tau`` 30 s, ``reference.gap_gain`` 0.02 1/s, ``reference.brake_share`` 0.5
+of the driver's b, ``reference.cap_frac`` 0.5) and lighter weights ``weights.q_hdv_dv``
+0.5 (paper 20), ``weights.r_u`` 0.5 (paper 2), chosen on a tuning set of the regime
+suite and checked on held-out cases (docs/RESULTS.md, "Operating envelope"); OSQP gets
+``solver.max_iter`` 10000 (4000 left 1-6 % of the bottleneck's QPs unsolved).
+``preset: paper`` restores Table 3 exactly. The flat keys of 0.5 (``q_cav_v``,
+``v_ref_tau``, ...) still work with a deprecation warning (:data:`LEGACY`).
 """
 
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, ClassVar, Literal
+from typing import Annotated, Any, ClassVar, Literal
 
 import numpy as np
 from pydantic import Field, field_validator
 
 from koopsumo.config import CAR, TRUCK
-from koopsumo.control.settings import EnvelopeSettings, parse_settings
+from koopsumo.control.setting_groups import (
+    ENVELOPE_LEGACY,
+    PAPER_ENVELOPE,
+    Every,
+    Iterations,
+    MpcSettings,
+    SolverSettings,
+    Tolerance,
+)
+from koopsumo.control.settings import ControllerSettings, parse_settings
 from koopsumo.errors import ConfigError, DataError
 from koopsumo.idm import as_idm, equilibrium_gap, equilibrium_speed_cap
 from koopsumo.models.lookup import resolve_model
@@ -49,64 +61,27 @@ BUILTIN_MODELS = (LINEAR_IDM, LINEAR_IDM_VTYPES, CONSTANT_SPEED)
 
 #: ``preset: paper``: the paper's setup exactly (Table 3 bounds and weights, leader held
 #: at its current speed, reference = mean leader speed over N_P, no gap term, no safety row)
-PAPER = {
-    "gap_bounds": "paper",
-    "leader": "hold",
-    "safety_row": False,
-    "v_ref_window": 0,
-    "v_ref_tau": 0.0,
-    "v_ref_gap_gain": 0.0,
-    "v_ref_brake_share": 0.0,
-    "max_iter": 4000,
-    "q_cav_h": 0.0,
-    "q_hdv_dv": 20.0,
-    "r_u": 2.0,
+PAPER: dict[str, Any] = {
+    "envelope": PAPER_ENVELOPE,
+    "reference": {"window": 0, "tau": 0.0, "gap_gain": 0.0, "brake_share": 0.0},
+    "solver": {"max_iter": 4000},
+    "weights": {"q_cav_h": 0.0, "q_hdv_dv": 20.0, "r_u": 2.0},
 }
 
 
-class AdapKoopPCSettings(EnvelopeSettings):
-    """Parameters of ``adapkooppc`` (``controller.params``)."""
+class AdapKoopPCWeights(ControllerSettings):
+    """``weights`` of the cost (paper Eq. 30; :class:`~koopsumo.predictor.mpc_problem.MpcWeights`)."""
 
-    PRESETS: ClassVar[dict[str, dict[str, Any]]] = {"default": {}, "paper": PAPER}
-
-    model: str = Field(
-        DEFAULT_MODEL,
-        min_length=1,
-        description="trained_models/<name> (YAML folder, cwd, repo; any case) or linear_idm",
-    )
-    encoder_backend: Literal["auto", "numpy", "jit", "torch", "fast"] = "auto"
-    horizon: int = Field(10, ge=1, description="N_P [steps]")
     q_cav_v: float = Field(10.0, ge=0, description="CAV speed tracking weight")
     q_hdv_dv: float = Field(0.5, ge=0, description="HDV speed-difference weight (paper: 20)")
     r_u: float = Field(0.5, gt=0, description="jerk weight (paper: 2)")
-    slack_weight: float = Field(1e4, gt=0, description="quadratic penalty per soft-constraint slack")
     q_cav_h: float = Field(0.0, ge=0, description="CAV gap error weight (0: no gap term, the paper)")
-    gap_ref: Literal["equilibrium", "speed"] = Field(
-        "equilibrium", description="desired gap: the type's IDM equilibrium gap at the reference speed, or s0 + T v"
-    )
-    v_ref_window: int = Field(0, ge=0, description="CAV reference: mean leader speed over this many steps; 0: N_P")
-    v_ref_tau: float = Field(
-        30.0, ge=0, description="> 0: reference from the leader speed smoothed with this time constant [s]"
-    )
-    v_ref_ahead: float = Field(
-        150.0, ge=0, description="v_ref_tau > 0: vehicles ahead within this [m] are averaged (V2V); 0: the leader"
-    )
-    v_ref_gap_gain: float = Field(
-        0.02, ge=0, description="v_ref_tau > 0: reference + this x (gap - IDM equilibrium gap) [1/s]"
-    )
-    v_ref_gap_clip: float = Field(2.0, ge=0, description="largest gap correction of the reference [m/s]")
-    v_ref_brake_share: float = Field(
-        0.5,
-        ge=0,
-        le=1,
-        description="> 0: closing cap, braking at this share of the CAV driver's comfortable deceleration b",
-    )
-    v_ref_cap_frac: float = Field(
-        0.5,
-        ge=0,
-        le=1,
-        description="closing cap floor: share of the way from the lower spacing bound (0) to the IDM gap s0 + T v (1)",
-    )
+    slack: float = Field(1e4, gt=0, description="quadratic penalty per soft-constraint slack")
+
+
+class AdapKoopPCBounds(ControllerSettings):
+    """``bounds`` (paper Eq. 31-32; :class:`~koopsumo.predictor.mpc_problem.MpcBounds`)."""
+
     h_min: float = Field(20.0, description="gap bounds with gap_bounds: paper [m]")
     h_max: float = 150.0
     v_min: float = Field(0.0, description="speed bounds [m/s]; auto: min(road limit, vType maxSpeed)")
@@ -115,19 +90,6 @@ class AdapKoopPCSettings(EnvelopeSettings):
     a_max: float = 6.0
     u_min: float = Field(-6.0, description="CAV jerk bounds [m/s^3] (hard)")
     u_max: float = 6.0
-    communication: Literal[COMMUNICATION] = "full"  # type: ignore[valid-type]
-    partition: Literal[PARTITION] = "none"  # type: ignore[valid-type]
-    solver: Literal["osqp", "daqp"] = "osqp"
-    batch_systems: bool = Field(True, description="partitioned systems: one block-diagonal QP call")
-    eps_abs: float = Field(1e-4, gt=0, description="OSQP tolerances")
-    eps_rel: float = Field(1e-4, gt=0)
-    max_iter: int = Field(10000, ge=1, description="OSQP iterations per solve (paper preset: 4000)")
-    osqp_scaling: int = Field(10, ge=0, description="OSQP Ruiz scaling iterations (10: OSQP's default; 0: off)")
-    time_limit: float = Field(0.0, ge=0, description="OSQP wall-clock limit per solve [s]; 0: none")
-    check_termination: int = Field(5, ge=1, description="OSQP checks convergence every k iterations")
-    warm_start: bool = Field(True, description="shifted previous primal and dual solution")
-    slack_tol: float = Field(1e-2, gt=0, description="a slack above this counts as active")
-    reencode_every: int = Field(1, ge=1, description="1: encode every HDV every step (paper); k: round robin")
 
     @field_validator("v_max")
     @classmethod
@@ -135,6 +97,95 @@ class AdapKoopPCSettings(EnvelopeSettings):
         if v != "auto" and v <= 0:
             raise ValueError("> 0 or auto")
         return v
+
+
+class ReferenceSettings(ControllerSettings):
+    """``reference``: each CAV's reference speed (:mod:`koopsumo.control.adapkooppc.reference`)."""
+
+    gap: Literal["equilibrium", "speed"] = Field(
+        "equilibrium", description="desired gap: the type's IDM equilibrium gap at the reference speed, or s0 + T v"
+    )
+    window: int = Field(0, ge=0, description="CAV reference: mean leader speed over this many steps; 0: N_P")
+    tau: float = Field(30.0, ge=0, description="> 0: reference from the leader speed smoothed over this [s]")
+    ahead: float = Field(
+        150.0, ge=0, description="tau > 0: vehicles ahead within this [m] are averaged (V2V); 0: the leader"
+    )
+    gap_gain: float = Field(0.02, ge=0, description="tau > 0: reference + this x (gap - IDM equilibrium gap) [1/s]")
+    gap_clip: float = Field(2.0, ge=0, description="largest gap correction of the reference [m/s]")
+    brake_share: float = Field(
+        0.5, ge=0, le=1, description="> 0: closing cap, braking at this share of the CAV driver's comfortable decel b"
+    )
+    cap_frac: float = Field(
+        0.5,
+        ge=0,
+        le=1,
+        description="closing cap floor: share of the way from the lower spacing bound (0) to the IDM gap s0 + T v (1)",
+    )
+
+
+class EncoderSettings(ControllerSettings):
+    """``encoder``: how the model's encoder runs."""
+
+    backend: Literal["auto", "numpy", "jit", "torch", "fast"] = "auto"
+    reencode_every: int = Field(1, ge=1, description="1: encode every HDV every step (paper); k: round robin")
+
+
+class SystemsSettings(ControllerSettings):
+    """``systems``: how the chain is split into controlled systems (paper 6.3.2)."""
+
+    communication: Literal[COMMUNICATION] = "full"  # type: ignore[valid-type]
+    partition: Literal[PARTITION] = "none"  # type: ignore[valid-type]
+    batch: bool = Field(True, description="partitioned systems: one block-diagonal QP call")
+
+
+class AdapKoopPCSolver(SolverSettings):
+    """``solver`` of ``adapkooppc``: OSQP at 1e-4, 10000 iterations (4000 left 1-6 % of
+    the bottleneck's QPs unsolved; paper preset: 4000), convergence checked every 5."""
+
+    eps_abs: Annotated[float, Field(gt=0, description="OSQP absolute tolerance")] = 1e-4
+    eps_rel: Tolerance = 1e-4
+    max_iter: Iterations = 10000
+    check_termination: Every = 5
+
+
+#: flat keys of 0.5 -> their place now
+LEGACY: dict[str, str] = {
+    **ENVELOPE_LEGACY,
+    **{k: f"weights.{k}" for k in ("q_cav_v", "q_hdv_dv", "r_u", "q_cav_h")},
+    "slack_weight": "weights.slack",
+    **{k: f"bounds.{k}" for k in AdapKoopPCBounds.model_fields},
+    "gap_ref": "reference.gap",
+    **{f"v_ref_{k}": f"reference.{k}" for k in ReferenceSettings.model_fields if k != "gap"},
+    "encoder_backend": "encoder.backend",
+    "reencode_every": "encoder.reencode_every",
+    "communication": "systems.communication",
+    "partition": "systems.partition",
+    "batch_systems": "systems.batch",
+    "solver": "solver.backend",
+    "osqp_scaling": "solver.scaling",
+    **{k: f"solver.{k}" for k in ("eps_abs", "eps_rel", "max_iter", "time_limit", "check_termination", "warm_start")},
+}
+
+
+class AdapKoopPCSettings(MpcSettings):
+    """Parameters of ``adapkooppc`` (``controller.params``)."""
+
+    PRESETS: ClassVar[dict[str, dict[str, Any]]] = {"default": {}, "paper": PAPER}
+    LEGACY: ClassVar[dict[str, str]] = LEGACY
+
+    model: str = Field(
+        DEFAULT_MODEL,
+        min_length=1,
+        description="trained_models/<name> (YAML folder, cwd, repo; any case) or linear_idm",
+    )
+    horizon: int = Field(10, ge=1, description="N_P [steps]")
+    slack_tol: float = Field(1e-2, gt=0, description="a slack above this counts as active")
+    weights: AdapKoopPCWeights = AdapKoopPCWeights()
+    bounds: AdapKoopPCBounds = AdapKoopPCBounds()
+    reference: ReferenceSettings = ReferenceSettings()
+    encoder: EncoderSettings = EncoderSettings()
+    systems: SystemsSettings = SystemsSettings()
+    solver: AdapKoopPCSolver = AdapKoopPCSolver()
 
 
 #: keys of removed options (refused with a line that says so)
@@ -169,16 +220,21 @@ def parse_params(params: dict[str, Any] | AdapKoopPCSettings | None) -> AdapKoop
                 "in every setting measured; CHANGELOG, docs/RESULTS.md); allowed: leave it out"
             )
     cfg = parse_settings(AdapKoopPCSettings, "adapkooppc", params)
-    for lo, hi in (("h_min", "h_max"), ("v_min", "v_max"), ("a_min", "a_max"), ("u_min", "u_max")):
-        a, b = getattr(cfg, lo), getattr(cfg, hi)
-        if b != "auto" and not a < b:
-            raise ConfigError(f"controller.params.{lo}: {a} >= {hi} {b}; allowed: {lo} < {hi}")
-    if not (cfg.a_min <= 0 <= cfg.a_max and cfg.u_min <= 0 <= cfg.u_max):
-        raise ConfigError(
-            "controller.params.a_min/a_max/u_min/u_max: the range must contain 0; "
-            f"got a [{cfg.a_min}, {cfg.a_max}], u [{cfg.u_min}, {cfg.u_max}]"
-        )
+    _check_bounds(cfg.bounds)
     return cfg
+
+
+def _check_bounds(b: AdapKoopPCBounds) -> None:
+    """ConfigError unless every lower bound is below its upper one and a, u ranges contain 0."""
+    pairs = (("h", b.h_min, b.h_max), ("v", b.v_min, b.v_max), ("a", b.a_min, b.a_max), ("u", b.u_min, b.u_max))
+    for x, lo, hi in pairs:
+        if hi != "auto" and not lo < hi:
+            raise ConfigError(f"controller.params.bounds.{x}_min: {lo} >= {x}_max {hi}; allowed: {x}_min < {x}_max")
+    if not (b.a_min <= 0 <= b.a_max and b.u_min <= 0 <= b.u_max):
+        raise ConfigError(
+            "controller.params.bounds.a_min/a_max/u_min/u_max: the range must contain 0; "
+            f"got a [{b.a_min}, {b.a_max}], u [{b.u_min}, {b.u_max}]"
+        )
 
 
 def resolve_model_path(p: str, scenario: Any) -> Path:

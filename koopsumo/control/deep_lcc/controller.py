@@ -38,42 +38,24 @@ same QP in the values of its constraint rows (:mod:`koopsumo.control.deep_lcc.re
 ~10 x less CPU per step at 50 vehicles, but its rank truncation changes the closed loop
 measurably (docs/PERFORMANCE.md), so it is opt-in.
 """
+
 from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Any, ClassVar, Literal
+from typing import Any, ClassVar
 
 import numpy as np
-from pydantic import Field
 
 from koopsumo.control.base import Observation
 from koopsumo.control.common import past_window, shifted, timings
-from koopsumo.control.deep_lcc.core import DEEP_LCC_OSQP, DeepLccCore, DeepLccSettings
+from koopsumo.control.deep_lcc.core import DeepLccCore, DeepLccSettings
 from koopsumo.control.deep_lcc.data import data_spec, load_or_collect
-from koopsumo.control.envelope import StallMonitor, filter_params, policy_from, predict_leader, safe_gap
-from koopsumo.control.settings import LccSettings, check_order, parse_settings
+from koopsumo.control.deep_lcc.settings import DeepLccParams
+from koopsumo.control.envelope import StallMonitor, filter_params, predict_leader, safe_gap
+from koopsumo.control.settings import check_order, parse_settings
 from koopsumo.errors import ConfigError
 from koopsumo.idm import equilibrium_gap, equilibrium_speed_cap
-
-
-class DeepLccParams(LccSettings):
-    """Parameters of ``deep_lcc`` (reference weights; horizons kept in seconds)."""
-
-    T: int = Field(1200, gt=0, description="offline samples")
-    lambda_g: float = Field(100.0, gt=0)
-    lambda_y: float = Field(1e4, gt=0)
-    data_v_star: float = Field(-1.0, description="< 0: the scenario's initial speed [m/s]")
-    data_seed: int = Field(-1, description="< 0: the scenario's seed")
-    data_k_s: float = 0.03
-    data_k_v: float = 0.3
-    eps_abs: float = Field(1e-4, gt=0)
-    eps_rel: float = Field(1e-4, ge=0)
-    max_iter: int = Field(10000, gt=0)
-    check_termination: int = Field(5, gt=0)
-    cache_dir: str = ""
-    qp_form: Literal["g", "reduced"] = Field(
-        "g", description="g: the QP in g (the reference's); reduced: in its rows' values (faster, opt-in)")
 
 
 class DeepLcc:
@@ -83,60 +65,55 @@ class DeepLcc:
 
     def __init__(self, params: dict[str, Any] | None, scenario: Any) -> None:
         cfg = parse_settings(self.Settings, self.name, params)
-        check_order(self.name, cfg, ("u_min", "u_max"), ("s_min", "s_max"))
-        self.cfg = cfg
-        p = cfg.model_dump()
-        if scenario is None:
-            raise ConfigError("controller 'deep_lcc': needs the scenario to collect its data; allowed: a Scenario")
-        if getattr(scenario, "sumo", None) is not None:
-            raise ConfigError("controller.type: 'deep_lcc' collects its data on the generated road and "
-                              "needs a fixed platoon; allowed: a scenario with 'vehicles' (no 'sumo')")
-        L = p["t_ini"] + p["horizon"]
-        if p["T"] < 2 * L:
-            raise ConfigError(f"controller.params.T: {p['T']} is not allowed for 'deep_lcc'; "
-                              f"allowed: >= {2 * L} (2 (t_ini + horizon))")
-        self.p = p
+        check_order(self.name, cfg, ("bounds.u_min", "bounds.u_max"), ("bounds.s_min", "bounds.s_max"))
+        _check_scenario(cfg, scenario)
+        self.cfg: DeepLccParams = cfg
         self.dt = float(scenario.dt)
         self.vtypes = scenario.vtypes
-        v_data = p["data_v_star"] if p["data_v_star"] >= 0 else float(scenario.initial_speed)
-        seed = p["data_seed"] if p["data_seed"] >= 0 else int(scenario.seed)
+        d = cfg.data
+        v_data = d.v_star if d.v_star >= 0 else float(scenario.initial_speed)
+        seed = d.seed if d.seed >= 0 else int(scenario.seed)
         t0 = time.perf_counter()
-        spec = data_spec(scenario, p["T"], v_data, seed, p["data_k_s"], p["data_k_v"])
+        spec = data_spec(scenario, d.T, v_data, seed, d.k_s, d.k_v)
         raw, self.data_path, self.data_cached = load_or_collect(
-            spec, Path(p["cache_dir"]).expanduser() if p["cache_dir"] else None)
+            spec, Path(d.cache_dir).expanduser() if d.cache_dir else None
+        )
         self.data_s = time.perf_counter() - t0
         self.is_cav = raw["is_cav"].astype(bool)
         cav = np.flatnonzero(self.is_cav)
         self.cav = cav
-        self.composition = tuple(("cav" if c else f"hdv:{rv.type}")
-                                 for c, rv in zip(self.is_cav[1:], scenario.platoon(), strict=False))
+        self.composition = tuple(
+            ("cav" if c else f"hdv:{rv.type}") for c, rv in zip(self.is_cav[1:], scenario.platoon(), strict=False)
+        )
         s_data = np.array([self._s_star(scenario.platoon()[i - 1].type, v_data) for i in cav])
         yd = np.hstack([raw["v"][:, 1:] - v_data, raw["h"][:, cav] - s_data])
-        settings = DeepLccSettings(
-            t_ini=p["t_ini"], horizon=p["horizon"], weight_v=p["weight_v"], weight_s=p["weight_s"],
-            weight_u=p["weight_u"], lambda_g=p["lambda_g"], lambda_y=p["lambda_y"], u_min=p["u_min"],
-            u_max=p["u_max"], osqp={**DEEP_LCC_OSQP, "eps_abs": p["eps_abs"], "eps_rel": p["eps_rel"],
-                                    "max_iter": p["max_iter"],
-                                    "check_termination": p["check_termination"]})
-        self.policy = policy_from(cfg)
+        self.policy = cfg.envelope.spacing_policy(cfg.bounds.s_min, cfg.bounds.s_max)
         self.filter = filter_params(scenario)
         self.lines = self.policy.lines([getattr(self.vtypes, scenario.platoon()[i - 1].type) for i in cav])
         t1 = time.perf_counter()
-        self.core = DeepLccCore(raw["u"], raw["eps"], yd, settings,
-                                spacing=None if self.policy.fixed else self.lines[:, [1, 3]],
-                                v_index=cav - 1, soft=p["soft"], slack_weight=p["slack_weight"],
-                                reduce=p["qp_form"] == "reduced")
+        self.core = DeepLccCore(
+            raw["u"],
+            raw["eps"],
+            yd,
+            core_settings(cfg),
+            backend=cfg.solver.backend,
+            spacing=None if self.policy.fixed else self.lines[:, [1, 3]],
+            v_index=cav - 1,
+            soft=cfg.bounds.soft,
+            slack_weight=cfg.weights.slack,
+            reduce=cfg.qp_form == "reduced",
+        )
         self.setup_s = time.perf_counter() - t1
         self.rank = self.core.rank
         self._plan: np.ndarray | None = None
         self._y_prev: np.ndarray | None = None
         self._last: dict[str, Any] = timings(0.0, 0.0, 0.0, 0.0)
-        self.stall = StallMonitor(self.dt, cfg.stall_s)
+        self.stall = StallMonitor(self.dt, cfg.envelope.stall_s)
         self.failures = self.steps = self.mismatch = self.slack_steps = 0
 
     def _s_star(self, vtype: str, v: float) -> float:
-        prm = getattr(self.vtypes, vtype).model_dump()
-        return equilibrium_gap(prm, equilibrium_speed_cap(v, prm["v0"]))
+        vt = getattr(self.vtypes, vtype)
+        return equilibrium_gap(vt, equilibrium_speed_cap(v, vt.v0))
 
     def reset(self, obs: Observation) -> None:
         self._plan = self._y_prev = None
@@ -145,14 +122,14 @@ class DeepLcc:
 
     def _bounds(self, v_star: float, s_star: np.ndarray, e_f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Bounds of the core's spacing rows [m] (in s~ - T v~ units) for this step."""
-        c, p = self.core, self.p
+        c, b = self.core, self.cfg.bounds
         j = c.row_cav
         if self.policy.fixed:
-            return p["s_min"] - s_star[j], p["s_max"] - s_star[j]
+            return b.s_min - s_star[j], b.s_max - s_star[j]
         coef = np.where(c.row_kind == "lo", self.lines[j, 1], self.lines[j, 3])
         lo = np.where(c.row_kind == "lo", self.lines[j, 0] + coef * v_star - s_star[j], -np.inf)
         hi = np.where(c.row_kind == "hi", self.lines[j, 2] + coef * v_star - s_star[j], np.inf)
-        if self.cfg.safety_row and self._y_prev is not None:
+        if self.cfg.envelope.safety_row and self._y_prev is not None:
             y_bar = np.vstack([self._y_prev[1:], self._y_prev[-1:]])  # the previous prediction, shifted
             k, vi = c.row_step, self.cav[j] - 1
             v_bar = y_bar[k, vi] + v_star
@@ -163,7 +140,7 @@ class DeepLcc:
 
     def act(self, obs: Observation) -> dict[str, float]:
         t0 = time.perf_counter()
-        p, Tini, dt = self.p, self.p["t_ini"], self.dt
+        b, env, Tini, dt = self.cfg.bounds, self.cfg.envelope, self.cfg.t_ini, self.dt
         if obs.composition() != self.composition:
             self.mismatch += 1  # the data describe another platoon: leave the CAVs to SUMO
             return {}
@@ -175,12 +152,11 @@ class DeepLcc:
         e_ini = v_next[0] - v_star  # eps(j) = v_0(j+1) - v*
         y_ini = np.hstack([v[1:].T - v_star, h[cav].T - s_star])
         t1 = time.perf_counter()
-        m, N = len(cav), p["horizon"]
-        a0 = obs.accel[:1] if self.cfg.leader == "decay" else np.zeros(1)
-        e_f = predict_leader(obs.speed[:1], a0, N + 1, dt, self.cfg.leader_tau)[0, 1:] - v_star  # v_0(k+1..)
+        m, N = len(cav), self.cfg.horizon
+        a0 = obs.accel[:1] if env.leader == "decay" else np.zeros(1)
+        e_f = predict_leader(obs.speed[:1], a0, N + 1, dt, env.leader_tau)[0, 1:] - v_star  # v_0(k+1..)
         s_lo, s_hi = self._bounds(v_star, s_star, e_f)
-        u_plan, y_plan, res = self.core.solve(u_ini, e_ini, y_ini, s_lo, s_hi,
-                                              e_f if self.cfg.leader == "decay" else None)
+        u_plan, y_plan, res = self.core.solve(u_ini, e_ini, y_ini, s_lo, s_hi, e_f if env.leader == "decay" else None)
         self.steps += 1
         if res.ok:
             plan, self._y_prev = u_plan, y_plan
@@ -188,24 +164,70 @@ class DeepLcc:
         else:
             self.failures += 1
             plan = shifted(self._plan, N, m)
-        plan = np.clip(plan, p["u_min"], p["u_max"])
+        plan = np.clip(plan, b.u_min, b.u_max)
         self._plan = plan
         v_cmd = obs.speed[cav] + dt * plan[0]
         self.stall.update([obs.ids[i] for i in cav], obs.speed[cav], obs.speed[cav - 1], obs.gap[cav], self.lines[:, 0])
         out = {obs.ids[i]: float(max(0.0, v_cmd[j])) for j, i in enumerate(cav)}
         t2 = time.perf_counter()
-        self._last = {**timings((t1 - t0) * 1e3, 0.0, res.solve_ms, (t2 - t0) * 1e3),
-                      "solver_status": res.status, "iterations": res.iterations,
-                      "solver_failed": int(not res.ok), "v_star": v_star}
+        self._last = {
+            **timings((t1 - t0) * 1e3, 0.0, res.solve_ms, (t2 - t0) * 1e3),
+            "solver_status": res.status,
+            "iterations": res.iterations,
+            "solver_failed": int(not res.ok),
+            "v_star": v_star,
+        }
         return out
 
     def stats(self) -> dict[str, Any]:
         return dict(self._last)
 
     def summary(self) -> dict[str, Any]:
-        return {"solver_failures": self.failures, "controller_steps": self.steps,
-                "composition_mismatch_steps": self.mismatch, "slack_steps": self.slack_steps,
-                "deep_lcc_preset": self.cfg.preset, **self.stall.summary(),
-                "hankel_rank": self.rank, "data_file": str(self.data_path),
-                "data_from_cache": self.data_cached, "data_s": round(self.data_s, 3),
-                "qp_setup_s": round(self.setup_s, 3), "qp_variables": self.core.ng}
+        return {
+            "solver_failures": self.failures,
+            "controller_steps": self.steps,
+            "composition_mismatch_steps": self.mismatch,
+            "slack_steps": self.slack_steps,
+            "deep_lcc_preset": self.cfg.preset,
+            **self.stall.summary(),
+            "hankel_rank": self.rank,
+            "data_file": str(self.data_path),
+            "data_from_cache": self.data_cached,
+            "data_s": round(self.data_s, 3),
+            "qp_setup_s": round(self.setup_s, 3),
+            "qp_variables": self.core.ng,
+        }
+
+
+def _check_scenario(cfg: DeepLccParams, scenario: Any) -> None:
+    """ConfigError unless ``scenario`` is a fixed platoon with room for the data's Hankel depth."""
+    if scenario is None:
+        raise ConfigError("controller 'deep_lcc': needs the scenario to collect its data; allowed: a Scenario")
+    if getattr(scenario, "sumo", None) is not None:
+        raise ConfigError(
+            "controller.type: 'deep_lcc' collects its data on the generated road and "
+            "needs a fixed platoon; allowed: a scenario with 'vehicles' (no 'sumo')"
+        )
+    L = cfg.t_ini + cfg.horizon
+    if cfg.data.T < 2 * L:
+        raise ConfigError(
+            f"controller.params.data.T: {cfg.data.T} is not allowed for 'deep_lcc'; "
+            f"allowed: >= {2 * L} (2 (t_ini + horizon))"
+        )
+
+
+def core_settings(cfg: DeepLccParams) -> DeepLccSettings:
+    """The Hankel QP's settings (:class:`~.core.DeepLccSettings`) from the controller's."""
+    w, b = cfg.weights, cfg.bounds
+    return DeepLccSettings(
+        t_ini=cfg.t_ini,
+        horizon=cfg.horizon,
+        weight_v=w.v,
+        weight_s=w.s,
+        weight_u=w.u,
+        lambda_g=w.lambda_g,
+        lambda_y=w.lambda_y,
+        u_min=b.u_min,
+        u_max=b.u_max,
+        osqp=cfg.solver.osqp_options(),
+    )

@@ -34,19 +34,14 @@ from typing import Any
 import numpy as np
 
 from koopsumo.control.deep_lcc.reduced import ReducedQP
+from koopsumo.control.deep_lcc.settings import DeepLccSolver, DeepLccWeights
+from koopsumo.control.setting_groups import LccBounds
 from koopsumo.predictor.qp import DenseQP, QPResult
 
-#: OSQP settings of docs/DESIGN.md §8 for DeeP-LCC
-#: (check_termination 5 instead of OSQP's 25: warm-started steps converge in 5-15
-#: iterations, and each KKT solve costs ~1 M flops, so checking every 25 wasted half
-#: of the time; the solutions agree to the tolerance)
-DEEP_LCC_OSQP: dict[str, Any] = {
-    "eps_abs": 1e-4,
-    "eps_rel": 1e-4,
-    "polishing": False,
-    "max_iter": 10000,
-    "check_termination": 5,
-}
+#: OSQP settings of docs/DESIGN.md §8 for DeeP-LCC (the ``solver`` defaults of
+#: :class:`~koopsumo.control.deep_lcc.settings.DeepLccSolver`, which says why)
+DEEP_LCC_OSQP: dict[str, Any] = DeepLccSolver().osqp_options()
+_W, _B = DeepLccWeights(), LccBounds()
 
 
 def hankel(w: np.ndarray, depth: int) -> np.ndarray:
@@ -71,17 +66,18 @@ def hankel(w: np.ndarray, depth: int) -> np.ndarray:
 @dataclass
 class DeepLccSettings:
     """Horizons [steps], weights, regularisation and bounds (reference defaults at
-    Ts = 0.05 s: Tini 20, N 50; koopsumo's controller rescales them to dt)."""
+    Ts = 0.05 s: Tini 20, N 50; koopsumo's controller rescales them to dt; the other
+    defaults are the controller's settings', :mod:`koopsumo.control.deep_lcc.settings`)."""
 
     t_ini: int = 20
     horizon: int = 50
-    weight_v: float = 1.0
-    weight_s: float = 0.5
-    weight_u: float = 0.1
-    lambda_g: float = 100.0
-    lambda_y: float = 1e4
-    u_min: float = -5.0
-    u_max: float = 2.0
+    weight_v: float = _W.v
+    weight_s: float = _W.s
+    weight_u: float = _W.u
+    lambda_g: float = _W.lambda_g
+    lambda_y: float = _W.lambda_y
+    u_min: float = _B.u_min
+    u_max: float = _B.u_max
     osqp: dict[str, Any] = field(default_factory=lambda: dict(DEEP_LCC_OSQP))
 
 
