@@ -24,7 +24,7 @@ CASES = [
     ("small (10 veh)", "small.yaml", []),
     ("large (50 veh, 20 % CAV)", "large.yaml", ["vehicles.penetration=0.2"]),
 ]
-MODES = [("full", {}), ("per_cav", {"partition": "per_cav"})]
+MODES = [("full", {}), ("per_cav", {"systems": {"partition": "per_cav"}})]
 PHASES = ("encode_ms", "assemble_ms", "solve_ms", "total_ms")
 
 
@@ -69,7 +69,7 @@ def main(argv: list[str] | None = None) -> int:
         action="append",
         default=[],
         metavar="KEY=VALUE",
-        help="extra controller params, e.g. --set reencode_every=4 --set encoder_backend=numpy",
+        help="extra controller params, e.g. --set encoder.reencode_every=4 --set encoder.backend=numpy",
     )
     p.add_argument("--cases", default="small,large", help="comma list of: small, large")
     args = p.parse_args(argv)
@@ -91,15 +91,16 @@ def main(argv: list[str] | None = None) -> int:
         + " ".join(f"{ph[:-3]:>15s}" for ph in PHASES)
         + f" {'iters':>5s} {'setup':>7s} {'fail':>4s} {'coll':>4s}"
     )
-    import yaml
+    from koopsumo.config.dotted import apply_all, parse_assignment
+    from koopsumo.control.settings import deep_merge
 
-    extra = {k: yaml.safe_load(v) for k, v in (o.split("=", 1) for o in args.overrides)}
+    extra = apply_all({}, [parse_assignment(o) for o in args.overrides])
     wanted = args.cases.split(",")
     for name, yaml_name, ov in CASES:
         if name.split()[0] not in wanted:
             continue
         for mode, params in MODES:
-            r = run_case(yaml_name, ov, {**params, **extra}, args)
+            r = run_case(yaml_name, ov, deep_merge(params, extra), args)
             cells = " ".join(f"{r[ph][0]:6.2f} / {r[ph][1]:6.2f}" for ph in PHASES)
             print(
                 f"{name:28s} {mode:8s} {r['n_systems']:3d} {cells} {r['iterations_median']:5.0f} "

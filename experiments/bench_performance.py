@@ -92,9 +92,9 @@ def cases(args: argparse.Namespace) -> list[dict]:
                 if i == 0 and n > args.current_max_n:
                     continue
                 model, backend = enc.split(":")
-                params = {"encoder_backend": backend}
+                params: dict = {"encoder": {"backend": backend}}
                 if n >= 100:
-                    params["partition"] = "per_cav"
+                    params["systems"] = {"partition": "per_cav"}
                 label = f"{n} veh {pen:.0%} CAV" + (" (small.yaml)" if small else "") + f" [{Path(model).name}]"
                 # the side-by-side encoder table once per case, in the run that reaches it first
                 first = i == 0 or (i == 1 and n > args.current_max_n)
@@ -120,13 +120,13 @@ def cases(args: argparse.Namespace) -> list[dict]:
             {
                 **big,
                 "label": f"50 veh 20% per_cav [{Path(model).name}]",
-                "params": {"encoder_backend": backend, "partition": "per_cav"},
+                "params": {"encoder": {"backend": backend}, "systems": {"partition": "per_cav"}},
             },
             {
                 **big,
                 "label": f"50 veh 20% reencode_every=4 (not the paper) [{Path(m0).name}]",
                 "model": m0,
-                "params": {"encoder_backend": b0, "reencode_every": 4},
+                "params": {"encoder": {"backend": b0, "reencode_every": 4}},
             },
         ]
     return out

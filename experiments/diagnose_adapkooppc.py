@@ -44,7 +44,7 @@ def main(argv: list[str] | None = None) -> int:
         dest="overrides",
         action="append",
         default=[],
-        help="controller params as key=value (e.g. --set partition=per_cav)",
+        help="controller params as key=value (e.g. --set systems.partition=per_cav)",
     )
     p.add_argument("--drivers", default=None, metavar="GENERATOR_YAML")
     p.add_argument("--step-only", action="store_true")
@@ -52,16 +52,16 @@ def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     import numpy as np
-    import yaml
 
     from koopsumo.config import CAR, load_scenario
+    from koopsumo.config.dotted import apply_all, parse_assignment
     from koopsumo.control.adapkooppc import AdapKoopPC, resolve_model_path
     from koopsumo.predictor.linear_idm import LinearIdmKoopman
     from koopsumo.runtime import simulate
 
     sc = load_scenario(args.scenario, [f"duration={args.duration}"])
     ref_model = LinearIdmKoopman(CAR.model_dump(), dt=sc.dt)
-    params = {k: yaml.safe_load(v) for k, v in (o.split("=", 1) for o in args.overrides)}
+    params = apply_all({}, [parse_assignment(o) for o in args.overrides])
     model = LinearIdmKoopman(CAR.model_dump(), dt=sc.dt) if args.linear_idm else None
     if model is None:
         params["model"] = str(resolve_model_path(args.model, None))

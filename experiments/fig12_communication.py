@@ -1,5 +1,5 @@
 """Paper Fig. 12: communication range degraded to the follower only
-(``controller.params.communication: follower_only``) at 10/20/30 % penetration, beside
+(``controller.params.systems.communication: follower_only``) at 10/20/30 % penetration, beside
 full communication at the same penetrations and arrangements.
 
 Runs ``sumo_scenarios/sweeps/communication.yaml`` (its full-communication runs are the

@@ -106,7 +106,7 @@ def follower_dv_rms(arr: dict[str, np.ndarray]) -> float:
 
 def _bounds(name: str) -> tuple[int, float]:
     cfg = make_controller(name, {}, _scenario("brake", name)).cfg
-    return int(cfg.horizon), max(abs(cfg.u_min), abs(cfg.u_max))
+    return int(cfg.horizon), max(abs(cfg.bounds.u_min), abs(cfg.bounds.u_max))
 
 
 def tracks_with_bounded_jerk(head: str, controller: str, n_p: int, u_bound: float) -> bool:

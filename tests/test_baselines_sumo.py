@@ -21,7 +21,7 @@ def cache_dir(tmp_path_factory):
 
 
 def _params(name: str, cache) -> dict:
-    return {"cache_dir": str(cache)} if name == "deep_lcc" else {}
+    return {"data": {"cache_dir": str(cache)}} if name == "deep_lcc" else {}
 
 
 def test_baselines_are_registered() -> None:
@@ -67,11 +67,11 @@ def test_baseline_runs_small_scenario_without_collisions(name, small_yaml, tmp_p
 
 def test_deep_lcc_data_are_cached_and_keyed(small_yaml, cache_dir) -> None:
     sc = load_scenario(small_yaml)
-    a = make_controller("deep_lcc", {"cache_dir": str(cache_dir), "T": 200, "t_ini": 8, "horizon": 21}, sc)
+    a = make_controller("deep_lcc", {"data": {"cache_dir": str(cache_dir), "T": 200}, "t_ini": 8, "horizon": 21}, sc)
     assert not a.data_cached
-    b = make_controller("deep_lcc", {"cache_dir": str(cache_dir), "T": 200}, sc)
+    b = make_controller("deep_lcc", {"data": {"cache_dir": str(cache_dir), "T": 200}}, sc)
     assert b.data_cached and b.data_path == a.data_path
-    c = make_controller("deep_lcc", {"cache_dir": str(cache_dir), "T": 200, "data_seed": 99}, sc)
+    c = make_controller("deep_lcc", {"data": {"cache_dir": str(cache_dir), "T": 200, "seed": 99}}, sc)
     assert c.data_path != a.data_path
     # the head speed of step j+1 is v* + eps(j); CAV inputs are persistently exciting
     z = np.load(a.data_path)
@@ -83,12 +83,12 @@ def test_deep_lcc_data_are_cached_and_keyed(small_yaml, cache_dir) -> None:
     "name,params",
     [
         ("lti_mpc", {"horizon": 0}),
-        ("lti_mpc", {"u_min": 3.0}),
+        ("lti_mpc", {"bounds": {"u_min": 3.0}}),
         ("lti_mpc", {"bogus": 1}),
-        ("basic_mpc", {"r_u": -1.0}),
+        ("basic_mpc", {"weights": {"r_u": -1.0}}),
         ("basic_mpc", {"horizon": "ten"}),
-        ("deep_lcc", {"T": 20}),
-        ("deep_lcc", {"lambda_g": 0.0}),
+        ("deep_lcc", {"data": {"T": 20}}),
+        ("deep_lcc", {"weights": {"lambda_g": 0.0}}),
     ],
 )
 def test_bad_parameters_raise_config_error(name, params, small_yaml) -> None:

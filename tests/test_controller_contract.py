@@ -40,7 +40,7 @@ def small_yaml_path():
 
 
 def _params(name: str, tmp) -> dict:
-    return {"cache_dir": str(tmp), "T": 200} if name == "deep_lcc" else {}
+    return {"data": {"cache_dir": str(tmp), "T": 200}} if name == "deep_lcc" else {}
 
 
 def test_builtin_names_resolve_lazily_to_classes_with_settings() -> None:

@@ -46,7 +46,7 @@ def goal_specs(duration: float, sizes: list[int], controllers: list[str]) -> lis
             continue
         case = f"{n} veh 20% CAV ({yaml})"
         for ctrl in [*chosen, "none"]:
-            params = {"partition": "per_cav"} if ctrl == "adapkooppc" and n >= 100 else {}
+            params = {"systems.partition": "per_cav"} if ctrl == "adapkooppc" and n >= 100 else {}
             specs.append(
                 {"case": case, "yaml": yaml, "n": n, "controller": ctrl, "params": params, "duration": duration}
             )

@@ -36,7 +36,7 @@ def startup(encoders: list[str], repeats: int) -> list[dict]:
                     "--set",
                     f"controller.params.model={model}",
                     "--set",
-                    f"controller.params.encoder_backend={backend}",
+                    f"controller.params.encoder.backend={backend}",
                 ],
             )
         )
@@ -50,7 +50,7 @@ def startup(encoders: list[str], repeats: int) -> list[dict]:
                 "--set",
                 f"controller.params.model={model0}",
                 "--set",
-                "controller.params.encoder_backend=jit",
+                "controller.params.encoder.backend=jit",
             ],
         )
     )

@@ -6,7 +6,7 @@ base: ../large.yaml
 set: {outputs.fcd: false, outputs.plots: false, controller.type: adapkooppc, controller.params.preset: paper}
 cases:
   - {label: full}                       # default communication: full
-  - {label: follower_only, controller.params.communication: follower_only}
+  - {label: follower_only, controller.params.systems.communication: follower_only}
 grid:
   vehicles.penetration: [0.1, 0.2, 0.3]
   seed: [1, 2, 3]
