@@ -16,7 +16,7 @@ Each step k:
    ``y = [v~_1..v~_n, s~ of CAVs]`` and inputs ``(u, eps)`` (samples k-Tini..k-1, see
    :mod:`koopsumo.control.common`), propagated to x(k).
 4. QP over N steps: ``min sum ||y||_Q^2 + ||u||_R^2 + rho ||slack||^2``, Q =
-   diag(weight_v per v~, weight_s per CAV s~), R = weight_u I, ``u_min <= u <= u_max``
+   diag(weights.v per v~, weights.s per CAV s~), R = weights.u I, ``u_min <= u <= u_max``
    (hard) and the CAV spacing bounds, soft: ``h_lo(v) <= s <= h_hi(v)`` by speed from
    the CAV type's IDM s0 and T, plus the safety filter's gap condition at the speeds
    the shifted previous plan predicts (:mod:`koopsumo.control.envelope`); the future

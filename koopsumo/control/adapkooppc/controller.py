@@ -2,7 +2,7 @@
 
 Each step:
 
-1. split the chain into controlled systems (``communication`` / ``partition`` below);
+1. split the chain into controlled systems (``systems.communication`` / ``systems.partition`` below);
    HDVs ahead of the first CAV are not controllable and are left out (their effect
    reaches the system only through the first CAV's leader speed);
 2. encode the last P history steps ``[v, h, dv, a, l]`` of every HDV in all systems
@@ -21,24 +21,24 @@ predicted with a decaying acceleration (paper: its current speed held); the safe
 filter's gap condition as a soft row on each CAV's gap (paper: none); each CAV's
 reference speed the traffic's equilibrium estimate with a weak gap anchor and a closing
 cap (:mod:`koopsumo.control.adapkooppc.reference`; paper: the leader's mean speed over
-N_P); an optional gap term ``q_cav_h`` toward its driver's IDM desired gap. Every
+N_P); an optional gap term ``weights.q_cav_h`` toward its driver's IDM desired gap. Every
 driver-dependent quantity (spacing bounds, anchor, cap, stall bound) comes from each
 vehicle's own IDM as SUMO simulates it (``obs.idm``), not from the scenario's ``vtypes``.
-Commands are never negative; stalls are counted. ``v_max: auto``: min(road speed limit,
+Commands are never negative; stalls are counted. ``bounds.v_max: auto``: min(road speed limit,
 the vehicle's maxSpeed), not Table 3's 150 m/s (a placeholder no vehicle can reach).
 
 Adaptation hook: :meth:`AdapKoopPC.set_hdv_blocks` replaces the HDV model's A, B (C
 stays) between steps, e.g. from an online estimate; the composition's predictors and
 QPs are rebuilt on the next step.
 
-Modes: ``communication: full`` with ``partition: none`` solves one system over every
+Modes (``systems``): ``communication: full`` with ``partition: none`` solves one system over every
 vehicle from the first CAV to the tail; ``partition: per_cav`` splits it into one
 system per CAV (the CAV and the HDVs up to the next CAV), each with its own predictor
 and QP, the leader of each held at its current speed. ``communication: follower_only``
 (paper 6.3.2): each CAV sees only the vehicle directly behind it, so every CAV forms
 its own system with that follower (if it is an HDV); the partition setting is then
 implied. Separate systems share no variable and no constraint; with
-``batch_systems: true`` (default) they go to OSQP as one block-diagonal QP per step
+``systems.batch: true`` (default) they go to OSQP as one block-diagonal QP per step
 (the same optimum, one call's overhead instead of one per CAV), else one QP each.
 The systems' free responses come from one pass over the cut chain.
 
@@ -260,7 +260,7 @@ class AdapKoopPC(SolveMixin):
         self._s_prev = None  # staggered re-encoding restarts from a full encoding
 
     def _vmax(self, obs: Observation, i: int) -> float:
-        """Speed bound of vehicle ``i`` [m/s]: its type's; with ``v_max: auto`` also no
+        """Speed bound of vehicle ``i`` [m/s]: its type's; with ``bounds.v_max: auto`` also no
         more than the vehicle's own maxSpeed as SUMO simulates it (``obs.idm`` v0: on a
         network a truck type may be slower than the scenario's truck, and SUMO brakes a
         released vehicle above its maxSpeed at its emergency deceleration)."""
@@ -280,7 +280,7 @@ class AdapKoopPC(SolveMixin):
         win = max(self.N, self.cfg.reference.window)
         if obs.speed_history.shape[1] < win:
             raise ConfigError(
-                f"controller.params.horizon/v_ref_window: {win} exceeds the speed history "
+                f"controller.params.horizon/reference.window: {win} exceeds the speed history "
                 f"({obs.speed_history.shape[1]} steps); allowed: <= {obs.speed_history.shape[1]}"
             )
         if self.cfg.model == LINEAR_IDM:  # the oracle: the drivers SUMO simulates
