@@ -130,12 +130,9 @@ def find_systems(
     systems: list[list[int]] = []
     taken: set[int] = set()
     cavs = [int(c) for c in np.flatnonzero(eligible)]
-    # CAVs behind another CAV within range join its system; on a closed chain (a ring)
-    # every CAV may be covered by the one ahead, so those left over start one each
+    # a CAV within range behind another joins its system; on a ring all may be: the rest start one each
     first = [c for c in cavs if not _covered(c, leader, follower, gap, length, eligible, comm_range)]
-    for c in first + cavs:
-        if c in taken:
-            continue
+    for c in (x for x in first + cavs if x not in taken):
         members, cur, d = [int(leader[c]), c], c, 0.0
         taken.add(c)
         while True:

@@ -1,29 +1,29 @@
 """Reference speed of each adapkooppc CAV (its cost tracks it over the horizon).
 
-With ``v_ref_tau: 0`` (the paper, ``preset: paper``) the reference is the mean speed of
-the CAV's own leader over the last ``v_ref_window`` steps (N_P when 0).
+With ``reference.tau: 0`` (the paper, ``preset: paper``) the reference is the mean speed of
+the CAV's own leader over the last ``reference.window`` steps (N_P when 0).
 
-With ``v_ref_tau > 0`` (the default) the CAV aims at the traffic's own equilibrium
+With ``reference.tau > 0`` (the default) the CAV aims at the traffic's own equilibrium
 rather than at its leader's last seconds, and its gap is the buffer that absorbs the
 difference. Three terms, each argued from the dynamics::
 
-    v_eq  = EMA over v_ref_tau of the mean speed of the vehicles ahead   (equilibrium)
-    h_eq  = EMA over v_ref_tau of the mean gap of the others it observes   (traffic's gap)
-    v_ref = v_eq + clip(v_ref_gap_gain (h - h_eq), +- v_ref_gap_clip)    (anchor)
+    v_eq  = EMA over reference.tau of the mean speed of the vehicles ahead   (equilibrium)
+    h_eq  = EMA over reference.tau of the mean gap of the others it observes   (traffic's gap)
+    v_ref = v_eq + clip(gap_gain (h - h_eq), +- gap_clip)    (anchor)
     v_ref = min over the vehicles j ahead of braking_speed(F_j, v_j; b_cap, floor line)
 
 - **Equilibrium estimate** ``v_eq``: a wave passes every vehicle; its mean over a time
-  longer than a wave period (``v_ref_tau`` 30 s; a ring's wave comes round every 20-40 s)
+  longer than a wave period (``reference.tau`` 30 s; a ring's wave comes round every 20-40 s)
   is the speed the traffic would have without it. The vehicles ahead that the CAV
-  observes (V2V, within ``v_ref_ahead`` m of its front bumper; at least its leader) are
+  observes (V2V, within ``reference.ahead`` m of its front bumper; at least its leader) are
   averaged in space first, which removes part of the wave before the time average.
   A CAV that drives ``v_eq`` passes none of the wave on: the followers see a steady
   leader (the wave-absorbing strategy of Stern et al. 2018 and of FollowerStopper).
 - **Gap anchor**: the CAV's gap drifts with any error of ``v_eq``; a weak pull
-  (``v_ref_gap_gain`` 0.02 1/s, a 50 s time constant, slower than a wave) towards the
-  traffic's own gap ``h_eq``: the same time average over ``v_ref_tau`` of the mean gap
+  (``reference.gap_gain`` 0.02 1/s, a 50 s time constant, slower than a wave) towards the
+  traffic's own gap ``h_eq``: the same time average over ``reference.tau`` of the mean gap
   of the other vehicles the CAV observes (its system's members and, by V2V, the vehicles
-  within ``v_ref_ahead`` ahead; :func:`traffic_gap`), or, where it sees no other gap, the
+  within ``reference.ahead`` ahead; :func:`traffic_gap`), or, where it sees no other gap, the
   IDM equilibrium gap of its own driver type at ``v_eq``. On a ring the two agree (the
   space the CAV hoards is taken from the others: no anchor, and the wave goes but the
   mean speed is 12 % lower, docs/RESULTS.md "Ring road"); on an open road the drivers
@@ -31,12 +31,12 @@ difference. Three terms, each argued from the dynamics::
   tighter than the traffic around it (the bottleneck: throughput +14 % with it, +32 %
   with the traffic's gap, seed 1).
 - **Closing cap** (the one braking law, :func:`koopsumo.control.envelope.braking_speed`):
-  the reference never exceeds the speed from which braking at ``v_ref_brake_share`` of
+  the reference never exceeds the speed from which braking at ``reference.brake_share`` of
   the CAV's driver's comfortable deceleration ``b`` (0.5: the CAV plans with half of what
   its drivers find comfortable, so its followers never need more) keeps the gap above a
-  floor line ``v_ref_cap_frac`` of the way from the lower spacing bound (0) to the
+  floor line ``reference.cap_frac`` of the way from the lower spacing bound (0) to the
   drivers' desired gap ``s0 + T v`` (1); default 0.5. It holds against every vehicle the
-  CAV observes within ``v_ref_ahead`` (the chain ahead of it and, by V2V, beyond the
+  CAV observes within ``reference.ahead`` (the chain ahead of it and, by V2V, beyond the
   head), as if the vehicles between closed up to their floors (:meth:`ReferenceSpeed.cap_ahead`):
   a queue ahead lowers the reference before the leader brakes. The buffer is the room
   between that floor and the upper spacing bound.
@@ -50,6 +50,7 @@ from typing import Any
 
 import numpy as np
 
+from koopsumo.control.adapkooppc.settings import ReferenceSettings
 from koopsumo.control.envelope import braking_speed
 from koopsumo.idm import equilibrium_gap, equilibrium_speed_cap
 from koopsumo.observation import Observation
@@ -90,7 +91,7 @@ def traffic_gap(obs: Observation, i: int, reach: float) -> float:
 class ReferenceSpeed:
     """Per-CAV reference speeds [m/s]; keeps each CAV's equilibrium estimate between steps."""
 
-    def __init__(self, cfg: dict[str, Any], dt: float, horizon: int, lines_of: Callable[[Any], np.ndarray]) -> None:
+    def __init__(self, cfg: ReferenceSettings, dt: float, horizon: int, lines_of: Callable[[Any], np.ndarray]) -> None:
         self.cfg, self.dt, self.N = cfg, dt, horizon
         self.lines_of = lines_of  #: driver -> (4,) spacing lines [lo0, loT, hi0, hiT]
         self._ema: dict[str, float] = {}  #: per CAV: its equilibrium estimate v_eq
@@ -111,14 +112,14 @@ class ReferenceSpeed:
         driver parameters (IDM, the vType SUMO simulates) in ``drivers``; ``driver_of(k)``:
         those of chain vehicle ``k`` (the CAV's own where not given)."""
         c = cav_pos
-        tau = self.cfg["v_ref_tau"]
+        tau = self.cfg.tau
         if tau <= 0:
-            win = self.cfg["v_ref_window"] or self.N
+            win = self.cfg.window or self.N
             v_win: np.ndarray = obs.speed_history[c - 1, -win:].mean(axis=1)
             return v_win
         g = min(1.0, self.dt / tau)
-        k, clip, reach = self.cfg["v_ref_gap_gain"], self.cfg["v_ref_gap_clip"], self.cfg["v_ref_ahead"]
-        share, kappa = self.cfg["v_ref_brake_share"], self.cfg["v_ref_cap_frac"]
+        k, clip, reach = self.cfg.gap_gain, self.cfg.gap_clip, self.cfg.ahead
+        share, kappa = self.cfg.brake_share, self.cfg.cap_frac
         out = np.empty(len(c))
         for j, i in enumerate(c):
             vid, gap, p = obs.ids[i], float(obs.gap[i]), drivers[j]
