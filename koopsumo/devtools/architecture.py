@@ -41,7 +41,9 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("koopsumo.predictor",),
     ("koopsumo.control",),
     ("koopsumo.sim",),
-    ("koopsumo.runtime",),
+    # the programs that make data sets in SUMO keep their ``python -m koopsumo.sim.*``
+    # names but run on the runtime's step loop (koopsumo.runtime.collect)
+    ("koopsumo.runtime", "koopsumo.sim.generator", "koopsumo.sim.excitation"),
     ("koopsumo.api", "koopsumo.sweeps", "koopsumo.report"),
     (
         "koopsumo.run",

@@ -4,7 +4,11 @@
 - :func:`run_scenario`: one run with outputs (the CLI, sweeps, tests);
 - :func:`simulate`: the same loop without outputs, for benchmarks and experiments that
   want the tables in memory, a controller object of their own, or a hook per step;
-- :func:`run_loop`: the loop itself, over a prepared source and a recorder.
+- :func:`run_loop`: the loop itself, over a prepared source, a controller and a
+  recorder: the source observes, applies and steps; the controller (by default the
+  source's :class:`~koopsumo.runtime.pool.ControllerPool`) decides what to apply; the
+  recorder keeps each step (the runs' :class:`Recorder`, or the generator's and the
+  DeeP-LCC data collection's recorders of :mod:`koopsumo.runtime.collect`).
 
 A run that ends early keeps what it has and is marked partial (``partial: true`` and
 ``error`` in metrics.json): SUMO or controller failure mid-run, the head or every
@@ -42,12 +46,11 @@ def _one_line(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {text.splitlines()[0] if text else ''}"
 
 
-def _steps(source: Any, rec: Recorder, sig: SignalState, bar: Any, on_step: StepHook | None) -> None:
-    pool = source.pool
+def _steps(source: Any, ctrl: Any, rec: Any, sig: SignalState, bar: Any, on_step: StepHook | None) -> None:
     for k in range(source.n_steps):
         systems = source.observe()
         t0 = time.perf_counter()
-        applied = pool.act(systems)
+        applied = ctrl.act(systems)
         act_ms = (time.perf_counter() - t0) * 1e3
         source.apply(applied)
         extras = source.extras(systems)
@@ -55,7 +58,7 @@ def _steps(source: Any, rec: Recorder, sig: SignalState, bar: Any, on_step: Step
         source.step()
         sumo_ms = (time.perf_counter() - t1) * 1e3
         with sig.deferred():  # a step's rows go in whole or not at all
-            source.record(rec, systems, applied, extras, act_ms, sumo_ms)
+            rec.record(source, systems, applied, extras, act_ms, sumo_ms)
         bar.update(1)
         if on_step is not None:
             on_step(k, systems)
@@ -65,11 +68,19 @@ def _steps(source: Any, rec: Recorder, sig: SignalState, bar: Any, on_step: Step
 
 
 def run_loop(
-    source: Any, rec: Recorder, sig: SignalState, progress: bool | None = None, on_step: StepHook | None = None
+    source: Any,
+    rec: Any,
+    sig: SignalState,
+    progress: bool | None = None,
+    on_step: StepHook | None = None,
+    controller: Any = None,
+    partial: bool = True,
 ) -> str | None:
     """Run the prepared ``source`` for its steps into ``rec``; the reason the run ended
     early, or None. Raises what went wrong before the first recorded step (except a
-    signal, which always gives a partial run)."""
+    signal, which always gives a partial run); with ``partial=False`` raises whatever
+    ends the loop (a data set is whole or not made). ``controller``: what decides the
+    commands (``act(systems) -> {id: speed}``), default ``source.pool``."""
     sc = source.sc
     bar = tqdm(
         total=source.n_steps,
@@ -80,20 +91,27 @@ def run_loop(
     )
     try:
         with source:
-            _steps(source, rec, sig, bar, on_step)
-    except RunInterrupted as exc:
-        return f"interrupted: {exc}"
-    except KeyboardInterrupt:  # outside the main thread no handler of ours is installed
-        return "interrupted: KeyboardInterrupt"
-    except EndedEarly as exc:
-        return f"simulation ended early: {exc}"
-    except Exception as exc:  # SUMO or controller failure mid-run: keep what we have
-        if rec.k == 0:
+            _steps(source, source.pool if controller is None else controller, rec, sig, bar, on_step)
+    except (RunInterrupted, KeyboardInterrupt, Exception) as exc:
+        if not partial:
             raise
-        return _one_line(exc)
+        return _ended_early(exc, rec)
     finally:
         bar.close()
     return None
+
+
+def _ended_early(exc: BaseException, rec: Any) -> str:
+    """Why a run ended early (or ``exc`` raised again: a failure before the first step)."""
+    if isinstance(exc, RunInterrupted):
+        return f"interrupted: {exc}"
+    if isinstance(exc, KeyboardInterrupt):  # outside the main thread no handler of ours is installed
+        return "interrupted: KeyboardInterrupt"
+    if isinstance(exc, EndedEarly):
+        return f"simulation ended early: {exc}"
+    if rec.k == 0:  # SUMO or controller failure mid-run: keep what we have
+        raise exc
+    return _one_line(exc)
 
 
 def run_scenario(

@@ -31,6 +31,11 @@ class Recorder:
         self.rows: dict[str, list[dict[str, Any]]] = {"timings": []}
         self.k = 0
 
+    def record(self, source: Any, systems: list, applied: dict, extras: Any, act_ms: float, sumo_ms: float) -> None:
+        """One step of the loop (:func:`koopsumo.runtime.loop.run_loop`): a run's source
+        builds its rows from what it observed (:mod:`koopsumo.runtime.sources`)."""
+        source.record(self, systems, applied, extras, act_ms, sumo_ms)
+
     def add(self, vehicles: dict[str, Any], timing: dict[str, Any], **other: dict[str, Any]) -> None:
         """Append one step: ``vehicles`` (column -> one value per vehicle present), its
         timing row and any further named rows (e.g. ``systems=``)."""

@@ -8,7 +8,7 @@ and gives the loop (:func:`koopsumo.runtime.loop.run_loop`) the same few steps:
         systems = source.observe()             # one Observation per system
         applied = source.pool.act(systems)     # guard -> controller -> safety filter
         source.apply(applied); source.step()
-        source.record(rec, ...)                # one step of rows into the Recorder
+        rec.record(source, ...)                # the Recorder: source.record builds the rows
         if source.finished(): break
 
 - :class:`PlatoonSource`: the generated single-lane road, one system (the head and the

@@ -190,53 +190,22 @@ def _session(sc: Any, folder: Path, cf: dict[str, tuple[str, dict]]) -> Any:
 
 
 def run_scenario(data: dict[str, Any], folder: Path, extras: dict[str, Any] | None = None) -> pd.DataFrame:
-    """Simulate one scenario; one event per follower (rows of the events format)."""
+    """Simulate one scenario; one event per follower (rows of the events format).
+
+    Runs on the one step loop: SUMO's own drivers (no control) and the events recorder
+    (:mod:`koopsumo.runtime.collect`)."""
     from koopsumo.config import scenario_from_dict
+    from koopsumo.runtime.collect import EventRecorder, NoControl, SessionSource, run_pair
 
     extras = extras or {"trace": None, "cf": {}}
     if extras["trace"] is not None:
         t, v = extras["trace"]
         pd.DataFrame({"t": t, "speed": v}).to_csv(folder / data["head"]["file"], index=False)
     sc = scenario_from_dict(data, base_dir=folder)
-    n_veh = len(sc.platoon()) + 1
-    rows: dict[str, list[np.ndarray]] = {k: [] for k in ("t", "v", "a", "h", "vl", "slot")}
-    with _session(sc, folder, extras["cf"]) as sim:
-        slot_len = sim.length_all
-        for _ in range(sim.n_steps):
-            obs = sim.observe()
-            if len(obs.ids) == n_veh:
-                slots = np.array([sim.slot[v] for v in obs.ids])
-                rows["t"].append(np.full(n_veh - 1, obs.t))
-                rows["v"].append(obs.speed[1:])
-                rows["a"].append(obs.accel[1:])
-                rows["h"].append(obs.gap[1:])
-                rows["vl"].append(obs.speed[:-1])
-                rows["slot"].append(slots[1:] * 1000 + slots[:-1])
-            sim.step()
-        vtypes = sim.vtype_all
-    if not rows["t"]:
-        return pd.DataFrame(
-            columns=["event_id", "t", "v", "a", "h", "v_leader", "length", "leader_length", "vtype", "leader_vtype"]
-        )
-    cat = {k: np.concatenate(v) for k, v in rows.items()}
-    follower, leader = cat["slot"] // 1000, cat["slot"] % 1000
-    df = pd.DataFrame(
-        {
-            "event_id": [f"sumo:{sc.name}:{f}-{l}" for f, l in zip(follower, leader, strict=False)],
-            "t": cat["t"],
-            "v": cat["v"],
-            "a": cat["a"],
-            "h": cat["h"],
-            "v_leader": cat["vl"],
-            "length": slot_len[follower],
-            "leader_length": slot_len[leader],
-            "vtype": [vtypes[f] for f in follower],
-            "leader_vtype": [vtypes[l] for l in leader],
-        }
-    )
-    df = df.sort_values(["event_id", "t"], kind="stable")
-    df["t"] = df["t"] - df.groupby("event_id")["t"].transform("min")
-    return df.reset_index(drop=True)
+    sim = _session(sc, folder, extras["cf"])
+    rec = EventRecorder(sim)
+    run_pair(SessionSource(sim), NoControl(), rec)
+    return rec.events(sc.name)
 
 
 def out_paths(cfg: GeneratorConfig, base: Path = Path(".")) -> tuple[Path, Path]:
