@@ -1,4 +1,5 @@
-"""Structure checks for koopsumo's own source: import cycles, layers, file and function size.
+"""Structure checks for koopsumo's own source: import cycles, layers, file and function
+size, and no SUMO step outside the runtime's step loop (:mod:`koopsumo.devtools.steps`).
 
 ``python -m koopsumo.devtools.architecture [--root DIR]`` prints every finding and exits 1
 when there is one. In a source checkout the code files of experiments/ and scripts/ are
@@ -16,6 +17,8 @@ import ast
 import sys
 from dataclasses import dataclass
 from pathlib import Path
+
+from koopsumo.devtools.steps import step_findings
 
 #: the limits named by the architecture issue
 MAX_FILE_LINES = 400
@@ -235,7 +238,8 @@ def beside_findings(root: Path) -> list[Finding]:
 def check(root: Path) -> list[Finding]:
     graph = import_graph(root)
     found = [Finding("cycle", " <-> ".join(c), "import cycle") for c in cycles(graph)]
-    return found + layer_findings(graph) + size_findings(root) + beside_findings(root)
+    steps = [Finding("sumo-step", where, what) for where, what in step_findings(root)]
+    return found + layer_findings(graph) + size_findings(root) + beside_findings(root) + steps
 
 
 def main(argv: list[str] | None = None) -> int:
