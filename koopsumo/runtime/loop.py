@@ -109,9 +109,9 @@ def _ended_early(exc: BaseException, rec: Any) -> str:
         return "interrupted: KeyboardInterrupt"
     if isinstance(exc, EndedEarly):
         return f"simulation ended early: {exc}"
-    if rec.k == 0:  # SUMO or controller failure mid-run: keep what we have
+    if rec.k == 0:  # a failure before the first recorded step: nothing to keep
         raise exc
-    return _one_line(exc)
+    return _one_line(exc)  # SUMO or controller failure mid-run: keep what we have
 
 
 def run_scenario(
