@@ -85,6 +85,11 @@ def test_controller_contract(name, preset, scenario, tmp_path_factory) -> None:
     assert summ.get("solver_failures", 0) == 0
     if getattr(ctl, "drives_cavs", True):  # every MPC counts stalls (issue #13)
         assert summ["stalls"] == 0 and "stall_time_s" in summ
+    # every MPC counts the QPs it solved beside the ones that failed (issue #25): three
+    # steps, one QP per step (one per CAV for basic_mpc; adapkooppc: one per system)
+    per_step = {"basic_mpc": len(cav_ids), "lti_mpc": 1, "deep_lcc": 1, "adapkooppc": 1}
+    if name in per_step:
+        assert summ["solves"] == 3 * per_step[name], summ.get("solves")
 
 
 @pytest.mark.parametrize("name", sorted(BUILTIN))

@@ -102,7 +102,7 @@ class BasicMpc:
         self._plans: dict[str, np.ndarray] = {}
         self._last: dict[str, Any] = timings(0.0, 0.0, 0.0, 0.0)
         self.stall = StallMonitor(self.dt, cfg.envelope.stall_s)
-        self.failures = self.slack_steps = self.steps = self.clipped = 0
+        self.failures = self.slack_steps = self.steps = self.clipped = self.solves = 0
 
     def _problem(self, obs: Observation, i: int) -> tuple[MpcProblem, np.ndarray, np.ndarray]:
         """The CAV's problem; its spacing bounds from its own IDM as SUMO simulates it
@@ -136,7 +136,7 @@ class BasicMpc:
     def reset(self, obs: Observation) -> None:
         self._plans.clear()
         self.stall.reset()
-        self.failures = self.slack_steps = self.steps = self.clipped = 0
+        self.failures = self.slack_steps = self.steps = self.clipped = self.solves = 0
         for i in obs.cav_indices:
             self._qp(obs.ids[i], self._problem(obs, int(i))[0])
 
@@ -174,6 +174,7 @@ class BasicMpc:
             qp.warm_start(x=np.concatenate([guess, np.zeros(pr.ns)]))
             assemble += (time.perf_counter() - ta) * 1e3
             res = qp.solve()
+            self.solves += 1
             solve_ms += res.solve_ms
             iters += res.iterations
             if res.ok:
@@ -214,6 +215,7 @@ class BasicMpc:
     def summary(self) -> dict[str, Any]:
         return {
             "solver_failures": self.failures,
+            "solves": self.solves,
             "slack_steps": self.slack_steps,
             "controller_steps": self.steps,
             "negative_commands_clipped": self.clipped,

@@ -295,6 +295,7 @@ class LtiMpc:
     def summary(self) -> dict[str, Any]:
         return {
             "solver_failures": self.failures,
+            "solves": self.steps,  # one QP per step
             "controller_steps": self.steps,
             "slack_steps": self.slack_steps,
             "negative_commands_clipped": self.clipped,

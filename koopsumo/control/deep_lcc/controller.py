@@ -185,6 +185,7 @@ class DeepLcc:
     def summary(self) -> dict[str, Any]:
         return {
             "solver_failures": self.failures,
+            "solves": self.steps,  # one QP per step
             "controller_steps": self.steps,
             "composition_mismatch_steps": self.mismatch,
             "slack_steps": self.slack_steps,
