@@ -238,7 +238,7 @@ def test_everything_exactly_at_the_window_start_counts(tmp_path):
 
 
 def test_ratio_and_mean_edges():
-    from koopsumo.netmetrics import _mean, _ratio
+    from koopsumo.netmetrics.summary import _mean, _ratio
 
     assert _ratio(3.0, 2.0) == 1.5 and _ratio(3.0, 0.0) is None and _ratio(3.0, -2.0) is None
     assert _ratio(math.nan, 2.0) is None and _ratio(3.0, math.inf) is None
