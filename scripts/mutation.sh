@@ -30,7 +30,12 @@ SRC[overrides]="koopsumo/config/dotted.py koopsumo/config/messages.py"
 TESTS[overrides]="tests/test_config_bounds.py tests/test_config_messages.py"
 SRC[baselines]="koopsumo/control/deep_lcc/core.py koopsumo/predictor/lcc.py"
 TESTS[baselines]="tests/test_baselines_deep_lcc.py tests/test_baselines_models.py tests/test_deep_lcc_core_edges.py"
-ORDER=(metrics safety mpc condensed config overrides netmetrics report baselines)
+# the SUMO runs of tests/test_envelope.py (stop-and-go) are too slow per mutant: its fast tests by node id
+SRC[envelope]=koopsumo/control/envelope.py
+TESTS[envelope]="tests/test_envelope_known.py tests/test_envelope.py::test_speed_bounds_contain_the_idm_equilibrium_at_every_speed tests/test_envelope.py::test_paper_preset_is_the_fixed_20_150 tests/test_envelope.py::test_leader_prediction tests/test_envelope.py::test_safe_gap_is_the_filters_condition tests/test_envelope.py::test_stall_counting"
+SRC[reference]=koopsumo/control/adapkooppc/reference.py
+TESTS[reference]="tests/test_reference_speed.py tests/test_reference_known.py"
+ORDER=(metrics safety mpc condensed config overrides netmetrics report baselines envelope reference)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${ORDER[@]}")
 min=${MUTATION_MIN_SCORE:-0}
