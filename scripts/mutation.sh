@@ -22,7 +22,7 @@ SRC[safety]=koopsumo/control/safety.py;           TESTS[safety]="tests/test_safe
 SRC[mpc]=koopsumo/predictor/mpc_problem.py;       TESTS[mpc]="tests/test_predictor_qp.py tests/test_mpc_problem_layout.py"
 SRC[condensed]=koopsumo/predictor/condensed.py;   TESTS[condensed]="tests/test_predictor.py tests/test_condensed_checks.py"
 SRC[config]="koopsumo/config/loading.py koopsumo/config/sections.py koopsumo/config/vtypes.py"
-TESTS[config]="tests/test_config_bounds.py tests/test_config.py tests/test_config_heads.py"
+TESTS[config]="tests/test_config_bounds.py tests/test_config.py tests/test_config_heads.py tests/test_config_loading_known.py"
 SRC[netmetrics]="koopsumo/netmetrics/sumo_files.py koopsumo/netmetrics/summary.py"
 TESTS[netmetrics]="tests/test_netmetrics_hand.py"
 SRC[report]=koopsumo/report/tables.py;            TESTS[report]="tests/test_report_tables.py"
