@@ -24,7 +24,7 @@ SRC[condensed]=koopsumo/predictor/condensed.py;   TESTS[condensed]="tests/test_p
 SRC[config]="koopsumo/config/loading.py koopsumo/config/sections.py koopsumo/config/vtypes.py"
 TESTS[config]="tests/test_config_bounds.py tests/test_config.py tests/test_config_heads.py tests/test_config_loading_known.py"
 SRC[netmetrics]="koopsumo/netmetrics/sumo_files.py koopsumo/netmetrics/summary.py"
-TESTS[netmetrics]="tests/test_netmetrics_hand.py"
+TESTS[netmetrics]="tests/test_netmetrics_hand.py tests/test_netmetrics_known.py"
 SRC[report]=koopsumo/report/tables.py;            TESTS[report]="tests/test_report_tables.py"
 SRC[overrides]="koopsumo/config/dotted.py koopsumo/config/messages.py"
 TESTS[overrides]="tests/test_config_bounds.py tests/test_config_messages.py"
