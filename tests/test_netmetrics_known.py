@@ -27,7 +27,7 @@ from koopsumo.netmetrics import (
     sumo_output_options,
     write_network_metrics,
 )
-from koopsumo.netmetrics.summary import _finite
+from koopsumo.netmetrics.summary import _finite, _json_default
 
 EDGE_COLUMNS = ["begin", "end", "edge", *EDGE_FIELDS.values()]
 
@@ -118,12 +118,12 @@ def test_a_warmup_under_a_second_still_filters_departures(tmp_path: Path) -> Non
 
 
 #: intervals A 100-160 s, B 160-190 s and the run's last, C 190-190.5 s (the run ends
-#: between two periods); edge e in all three (no occupancy written in B), edge s only in
-#: A with 0.5 sampled seconds of a crawling vehicle (0.4 m/s)
+#: between two periods); edge e in all three (no occupancy written in B), edge b only in
+#: A with 0.5 sampled seconds of a crawling vehicle (0.4 m/s); SUMO lists e before b
 EDGES = (
     '<meandata><interval begin="100" end="160">'
     + edge("e", sampledSeconds=120, density=10, occupancy=4, speed=10, traveltime=100, entered=3)
-    + edge("s", sampledSeconds=0.5, density=1, occupancy=1, speed=0.4, traveltime=2500, entered=1)
+    + edge("b", sampledSeconds=0.5, density=1, occupancy=1, speed=0.4, traveltime=2500, entered=1)
     + '</interval><interval begin="160" end="190">'
     + edge("e", sampledSeconds=60, density=20, speed=5, traveltime=200, entered=2)
     + '</interval><interval begin="190" end="190.5">'
@@ -160,12 +160,13 @@ def test_the_last_half_second_alone(tmp_path: Path) -> None:
 
 
 def test_a_crawling_vehicle_counts_in_speed_and_travel_time(tmp_path: Path) -> None:
-    """Edge s from 100 s: 0.5 sampled seconds at 0.4 m/s: speed 0.4; length 2500 x 0.4 =
+    """Edge b from 100 s: 0.5 sampled seconds at 0.4 m/s: speed 0.4; length 2500 x 0.4 =
     1000 m, over 0.4 m/s: 2500 s."""
-    e, _ = _edges(tmp_path, 100.0)
-    assert e.loc["s", "speed_m_s"] == pytest.approx(0.4)
-    assert e.loc["s", "traveltime_s"] == pytest.approx(2500.0)
-    assert list(e.index) == ["e", "s"]  # in the order SUMO lists them
+    e, s = _edges(tmp_path, 100.0)
+    assert e.loc["b", "speed_m_s"] == pytest.approx(0.4)
+    assert e.loc["b", "traveltime_s"] == pytest.approx(2500.0)
+    assert list(e.index) == ["e", "b"]  # in the order SUMO lists them, not sorted
+    assert list(s["_tables"]["network_edges.csv"].columns) == EDGE_COLUMNS  # traveltime_s in its place
 
 
 def test_truncated_edge_data_is_noted(tmp_path: Path) -> None:
@@ -198,3 +199,13 @@ def test_files_as_written(tmp_path: Path) -> None:
 def test_non_finite_numbers_become_null() -> None:
     got = _finite({"a": [math.nan, 1.5, np.float64(math.inf)], "b": (np.float32(2.0), "x"), "c": {"d": -math.inf}})
     assert got == {"a": [None, 1.5, None], "b": [2.0, "x"], "c": {"d": None}}
+
+
+def test_numpy_scalars_in_json() -> None:
+    """The JSON fallback: numpy integers as ints, numpy floats as floats (non-finite: null),
+    anything else as its text."""
+    assert _json_default(np.int64(3)) == 3 and type(_json_default(np.int64(3))) is int
+    assert _json_default(np.float32(0.5)) == 0.5 and type(_json_default(np.float32(0.5))) is float
+    assert _json_default(np.float64(math.nan)) is None
+    assert _json_default(Path("a/b")) == "a/b"
+    assert json.loads(json.dumps({"n": np.int64(2), "p": Path("x")}, default=_json_default)) == {"n": 2, "p": "x"}
