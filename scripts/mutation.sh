@@ -70,8 +70,12 @@ PYEOF
   )
   score=$("$PY" -c "print(f'{100.0 * $killed / max($total, 1):.1f}')")
   echo "$t: $src: killed $killed/$total = $score %"
-  ( cd "$work" && for m in $("$PY" -m mutmut results 2>/dev/null | awk -F: '/survived/{print $1}'); do
-      echo "  survived $m"; "$PY" -m mutmut show "$m" 2>/dev/null | grep -E '^[-+] ' | sed 's/^/    /' || true; done )
+  # not killed: "survived" (a selected test ran and passed) or "not-reached" (mutmut: no selected test runs it)
+  ( cd "$work" && for r in $("$PY" -m mutmut results 2>/dev/null | awk -F': ' '
+        /: survived$/ {gsub(/ /, "", $1); print "survived=" $1}
+        /: no tests$/ {gsub(/ /, "", $1); print "not-reached=" $1}'); do
+      m=${r#*=}; echo "  ${r%%=*} $m"
+      "$PY" -m mutmut show "$m" 2>/dev/null | grep -E '^[-+][^-+]' | sed 's/^/    /' || true; done )
   if "$PY" -c "import sys; sys.exit(0 if $score >= $min else 1)"; then :; else
     echo "$t: score $score % below the threshold $min %" >&2; status=1; fi
   rm -rf "$work"
