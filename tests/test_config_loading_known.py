@@ -209,3 +209,15 @@ def test_initial_speed_auto_of_a_trace_read_from_the_scenarios_folder(tmp_path: 
     assert scenario_from_dict(shifted, base_dir=tmp_path).initial_speed == 18.75
     monkeypatch.chdir(tmp_path)
     assert scenario_from_dict(d).initial_speed == 17.5
+
+
+def test_scenario_defaults_are_a_fresh_copy_each_time() -> None:
+    """The default scenario as a mapping (the paper's car T 1.13 s); changing one copy
+    changes neither the next copy nor what overrides fill missing blocks from."""
+    from koopsumo.config.loading import scenario_defaults
+
+    d = scenario_defaults()
+    assert d["vtypes"]["car"]["T"] == 1.13 and d["safety"]["b_safe"] == 4.0
+    d["vtypes"]["car"]["T"] = 99.0
+    assert scenario_defaults()["vtypes"]["car"]["T"] == 1.13
+    assert apply_overrides({}, ["vtypes.car.a=2"])["vtypes"]["car"]["T"] == 1.13
