@@ -209,3 +209,20 @@ def test_numpy_scalars_in_json() -> None:
     assert _json_default(np.float64(math.nan)) is None
     assert _json_default(Path("a/b")) == "a/b"
     assert json.loads(json.dumps({"n": np.int64(2), "p": Path("x")}, default=_json_default)) == {"n": 2, "p": "x"}
+
+
+def test_a_standstill_edge_has_no_travel_time(tmp_path: Path) -> None:
+    """A vehicle stopped on edge ab from 10 to 30 s, as SUMO 1.x writes it (a real run's
+    edgeData, trimmed): speed 0, traveltime 100000 in the first stopped interval and none
+    in the next. Length 100000 x 0 = 0 m over a speed of 0: no travel time (not 0 / 0)."""
+    stopped = (
+        'sampledSeconds="10.00" density="3.33" laneDensity="3.33" occupancy="1.67" waitingTime="0.00" '
+        'timeLoss="0.00" speed="0.00" speedRelative="0.00" entered="0" left="0" flow="0.00" distance="0.00"'
+    )
+    (tmp_path / EDGEDATA).write_text(
+        f'<meandata><interval begin="10.00" end="20.00" id="d"><edge id="ab" traveltime="100000.00" {stopped}/>'
+        f'</interval><interval begin="20.00" end="30.00" id="d"><edge id="ab" {stopped}/></interval></meandata>'
+    )
+    e = summarise(tmp_path, None, since=10.0, end=30.0)["_tables"]["network_edges.csv"].iloc[0]
+    assert e["speed_m_s"] == 0.0 and e["sampled_s"] == 20.0 and math.isnan(e["traveltime_s"])
+    assert e["density_veh_km"] == pytest.approx(3.33)
