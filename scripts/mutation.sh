@@ -22,14 +22,20 @@ SRC[safety]=koopsumo/control/safety.py;           TESTS[safety]="tests/test_safe
 SRC[mpc]=koopsumo/predictor/mpc_problem.py;       TESTS[mpc]="tests/test_predictor_qp.py tests/test_mpc_problem_layout.py"
 SRC[condensed]=koopsumo/predictor/condensed.py;   TESTS[condensed]="tests/test_predictor.py tests/test_condensed_checks.py"
 SRC[config]="koopsumo/config/loading.py koopsumo/config/sections.py koopsumo/config/vtypes.py"
-TESTS[config]="tests/test_config_bounds.py tests/test_config.py tests/test_config_heads.py"
-SRC[netmetrics]=koopsumo/netmetrics.py;           TESTS[netmetrics]="tests/test_netmetrics_hand.py"
+TESTS[config]="tests/test_config_bounds.py tests/test_config.py tests/test_config_heads.py tests/test_config_loading_known.py"
+SRC[netmetrics]="koopsumo/netmetrics/sumo_files.py koopsumo/netmetrics/summary.py"
+TESTS[netmetrics]="tests/test_netmetrics_hand.py tests/test_netmetrics_known.py"
 SRC[report]=koopsumo/report/tables.py;            TESTS[report]="tests/test_report_tables.py"
 SRC[overrides]="koopsumo/config/dotted.py koopsumo/config/messages.py"
 TESTS[overrides]="tests/test_config_bounds.py tests/test_config_messages.py"
 SRC[baselines]="koopsumo/control/deep_lcc/core.py koopsumo/predictor/lcc.py"
 TESTS[baselines]="tests/test_baselines_deep_lcc.py tests/test_baselines_models.py tests/test_deep_lcc_core_edges.py"
-ORDER=(metrics safety mpc condensed config overrides netmetrics report baselines)
+# the SUMO runs of tests/test_envelope.py (stop-and-go) are too slow per mutant: its fast tests by node id
+SRC[envelope]=koopsumo/control/envelope.py
+TESTS[envelope]="tests/test_envelope_known.py tests/test_envelope.py::test_speed_bounds_contain_the_idm_equilibrium_at_every_speed tests/test_envelope.py::test_paper_preset_is_the_fixed_20_150 tests/test_envelope.py::test_leader_prediction tests/test_envelope.py::test_safe_gap_is_the_filters_condition tests/test_envelope.py::test_stall_counting"
+SRC[reference]=koopsumo/control/adapkooppc/reference.py
+TESTS[reference]="tests/test_reference_speed.py tests/test_reference_known.py"
+ORDER=(metrics safety mpc condensed config overrides netmetrics report baselines envelope reference)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${ORDER[@]}")
 min=${MUTATION_MIN_SCORE:-0}
@@ -64,8 +70,12 @@ PYEOF
   )
   score=$("$PY" -c "print(f'{100.0 * $killed / max($total, 1):.1f}')")
   echo "$t: $src: killed $killed/$total = $score %"
-  ( cd "$work" && for m in $("$PY" -m mutmut results 2>/dev/null | awk -F: '/survived/{print $1}'); do
-      echo "  survived $m"; "$PY" -m mutmut show "$m" 2>/dev/null | grep -E '^[-+] ' | sed 's/^/    /' || true; done )
+  # not killed: "survived" (a selected test ran and passed) or "not-reached" (mutmut: no selected test runs it)
+  ( cd "$work" && for r in $("$PY" -m mutmut results 2>/dev/null | awk -F': ' '
+        /: survived$/ {gsub(/ /, "", $1); print "survived=" $1}
+        /: no tests$/ {gsub(/ /, "", $1); print "not-reached=" $1}'); do
+      m=${r#*=}; echo "  ${r%%=*} $m"
+      "$PY" -m mutmut show "$m" 2>/dev/null | grep -E '^[-+][^-+]' | sed 's/^/    /' || true; done )
   if "$PY" -c "import sys; sys.exit(0 if $score >= $min else 1)"; then :; else
     echo "$t: score $score % below the threshold $min %" >&2; status=1; fi
   rm -rf "$work"
