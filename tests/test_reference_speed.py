@@ -240,3 +240,51 @@ def test_gap_anchor_pulls_to_the_traffics_own_gap_where_the_cav_sees_one() -> No
     obs2 = _obs([20.0, 20.0, 20.0], [30.0, 70.0])
     h = 50.0 + DT / 30.0 * 20.0
     assert float(ref(obs2, np.array([1]), [P_CAR])[0]) == pytest.approx(20.0 + 0.05 * (30.0 - h))
+
+
+def test_cap_ahead_over_two_v2v_vehicles_with_their_floors_and_exact_reach() -> None:
+    """As above (floor f0 2, fT 1, b 1; head 10 m/s, vehicle 1 20 m/s gap 30, CAV 2 gap
+    30) with two V2V vehicles beyond the head: fronts 20 and 45 m ahead of the head's,
+    length 5, at 20 and 0 m/s: gaps 20 - 5 = 15 and 45 - 5 - 20 = 20. The head's driver
+    has s0 5 (floor 1 + 0.5 (5 - 1) = 3); the V2V ones get the CAV's own floor 2:
+    - head: F = 30 + 30 - 2 = 58 -> v^2 + 2 v - 212 = 0 -> -1 + sqrt(213) = 13.595;
+    - V2V 1: F = 58 + 15 - 3 = 70, at 20 m/s: v^2 + 2 v - 536 = 0 -> 22.17;
+    - V2V 2: F = 70 + 20 - 2 = 88, at rest: v^2 + 2 v - 172 = 0 -> -1 + sqrt(173) = 12.153.
+    A reach exactly at a vehicle's front bumper includes it."""
+    from types import SimpleNamespace
+
+    ref = ReferenceSpeed(parse_params({}).reference, DT, 10, lambda p: np.array([1.0, 0.5, 10.0, 3.0]))
+    drv, head = SimpleNamespace(s0=3.0, T=1.5, b=2.0), SimpleNamespace(s0=5.0, T=1.5, b=2.0)
+    obs = _obs([10.0, 20.0, 20.0], [30.0, 30.0])
+    obs.ahead_speed, obs.ahead_dist, obs.ahead_length = (
+        np.array([20.0, 0.0]),
+        np.array([20.0, 45.0]),
+        np.array([5.0, 5.0]),
+    )
+    of = lambda k: head if k == 0 else drv  # noqa: E731
+    to_far2 = float(obs.pos[0]) + 45.0 - float(obs.pos[2])
+    assert ref.cap_ahead(obs, 2, 1.0, drv, 0.5, to_far2, of) == pytest.approx(-1 + math.sqrt(173))
+    assert ref.cap_ahead(obs, 2, 1.0, drv, 0.5, to_far2 - 1e-6, of) == pytest.approx(-1 + math.sqrt(213))
+    to_head = float(obs.pos[0] - obs.pos[2])
+    assert ref.cap_ahead(obs, 2, 1.0, drv, 0.5, to_head, of) == pytest.approx(-1 + math.sqrt(213))
+    assert ref.cap_ahead(obs, 2, 1.0, drv, 0.5, to_head - 1e-6, of) == pytest.approx(-1 + math.sqrt(457))
+
+
+def test_traffic_gap_over_two_v2v_vehicles_and_exact_reach() -> None:
+    """Chain head, 1 (gap 30), CAV 2 (gap 20), 3 (gap 40); V2V fronts 20 and 45 m ahead of
+    the head's, length 5: their gaps 15 and 20. A reach exactly at a front bumper counts."""
+    from koopsumo.control.adapkooppc.reference import traffic_gap
+
+    obs = _obs([20.0, 20.0, 20.0, 20.0], [30.0, 20.0, 40.0])
+    obs.ahead_speed, obs.ahead_dist, obs.ahead_length = (
+        np.array([20.0, 20.0]),
+        np.array([20.0, 45.0]),
+        np.array([5.0, 5.0]),
+    )
+    to_far2 = float(obs.pos[0]) + 45.0 - float(obs.pos[2])
+    assert traffic_gap(obs, 2, to_far2) == pytest.approx((30.0 + 40.0 + 15.0 + 20.0) / 4)
+    assert traffic_gap(obs, 2, to_far2 - 1e-6) == pytest.approx((30.0 + 40.0 + 15.0) / 3)
+    to_1 = float(obs.pos[1] - obs.pos[2])
+    assert traffic_gap(obs, 2, to_1) == pytest.approx(35.0)  # 1 and 3; no V2V one
+    assert traffic_gap(obs, 2, to_1 - 1e-6) == pytest.approx(40.0)
+    assert traffic_gap(obs, 3, 1000.0) == pytest.approx((30.0 + 20.0 + 15.0 + 20.0) / 4)  # the last one's view
