@@ -5,6 +5,7 @@ vehicle's current speed is the newest sample of its history."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -288,3 +289,19 @@ def test_traffic_gap_over_two_v2v_vehicles_and_exact_reach() -> None:
     assert traffic_gap(obs, 2, to_1) == pytest.approx(35.0)  # 1 and 3; no V2V one
     assert traffic_gap(obs, 2, to_1 - 1e-6) == pytest.approx(40.0)
     assert traffic_gap(obs, 3, 1000.0) == pytest.approx((30.0 + 20.0 + 15.0 + 20.0) / 4)  # the last one's view
+
+
+def test_the_reference_passes_each_vehicles_driver_to_the_cap() -> None:
+    """No anchor: the reference is min(v_eq, cap); v_eq starts at the mean speed ahead,
+    (2 + 20) / 2 = 11, above the cap against the head at 2 m/s. Vehicle 1's driver keeps
+    a larger standstill gap (s0 12 m), so it closes up less and the cap is lower than with
+    the CAV's own driver in its place: the reference must use vehicle 1's."""
+    ref = _ref(tau=30.0, gap_gain=0.0, ahead=150.0)
+    obs = _obs([2.0, 20.0, 20.0], [20.0, 20.0])
+    big = dataclasses.replace(P_CAR, s0=12.0)
+    of = lambda k: big if k == 1 else P_CAR  # noqa: E731
+    b = ref.cfg.brake_share * float(P_CAR.b)
+    got = float(ref(obs, np.array([2]), [P_CAR], of)[0])
+    own = ref.cap_ahead(obs, 2, b, P_CAR, ref.cfg.cap_frac, 150.0)
+    assert got == pytest.approx(ref.cap_ahead(obs, 2, b, P_CAR, ref.cfg.cap_frac, 150.0, of)) and got < 11.0
+    assert got < own - 0.3  # 8.62 against 9.16 m/s
