@@ -7,8 +7,8 @@
 - :func:`run_loop`: the loop itself, over a prepared source, a controller and a
   recorder: the source observes, applies and steps; the controller (by default the
   source's :class:`~koopsumo.runtime.pool.ControllerPool`) decides what to apply; the
-  recorder keeps each step (the runs' :class:`Recorder`, or the generator's and the
-  DeeP-LCC data collection's recorders of :mod:`koopsumo.runtime.collect`).
+  recorder keeps each step (the runs' recorders of :mod:`koopsumo.runtime.records`, or
+  the generator's and the DeeP-LCC data collection's of :mod:`koopsumo.runtime.collect`).
 
 A run that ends early keeps what it has and is marked partial (``partial: true`` and
 ``error`` in metrics.json): SUMO or controller failure mid-run, the head or every
@@ -31,7 +31,7 @@ from tqdm import tqdm
 
 from koopsumo.errors import KoopsumoError, SimulationError
 from koopsumo.runtime.outputs import check_out_dir, create_stage, default_out_dir, discard_stage, move_into_place
-from koopsumo.runtime.recorder import Recorder
+from koopsumo.runtime.records import RunRecorder, recorder_for
 from koopsumo.runtime.signals import RunInterrupted, SignalState, catch_signals
 from koopsumo.runtime.sources import EndedEarly, make_source
 from koopsumo.runtime.summary import run_metrics, write_run
@@ -131,7 +131,7 @@ def run_scenario(
         check_out_dir(out_dir, overwrite)
         stage = create_stage(out_dir)
         wall0 = time.perf_counter()
-        rec = Recorder(source.empty_columns)
+        rec = recorder_for(source)
         try:
             source.prepare(stage, fcd_path=stage / "fcd.xml" if sc.outputs.fcd else None, gui=gui)
             error = run_loop(source, rec, sig, progress)
@@ -148,7 +148,7 @@ def run_scenario(
 def _finish(
     sc: Any,
     source: Any,
-    rec: Recorder,
+    rec: RunRecorder,
     stage: Path,
     out_dir: Path,
     wall: float,
@@ -208,7 +208,7 @@ def simulate(sc: Any, controller: Any = None, on_step: StepHook | None = None, f
     source = make_source(sc, controller)
     with tempfile.TemporaryDirectory() as tmp, catch_signals() as sig:
         source.prepare(Path(folder) if folder is not None else Path(tmp))
-        rec = Recorder(source.empty_columns)
+        rec = recorder_for(source)
         t0, c0 = time.perf_counter(), time.process_time()
         error = run_loop(source, rec, sig, progress=False, on_step=on_step)
         wall, cpu = time.perf_counter() - t0, time.process_time() - c0

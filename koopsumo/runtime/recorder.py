@@ -1,7 +1,8 @@
-"""The one recorder: rows per step for the vehicles present, one timing row per step.
+"""The run's tables: rows per step for the vehicles present, one timing row per step.
 
-The traffic source decides the columns (:mod:`koopsumo.runtime.sources`); the recorder
-stores them. The number of rows per step may change (vehicles come and go on a user's
+:class:`Recorder` stores them; what a run records of each kind of traffic source (the
+columns, the rows read from the source each step) is its subclass's, in
+:mod:`koopsumo.runtime.records`. The number of rows per step may change (vehicles come and go on a user's
 network, or leave the generated road). A step is appended whole: :meth:`Recorder.add`
 checks every column before it stores any, so the tables never disagree on the number
 of steps (``steps`` in metrics.json is the number of rows of timings.csv).
@@ -19,7 +20,9 @@ TIMING_KEYS = ("encode_ms", "assemble_ms", "solve_ms", "total_ms")
 
 
 class Recorder:
-    """Per-step vehicle rows, timing rows and (optionally) other per-step rows.
+    """Per-step vehicle rows, timing rows and (optionally) other per-step rows; a
+    subclass's ``record(source, systems, applied, extras, act_ms, sumo_ms)`` (called
+    by the loop, :func:`koopsumo.runtime.loop.run_loop`) builds them and calls :meth:`add`.
 
     Args:
         empty_columns: the trajectory columns of a run that recorded no vehicle row.
@@ -30,11 +33,6 @@ class Recorder:
         self.cols: dict[str, list[np.ndarray]] = {}
         self.rows: dict[str, list[dict[str, Any]]] = {"timings": []}
         self.k = 0
-
-    def record(self, source: Any, systems: list, applied: dict, extras: Any, act_ms: float, sumo_ms: float) -> None:
-        """One step of the loop (:func:`koopsumo.runtime.loop.run_loop`): a run's source
-        builds its rows from what it observed (:mod:`koopsumo.runtime.sources`)."""
-        source.record(self, systems, applied, extras, act_ms, sumo_ms)
 
     def add(self, vehicles: dict[str, Any], timing: dict[str, Any], **other: dict[str, Any]) -> None:
         """Append one step: ``vehicles`` (column -> one value per vehicle present), its

@@ -1,9 +1,10 @@
 """metrics.json and the files of one run, the same for both traffic sources.
 
-The source adds what only it knows (:meth:`metrics`, :meth:`summary`, its tables and
-plots); the rest is here: safety, fuel / CO2, controller timings, events, the run's
-status (``partial``, ``error``, ``interrupted_by``), ``steps`` (the number of rows of
-timings.csv), wall time. File writing goes through :mod:`koopsumo.runtime.outputs`.
+The run's recorder (:mod:`koopsumo.runtime.records`) adds what depends on the kind of
+traffic source (its ``metrics``, ``summary``, tables and plots); the rest is here:
+safety, fuel / CO2, controller timings, events, the run's status (``partial``,
+``error``, ``interrupted_by``), ``steps`` (the number of rows of timings.csv), wall time.
+File writing goes through :mod:`koopsumo.runtime.outputs`.
 """
 
 from __future__ import annotations
@@ -20,13 +21,13 @@ from koopsumo.flow_metrics import flow_metrics
 from koopsumo.metrics import timing_summary
 from koopsumo.netmetrics import write_network_metrics
 from koopsumo.runtime.outputs import FUEL_DENSITY_G_PER_L, atomic_write_text, write_extras, write_json, write_table
-from koopsumo.runtime.recorder import Recorder
+from koopsumo.runtime.records import RunRecorder
 
 
 def run_metrics(
     sc: Any,
     source: Any,
-    rec: Recorder,
+    rec: RunRecorder,
     traj: pd.DataFrame,
     timings: pd.DataFrame,
     wall: float,
@@ -35,8 +36,8 @@ def run_metrics(
 ) -> dict[str, Any]:
     """metrics.json's content (docs/DESIGN.md names; more keys freely)."""
     sim, safety = source.sim, source.pool.safety
-    m = source.metrics(traj, timings)
-    counted = traj[source.fuel_rows(traj)] if len(traj) else traj
+    m = rec.metrics(traj, timings)
+    counted = traj[rec.fuel_rows(traj)] if len(traj) else traj
     steps = len(timings)
     m.update(
         {
@@ -64,12 +65,12 @@ def run_metrics(
     since = m["metrics_from_s"] if "metrics_from_s" in m else float(getattr(sc.head, "t_start", 0.0))
     m.update(flow_metrics(traj, float(since or 0.0), sc.outputs.decel_threshold))
     m.update(safety.summary())  # interventions by kind
-    m.update(source.summary(rec))
+    m.update(rec.summary())
     return m
 
 
 def write_run(
-    stage: Path, sc: Any, source: Any, rec: Recorder, traj: pd.DataFrame, timings: pd.DataFrame, m: dict[str, Any]
+    stage: Path, sc: Any, source: Any, rec: RunRecorder, traj: pd.DataFrame, timings: pd.DataFrame, m: dict[str, Any]
 ) -> None:
     """Every output file of the run into ``stage``; metrics.json (with the extra
     writers' keys) last."""
@@ -80,10 +81,10 @@ def write_run(
         except ImportError:
             pass  # pyarrow absent: CSV only
     write_table(timings, stage / "timings.csv")
-    source.write_tables(stage, rec, sc.outputs.plots, traj)
+    rec.write_tables(stage, sc.outputs.plots, traj)
     resolved = resolved_dict(sc)
-    if source.resolved_duration() is not None:
-        resolved["duration"] = source.resolved_duration()
+    if rec.resolved_duration() is not None:
+        resolved["duration"] = rec.resolved_duration()
     atomic_write_text(stage / "scenario.resolved.yaml", yaml.safe_dump(resolved, sort_keys=False))
     end = float(traj["t"].max()) if len(traj) else 0.0
     m.update(write_network_metrics(stage, traj, float(m.get("metrics_from_s") or 0.0), end))
