@@ -16,7 +16,6 @@ from koopsumo.control.envelope import (
     StallMonitor,
     braking_speed,
     filter_params,
-    policy_from,
     predict_leader,
     safe_gap,
 )
@@ -225,20 +224,17 @@ def test_stall_time_is_rounded_to_milliseconds() -> None:
     assert q.summary() == {"stalls": 1, "stall_time_s": 0.247}
 
 
-def _settings(**kw: float | str) -> SimpleNamespace:
-    base = dict(gap_bounds="speed", gap_lo_s0=0.1, gap_lo_T=0.2, gap_hi_s0=3.0, gap_hi_T=5.0, gap_floor=1.5)
-    return SimpleNamespace(**{**base, **kw})
+def test_envelope_settings_map_every_key_to_the_spacing_policy() -> None:
+    from koopsumo.control.setting_groups import EnvelopeSettings
 
-
-def test_policy_from_settings_maps_every_key() -> None:
-    pol = policy_from(_settings(h_min=12.0, h_max=99.0))
-    assert pol == SpacingPolicy(
+    env = EnvelopeSettings.model_validate(
+        dict(gap_bounds="speed", gap_lo_s0=0.1, gap_lo_T=0.2, gap_hi_s0=3.0, gap_hi_T=5.0, gap_floor=1.5)
+    )
+    assert env.spacing_policy(12.0, 99.0) == SpacingPolicy(
         preset="speed", lo_s0=0.1, lo_T=0.2, hi_s0=3.0, hi_T=5.0, floor=1.5, h_min=12.0, h_max=99.0
     )
-    paper = policy_from(_settings(gap_bounds="paper", s_min=7.0, s_max=70.0))
+    paper = EnvelopeSettings.model_validate({"gap_bounds": "paper"}).spacing_policy(7.0, 70.0)
     assert paper.fixed and (paper.h_min, paper.h_max) == (7.0, 70.0)
-    bare = policy_from(_settings())  # neither: the paper's 20-150 m
-    assert (bare.h_min, bare.h_max) == (20.0, 150.0)
 
 
 def test_filter_params_of_a_scenario_or_the_defaults() -> None:

@@ -39,7 +39,6 @@ __all__ = [
     "StallMonitor",
     "braking_speed",
     "filter_params",
-    "policy_from",
     "predict_leader",
     "safe_gap",
 ]
@@ -157,23 +156,6 @@ class StallMonitor:
 
     def summary(self) -> dict[str, Any]:
         return {"stalls": int(self.stalls), "stall_time_s": round(float(self.stall_time), 3)}
-
-
-def policy_from(cfg: Any) -> SpacingPolicy:
-    """The spacing policy of a controller's settings (:class:`EnvelopeSettings` keys;
-    ``h_min``/``h_max`` or ``s_min``/``s_max`` for the paper's fixed bounds)."""
-    lo = getattr(cfg, "h_min", getattr(cfg, "s_min", 20.0))
-    hi = getattr(cfg, "h_max", getattr(cfg, "s_max", 150.0))
-    return SpacingPolicy(
-        preset=cfg.gap_bounds,
-        lo_s0=cfg.gap_lo_s0,
-        lo_T=cfg.gap_lo_T,
-        hi_s0=cfg.gap_hi_s0,
-        hi_T=cfg.gap_hi_T,
-        floor=cfg.gap_floor,
-        h_min=lo,
-        h_max=hi,
-    )
 
 
 def filter_params(scenario: Any) -> tuple[float, float, float]:
