@@ -1,11 +1,20 @@
 from __future__ import annotations
 
 import os
+import signal
 import subprocess
 
 # as the CLIs do: one BLAS/OpenMP thread per process (small per-step problems)
 for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
+
+# A shell that starts pytest in the background without job control (`cmd &` in a script)
+# ignores SIGINT in it and in every child, and a koopsumo run keeps an ignored signal
+# ignored (koopsumo/runtime/signals.py). The tests that send SIGINT to a run must not
+# depend on how pytest was started: give this process Python's own SIGINT handler, which
+# the children it starts reset to the default action.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 from pathlib import Path
 from typing import Any
