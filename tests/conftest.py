@@ -9,12 +9,14 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
 # A shell that starts pytest in the background without job control (`cmd &` in a script)
-# ignores SIGINT in it and in every child, and a koopsumo run keeps an ignored signal
-# ignored (koopsumo/runtime/signals.py). The tests that send SIGINT to a run must not
-# depend on how pytest was started: give this process Python's own SIGINT handler, which
-# the children it starts reset to the default action.
-if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
-    signal.signal(signal.SIGINT, signal.default_int_handler)
+# ignores SIGINT and SIGQUIT in it and in every child, `nohup` ignores SIGHUP, and a
+# koopsumo run keeps an ignored signal ignored (koopsumo/runtime/signals.py). The tests
+# that send these signals to a run must not depend on how pytest was started: give this
+# process their default actions (Python's own handler for SIGINT), which its children
+# inherit.
+for _sig, _action in (("SIGINT", signal.default_int_handler), ("SIGQUIT", signal.SIG_DFL), ("SIGHUP", signal.SIG_DFL)):
+    if hasattr(signal, _sig) and signal.getsignal(getattr(signal, _sig)) is signal.SIG_IGN:
+        signal.signal(getattr(signal, _sig), _action)
 
 from pathlib import Path
 from typing import Any
