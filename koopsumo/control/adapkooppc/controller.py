@@ -189,7 +189,9 @@ class AdapKoopPC(SolveMixin):
 
     def _lines_of(self, p: IdmParams) -> np.ndarray:
         """(4,) spacing lines [lo0, loT, hi0, hiT] of a driver (cached)."""
-        lines: np.ndarray = self._lines_cache.setdefault(p, self.policy.lines([p])[0])
+        lines = self._lines_cache.get(p)
+        if lines is None:  # not setdefault: its argument would be computed on every call
+            lines = self._lines_cache[p] = self.policy.lines([p])[0]
         return lines
 
     def _problem(
