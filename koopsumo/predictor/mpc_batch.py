@@ -25,7 +25,7 @@ from collections.abc import Sequence
 import numpy as np
 import scipy.sparse as sp
 
-from koopsumo.predictor.mpc_problem import MpcProblem
+from koopsumo.predictor.mpc_problem import MpcProblem, relax_upper
 
 
 def _cat(parts: list[np.ndarray], dtype: type = float) -> np.ndarray:
@@ -142,7 +142,7 @@ class MpcBatch:
     def _index_plans(self, rows: list[np.ndarray]) -> None:
         """Gathers of :meth:`planned_speeds` and :meth:`raise_gap_rows`, rows (k, CAV)."""
         N, G = self.N, self.G
-        vc_free, vl_free, gv, gl, gr, gi = [], [], [], [], [], []
+        vc_free, vl_free, gv, gl, gr, gi, hr, hf = [], [], [], [], [], [], [], []
         first, sys_of_first = [], []
         g0 = s0 = 0
         for j, (p, r) in enumerate(zip(self.problems, rows, strict=True)):
@@ -158,6 +158,8 @@ class MpcBatch:
             gl.append(pred.gamma[rl.reshape(-1)] if pred.G else np.zeros((0, p.nu)))
             gr.append(out_rows)
             gi.append(s0 + p.cav_gap_rows.reshape(-1))
+            hr.append(s0 + p.hi_rows)
+            hf.append(s0 + p.hi_first)
             first += [g0 + g for g in range(pred.G) if pred.cav_idx[g] == 0]
             sys_of_first += [j for g in range(pred.G) if pred.cav_idx[g] == 0]
             g0 += pred.G
@@ -168,6 +170,7 @@ class MpcBatch:
         self._Gv = _block_diag_rows(gv, gr, N * G)
         self._Gl = _block_diag_rows(gl, gr, N * G)
         self._gap_rows = _cat(gi, int)[order]  # state row of each CAV's lower gap bound, (k, CAV)
+        self._hi_rows, self._hi_first = _cat(hr, int), _cat(hf, int)
         self._first = np.array(first, int)
         self._sys_of_first = np.array(sys_of_first, int)
 
@@ -204,7 +207,7 @@ class MpcBatch:
         q[self._x_u] = self._M @ err
         l_ = np.empty(self.m)
         u_ = np.empty(self.m)
-        l_[self._y_s], u_[self._y_s] = lo - f_con, hi - f_con
+        l_[self._y_s], u_[self._y_s] = lo - f_con, relax_upper(hi - f_con, self._hi_rows, self._hi_first)
         l_[self._y_u], u_[self._y_u] = self._u_lo, self._u_hi
         return q, l_, u_
 

@@ -92,6 +92,24 @@ class MpcBounds:
     u_max: float = 6.0
 
 
+def relax_upper(u_s: np.ndarray, rows: np.ndarray, first: np.ndarray) -> np.ndarray:
+    """Upper bounds ``u_s`` of the soft state rows (bound minus free response), with the
+    upper gap rows ``rows`` of a vehicle that is already behind its upper spacing bound
+    at step 1 (``u_s[first] < 0``: the step-1 gap does not depend on this step's jerk)
+    relaxed to its free response (``max(u_s, 0)``). Such a vehicle cannot be back inside
+    within the horizon; holding the bound would cost a large quadratic slack that says
+    nothing about what to do (the speed tracking already pulls it up) and leaves OSQP a
+    badly scaled problem. Inside the bound nothing changes."""
+    if not len(rows):
+        return u_s
+    behind = u_s[first] < 0.0
+    if behind.any():
+        u_s = u_s.copy()
+        r = rows[behind]
+        u_s[r] = np.maximum(u_s[r], 0.0)
+    return u_s
+
+
 class MpcProblem:
     """QP matrices of one composition and the per-step vectors.
 
@@ -141,6 +159,10 @@ class MpcProblem:
         self.ns = len(self.con_rows)
         self._con_kind = np.tile([g[3] for g in groups], N)
         self._con_veh = np.tile([g[0] for g in groups], N)
+        hi_j = np.array([j for j, g in enumerate(groups) if g[3] == "hi"], dtype=int)
+        #: upper gap rows (every step) and the step-1 row of the same vehicle (:func:`relax_upper`)
+        self.hi_rows = (np.arange(N)[:, None] * self.n_groups + hi_j[None, :]).reshape(-1)
+        self.hi_first = np.tile(hi_j, N)
         lo_grp = {g[0]: j for j, g in enumerate(groups) if g[3] in ("h", "lo")}
         self.cav_gap_rows = np.array(
             [[k * self.n_groups + lo_grp[int(i)] for i in pred.cav_idx] for k in range(N)], dtype=int
@@ -277,7 +299,7 @@ class MpcProblem:
         return (
             np.concatenate([self._M @ err, self._zeros_s]),
             np.concatenate([lo - f_con, self._u_lo]),
-            np.concatenate([hi - f_con, self._u_hi]),
+            np.concatenate([relax_upper(hi - f_con, self.hi_rows, self.hi_first), self._u_hi]),
         )
 
     def shift_index(self, k: int) -> tuple[np.ndarray, np.ndarray]:
