@@ -267,3 +267,25 @@ def test_save_model_replaces_folder_atomically(tmp_path: Path) -> None:
     assert json.loads((out / "card.json").read_text())["description"] == "two"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["k"]  # no .tmp / .old left behind
     load_model(out, backend="numpy")
+
+
+@pytest.mark.parametrize("name", ["AdapKoopnet-K", "AdapKoopnet", "MLP"])
+def test_loss_es_weights_drop_the_dv_target_and_default_to_the_paper_loss(name: str) -> None:
+    m = small(name).train()
+    xw, es, vl = batch()
+    torch.manual_seed(1)
+    plain = m.loss_terms(xw, es, vl, lc_windows=None)
+    torch.manual_seed(1)
+    ones = m.loss_terms(xw, es, vl, lc_windows=None, es_w=torch.ones(3))
+    for k in plain:
+        torch.testing.assert_close(plain[k], ones[k])
+    w = torch.tensor([1.0, 1.0, 0.0])
+    es2 = es.clone()
+    es2[:, 1:, 2] += 5.0  # other future dv targets: no effect on L_P, L_C with weight 0 on dv
+    torch.manual_seed(1)
+    a = m.loss_terms(xw, es, vl, lc_windows=None, es_w=w)
+    torch.manual_seed(1)
+    b = m.loss_terms(xw, es2, vl, lc_windows=None, es_w=w)
+    torch.testing.assert_close(a["L_P"], b["L_P"])
+    torch.manual_seed(1)
+    assert not torch.allclose(m.loss_terms(xw, es2, vl, lc_windows=None)["L_P"], plain["L_P"])

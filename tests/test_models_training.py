@@ -80,3 +80,21 @@ def test_seeded_training_is_reproducible(tmp_path: Path) -> None:
 def test_config_validation(tmp_path: Path, over: dict, msg: str) -> None:
     with pytest.raises(ConfigError, match=msg):
         load_run_config(_config(tmp_path, **over))
+
+
+def test_card_states_the_trained_and_checked_horizon_and_loss_options(tmp_path: Path) -> None:
+    over = {
+        "variant": "AdapKoopnet-K",
+        "training": {"epochs": 1, "batch_size": 32, "loss_es_weights": [1, 1, 0], "drop_losses": ["L_E"]},
+    }
+    card = json.loads((train(load_run_config(_config(tmp_path, **over))) / "card.json").read_text())
+    hz = card["horizon"]
+    assert hz["trained_for"]["steps"] == card["F"] == 15
+    assert hz["trained_for"]["seconds"] == pytest.approx(15 * 0.12)
+    assert hz["trained_for"]["es_weights_h_v_dv"] == [1, 1, 0]
+    assert hz["checked_for"]["seconds"] == [0.6, 1.2, 1.8]
+    assert set(card["training"]["log"][0]) >= {"L_P"} and "L_E" not in card["training"]["log"][0]
+    with pytest.raises(ConfigError, match="loss_es_weights"):
+        load_run_config(_config(tmp_path, training={"epochs": 1, "loss_es_weights": [1, -1, 0]}))
+    with pytest.raises(ConfigError, match="drop_losses"):
+        load_run_config(_config(tmp_path, training={"epochs": 1, "drop_losses": ["L_P"]}))

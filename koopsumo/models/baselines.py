@@ -23,10 +23,16 @@ class _DirectPredictor(nn.Module):
         raise NotImplementedError
 
     def loss_terms(
-        self, xw: torch.Tensor, es_t: torch.Tensor, vl: torch.Tensor, lc_windows: int | None
+        self,
+        xw: torch.Tensor,
+        es_t: torch.Tensor,
+        vl: torch.Tensor,
+        lc_windows: int | None,
+        es_w: torch.Tensor | None = None,
     ) -> dict[str, torch.Tensor]:
         pred = self.predict(xw[:, : self.spec.P], es_t[:, 0], vl)
-        return {"L_P": ((pred - es_t[:, 1:]) ** 2).mean()}
+        w = torch.ones(3, device=xw.device) if es_w is None else es_w.to(xw.device)
+        return {"L_P": (((pred - es_t[:, 1:]) ** 2) * w).mean()}
 
 
 class MlpPredictor(_DirectPredictor):

@@ -70,6 +70,21 @@ class TrainConfig(_Strict):
     device: Literal["auto", "cpu", "cuda"] = "auto"
     init_from: str | None = None
     """a trained_models/<name> folder to start from (fine-tuning); its normalisation is kept."""
+    loss_es_weights: tuple[float, float, float] | None = None
+    """weights of the scaled [h, v, dv] errors in L_P (and L_C, and the h, v, dv entries of a
+    state-inclusive model's L_E); None: all 1 (the paper's loss). E.g. [1, 1, 0]: no dv
+    term (a kinematic model's dv row holds the leader speed over a step, so its dv target
+    is off by the leader's one-step speed change; docs/RESULTS.md, issue #28)."""
+    drop_losses: list[Literal["L_C", "L_E"]] = Field(default_factory=list)
+    """loss terms left out (L_P always stays); e.g. [L_E]: prediction loss only, as the
+    baselines."""
+
+    @field_validator("loss_es_weights")
+    @classmethod
+    def _nonneg_weights(cls, v: tuple[float, float, float] | None) -> tuple[float, float, float] | None:
+        if v is not None and (min(v) < 0 or max(v) <= 0):
+            raise ValueError("weights must be >= 0 and not all 0")
+        return v
 
 
 class RunConfig(_Strict):

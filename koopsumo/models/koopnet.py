@@ -259,7 +259,12 @@ class KoopmanNet(nn.Module):
         return self.decode(self.rollout(s0, vl))
 
     def loss_terms(
-        self, xw: torch.Tensor, es_t: torch.Tensor, vl: torch.Tensor, lc_windows: int | None
+        self,
+        xw: torch.Tensor,
+        es_t: torch.Tensor,
+        vl: torch.Tensor,
+        lc_windows: int | None,
+        es_w: torch.Tensor | None = None,
     ) -> dict[str, torch.Tensor]:
         """L_C, L_P, L_E (Eq. 18-20) for a batch.
 
@@ -269,6 +274,8 @@ class KoopmanNet(nn.Module):
             vl: (n, F) scaled leader speeds v_leader(T + f), f = 0..F-1.
             lc_windows: encode only windows f = 0, F and this many others drawn at
                 random (an unbiased estimate of L_C at a fraction of the cost); None: all.
+            es_w: (3,) weights of the scaled [h, v, dv] errors in L_P and L_C (and of the
+                state-inclusive entries h, v, dv of L_E); None: all 1 (the paper's loss).
         """
         P, F = self.spec.P, vl.shape[1]
         wins = xw.unfold(1, P, 1).permute(0, 1, 3, 2)  # (n, F + 1, P, 5)
@@ -283,14 +290,18 @@ class KoopmanNet(nn.Module):
         s_all, _ = self.encode(wins[:, fs].reshape(n * len(fs), P, 5))
         s_all = s_all.view(n, len(fs), -1)
         s_pred = self.rollout(s_all[:, 0], vl)
-        l_p = ((self.decode(s_pred) - es_t[:, 1:]) ** 2).mean()
+        w = torch.ones(3, device=xw.device) if es_w is None else es_w.to(xw.device)
+        l_p = (((self.decode(s_pred) - es_t[:, 1:]) ** 2) * w).mean()
         e = s_pred[:, -1] - s_all[:, -1]
         if self.kinematic:  # physical h, v, dv, a -> scaled, so that no unit dominates
             e = e * self.le_w
-        l_e = (e**2).mean()
+        e2 = e**2
+        if self.state_in and es_w is not None:  # s[:3] are h, v, dv: the same weights
+            e2 = torch.cat([e2[:, :3] * w, e2[:, 3:]], dim=-1)
+        l_e = e2.mean()
         if self.state_in:  # C = [I, 0] and s[:3] = es(T): L_C is identically 0
             return {"L_P": l_p, "L_E": l_e}
-        l_c = ((self.decode(s_all) - es_t[:, fs]) ** 2).mean()
+        l_c = (((self.decode(s_all) - es_t[:, fs]) ** 2) * w).mean()
         return {"L_C": l_c, "L_P": l_p, "L_E": l_e}
 
 

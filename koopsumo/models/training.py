@@ -23,6 +23,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+from koopsumo import DT
 from koopsumo.data.events import summarize_events
 from koopsumo.data.sources import load_events
 from koopsumo.data.splits import windows_by_split
@@ -31,7 +32,7 @@ from koopsumo.errors import ConfigError, DataError
 from koopsumo.models.config import RunConfig
 from koopsumo.models.export import load_torch_model, save_model
 from koopsumo.models.koopnet import KoopmanNet, TorchPredictor, build_model
-from koopsumo.models.metrics import predict_physical, table_row, to_tensors, true_future
+from koopsumo.models.metrics import TABLE_STEPS, predict_physical, table_row, to_tensors, true_future
 from koopsumo.models.spec import KINEMATIC_NOTE, STATE_INCLUSIVE_NOTE, VARIANTS
 from koopsumo.writes import read_manifest, record
 
@@ -200,9 +201,11 @@ def _epoch(
         leave=False,
         mininterval=2.0,
     )
+    es_w = _es_weights(tc)
     for i in bar:
         idx = perm[i : i + tc.batch_size]
-        terms = model.loss_terms(xw[idx].to(device), es_t[idx].to(device), vl[idx].to(device), tc.lc_windows)
+        terms = model.loss_terms(xw[idx].to(device), es_t[idx].to(device), vl[idx].to(device), tc.lc_windows, es_w)
+        terms = {k: v for k, v in terms.items() if k in names}
         loss = sum(weights[k] * v for k, v in terms.items())
         opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -213,6 +216,25 @@ def _epoch(
             sums[k] += float(v.detach()) * len(idx)
         bar.set_postfix({k: f"{v.item():.4f}" for k, v in terms.items()})
     return {k: v / n for k, v in sums.items()}
+
+
+def _es_weights(tc: Any) -> torch.Tensor | None:
+    return None if tc.loss_es_weights is None else torch.tensor(tc.loss_es_weights, dtype=torch.float32)
+
+
+def horizon_entry(F: int, loss_es_weights: Any) -> dict[str, Any]:
+    """The card's ``horizon``: what the loss covered (F steps x dt) and where the card's
+    test metrics checked it (the controller's horizon is 1.2 s = N_P 10 x 0.12 s)."""
+    return {
+        "trained_for": {
+            "steps": F,
+            "dt": DT,
+            "seconds": round(F * DT, 6),
+            "loss": "mean over steps 1..F, equal weight per step",
+            "es_weights_h_v_dv": list(loss_es_weights) if loss_es_weights is not None else [1.0, 1.0, 1.0],
+        },
+        "checked_for": {"split": "test", "seconds": [round(k * DT, 6) for k in TABLE_STEPS]},
+    }
 
 
 def _card(
@@ -251,6 +273,7 @@ def _card(
             ),
         },
         "test_metrics": {"split": "test", "windows": test_windows, **metrics},
+        "horizon": horizon_entry(int(model.spec.F), tc.loss_es_weights),
         "command": command or "python -m koopsumo.train " + " ".join(shlex.quote(a) for a in sys.argv[1:]),
     }
     if getattr(model.spec, "kinematic_rows", False):
@@ -307,7 +330,9 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
         state = _resume(work, model, opt, sched, device, cfg.name) or state
     tensors = to_tensors(parts["train"], norm)
     n = tensors[0].shape[0]
-    names = list(model.loss_terms(*(x[:2].to(device) for x in tensors), tc.lc_windows))
+    names = [
+        k for k in model.loss_terms(*(x[:2].to(device) for x in tensors), tc.lc_windows) if k not in tc.drop_losses
+    ]
     t_start = time.perf_counter()
     for epoch in range(state["epoch"], tc.epochs):
         weights = dwa_weights(state["history"], names, tc.dwa_temperature)
