@@ -218,6 +218,12 @@ def _epoch(
     return {k: v / n for k, v in sums.items()}
 
 
+def _loss_names(model: Any, tensors: tuple[Any, Any, Any], tc: Any, device: Any) -> list[str]:
+    """The model's loss terms less ``drop_losses``."""
+    terms = model.loss_terms(*(x[:2].to(device) for x in tensors), tc.lc_windows)
+    return [k for k in terms if k not in tc.drop_losses]
+
+
 def _es_weights(tc: Any) -> torch.Tensor | None:
     return None if tc.loss_es_weights is None else torch.tensor(tc.loss_es_weights, dtype=torch.float32)
 
@@ -330,9 +336,7 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
         state = _resume(work, model, opt, sched, device, cfg.name) or state
     tensors = to_tensors(parts["train"], norm)
     n = tensors[0].shape[0]
-    names = [
-        k for k in model.loss_terms(*(x[:2].to(device) for x in tensors), tc.lc_windows) if k not in tc.drop_losses
-    ]
+    names = _loss_names(model, tensors, tc, device)
     t_start = time.perf_counter()
     for epoch in range(state["epoch"], tc.epochs):
         weights = dwa_weights(state["history"], names, tc.dwa_temperature)
