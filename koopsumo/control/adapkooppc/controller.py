@@ -59,6 +59,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from koopsumo.control.adapkooppc.drivers import Drivers
 from koopsumo.control.adapkooppc.encoding import encode_chain, planned_states
 from koopsumo.control.adapkooppc.groups import (
     Group,
@@ -87,7 +88,7 @@ from koopsumo.control.adapkooppc.solving import SolveMixin
 from koopsumo.control.base import Observation
 from koopsumo.control.envelope import StallMonitor, filter_params, predict_leader
 from koopsumo.errors import ConfigError, DataError
-from koopsumo.idm import IdmParams, as_idm
+from koopsumo.idm import IdmParams
 from koopsumo.models.loader import load_model
 from koopsumo.predictor.condensed import CondensedPredictor
 from koopsumo.predictor.mpc_problem import MpcBounds, MpcProblem, MpcWeights
@@ -128,7 +129,7 @@ class AdapKoopPC(SolveMixin):
         self.weights = MpcWeights(w.q_cav_v, w.q_hdv_dv, w.r_u, w.slack, q_cav_h=w.q_cav_h)
         self.bounds = MpcBounds(b.h_min, b.h_max, b.v_min, b.a_min, b.a_max, b.u_min, b.u_max)
         self.policy = c.envelope.spacing_policy(b.h_min, b.h_max)
-        self._vtype_idm, self._lines_cache = type_idm(scenario), dict[IdmParams, np.ndarray]()
+        self._drivers = Drivers(type_idm(scenario), self.policy)
         self._b_safe, self._tau, self._margin = filter_params(scenario)
         self._ref = ReferenceSpeed(c.reference, self.dt, self.N, self._lines_of)
         self._vmax_type = speed_limits(b.v_max, scenario)
@@ -182,17 +183,12 @@ class AdapKoopPC(SolveMixin):
 
     def _driver(self, obs: Observation, i: int) -> IdmParams:
         """IDM of vehicle ``i`` as SUMO simulates it (``obs.idm``: the network's own vType),
-        else its model class's from the scenario's ``vtypes``."""
-        if i < len(obs.idm) and obs.idm[i]:
-            return as_idm(obs.idm[i])
-        return as_idm(self._vtype_idm.get(obs.vtype[i], self._vtype_idm["car"]))
+        else its model class's from the scenario's ``vtypes`` (cached: :class:`Drivers`)."""
+        return self._drivers.driver(obs, i)
 
     def _lines_of(self, p: IdmParams) -> np.ndarray:
         """(4,) spacing lines [lo0, loT, hi0, hiT] of a driver (cached)."""
-        lines = self._lines_cache.get(p)
-        if lines is None:  # not setdefault: its argument would be computed on every call
-            lines = self._lines_cache[p] = self.policy.lines([p])[0]
-        return lines
+        return self._drivers.lines(p)
 
     def _problem(
         self, kinds: tuple[str, ...], drivers: tuple[IdmParams, ...], hdv_ids: list[str]

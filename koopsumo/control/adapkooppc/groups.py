@@ -20,6 +20,7 @@ from koopsumo.observation import Observation
 from koopsumo.predictor.mpc_batch import MpcBatch
 from koopsumo.predictor.mpc_problem import MpcProblem
 from koopsumo.predictor.qp import make_qp
+from koopsumo.predictor.qp.blocks import BlockQP
 
 
 @dataclass
@@ -88,10 +89,25 @@ def make_group(systems: list[System], solver: SolverSettings) -> Group:
         P, A = systems[0].problem.P, systems[0].problem.A
     else:
         P, A = batch.P, batch.A
-    qp = make_qp(solver.backend, **solver.osqp_options())
+    qp = _make_qp(systems, batch, solver)
     qp.setup(P, np.zeros(x0), A, np.full(y0, -np.inf), np.full(y0, np.inf))
     lo, hi = batch.concat([s.lo for s in systems]), batch.concat([s.hi for s in systems])
     return Group(systems=systems, qp=qp, q=np.zeros(x0), l=np.zeros(y0), u=np.zeros(y0), batch=batch, lo=lo, hi=hi)
+
+
+def _make_qp(systems: list[System], batch: MpcBatch, solver: SolverSettings) -> Any:
+    """The group's QP backend: ``blocks`` (:class:`~koopsumo.predictor.qp.blocks.BlockQP`)
+    where asked for, or with ``auto`` for a group of several systems; else the named one."""
+    name = solver.backend
+    blocks = [
+        (s.problem.nu, xs, ys, s.problem.P, s.problem.A) for s, xs, ys in zip(systems, batch.xs, batch.ys, strict=True)
+    ]
+    if name == "blocks" or (name == "auto" and len(systems) > 1):
+        if BlockQP.supports(blocks):
+            return BlockQP(blocks, fallback=solver.model_copy(update={"backend": "osqp"}).osqp_options())
+    if name in ("auto", "blocks"):
+        name = "osqp"
+    return make_qp(name, **solver.model_copy(update={"backend": name}).osqp_options())
 
 
 def shifted_plan(grp: Group) -> tuple[np.ndarray, np.ndarray] | None:

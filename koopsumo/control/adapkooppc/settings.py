@@ -140,8 +140,14 @@ class SystemsSettings(ControllerSettings):
 
 class AdapKoopPCSolver(SolverSettings):
     """``solver`` of ``adapkooppc``: OSQP at 1e-4, 10000 iterations (4000 left 1-6 % of
-    the bottleneck's QPs unsolved; paper preset: 4000), convergence checked every 5."""
+    the bottleneck's QPs unsolved; paper preset: 4000), convergence checked every 5.
+    ``backend: auto`` (default): a QP of several systems (``systems.batch``) block by
+    block, all blocks vectorised (``blocks``, :mod:`koopsumo.predictor.qp.blocks`: the
+    exact optimum; OSQP where it does not converge), one system OSQP."""
 
+    backend: Literal["auto", "osqp", "blocks", "daqp"] = Field(  # type: ignore[assignment]
+        "auto", description="auto: blocks for several systems, else osqp; osqp; blocks; daqp (dense, optional)"
+    )
     eps_abs: Annotated[float, Field(gt=0, description="OSQP absolute tolerance")] = 1e-4
     eps_rel: Tolerance = 1e-4
     max_iter: Iterations = 10000
