@@ -61,6 +61,10 @@ class Group:
     batch: MpcBatch  #: the systems' QPs in one block-diagonal layout (vectors without a loop)
     lo: np.ndarray  #: the systems' soft state bounds, concatenated
     hi: np.ndarray
+    plan_idx: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), int))  #: (CAVs, N): x of each CAV's jerks
+    slack_idx: np.ndarray = field(default_factory=lambda: np.zeros(0, int))  #: x of the slacks, systems in order
+    slack_starts: np.ndarray = field(default_factory=lambda: np.zeros(0, int))  #: each system's first in slack_idx
+    cav_pos: np.ndarray = field(default_factory=lambda: np.zeros(0, int))  #: the systems' CAVs (observation)
 
 
 def empty_stats() -> dict[str, Any]:
@@ -92,7 +96,25 @@ def make_group(systems: list[System], solver: SolverSettings) -> Group:
     qp = _make_qp(systems, batch, solver)
     qp.setup(P, np.zeros(x0), A, np.full(y0, -np.inf), np.full(y0, np.inf))
     lo, hi = batch.concat([s.lo for s in systems]), batch.concat([s.hi for s in systems])
-    return Group(systems=systems, qp=qp, q=np.zeros(x0), l=np.zeros(y0), u=np.zeros(y0), batch=batch, lo=lo, hi=hi)
+    plans, slacks = [], []
+    for sysm, xs in zip(systems, batch.xs, strict=True):
+        G, nu = sysm.problem.pred.G, sysm.problem.nu
+        plans.append(xs.start + np.arange(nu).reshape(-1, G).T if G else np.zeros((0, batch.N), int))
+        slacks.append(np.arange(xs.start + nu, xs.stop))
+    return Group(
+        systems=systems,
+        qp=qp,
+        q=np.zeros(x0),
+        l=np.zeros(y0),
+        u=np.zeros(y0),
+        batch=batch,
+        lo=lo,
+        hi=hi,
+        plan_idx=np.concatenate(plans).astype(int) if plans else np.zeros((0, batch.N), int),
+        slack_idx=np.concatenate(slacks).astype(int) if slacks else np.zeros(0, int),
+        slack_starts=np.cumsum([0] + [len(v) for v in slacks[:-1]]).astype(int),
+        cav_pos=np.concatenate([s.cav_pos for s in systems]).astype(int) if systems else np.zeros(0, int),
+    )
 
 
 def _make_qp(systems: list[System], batch: MpcBatch, solver: SolverSettings) -> Any:

@@ -38,34 +38,22 @@ class SolveMixin:
             iters += res.iterations
             ok = res.ok and res.x is not None
             y = getattr(grp.qp, "last_y", None)
-            if not ok:
-                failed = 1
-                status = res.status if status == "solved" else status
-                self._counts["solver_failures"] += len(grp.systems)
+            if ok:
+                n_sl, s_max = self._take_solution(grp, res.x, y, obs, commands)
+                slack_n, slack_max = slack_n + n_sl, max(slack_max, s_max)
+                continue
+            failed = 1
+            status = res.status if status == "solved" else status
+            self._counts["solver_failures"] += len(grp.systems)
             for sysm in grp.systems:
-                U = None
-                if ok:
-                    sysm.prev_x, sysm.age = res.x[sysm.xs], 1
-                    sysm.prev_y = None if y is None else y[sysm.ys]
-                    U = sysm.problem.jerks(sysm.prev_x)
-                    sl = np.abs(sysm.problem.slacks(sysm.prev_x))
-                    smax = float(sl.max()) if sl.size else 0.0
-                    slack_max = max(slack_max, smax)
-                    slack_n += int(smax > self.cfg.slack_tol)
-                else:
-                    sysm.age += 1
-                for g, i in enumerate(sysm.cav_pos):
+                sysm.age += 1
+                for i in sysm.cav_pos:
                     vid = obs.ids[i]
-                    if U is not None:
-                        self._plans[vid] = (U[:, g].copy(), 0)
-                        u0 = float(U[0, g])
-                    else:
-                        u0 = self._fallback_jerk(vid, obs, int(i))
+                    u0 = self._fallback_jerk(vid, obs, int(i))
                     v_cmd = command_speed(float(obs.speed[i]), float(obs.accel[i]), u0, self.dt)
                     if v_cmd < 0.0:  # never command a negative speed (standstill)
                         v_cmd = 0.0
                         self._counts["negative_commands_clipped"] += 1
-                    # the QP's speed bound holds to the solver's tolerance: hold it exactly
                     commands[vid] = min(v_cmd, max(self._vmax_of[vid], float(obs.speed[i])))
         if not self._systems:
             status = "no_cav"
@@ -80,6 +68,31 @@ class SolveMixin:
             }
         )
         return commands, st
+
+    def _take_solution(
+        self, grp: Group, x: np.ndarray, y: np.ndarray | None, obs: Observation, commands: dict[str, float]
+    ) -> tuple[int, float]:
+        """A solved group: each system's plan, each CAV's command (``v + dt (a + dt u0)``,
+        never negative, at most its speed bound), in one pass over the group's arrays
+        (the per-system loop's numbers, bit for bit); (systems with an active slack, largest slack)."""
+        for sysm in grp.systems:
+            sysm.prev_x, sysm.age = x[sysm.xs], 1
+            sysm.prev_y = None if y is None else y[sysm.ys]
+        smax = np.maximum.reduceat(np.abs(x[grp.slack_idx]), grp.slack_starts) if len(grp.slack_idx) else np.zeros(0)
+        c = grp.cav_pos
+        if len(c):
+            plans = x[grp.plan_idx]  # (CAVs, N)
+            vids = [obs.ids[i] for i in c]
+            self._plans.update(zip(vids, ((row, 0) for row in plans), strict=True))
+            v = obs.speed[c]
+            v_cmd = v + self.dt * (obs.accel[c] + self.dt * plans[:, 0])
+            neg = v_cmd < 0.0  # never command a negative speed (standstill)
+            self._counts["negative_commands_clipped"] += int(neg.sum())
+            v_cmd[neg] = 0.0
+            # the QP's speed bound holds to the solver's tolerance: hold it exactly
+            vmax = np.array([self._vmax_of[vid] for vid in vids])
+            commands.update(zip(vids, np.minimum(v_cmd, np.maximum(vmax, v)).tolist(), strict=True))
+        return int((smax > self.cfg.slack_tol).sum()), float(smax.max()) if len(smax) else 0.0
 
     def _fallback_jerk(self, vid: str, obs: Observation, i: int) -> float:
         plan = self._plans.get(vid)
