@@ -219,6 +219,7 @@ class AdapKoopPC(SolveMixin):
         kinds = tuple("cav" if obs.is_cav[i] else "hdv" for i in chain)
         ny = 3 * len(chain)
         hdv_of = lambda ms: [obs.ids[i] for i in ms if not obs.is_cav[i]]  # noqa: E731
+        n_cav = 0  # CAVs of the systems so far
         for (members, _), start in zip(split, starts, strict=False):
             _, prob = self._problem(
                 kinds[start : start + len(members)], tuple(self._driver(obs, int(i)) for i in members), hdv_of(members)
@@ -228,7 +229,8 @@ class AdapKoopPC(SolveMixin):
             local = (3 * start + np.arange(3 * len(members)))[None, :] + ny * np.arange(self.N)[:, None]
             lo, hi = prob.state_bounds(vmax)
             cav_here = members[obs.is_cav[members]]
-            n_before = sum(len(x.cav_pos) for x in systems)
+            n_before = n_cav
+            n_cav += len(cav_here)
             systems.append(
                 System(
                     members=members,

@@ -47,23 +47,21 @@ _ARMIJO = 1e-4
 def block_structure(P: sp.spmatrix, A: sp.spmatrix, nu: int) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     """(Puu full (nu, nu), Gc (ns, nu), slack weights p (ns,)) of one block, or None when
     ``P``, ``A`` are not of the form above (then the block cannot be eliminated)."""
-    P, A = sp.csr_matrix(P), sp.csr_matrix(A)
-    n = P.shape[0]
+    Pd, Ad = P.toarray(), A.toarray()  # one block: a few hundred rows (dense checks are fastest)
+    n = Pd.shape[0]
     ns = n - nu
-    if A.shape != (ns + nu, n) or ns < 0:
+    if ns < 0 or Ad.shape != (ns + nu, n) or Pd.shape != (n, n):
         return None
-    Pu = P[:nu, :nu].toarray()
-    Puu = np.triu(Pu) + np.triu(Pu, 1).T
-    Pss = P[nu:, nu:]
-    p = Pss.diagonal()
-    if P[:nu, nu:].nnz or P[nu:, :nu].nnz or (Pss - sp.diags(p)).count_nonzero() or np.any(p <= 0):
+    Puu = np.triu(Pd[:nu, :nu]) + np.triu(Pd[:nu, :nu], 1).T
+    p = np.diag(Pd)[nu:].copy()
+    Pss = Pd[nu:, nu:]
+    if np.any(Pd[:nu, nu:]) or np.any(Pd[nu:, :nu]) or np.any(Pss[~np.eye(ns, dtype=bool)]) or np.any(p <= 0):
         return None
-    eye_s, eye_u = A[:ns, nu:], A[ns:, :nu]
-    if (eye_s - sp.eye(ns)).count_nonzero() or (eye_u - sp.eye(nu)).count_nonzero() or A[ns:, nu:].nnz:
+    if np.any(Ad[:ns, nu:] != np.eye(ns)) or np.any(Ad[ns:, :nu] != np.eye(nu)) or np.any(Ad[ns:, nu:]):
         return None
     if np.linalg.eigvalsh(Puu).min() <= 0:
         return None
-    return Puu, A[:ns, :nu].toarray(), p
+    return Puu, Ad[:ns, :nu].copy(), p
 
 
 class _Stack:
@@ -228,6 +226,20 @@ def _objective(st: _Stack, U: np.ndarray, c: np.ndarray, lo: np.ndarray, hi: np.
     return F, r, HU
 
 
+def _hessian(st: _Stack, act: np.ndarray) -> np.ndarray:
+    """``H + G' diag(W act) G`` per block, from the active rows alone (few, mostly)."""
+    k = act.sum(axis=1)
+    kmax = int(k.max()) if len(k) else 0
+    if kmax == 0:
+        return st.H
+    s_idx, rows = np.nonzero(act)
+    pos = np.cumsum(act, axis=1)[s_idx, rows] - 1
+    Ga = np.zeros((st.S, kmax, st.nu))
+    Ga[s_idx, pos] = st.G[s_idx, rows] * np.sqrt(st.W[s_idx, rows])[:, None]
+    Hk: np.ndarray = st.H + Ga.transpose(0, 2, 1) @ Ga
+    return Hk
+
+
 def _newton(
     st: _Stack,
     c: np.ndarray,
@@ -254,8 +266,7 @@ def _newton(
             break
         eps = np.minimum(1e-3, err)[:, None]
         fixed = ((U <= u_lo + eps) & (grad > 0)) | ((U >= u_hi - eps) & (grad < 0))
-        act = (r != 0.0) * st.W
-        Hk = st.H + (st.Gt * act[:, None, :]) @ st.G
+        Hk = _hessian(st, r != 0.0)
         free = ~fixed
         Hr = np.where(free[:, :, None] & free[:, None, :], Hk, 0.0) + (fixed[:, :, None] & eye)
         d = np.linalg.solve(Hr, np.where(free, -grad, 0.0)[:, :, None])[:, :, 0]
