@@ -230,14 +230,14 @@ def _hessian(st: _Stack, act: np.ndarray) -> np.ndarray:
     """``H + G' diag(W act) G`` per block, from the active rows alone (few, mostly)."""
     k = act.sum(axis=1)
     kmax = int(k.max()) if len(k) else 0
+    H: np.ndarray = st.H
     if kmax == 0:
-        return st.H
+        return H
     s_idx, rows = np.nonzero(act)
     pos = np.cumsum(act, axis=1)[s_idx, rows] - 1
     Ga = np.zeros((st.S, kmax, st.nu))
     Ga[s_idx, pos] = st.G[s_idx, rows] * np.sqrt(st.W[s_idx, rows])[:, None]
-    Hk: np.ndarray = st.H + Ga.transpose(0, 2, 1) @ Ga
-    return Hk
+    return H + Ga.transpose(0, 2, 1) @ Ga
 
 
 def _newton(
