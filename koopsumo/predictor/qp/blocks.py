@@ -64,6 +64,31 @@ def block_structure(P: sp.spmatrix, A: sp.spmatrix, nu: int) -> tuple[np.ndarray
     return Puu, Ad[:ns, :nu].copy(), p
 
 
+#: a stack's fixed cost per Newton iteration (numpy calls) in padded rows of work
+_STACK_ROWS = 4000
+
+
+def _stacking(by_size: dict[tuple[int, int], list[int]]) -> list[list[int]]:
+    """Blocks (by (nu, ns)) into stacks of one nu: contiguous ranges of ns, chosen to
+    minimise the padded rows (blocks x largest ns) plus :data:`_STACK_ROWS` per stack."""
+    out: list[list[int]] = []
+    for nu in sorted({k[0] for k in by_size}):
+        sizes = sorted(ns for (n_u, ns) in by_size if n_u == nu)
+        counts = np.cumsum([0] + [len(by_size[(nu, ns)]) for ns in sizes])
+        best, cut = [0.0] + [np.inf] * len(sizes), [0] * (len(sizes) + 1)
+        for b in range(1, len(sizes) + 1):  # best[b]: sizes[:b] stacked; the last stack sizes[a:b]
+            for a in range(b):
+                c = best[a] + _STACK_ROWS + (counts[b] - counts[a]) * sizes[b - 1]
+                if c < best[b]:
+                    best[b], cut[b] = c, a
+        b = len(sizes)
+        while b:
+            a = cut[b]
+            out.append([j for ns in sizes[a:b] for j in by_size[(nu, ns)]])
+            b = a
+    return out
+
+
 class _Stack:
     """Blocks of one size (nu, padded ns), stacked: matrices and the index maps into x, y."""
 
@@ -145,11 +170,10 @@ class BlockQP:
                     raise ValueError(f"BlockQP: block {j} is not a soft-constrained block with nu <= {NU_MAX}")
                 self._mats[id(P)] = st
             mats.append(self._mats[id(P)])
-            ns = mats[-1][1].shape[0]
-            by_size.setdefault((nu, 1 << max(4, int(ns - 1).bit_length())), []).append(j)
+            by_size.setdefault((nu, mats[-1][1].shape[0]), []).append(j)
         self._stacks = [
             _Stack([mats[j] for j in js], [blocks[j][1] for j in js], [blocks[j][2] for j in js])
-            for js in by_size.values()
+            for js in _stacking(by_size)
         ]
         self.n = sum(nu + m[1].shape[0] for (nu, *_), m in zip(blocks, mats, strict=True))
         self.m = self.n
