@@ -103,6 +103,25 @@ def test_blocks_equal_tight_osqp(seed):
     assert bq.fallbacks == 0
 
 
+def test_warm_start_just_inside_a_binding_bound():
+    """A jerk warm-started a hair inside the bound it ends at (as a shifted plan often is)
+    must still reach it: held variables step towards their bound (no fallback)."""
+    batch, probs = _batch(4)
+    q, l, u = _vectors(batch, probs, np.random.default_rng(11))
+    bq = BlockQP(_blocks_of(batch, probs))
+    bq.update(q=q, l=l, u=u)
+    best = bq.solve().x
+    ju = batch.jerk_index()
+    at = np.abs(np.abs(best[ju]) - 6.0) < 1e-12
+    assert at.sum() >= 3
+    start = best.copy()
+    start[ju[at]] -= np.sign(best[ju[at]]) * 7e-4  # inside, by less than the stopping error
+    bq.warm_start(x=start)
+    res = bq.solve()
+    assert bq.fallbacks == 0 and res.ok
+    np.testing.assert_allclose(res.x[ju], best[ju], atol=1e-9)
+
+
 def test_unfinished_solve_goes_to_osqp():
     batch, probs = _batch(3)
     q, l, u = _vectors(batch, probs, np.random.default_rng(7))

@@ -14,13 +14,14 @@ quadratic and once differentiable, over the box ``u_min <= U_j <= u_max``::
     F_j(U) = 0.5 U'Puu U + q_U'U + 0.5 sum_i p_i dist(Gc_i U, [l_i, u_i])^2
 
 :class:`BlockQP` minimises every ``F_j`` by projected Newton steps (Bertsekas 1982: the
-variables held at a bound whose gradient pushes outwards are fixed, a Newton step on
-the others with the Hessian of the rows outside their bounds, an Armijo search along
-the projection arc), vectorised over the blocks: blocks of equal size are stacked and
-every iteration is a handful of numpy calls whatever their number, so the cost grows
-with the hardest block's iterations, not with OSQP's iterations times the sum of all
-blocks. Blocks of equal composition share their matrices (one copy, gathered). The
-stopping test is the projected gradient at ``tol`` (1e-9 relative): the exact optimum,
+variables at, or within the current error of, a bound their gradient pushes against
+take a diagonally scaled gradient step, the others a Newton step with the Hessian of
+the rows outside their bounds; an Armijo search along the projection arc), vectorised
+over the blocks: blocks of equal size are stacked and every iteration is a handful of
+numpy calls whatever their number, so the cost grows with the hardest block's
+iterations, not with OSQP's iterations times the sum of all blocks. Blocks of equal
+composition share their matrices (one copy, gathered). The stopping test is the
+projected gradient at ``tol`` (1e-9 relative): the exact optimum,
 where OSQP stops at its ``eps`` (adapkooppc: 1e-4). Blocks start from the warm start
 (the shifted previous plan). Should any block not converge in ``max_iter`` Newton
 iterations, the whole QP goes to OSQP with the given settings, warm-started
@@ -294,6 +295,8 @@ def _newton(
         free = ~fixed
         Hr = np.where(free[:, :, None] & free[:, None, :], Hk, 0.0) + (fixed[:, :, None] & eye)
         d = np.linalg.solve(Hr, np.where(free, -grad, 0.0)[:, :, None])[:, :, 0]
+        # the held variables: a diagonal Newton step towards their bound (the projection stops it there)
+        d = np.where(fixed, -grad / np.diagonal(Hk, axis1=1, axis2=2), d)
         d[~todo] = 0.0
         alpha = np.ones(st.S)
         for _ in range(40):  # Armijo along the projection arc, each block its own step
