@@ -73,3 +73,33 @@ def test_commands_match_the_recorded_old_code() -> None:
     cmds = _commands(LtiMpc, {}, sc, seq)
     for k, (first, second) in RECORDED.items():
         np.testing.assert_allclose(cmds[k, :2], [first, second], rtol=0, atol=2e-4)
+
+
+def _toeplitz_estimate(ctl: LtiMpc, obs: Observation) -> np.ndarray:
+    """The estimate as it was computed before (observability and Toeplitz matrices)."""
+    from koopsumo.control.common import past_window
+    from koopsumo.control.lti_mpc import _least_squares
+    from koopsumo.predictor.lcc import lifted
+
+    Tini, cav = ctl.cfg.t_ini, ctl.cav
+    v_star = float(np.mean(obs.speed_history[0, -Tini:]))
+    s_star, Ad, Bd, Hd = ctl._model(obs, np.asarray(obs.is_cav[1:], bool), v_star)
+    W = np.hstack([Bd, Hd])
+    v, h, a_next, _ = past_window(obs, Tini)
+    y = np.vstack([v[1:] - v_star, h[1 + cav] - s_star[cav][:, None]])
+    w = np.vstack([a_next[1 + cav], v[:1] - v_star])
+    O, Tw = lifted(Ad, W, ctl.C, Tini)
+    x = _least_squares(O, y.T.reshape(-1) - Tw @ w.T.reshape(-1))
+    for j in range(Tini):
+        x = Ad @ x + W @ w[:, j]
+    return x
+
+
+def test_state_estimate_equals_the_toeplitz_form() -> None:
+    sc, seq = _sequence()
+    ctl = LtiMpc({}, sc)
+    for obs in seq:
+        ctl.act(obs)
+        ref = _toeplitz_estimate(ctl, obs)
+        assert ctl.last_state is not None
+        assert np.abs(ctl.last_state - ref).max() <= 1e-9 * max(1.0, np.abs(ref).max())

@@ -6,7 +6,9 @@ Records the observations ``lti_mpc`` and ``deep_lcc`` see in a short closed loop
 large.yaml (``--forms-n`` vehicles, 20 % CAVs), then runs each controller over that
 sequence twice per form, in the same process, alternating the order: ``lti_mpc`` with
 its sparse state-space QP (the default) and with the condensed QP it replaced;
-``deep_lcc`` with the reduced QP (``qp_form: reduced``) and with the QP in g (the default).
+``deep_lcc`` with the QP in g solved exactly in its dual (``qp_form: dual``, the default
+since 0.6.0) and with OSQP on the QP in g (``qp_form: g``, the default before); deep_lcc's
+"iters" of the dual form are working-set changes, not ADMM iterations.
 Per form: CPU and wall milliseconds per step (median, p99), OSQP iterations, the largest
 difference of the speed commands from the old form [m/s]. CPU time is what one unshared
 core needs; on a shared machine compare the forms' ratio.
@@ -51,7 +53,7 @@ def _make(controller: str, form: str, sc: Any) -> Any:
         return cls(sc.controller.params, sc)
     from koopsumo.control.deep_lcc.controller import DeepLcc
 
-    return DeepLcc({**sc.controller.params, "qp_form": "g" if form == "old" else "reduced"}, sc)
+    return DeepLcc({**sc.controller.params, "qp_form": "g" if form == "old" else "dual"}, sc)
 
 
 def _run(ctrl: Any, seq: list) -> dict:

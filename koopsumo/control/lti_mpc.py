@@ -135,6 +135,7 @@ class LtiMpc:
         self.n, self.m = n, m
         self.cav = np.flatnonzero(is_cav)  # positions 0..n-1 among the followers
         self.C = output_matrix(is_cav)
+        self.out_idx = np.argmax(self.C, axis=1)  # y = x[out_idx]: C selects states
         self.q_out = np.concatenate([np.full(n, w.v), np.full(m, w.s)])
         self.lines = self.policy.lines(cav_idm)  # (m, 4) per CAV
         # spacing rows (step k, CAV j, speed coefficient, kind) that U can move
@@ -193,17 +194,30 @@ class LtiMpc:
     def _estimate(
         self, obs: Observation, v_star: float, s_star: np.ndarray, Ad: np.ndarray, W: np.ndarray
     ) -> np.ndarray:
-        """x(k) by least squares on the observability matrix from samples k-Tini..k-1."""
-        Tini, cav = self.cfg.t_ini, self.cav
+        """x(k) by least squares on the observability matrix from samples k-Tini..k-1.
+
+        ``y = O x(k-Tini) + y_w`` with ``y_w`` the response to the inputs from rest: one
+        pass of the model gives y_w and its final state x_w, and ``x(k) = Ad^Tini
+        x(k-Tini) + x_w`` (the same estimate as stacking the Toeplitz matrix of the inputs,
+        without building it)."""
+        Tini, cav, out = self.cfg.t_ini, self.cav, self.out_idx
         v, h, a_next, _ = past_window(obs, Tini)
         y = np.vstack([v[1:] - v_star, h[1 + cav] - s_star[cav][:, None]])  # (p, Tini)
         w = np.vstack([a_next[1 + cav], v[:1] - v_star])  # (m+1, Tini): u(j), eps(j)
-        O, Tw = lifted(Ad, W, self.C, Tini)
-        rhs = y.T.reshape(-1) - Tw @ w.T.reshape(-1)
-        x = _least_squares(O, rhs)
+        drive = (W @ w).T  # (Tini, nx)
+        O = np.empty((Tini, len(out), Ad.shape[0]))
+        O[0] = self.C
+        x_w = np.zeros(Ad.shape[0])
+        y_w = np.empty((Tini, len(out)))
         for j in range(Tini):
-            x = Ad @ x + W @ w[:, j]
-        state: np.ndarray = x
+            if j:
+                O[j] = O[j - 1] @ Ad
+            y_w[j] = x_w[out]
+            x_w = Ad @ x_w + drive[j]
+        x = _least_squares(O.reshape(Tini * len(out), -1), (y.T - y_w).reshape(-1))
+        for _ in range(Tini):
+            x = Ad @ x
+        state: np.ndarray = x + x_w
         return state
 
     def _bounds(

@@ -6,7 +6,7 @@ Model-free: it never reads ``Observation.idm``. Pieces:
   in SUMO near ``v*`` (default: the scenario's initial speed) with persistently
   exciting CAV accelerations and head speeds, seeded, cached on disk;
 * Hankel matrices and the regularised QP in g (:mod:`koopsumo.control.deep_lcc.core`),
-  OSQP set up once per run (only q, l, u change), eps 1e-4, polishing off;
+  set up once per run (only q, l, u change), solved exactly in its dual;
 * each step: ``v*`` = mean head speed over the last Tini samples, the CAV's desired
   spacing ``s*(v*)`` from its spacing policy, past samples k-Tini..k-1 re-expressed
   around the current (v*, s*), spacing bounds re-expressed around the current s*
@@ -32,11 +32,17 @@ paper's CAV gap bounds [20, 150] m (the reference's [5, 40] m belong to its OVM 
 Measured on the small scenario (seed 7): the input Hankel ``[U; E]`` has full row rank
 87/87 (persistently exciting); the full ``[U; E; Y]`` has numerical rank 324/435 (an
 LTI platoon of order 20 would give 87 + 20 = 107; IDM's nonlinearity adds the rest).
-OSQP: eps 1e-4, polishing off (docs/DESIGN.md §8), ``check_termination`` 5 (see
-:data:`~koopsumo.control.deep_lcc.core.DEEP_LCC_OSQP`). ``qp_form: reduced`` solves the
-same QP in the values of its constraint rows (:mod:`koopsumo.control.deep_lcc.reduced`):
-~10 x less CPU per step at 50 vehicles, but its rank truncation changes the closed loop
-measurably (docs/PERFORMANCE.md), so it is opt-in.
+The QP in g is solved exactly in its dual (``qp_form: dual``, the default,
+:mod:`koopsumo.control.deep_lcc.dual`): P and the rows are constant, so the dual Hessian
+(rows x rows) is computed once and each step is a dual active-set solve warm-started from
+the previous working set (~3 ms at 50 vehicles against ~170 ms for OSQP on the QP in g;
+the commands agree with OSQP's to its tolerance, docs/PERFORMANCE.md). ``qp_form: g`` is
+OSQP on the QP in g: eps 1e-4, polishing off (docs/DESIGN.md §8), ``check_termination`` 5
+(see :data:`~koopsumo.control.deep_lcc.core.DEEP_LCC_OSQP`); it is also used where the
+dual is not positive definite (hard spacing rows, ``preset: paper``, on dependent data).
+``qp_form: reduced`` solves the same QP in the values of its constraint rows
+(:mod:`koopsumo.control.deep_lcc.reduced`), but its rank truncation changes the closed
+loop measurably (docs/PERFORMANCE.md), so it is opt-in.
 """
 
 from __future__ import annotations
@@ -101,7 +107,7 @@ class DeepLcc:
             v_index=cav - 1,
             soft=cfg.bounds.soft,
             slack_weight=cfg.weights.slack,
-            reduce=cfg.qp_form == "reduced",
+            form=cfg.qp_form,
         )
         self.setup_s = time.perf_counter() - t1
         self.rank = self.core.rank

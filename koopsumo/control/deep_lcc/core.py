@@ -18,10 +18,12 @@ Online QP in ``g`` (T-L+1,), OSQP form ``0.5 g'Pg + q'g``::
 
 ``Qbar = I_N kron diag(weight_v I_n, weight_s I_m)``, ``Rbar = I_N kron weight_u I_m``.
 P and the constraint matrix are constant: OSQP is set up once, each step updates q, l,
-u (warm-started from the previous solution). ``reduce=True`` (OSQP only) solves it in the
-values of its constraint rows instead (:mod:`.reduced`: ~10 x less CPU per step at 50
-vehicles; opt-in, as its rank truncation changes the closed loop measurably). Scale as the reference's ``quadprog``
-call: P = H, q = -lambda_y Yp' y_ini (the objective above halved). The Hessian is badly conditioned
+u (warm-started from the previous solution). ``form="dual"`` solves the same QP exactly in
+its dual with factors computed once (:mod:`.dual`; the controller's default), ``"reduced"``
+(OSQP only) in the values of its constraint rows (:mod:`.reduced`: opt-in, as its rank
+truncation changes the closed loop measurably); ``"g"`` (the default here) is OSQP on g.
+Scale as the reference's ``quadprog`` call: P = H, q = -lambda_y Yp' y_ini (the objective
+above halved). The Hessian is badly conditioned
 (lambda_y Yp'Yp next to lambda_g I); docs/DESIGN.md §8: eps_abs = eps_rel = 1e-4 with
 polishing off solves every step; tighter tolerances were much slower.
 """
@@ -33,6 +35,7 @@ from typing import Any
 
 import numpy as np
 
+from koopsumo.control.deep_lcc.dual import DualQP
 from koopsumo.control.deep_lcc.reduced import ReducedQP
 from koopsumo.control.deep_lcc.settings import DeepLccSolver, DeepLccWeights
 from koopsumo.control.setting_groups import LccBounds
@@ -111,6 +114,7 @@ class DeepLccCore:
         soft: bool = False,
         slack_weight: float = 1e4,
         reduce: bool = False,
+        form: str = "",
     ) -> None:
         s = settings or DeepLccSettings()
         self.s = s
@@ -153,22 +157,29 @@ class DeepLccCore:
             ng = self.ng
             self.A = np.hstack([self.A, np.vstack([np.zeros((self.A.shape[0] - self.ns, self.ns)), np.eye(self.ns)])])
             self.P = np.block([[P, np.zeros((ng, self.ns))], [np.zeros((self.ns, ng)), slack_weight * np.eye(self.ns)]])
-        self._setup_qp(P, S, backend, reduce, slack_weight)
+        self._setup_qp(P, S, backend, form or ("reduced" if reduce else "g"), slack_weight)
         self._u_lo = np.full(N * m, s.u_min)
         self._u_hi = np.full(N * m, s.u_max)
         self.g: np.ndarray | None = None
         self.slack_max = 0.0
 
-    def _setup_qp(self, P: np.ndarray, S: np.ndarray, backend: str, reduce: bool, slack_weight: float) -> None:
-        """OSQP (or the dense backend) on the QP in g, or on the reduced QP (``reduce``)."""
+    def _setup_qp(self, P: np.ndarray, S: np.ndarray, backend: str, form: str, slack_weight: float) -> None:
+        """The QP in g on OSQP (or the dense backend) (``form`` g), solved exactly in its
+        dual (``dual``, :mod:`.dual`), or the reduced QP (``reduced``, OSQP only)."""
         s = self.s
-        self.reduced: ReducedQP | None = None
-        if backend == "osqp" and reduce:
+        self.reduced: ReducedQP | DualQP | None = None
+        Mc = np.vstack([self.Up, self.Ep, self.Ef, self.Uf, S])
+        if backend == "osqp" and form == "reduced":
             try:  # the same QP in the values of its rows (:mod:`.reduced`)
-                Mc = np.vstack([self.Up, self.Ep, self.Ef, self.Uf, S])
                 self.reduced = ReducedQP(P, Mc, self.n_eq, self.ns, slack_weight, self.Yp, s.lambda_y, s.osqp)
             except (ValueError, np.linalg.LinAlgError):
                 self.reduced = None  # no null space left (rank >= len(g)): solve in g
+        elif form == "dual" and backend == "osqp":
+            try:  # the same QP, exactly, in its multipliers (:mod:`.dual`)
+                self.reduced = DualQP(P, Mc, self.n_eq, self.ns, slack_weight, self.Yp, s.lambda_y)
+            except (ValueError, np.linalg.LinAlgError):
+                self.reduced = None  # dependent rows without slacks: solve in g
+        self.form = "g" if self.reduced is None else form
         if self.reduced is None:
             self.qp = DenseQP(backend, **(s.osqp if backend == "osqp" else {}))
             rows = self.A.shape[0]
@@ -233,7 +244,7 @@ class DeepLccCore:
         if res.x is None or g is None:
             return np.full((N, m), np.nan), np.full((N, self.p), np.nan), res
         self.g = g
-        slack = self.reduced.slack(res.x) if self.reduced is not None else res.x[self.ng :]
+        slack = res.x[len(res.x) - self.ns :] if self.ns else np.zeros(0)
         self.slack_max = float(np.max(np.abs(slack))) if self.ns else 0.0
         return (self.Uf @ self.g).reshape(N, m), (self.Yf @ self.g).reshape(N, self.p), res
 

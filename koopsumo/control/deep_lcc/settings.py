@@ -73,6 +73,8 @@ class DeepLccParams(LccSettings):
     weights: DeepLccWeights = DeepLccWeights()
     data: DeepLccData = DeepLccData()
     solver: DeepLccSolver = DeepLccSolver()
-    qp_form: Literal["g", "reduced"] = Field(
-        "g", description="g: the QP in g (the reference's); reduced: in its rows' values (faster, opt-in)"
+    qp_form: Literal["g", "reduced", "dual"] = Field(
+        "dual",
+        description="dual: the QP in g solved exactly in its dual (the default); g: the same QP on OSQP "
+        "(the reference's form, eps 1e-4); reduced: in its rows' values (rank-truncated, opt-in)",
     )

@@ -1,0 +1,83 @@
+"""DeeP-LCC's QP in g solved in its dual (koopsumo/control/deep_lcc/dual.py, ``qp_form:
+dual``) is the QP in g solved exactly: a known linear platoon's data with a little
+measurement noise (a fuzzy rank, as SUMO's data have), soft speed-dependent spacing rows,
+past windows in which CAV 1 starts too close (active spacing rows). Checked against the
+optimality conditions themselves and against OSQP on the QP in g at a tight tolerance."""
+
+from __future__ import annotations
+
+import numpy as np
+from test_baselines_deep_lcc import _linear_platoon, _simulate
+
+from koopsumo.control.deep_lcc.core import DeepLccCore, DeepLccSettings
+
+_KW = {"spacing": np.array([[0.6, 2.5], [0.6, 2.5]]), "v_index": np.array([0, 3]), "soft": True}
+
+
+def _cores() -> tuple[DeepLccCore, DeepLccCore]:
+    rng = np.random.default_rng(11)
+    Ad, Bd, Hd, C = _linear_platoon()
+    T = 400
+    ud, ed = rng.uniform(-1, 1, (T, 2)), rng.uniform(-1, 1, T)
+    yd = _simulate(Ad, Bd, Hd, C, np.zeros(Ad.shape[0]), ud, ed) + rng.normal(0, 1e-6, (T, C.shape[0]))
+    tight = {"verbose": False, "eps_abs": 1e-10, "eps_rel": 1e-10, "max_iter": 200000, "polishing": True}
+    dual = DeepLccCore(ud, ed, yd, DeepLccSettings(t_ini=8, horizon=15), form="dual", **_KW)
+    ref = DeepLccCore(ud, ed, yd, DeepLccSettings(t_ini=8, horizon=15, osqp=tight), **_KW)
+    return dual, ref
+
+
+def _objective(core: DeepLccCore, g: np.ndarray, y_past: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> float:
+    q = -core.s.lambda_y * (core.Yp.T @ y_past.reshape(-1))
+    sg = core.A[-core.n_rows :, : core.ng] @ g
+    slack = np.maximum(lo - sg, 0) + np.maximum(sg - hi, 0)
+    return float(0.5 * g @ core.P[: core.ng, : core.ng] @ g + q @ g + 0.5 * 1e4 * slack @ slack)
+
+
+def test_dual_form_solves_the_qp_in_g_exactly() -> None:
+    dual, ref = _cores()
+    assert dual.form == "dual" and ref.form == "g"
+    rng = np.random.default_rng(2)
+    Ad, Bd, Hd, C = _linear_platoon()
+    active = changes = 0
+    for k in range(8):
+        x0 = rng.normal(0, 1.0, Ad.shape[0])
+        x0[0] = -9.0 + k  # CAV 1 too close: the lower spacing rows bind
+        u_past, e_past = rng.uniform(-0.3, 0.3, (8, 2)), rng.uniform(-0.2, 0.2, 8)
+        y_past = _simulate(Ad, Bd, Hd, C, x0, u_past, e_past)
+        lo, hi = np.full(dual.n_rows, -np.inf), np.full(dual.n_rows, np.inf)
+        is_lo = dual.row_kind == "lo"
+        lo[is_lo], hi[~is_lo] = -4.0, 30.0
+        e_f = rng.uniform(-0.2, 0.2, 15)
+        u1, _, r1 = dual.solve(u_past, e_past, y_past, lo, hi, e_f)
+        u2, _, r2 = ref.solve(u_past, e_past, y_past, lo, hi, e_f)
+        assert r1.ok and r2.ok, (r1.status, r2.status)
+        changes += r1.iterations
+        # optimality of the dual's answer: rows within bounds, multipliers of the right sign
+        eq = np.concatenate([u_past.reshape(-1), e_past, e_f])
+        l_all = np.concatenate([eq, np.full(len(dual.Uf), -5.0), lo])
+        u_all = np.concatenate([eq, np.full(len(dual.Uf), 2.0), hi])
+        z = dual.A @ r1.x
+        assert np.all(z >= l_all - 1e-7) and np.all(z <= u_all + 1e-7)
+        lam = -(dual.P @ r1.x + np.concatenate([-dual.s.lambda_y * dual.Yp.T @ y_past.reshape(-1), np.zeros(dual.ns)]))
+        mult = np.linalg.lstsq(dual.A.T, lam, rcond=None)[0]  # H x + q + A' mult = 0
+        assert np.allclose(dual.A.T @ mult, lam, atol=1e-6 * max(1.0, np.abs(lam).max()))
+        ineq = np.arange(dual.n_eq, len(z))
+        inside = (z[ineq] > l_all[ineq] + 1e-6) & (z[ineq] < u_all[ineq] - 1e-6)
+        assert np.abs(mult[ineq][inside]).max(initial=0.0) < 1e-6 * max(1.0, np.abs(mult).max())
+        # the same minimiser as OSQP's at 1e-10
+        f1 = _objective(dual, dual.g, y_past, lo, hi)
+        f2 = _objective(ref, ref.g, y_past, lo, hi)
+        assert f1 <= f2 + 1e-7 * abs(f2), (f1, f2)
+        assert np.abs(u1 - u2).max() < 1e-3 * max(1.0, np.abs(u2).max()), np.abs(u1 - u2).max()
+        active += int(np.any(z[-dual.n_rows :][is_lo] < -4.0 + 1e-6))
+    assert active >= 3  # the comparison covered binding spacing rows
+    assert changes > 0  # the working set did change
+
+
+def test_dual_form_falls_back_to_g_without_slacks() -> None:
+    rng = np.random.default_rng(11)
+    Ad, Bd, Hd, C = _linear_platoon()
+    ud, ed = rng.uniform(-1, 1, (400, 2)), rng.uniform(-1, 1, 400)
+    yd = _simulate(Ad, Bd, Hd, C, np.zeros(Ad.shape[0]), ud, ed)  # exactly dependent rows, no noise
+    core = DeepLccCore(ud, ed, yd, DeepLccSettings(t_ini=8, horizon=15), form="dual", **{**_KW, "soft": False})
+    assert core.form == "g"  # hard, dependent spacing rows: D singular, OSQP on the QP in g
