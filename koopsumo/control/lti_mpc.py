@@ -59,7 +59,7 @@ from pydantic import Field
 from koopsumo.control.base import Observation
 from koopsumo.control.common import past_window, shifted, timings
 from koopsumo.control.envelope import StallMonitor, filter_params, predict_leader, safe_gap
-from koopsumo.control.setting_groups import Iterations, LccSettings, Scaling, SolverSettings, Tolerance
+from koopsumo.control.setting_groups import Every, Iterations, LccSettings, Scaling, SolverSettings, Tolerance
 from koopsumo.control.settings import check_order, deep_merge, parse_settings
 from koopsumo.idm import equilibrium_speed_cap
 from koopsumo.predictor.lcc import IDM_KEYS, euler, lcc_continuous, lifted, linearize, output_matrix
@@ -86,12 +86,16 @@ _IDM_ITEMS = operator.itemgetter(*IDM_KEYS)
 
 
 class LtiMpcSolver(SolverSettings):
-    """``solver`` of ``lti_mpc``: tighter tolerances, no Ruiz scaling (see the module docstring)."""
+    """``solver`` of ``lti_mpc``: tighter tolerances, no Ruiz scaling (see the module docstring),
+    and ``check_termination`` 5 instead of OSQP's 25: warm-started from the shifted plan the
+    solves converge within 5 iterations at 50 vehicles, so checking every 25 spent 20 more
+    (commands within 2e-6 m/s of the old setting's, docs/PERFORMANCE.md)."""
 
     eps_abs: Annotated[float, Field(gt=0, description="OSQP absolute tolerance")] = 1e-5
     eps_rel: Tolerance = 1e-5
     max_iter: Iterations = 10000
     scaling: Scaling = 0
+    check_termination: Every = 5
 
 
 class LtiMpcSettings(LccSettings):
