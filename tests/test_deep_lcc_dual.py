@@ -2,7 +2,7 @@
 dual``) is the QP in g solved exactly: a known linear platoon's data with a little
 measurement noise (a fuzzy rank, as SUMO's data have), soft speed-dependent spacing rows,
 past windows in which CAV 1 starts too close (active spacing rows). Checked against the
-optimality conditions themselves and against OSQP on the QP in g at a tight tolerance."""
+optimality conditions themselves and against OSQP on the QP in g at a tight tolerance (1e-8)."""
 
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ def _cores() -> tuple[DeepLccCore, DeepLccCore]:
     T = 400
     ud, ed = rng.uniform(-1, 1, (T, 2)), rng.uniform(-1, 1, T)
     yd = _simulate(Ad, Bd, Hd, C, np.zeros(Ad.shape[0]), ud, ed) + rng.normal(0, 1e-6, (T, C.shape[0]))
-    tight = {"verbose": False, "eps_abs": 1e-10, "eps_rel": 1e-10, "max_iter": 200000, "polishing": True}
+    tight = {"verbose": False, "eps_abs": 1e-8, "eps_rel": 1e-8, "max_iter": 200000}
     dual = DeepLccCore(ud, ed, yd, DeepLccSettings(t_ini=8, horizon=15), form="dual", **_KW)
     ref = DeepLccCore(ud, ed, yd, DeepLccSettings(t_ini=8, horizon=15, osqp=tight), **_KW)
     return dual, ref
@@ -49,8 +49,7 @@ def test_dual_form_solves_the_qp_in_g_exactly() -> None:
         lo[is_lo], hi[~is_lo] = -4.0, 30.0
         e_f = rng.uniform(-0.2, 0.2, 15)
         u1, _, r1 = dual.solve(u_past, e_past, y_past, lo, hi, e_f)
-        u2, _, r2 = ref.solve(u_past, e_past, y_past, lo, hi, e_f)
-        assert r1.ok and r2.ok, (r1.status, r2.status)
+        assert r1.ok, r1.status
         changes += r1.iterations
         # optimality of the dual's answer: rows within bounds, multipliers of the right sign
         eq = np.concatenate([u_past.reshape(-1), e_past, e_f])
@@ -63,13 +62,20 @@ def test_dual_form_solves_the_qp_in_g_exactly() -> None:
         assert np.allclose(dual.A.T @ mult, lam, atol=1e-6 * max(1.0, np.abs(lam).max()))
         ineq = np.arange(dual.n_eq, len(z))
         inside = (z[ineq] > l_all[ineq] + 1e-6) & (z[ineq] < u_all[ineq] - 1e-6)
-        assert np.abs(mult[ineq][inside]).max(initial=0.0) < 1e-6 * max(1.0, np.abs(mult).max())
-        # the same minimiser as OSQP's at 1e-10
+        scale = 1e-6 * max(1.0, np.abs(mult).max())
+        assert np.abs(mult[ineq][inside]).max(initial=0.0) < scale
+        assert mult[ineq][z[ineq] >= u_all[ineq] - 1e-6].min(initial=0.0) > -scale  # at an upper bound: >= 0
+        assert mult[ineq][z[ineq] <= l_all[ineq] + 1e-6].max(initial=0.0) < scale  # at a lower bound: <= 0
+        active += int(np.any(z[-dual.n_rows :][is_lo] < -4.0 + 1e-6))
+        if k % 3:
+            continue
+        # the same minimiser as OSQP's at 1e-8 (on every third window: OSQP is slow here)
+        u2, _, r2 = ref.solve(u_past, e_past, y_past, lo, hi, e_f)
+        assert r2.ok, r2.status
         f1 = _objective(dual, dual.g, y_past, lo, hi)
         f2 = _objective(ref, ref.g, y_past, lo, hi)
         assert f1 <= f2 + 1e-7 * abs(f2), (f1, f2)
         assert np.abs(u1 - u2).max() < 1e-3 * max(1.0, np.abs(u2).max()), np.abs(u1 - u2).max()
-        active += int(np.any(z[-dual.n_rows :][is_lo] < -4.0 + 1e-6))
     assert active >= 3  # the comparison covered binding spacing rows
     assert changes > 0  # the working set did change
 

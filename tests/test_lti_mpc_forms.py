@@ -78,7 +78,6 @@ def test_commands_match_the_recorded_old_code() -> None:
 def _toeplitz_estimate(ctl: LtiMpc, obs: Observation) -> np.ndarray:
     """The estimate as it was computed before (observability and Toeplitz matrices)."""
     from koopsumo.control.common import past_window
-    from koopsumo.control.lti_mpc import _least_squares
     from koopsumo.predictor.lcc import lifted
 
     Tini, cav = ctl.cfg.t_ini, ctl.cav
@@ -89,7 +88,7 @@ def _toeplitz_estimate(ctl: LtiMpc, obs: Observation) -> np.ndarray:
     y = np.vstack([v[1:] - v_star, h[1 + cav] - s_star[cav][:, None]])
     w = np.vstack([a_next[1 + cav], v[:1] - v_star])
     O, Tw = lifted(Ad, W, ctl.C, Tini)
-    x = _least_squares(O, y.T.reshape(-1) - Tw @ w.T.reshape(-1))
+    x = np.linalg.lstsq(O, y.T.reshape(-1) - Tw @ w.T.reshape(-1), rcond=None)[0]
     for j in range(Tini):
         x = Ad @ x + W @ w[:, j]
     return x
@@ -103,3 +102,13 @@ def test_state_estimate_equals_the_toeplitz_form() -> None:
         ref = _toeplitz_estimate(ctl, obs)
         assert ctl.last_state is not None
         assert np.abs(ctl.last_state - ref).max() <= 1e-9 * max(1.0, np.abs(ref).max())
+
+
+def test_last_prediction_starts_at_the_estimate() -> None:
+    sc, seq = _sequence(2)
+    ctl = LtiMpc({}, sc)
+    ctl.act(seq[0])
+    pred = ctl.last_prediction
+    assert pred is not None and ctl.last_state is not None
+    assert pred.shape == (ctl.cfg.horizon, ctl.C.shape[0])
+    np.testing.assert_allclose(pred[0], ctl.C @ ctl.last_state, rtol=0, atol=1e-12)

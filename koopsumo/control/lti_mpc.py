@@ -128,7 +128,6 @@ class LtiMpc:
         self._plan: np.ndarray | None = None
         self._last: dict[str, Any] = timings(0.0, 0.0, 0.0, 0.0)
         self.failures = self.steps = self.clipped = self.slack_steps = 0
-        self.last_prediction: np.ndarray | None = None
         self.last_state: np.ndarray | None = None
         self._soft = cfg.bounds.soft
 
@@ -300,12 +299,19 @@ class LtiMpc:
             plan = guess
         plan = np.clip(plan, b.u_min, b.u_max)
         self._plan = plan
-        self.last_prediction = self._rollout(plan) @ self.C.T
         v_cmd = obs.speed[1 + cav] + dt * plan[0]
         self.clipped += int(np.sum(v_cmd < 0))
         ids = [obs.ids[1 + c] for c in cav]
         self.stall.update(ids, obs.speed[1 + cav], obs.speed[cav], obs.gap[1 + cav], self.lines[:, 0])
         return {vid: float(max(0.0, v)) for vid, v in zip(ids, v_cmd, strict=False)}
+
+    @property
+    def last_prediction(self) -> np.ndarray | None:
+        """The outputs (N, p) the model predicts under the applied plan (computed when read)."""
+        if self._plan is None or not hasattr(self, "_rollout"):
+            return None
+        pred: np.ndarray = self._rollout(self._plan) @ self.C.T
+        return pred
 
     def stats(self) -> dict[str, Any]:
         return dict(self._last)

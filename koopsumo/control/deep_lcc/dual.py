@@ -69,6 +69,9 @@ class DualQP:
             ratio = d.min() / d.max()
             raise ValueError(f"the dual Hessian is too badly conditioned (Cholesky diagonal ratio {ratio:.1e})")
         self.D = D
+        self._L_eq = np.linalg.cholesky(D[:n_eq, :n_eq])
+        self._L: np.ndarray = self._L_eq
+        self._fkey: list[int] | None = []
         self.K = Mc @ self.Gy  # (r, Ti p): c = K y_ini
         self.r, self.ng, self.n_eq, self.ns = r, ng, n_eq, ns
         self.rho = slack_weight
@@ -88,10 +91,37 @@ class DualQP:
         res = QPResult(x, ok, "solved" if ok else "max_iter", changes, (time.perf_counter() - t0) * 1e3)
         return res, g
 
-    def _solve_w(self, W: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-        if len(W) == 0:
-            return np.zeros(0)
-        sol: np.ndarray = sl.cho_solve(sl.cho_factor(self.D[np.ix_(W, W)], check_finite=False), rhs, check_finite=False)
+    def _factor(self, rows: list[int]) -> np.ndarray:
+        """Lower Cholesky factor of D on the working set ``eq + rows``: the previous factor
+        when the rows are the same, extended by one row when one was appended (O(|W|^2)),
+        else from the equality block's factor (constant, computed once) and a Schur
+        complement."""
+        key = self._fkey
+        if key is not None and rows == key:
+            return self._L
+        if key is not None and len(rows) == len(key) + 1 and rows[:-1] == key:
+            L, k = self._L, rows[-1]
+            W = np.concatenate([np.arange(self.n_eq), np.array(key, dtype=int)])
+            col = sl.solve_triangular(L, self.D[W, k], lower=True, check_finite=False)
+            d2 = self.D[k, k] - col @ col
+            if d2 > 0:
+                n = len(W)
+                L2 = np.zeros((n + 1, n + 1))
+                L2[:n, :n], L2[n, :n], L2[n, n] = L, col, np.sqrt(d2)
+                self._L, self._fkey = L2, list(rows)
+                return L2
+        R = np.array(rows, dtype=int)
+        L11 = self._L_eq
+        L21 = sl.solve_triangular(L11, self.D[: self.n_eq][:, R], lower=True, check_finite=False).T
+        L22 = np.linalg.cholesky(self.D[np.ix_(R, R)] - L21 @ L21.T) if len(R) else np.zeros((0, 0))
+        n = self.n_eq + len(R)
+        L = np.zeros((n, n))
+        L[: self.n_eq, : self.n_eq], L[self.n_eq :, : self.n_eq], L[self.n_eq :, self.n_eq :] = L11, L21, L22
+        self._L, self._fkey = L, list(rows)
+        return L
+
+    def _solve_w(self, rows: list[int], rhs: np.ndarray) -> np.ndarray:
+        sol: np.ndarray = sl.cho_solve((self._factor(rows), True), rhs, check_finite=False)
         return sol
 
     def _active_set(self, c: np.ndarray, l: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, int, bool]:
@@ -104,10 +134,10 @@ class DualQP:
 
         def multipliers(rows: list[int]) -> np.ndarray:
             W = np.concatenate([eq, np.array(rows, dtype=int)])
-            return self._solve_w(W, c[W] - np.concatenate([l[eq], bound(rows)]))
+            return self._solve_w(rows, c[W] - np.concatenate([l[eq], bound(rows)]))
 
         # a dual-feasible start: the previous working set less the rows of wrong sign
-        rows = sorted(sign)
+        rows = list(sign)  # insertion order: the order of the cached factor
         changes = 0
         while True:
             lam_w = multipliers(rows)
