@@ -176,7 +176,9 @@ class DeepLccCore:
                 self.reduced = None  # no null space left (rank >= len(g)): solve in g
         elif form == "dual" and backend == "osqp":
             try:  # the same QP, exactly, in its multipliers (:mod:`.dual`)
-                self.reduced = DualQP(P, Mc, self.n_eq, self.ns, slack_weight, self.Yp, s.lambda_y)
+                N, uf0 = s.horizon, self.n_eq
+                blocks = ((uf0, N * self.m, self.m), (uf0 + N * self.m, len(S), len(S) // N))  # Uf, spacing rows
+                self.reduced = DualQP(P, Mc, self.n_eq, self.ns, slack_weight, self.Yp, s.lambda_y, blocks)
             except (ValueError, np.linalg.LinAlgError):
                 self.reduced = None  # dependent rows without slacks: solve in g
         self.form = "g" if self.reduced is None else form

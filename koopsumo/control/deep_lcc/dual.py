@@ -20,7 +20,8 @@ and the dual active-set method below (Goldfarb-Idnani's steps, as DAQP takes the
 finds its exact minimiser in finitely many steps, each a Cholesky solve with the
 working set's block of D. No rank decision is taken: the problem is the QP in g itself,
 solved to rounding error instead of OSQP's 1e-4 (the test compares the two). The
-working set of the previous step starts the next one.
+working set of the previous step, shifted by one step of the horizon (``blocks``), starts
+the next one.
 """
 
 from __future__ import annotations
@@ -51,7 +52,15 @@ class DualQP:
     """
 
     def __init__(
-        self, P: np.ndarray, Mc: np.ndarray, n_eq: int, ns: int, slack_weight: float, Yp: np.ndarray, lambda_y: float
+        self,
+        P: np.ndarray,
+        Mc: np.ndarray,
+        n_eq: int,
+        ns: int,
+        slack_weight: float,
+        Yp: np.ndarray,
+        lambda_y: float,
+        blocks: tuple[tuple[int, int, int], ...] = (),
     ) -> None:
         r, ng = Mc.shape
         cP = sl.cho_factor(P)
@@ -71,11 +80,16 @@ class DualQP:
         self.D = D
         self._L_eq = np.linalg.cholesky(D[:n_eq, :n_eq])
         self._L: np.ndarray = self._L_eq
-        self._fkey: list[int] | None = []
+        self._fkey: list[int] = []
         self.K = Mc @ self.Gy  # (r, Ti p): c = K y_ini
         self.r, self.ng, self.n_eq, self.ns = r, ng, n_eq, ns
         self.rho = slack_weight
         self._active: dict[int, int] = {}  # inequality row -> +1 (at its upper bound) or -1 (lower)
+        # the receding horizon: row i of the last step is row shift[i] of this one (-1: none)
+        self._shift = np.arange(r)
+        for start, length, per in blocks:  # time-major blocks of rows, ``per`` rows per step
+            i = np.arange(start, start + length)
+            self._shift[i] = np.where(i - start >= per, i - per, -1)
 
     def solve(self, eq: np.ndarray, y_ini: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple[QPResult, Any]:
         """One step; arguments as :meth:`ReducedQP.solve`. Returns the result (x = [g, slack])
@@ -92,33 +106,36 @@ class DualQP:
         return res, g
 
     def _factor(self, rows: list[int]) -> np.ndarray:
-        """Lower Cholesky factor of D on the working set ``eq + rows``: the previous factor
-        when the rows are the same, extended by one row when one was appended (O(|W|^2)),
-        else from the equality block's factor (constant, computed once) and a Schur
-        complement."""
-        key = self._fkey
-        if key is not None and rows == key:
-            return self._L
-        if key is not None and len(rows) == len(key) + 1 and rows[:-1] == key:
-            L, k = self._L, rows[-1]
-            W = np.concatenate([np.arange(self.n_eq), np.array(key, dtype=int)])
-            col = sl.solve_triangular(L, self.D[W, k], lower=True, check_finite=False)
-            d2 = self.D[k, k] - col @ col
-            if d2 > 0:
-                n = len(W)
-                L2 = np.zeros((n + 1, n + 1))
-                L2[:n, :n], L2[n, :n], L2[n, n] = L, col, np.sqrt(d2)
-                self._L, self._fkey = L2, list(rows)
-                return L2
-        R = np.array(rows, dtype=int)
-        L11 = self._L_eq
-        L21 = sl.solve_triangular(L11, self.D[: self.n_eq][:, R], lower=True, check_finite=False).T
-        L22 = np.linalg.cholesky(self.D[np.ix_(R, R)] - L21 @ L21.T) if len(R) else np.zeros((0, 0))
-        n = self.n_eq + len(R)
-        L = np.zeros((n, n))
-        L[: self.n_eq, : self.n_eq], L[self.n_eq :, : self.n_eq], L[self.n_eq :, self.n_eq :] = L11, L21, L22
-        self._L, self._fkey = L, list(rows)
-        return L
+        """Lower Cholesky factor of D on the working set ``eq + rows``, from the previous
+        one: reused for the same rows, extended by one row for an appended row (O(|W|^2)),
+        its trailing block updated for one removed row, else recomputed after the longest
+        common prefix (the equality block's factor is constant, computed once)."""
+        key, L, ne = self._fkey, self._L, self.n_eq
+        if rows == key:
+            return L
+        q = 0
+        while q < min(len(rows), len(key)) and rows[q] == key[q]:
+            q += 1
+        if len(rows) == len(key) - 1 and rows[q:] == key[q + 1 :]:  # row q removed
+            p = ne + q
+            tail = L[p + 1 :, p + 1 :]
+            col = L[p + 1 :, p]
+            L2 = np.delete(np.delete(L, p, axis=0), p, axis=1)
+            if len(col):
+                L2[p:, p:] = np.linalg.cholesky(tail @ tail.T + np.outer(col, col))
+            self._L, self._fkey = L2, list(rows)
+            return L2
+        A = np.concatenate([np.arange(ne), np.array(rows[:q], dtype=int)])
+        B = np.array(rows[q:], dtype=int)
+        LA = L[: ne + q, : ne + q]
+        LBA = sl.solve_triangular(LA, self.D[np.ix_(A, B)], lower=True, check_finite=False).T
+        n = ne + len(rows)
+        L2 = np.zeros((n, n))
+        L2[: ne + q, : ne + q] = LA
+        L2[ne + q :, : ne + q] = LBA
+        L2[ne + q :, ne + q :] = np.linalg.cholesky(self.D[np.ix_(B, B)] - LBA @ LBA.T)
+        self._L, self._fkey = L2, list(rows)
+        return L2
 
     def _solve_w(self, rows: list[int], rhs: np.ndarray) -> np.ndarray:
         sol: np.ndarray = sl.cho_solve((self._factor(rows), True), rhs, check_finite=False)
@@ -127,7 +144,7 @@ class DualQP:
     def _active_set(self, c: np.ndarray, l: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, int, bool]:
         """The dual minimiser lambda (r,), the working-set changes, and whether it converged."""
         eq = np.arange(self.n_eq)
-        sign = dict(self._active)
+        sign = {int(self._shift[i]): s for i, s in self._active.items() if self._shift[i] >= 0}
 
         def bound(rows: list[int]) -> np.ndarray:
             return np.array([u[i] if sign[i] > 0 else l[i] for i in rows])
@@ -154,7 +171,7 @@ class DualQP:
             W = np.concatenate([eq, np.array(rows, dtype=int)])
             lam[:] = 0.0
             lam[W] = lam_w
-            z = c - self.D[:, W] @ lam_w
+            z = c - self.D @ lam  # D symmetric: no copy of its working-set columns
             viol = np.maximum(z - u, l - z)
             viol[W] = -np.inf
             k = int(np.argmax(viol))
