@@ -35,8 +35,10 @@ LTI platoon of order 20 would give 87 + 20 = 107; IDM's nonlinearity adds the re
 The QP in g is solved exactly in its dual (``qp_form: dual``, the default,
 :mod:`koopsumo.control.deep_lcc.dual`): P and the rows are constant, so the dual Hessian
 (rows x rows) is computed once and each step is a dual active-set solve warm-started from
-the previous working set (~3 ms at 50 vehicles against ~170 ms for OSQP on the QP in g;
-the commands agree with OSQP's to its tolerance, docs/PERFORMANCE.md). ``qp_form: g`` is
+the previous working set (~3 ms CPU near equilibrium at 50 vehicles against ~165 ms for
+OSQP on the QP in g; where nearly every planned input is at a bound the working set moves
+by ~100 rows per step and a step costs 100-200 ms; the commands agree with OSQP's to its
+tolerance, docs/PERFORMANCE.md). ``qp_form: g`` is
 OSQP on the QP in g: eps 1e-4, polishing off (docs/DESIGN.md §8), ``check_termination`` 5
 (see :data:`~koopsumo.control.deep_lcc.core.DEEP_LCC_OSQP`); it is also used where the
 dual is not positive definite (hard spacing rows, ``preset: paper``, on dependent data).
