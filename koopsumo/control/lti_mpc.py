@@ -59,7 +59,7 @@ from pydantic import Field
 from koopsumo.control.base import Observation
 from koopsumo.control.common import past_window, shifted, timings
 from koopsumo.control.envelope import StallMonitor, filter_params, predict_leader, safe_gap
-from koopsumo.control.setting_groups import Iterations, LccSettings, Scaling, SolverSettings, Tolerance
+from koopsumo.control.setting_groups import Every, Iterations, LccSettings, Scaling, SolverSettings, Tolerance
 from koopsumo.control.settings import check_order, deep_merge, parse_settings
 from koopsumo.idm import equilibrium_speed_cap
 from koopsumo.predictor.lcc import IDM_KEYS, euler, lcc_continuous, lifted, linearize, output_matrix
@@ -86,12 +86,16 @@ _IDM_ITEMS = operator.itemgetter(*IDM_KEYS)
 
 
 class LtiMpcSolver(SolverSettings):
-    """``solver`` of ``lti_mpc``: tighter tolerances, no Ruiz scaling (see the module docstring)."""
+    """``solver`` of ``lti_mpc``: tighter tolerances, no Ruiz scaling (see the module docstring),
+    and ``check_termination`` 5 instead of OSQP's 25: warm-started from the shifted plan the
+    solves converge within 5 iterations at 50 vehicles, so checking every 25 spent 20 more
+    (commands within 2e-6 m/s of the old setting's, docs/PERFORMANCE.md)."""
 
     eps_abs: Annotated[float, Field(gt=0, description="OSQP absolute tolerance")] = 1e-5
     eps_rel: Tolerance = 1e-5
     max_iter: Iterations = 10000
     scaling: Scaling = 0
+    check_termination: Every = 5
 
 
 class LtiMpcSettings(LccSettings):
@@ -124,7 +128,6 @@ class LtiMpc:
         self._plan: np.ndarray | None = None
         self._last: dict[str, Any] = timings(0.0, 0.0, 0.0, 0.0)
         self.failures = self.steps = self.clipped = self.slack_steps = 0
-        self.last_prediction: np.ndarray | None = None
         self.last_state: np.ndarray | None = None
         self._soft = cfg.bounds.soft
 
@@ -135,6 +138,7 @@ class LtiMpc:
         self.n, self.m = n, m
         self.cav = np.flatnonzero(is_cav)  # positions 0..n-1 among the followers
         self.C = output_matrix(is_cav)
+        self.out_idx = np.argmax(self.C, axis=1)  # y = x[out_idx]: C selects states
         self.q_out = np.concatenate([np.full(n, w.v), np.full(m, w.s)])
         self.lines = self.policy.lines(cav_idm)  # (m, 4) per CAV
         # spacing rows (step k, CAV j, speed coefficient, kind) that U can move
@@ -193,17 +197,30 @@ class LtiMpc:
     def _estimate(
         self, obs: Observation, v_star: float, s_star: np.ndarray, Ad: np.ndarray, W: np.ndarray
     ) -> np.ndarray:
-        """x(k) by least squares on the observability matrix from samples k-Tini..k-1."""
-        Tini, cav = self.cfg.t_ini, self.cav
+        """x(k) by least squares on the observability matrix from samples k-Tini..k-1.
+
+        ``y = O x(k-Tini) + y_w`` with ``y_w`` the response to the inputs from rest: one
+        pass of the model gives y_w and its final state x_w, and ``x(k) = Ad^Tini
+        x(k-Tini) + x_w`` (the same estimate as stacking the Toeplitz matrix of the inputs,
+        without building it)."""
+        Tini, cav, out = self.cfg.t_ini, self.cav, self.out_idx
         v, h, a_next, _ = past_window(obs, Tini)
         y = np.vstack([v[1:] - v_star, h[1 + cav] - s_star[cav][:, None]])  # (p, Tini)
         w = np.vstack([a_next[1 + cav], v[:1] - v_star])  # (m+1, Tini): u(j), eps(j)
-        O, Tw = lifted(Ad, W, self.C, Tini)
-        rhs = y.T.reshape(-1) - Tw @ w.T.reshape(-1)
-        x = _least_squares(O, rhs)
+        drive = (W @ w).T  # (Tini, nx)
+        O = np.empty((Tini, len(out), Ad.shape[0]))
+        O[0] = self.C
+        x_w = np.zeros(Ad.shape[0])
+        y_w = np.empty((Tini, len(out)))
         for j in range(Tini):
-            x = Ad @ x + W @ w[:, j]
-        state: np.ndarray = x
+            if j:
+                O[j] = O[j - 1] @ Ad
+            y_w[j] = x_w[out]
+            x_w = Ad @ x_w + drive[j]
+        x = _least_squares(O.reshape(Tini * len(out), -1), (y.T - y_w).reshape(-1))
+        for _ in range(Tini):
+            x = Ad @ x
+        state: np.ndarray = x + x_w
         return state
 
     def _bounds(
@@ -282,12 +299,19 @@ class LtiMpc:
             plan = guess
         plan = np.clip(plan, b.u_min, b.u_max)
         self._plan = plan
-        self.last_prediction = self._rollout(plan) @ self.C.T
         v_cmd = obs.speed[1 + cav] + dt * plan[0]
         self.clipped += int(np.sum(v_cmd < 0))
         ids = [obs.ids[1 + c] for c in cav]
         self.stall.update(ids, obs.speed[1 + cav], obs.speed[cav], obs.gap[1 + cav], self.lines[:, 0])
         return {vid: float(max(0.0, v)) for vid, v in zip(ids, v_cmd, strict=False)}
+
+    @property
+    def last_prediction(self) -> np.ndarray | None:
+        """The outputs (N, p) the model predicts under the applied plan (computed when read)."""
+        if self._plan is None or not hasattr(self, "_rollout"):
+            return None
+        pred: np.ndarray = self._rollout(self._plan) @ self.C.T
+        return pred
 
     def stats(self) -> dict[str, Any]:
         return dict(self._last)
