@@ -7,47 +7,24 @@ optimality conditions themselves and against OSQP on the QP in g at a tight tole
 from __future__ import annotations
 
 import numpy as np
-from test_baselines_deep_lcc import _linear_platoon, _simulate
+from test_deep_lcc_reduced import SPACING_KW, objective, platoon_data, windows
 
 from koopsumo.control.deep_lcc.core import DeepLccCore, DeepLccSettings
 
-_KW = {"spacing": np.array([[0.6, 2.5], [0.6, 2.5]]), "v_index": np.array([0, 3]), "soft": True}
-
 
 def _cores() -> tuple[DeepLccCore, DeepLccCore]:
-    rng = np.random.default_rng(11)
-    Ad, Bd, Hd, C = _linear_platoon()
-    T = 400
-    ud, ed = rng.uniform(-1, 1, (T, 2)), rng.uniform(-1, 1, T)
-    yd = _simulate(Ad, Bd, Hd, C, np.zeros(Ad.shape[0]), ud, ed) + rng.normal(0, 1e-6, (T, C.shape[0]))
+    ud, ed, yd = platoon_data()
     tight = {"verbose": False, "eps_abs": 1e-8, "eps_rel": 1e-8, "max_iter": 200000}
-    dual = DeepLccCore(ud, ed, yd, DeepLccSettings(t_ini=8, horizon=15), form="dual", **_KW)
-    ref = DeepLccCore(ud, ed, yd, DeepLccSettings(t_ini=8, horizon=15, osqp=tight), **_KW)
+    dual = DeepLccCore(ud, ed, yd, DeepLccSettings(t_ini=8, horizon=15), form="dual", **SPACING_KW)
+    ref = DeepLccCore(ud, ed, yd, DeepLccSettings(t_ini=8, horizon=15, osqp=tight), **SPACING_KW)
     return dual, ref
-
-
-def _objective(core: DeepLccCore, g: np.ndarray, y_past: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> float:
-    q = -core.s.lambda_y * (core.Yp.T @ y_past.reshape(-1))
-    sg = core.A[-core.n_rows :, : core.ng] @ g
-    slack = np.maximum(lo - sg, 0) + np.maximum(sg - hi, 0)
-    return float(0.5 * g @ core.P[: core.ng, : core.ng] @ g + q @ g + 0.5 * 1e4 * slack @ slack)
 
 
 def test_dual_form_solves_the_qp_in_g_exactly() -> None:
     dual, ref = _cores()
     assert dual.form == "dual" and ref.form == "g"
-    rng = np.random.default_rng(2)
-    Ad, Bd, Hd, C = _linear_platoon()
     active = changes = 0
-    for k in range(8):
-        x0 = rng.normal(0, 1.0, Ad.shape[0])
-        x0[0] = -9.0 + k  # CAV 1 too close: the lower spacing rows bind
-        u_past, e_past = rng.uniform(-0.3, 0.3, (8, 2)), rng.uniform(-0.2, 0.2, 8)
-        y_past = _simulate(Ad, Bd, Hd, C, x0, u_past, e_past)
-        lo, hi = np.full(dual.n_rows, -np.inf), np.full(dual.n_rows, np.inf)
-        is_lo = dual.row_kind == "lo"
-        lo[is_lo], hi[~is_lo] = -4.0, 30.0
-        e_f = rng.uniform(-0.2, 0.2, 15)
+    for k, u_past, e_past, y_past, lo, hi, e_f, is_lo in windows(dual, 8):
         u1, _, r1 = dual.solve(u_past, e_past, y_past, lo, hi, e_f)
         assert r1.ok, r1.status
         changes += r1.iterations
@@ -72,8 +49,8 @@ def test_dual_form_solves_the_qp_in_g_exactly() -> None:
         # the same minimiser as OSQP's at 1e-8 (on every third window: OSQP is slow here)
         u2, _, r2 = ref.solve(u_past, e_past, y_past, lo, hi, e_f)
         assert r2.ok, r2.status
-        f1 = _objective(dual, dual.g, y_past, lo, hi)
-        f2 = _objective(ref, ref.g, y_past, lo, hi)
+        f1 = objective(dual, dual.g, y_past, lo, hi)
+        f2 = objective(ref, ref.g, y_past, lo, hi)
         assert f1 <= f2 + 1e-7 * abs(f2), (f1, f2)
         assert np.abs(u1 - u2).max() < 1e-3 * max(1.0, np.abs(u2).max()), np.abs(u1 - u2).max()
     assert active >= 3  # the comparison covered binding spacing rows
@@ -81,9 +58,6 @@ def test_dual_form_solves_the_qp_in_g_exactly() -> None:
 
 
 def test_dual_form_falls_back_to_g_without_slacks() -> None:
-    rng = np.random.default_rng(11)
-    Ad, Bd, Hd, C = _linear_platoon()
-    ud, ed = rng.uniform(-1, 1, (400, 2)), rng.uniform(-1, 1, 400)
-    yd = _simulate(Ad, Bd, Hd, C, np.zeros(Ad.shape[0]), ud, ed)  # exactly dependent rows, no noise
-    core = DeepLccCore(ud, ed, yd, DeepLccSettings(t_ini=8, horizon=15), form="dual", **{**_KW, "soft": False})
+    ud, ed, yd = platoon_data(noise=0.0)  # exactly dependent rows, no noise
+    core = DeepLccCore(ud, ed, yd, DeepLccSettings(t_ini=8, horizon=15), form="dual", **{**SPACING_KW, "soft": False})
     assert core.form == "g"  # hard, dependent spacing rows: D singular, OSQP on the QP in g

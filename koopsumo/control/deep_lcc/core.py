@@ -113,8 +113,7 @@ class DeepLccCore:
         v_index: np.ndarray | None = None,
         soft: bool = False,
         slack_weight: float = 1e4,
-        reduce: bool = False,
-        form: str = "",
+        form: str = "g",
     ) -> None:
         s = settings or DeepLccSettings()
         self.s = s
@@ -157,7 +156,7 @@ class DeepLccCore:
             ng = self.ng
             self.A = np.hstack([self.A, np.vstack([np.zeros((self.A.shape[0] - self.ns, self.ns)), np.eye(self.ns)])])
             self.P = np.block([[P, np.zeros((ng, self.ns))], [np.zeros((self.ns, ng)), slack_weight * np.eye(self.ns)]])
-        self._setup_qp(P, S, backend, form or ("reduced" if reduce else "g"), slack_weight)
+        self._setup_qp(P, S, backend, form, slack_weight)
         self._u_lo = np.full(N * m, s.u_min)
         self._u_hi = np.full(N * m, s.u_max)
         self.g: np.ndarray | None = None
@@ -167,7 +166,7 @@ class DeepLccCore:
         """The QP in g on OSQP (or the dense backend) (``form`` g), solved exactly in its
         dual (``dual``, :mod:`.dual`), or the reduced QP (``reduced``, OSQP only)."""
         s = self.s
-        self.reduced: ReducedQP | DualQP | None = None
+        self.reduced: ReducedQP | DualQP | None = None  #: the QP solved over its rows (reduced or dual)
         Mc = np.vstack([self.Up, self.Ep, self.Ef, self.Uf, S])
         if backend == "osqp" and form == "reduced":
             try:  # the same QP in the values of its rows (:mod:`.reduced`)

@@ -121,6 +121,3 @@ class ReducedQP:
         w = np.empty(len(self.B))
         w[self.fixed], w[self.free] = w_e, res.x[: self.n_free]
         return res, self.F @ w + self.D @ y_ini
-
-    def slack(self, x: np.ndarray) -> np.ndarray:
-        return x[self.n_free :]
