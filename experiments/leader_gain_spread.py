@@ -14,36 +14,29 @@ windows (a seeded subset of 6000, stride 6, all splits).
 
 from __future__ import annotations
 
-import argparse
 import sys
 
 import numpy as np
+from dv_offset import STEPS, sample_windows
 
-from koopsumo.data.sources import load_events
-from koopsumo.data.windows import Normalizer, build_windows
+from koopsumo.data.windows import Normalizer
 from koopsumo.models.export import load_torch_model
 from koopsumo.models.metrics import predict_physical
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--data", required=True, help="TYPE:PATH, e.g. sumo:cache/sumo_events_wide.parquet")
-    ap.add_argument("--models", nargs="+", required=True)
-    args = ap.parse_args(argv)
-    kind, _, path = args.data.partition(":")
-    w = build_windows(load_events(kind, path), stride=6)
-    w = w.subset(np.sort(np.random.default_rng(0).choice(len(w), size=min(6000, len(w)), replace=False)))
+    w, models = sample_windows(argv, __doc__, "sumo:cache/sumo_events_wide.parquet")
     P = w.seq.shape[1] - 15
     up = w.subset(np.arange(len(w)))
     up.seq = up.seq.copy()
     up.seq[:, P:, 2] += 1.0  # dv = v_leader - v: the leader's speed 1 m/s higher from T + 1 on
     print(f"{len(w)} windows; gain = change of the predicted speed [m/s] per 1 m/s leader step from T + 1")
-    for name in args.models:
+    for name in models:
         model, card = load_torch_model(name)
         norm = Normalizer.from_dict(card["normalization"])
         gain = predict_physical(model, norm, up)[:, :, 1] - predict_physical(model, norm, w)[:, :, 1]
         cells = []
-        for f in (4, 9, 14):
+        for f in STEPS:
             g = gain[:, f]
             lo, hi = np.percentile(g, [10, 90])
             cells.append(f"{(f + 1) * 0.12:.1f} s: {g.mean():.3f} +- {g.std():.3f} [{lo:.3f}, {hi:.3f}]")
