@@ -66,10 +66,11 @@ def _scenario(head: str, controller: str):
 @cache
 def run(head: str, controller: str) -> tuple[dict, dict[str, np.ndarray]]:
     """metrics.json and (steps, vehicles) arrays head first: speed, accel, filtered."""
-    out = Path(tempfile.mkdtemp(prefix="koopsumo_cl_")) / "run"
-    m = run_scenario(_scenario(head, controller), out, progress=False)
-    assert not m["partial"] and m["collisions"] == 0, (controller, m.get("error"))
-    tr = pd.read_csv(out / "trajectories.csv")
+    with tempfile.TemporaryDirectory(prefix="koopsumo_cl_") as tmp:  # removed after reading
+        out = Path(tmp) / "run"
+        m = run_scenario(_scenario(head, controller), out, progress=False)
+        assert not m["partial"] and m["collisions"] == 0, (controller, m.get("error"))
+        tr = pd.read_csv(out / "trajectories.csv")
     order = tr[tr.t == tr.t.min()].sort_values("pos", ascending=False)["id"].tolist()
     arr = {k: tr.pivot(index="t", columns="id", values=k)[order].to_numpy() for k in ("speed", "accel")}
     cav = tr[tr.role == "cav"].set_index("t")
