@@ -12,6 +12,7 @@ import pytest
 from koopsumo.config import CAR, TRUCK, scenario_from_dict
 from koopsumo.control.envelope import SpacingPolicy, StallMonitor, predict_leader, safe_gap
 from koopsumo.control.safety import SafetyFilter
+from koopsumo.errors import ConfigError
 from koopsumo.idm import equilibrium_gap
 from koopsumo.runtime import run_scenario
 
@@ -124,20 +125,15 @@ def test_lti_mpc_paper_preset_is_infeasible_at_standstill(tmp_path) -> None:
     assert math.isfinite(m["v_std"])
 
 
-def test_adapkooppc_gap_term_closes_a_large_gap(small_yaml) -> None:
-    """With q_cav_h > 0 a CAV 30 m behind its equilibrium gap speeds up more than without."""
-    from test_controller_contract import equilibrium_observation
+def test_adapkooppc_removed_gap_term_is_refused_by_name() -> None:
+    """weights.q_cav_h and reference.gap (no preset used them) are refused, nested or flat."""
+    from koopsumo.control.adapkooppc.settings import parse_params
 
-    from koopsumo.config import load_scenario
-    from koopsumo.control.registry import make_controller
-
-    sc = load_scenario(small_yaml)
-    out = []
-    for params in ({}, {"q_cav_h": 2.0}):
-        obs = equilibrium_observation(sc)
-        obs.gap[1] += 30.0
-        obs.history[1, :, 1] += 30.0
-        ctl = make_controller("adapkooppc", params, sc)
-        ctl.reset(obs)
-        out.append(ctl.act(obs)["cav_1"])
-    assert out[1] > out[0] + 1e-3
+    for params, key in (
+        ({"weights": {"q_cav_h": 2.0}}, "weights.q_cav_h"),
+        ({"q_cav_h": 2.0}, "q_cav_h"),
+        ({"reference": {"gap": "speed"}}, "reference.gap"),
+        ({"gap_ref": "speed"}, "gap_ref"),
+    ):
+        with pytest.raises(ConfigError, match=rf"^controller\.params\.{key}: removed in 0\.6: .*; remove the key$"):
+            parse_params(params)

@@ -44,8 +44,7 @@ def _systems(N: int, weights: MpcWeights, lines: bool, seed: int):
             gl = np.column_stack(
                 [rng.uniform(2, 8, n), rng.uniform(0.5, 1.5, n), rng.uniform(60, 90, n), rng.uniform(2, 3, n)]
             )
-        des = np.column_stack([rng.uniform(2, 8, n), rng.uniform(0.8, 1.6, n)])
-        probs.append(MpcProblem(pred, weights, MpcBounds(), gl, des))
+        probs.append(MpcProblem(pred, weights, MpcBounds(), gl))
         local = (3 * start + np.arange(3 * n))[None, :] + ny * np.arange(N)[:, None]
         rows.append(local.reshape(-1))
         sel.append(np.arange(g0, g0 + pred.G))
@@ -54,11 +53,10 @@ def _systems(N: int, weights: MpcWeights, lines: bool, seed: int):
     return probs, rows, sel, N * ny, g0
 
 
-def _per_system(probs, rows, sel, free, ref, los, his, gap):
+def _per_system(probs, rows, sel, free, ref, los, his):
     q, l_, u_ = [], [], []
     for p, r, s, lo, hi in zip(probs, rows, sel, los, his, strict=True):
-        g = None if gap is None else gap[s]
-        qs, ls, us = p.vectors(free[r], ref[..., s], lo, hi, g)
+        qs, ls, us = p.vectors(free[r], ref[..., s], lo, hi)
         q.append(qs)
         l_.append(ls)
         u_.append(us)
@@ -70,27 +68,26 @@ def _close(a, b):
 
 
 @pytest.mark.parametrize(
-    "N, weights, lines, ref2d, gap",
+    "N, weights, lines, ref2d",
     [
-        (10, MpcWeights(), False, False, False),  # the paper
-        (10, MpcWeights(q_cav_h=0.5), True, False, False),  # gap term, speed-dependent bounds
-        (10, MpcWeights(q_cav_h=0.5), True, True, True),  # per-step references, gap targets
-        (25, MpcWeights(q_cav_v=3.0, q_hdv_dv=7.0, r_u=0.5, slack=1e3, q_cav_h=2.0), True, True, False),
-        (3, MpcWeights(), True, False, True),
+        (10, MpcWeights(), False, False),  # the paper
+        (10, MpcWeights(q_hdv_dv=0.5, r_u=0.5), True, False),  # speed-dependent bounds
+        (10, MpcWeights(q_hdv_dv=0.5, r_u=0.5), True, True),  # per-step references
+        (25, MpcWeights(q_cav_v=3.0, q_hdv_dv=7.0, r_u=0.5, slack=1e3), True, True),
+        (3, MpcWeights(), True, False),
     ],
 )
-def test_batch_equals_per_system(N, weights, lines, ref2d, gap):
+def test_batch_equals_per_system(N, weights, lines, ref2d):
     probs, rows, sel, n_free, G = _systems(N, weights, lines, seed=N + int(lines))
     rng = np.random.default_rng(7)
     free = rng.normal(20.0, 5.0, n_free)
     ref = rng.normal(25.0, 1.0, (N, G) if ref2d else G)
-    gaps = rng.uniform(10, 40, G) if gap else None
     vmax = 35.0
     los, his = zip(*[p.state_bounds(np.full(p.pred.n, vmax)) for p in probs], strict=True)
     batch = MpcBatch(probs, rows, sel)
     lo, hi = batch.concat(los), batch.concat(his)
-    q, l_, u_ = batch.vectors(free, ref, lo, hi, gaps)
-    q0, l0, u0 = _per_system(probs, rows, sel, free, ref, los, his, gaps)
+    q, l_, u_ = batch.vectors(free, ref, lo, hi)
+    q0, l0, u0 = _per_system(probs, rows, sel, free, ref, los, his)
     _close(q, q0)
     np.testing.assert_array_equal(np.isinf(l_), np.isinf(l0))
     _close(np.nan_to_num(l_, posinf=0, neginf=0), np.nan_to_num(l0, posinf=0, neginf=0))
@@ -143,9 +140,9 @@ def test_batch_rejects_mixed_horizons():
 def test_direct_csc_matrices_equal_the_scipy_construction(N, lines, seed):
     """P and A (built without scipy's block functions) are array for array the matrices
     the scipy construction gives: OSQP sees the very same data, so the same iterates."""
-    probs, _, _, _, _ = _systems(N, MpcWeights(q_cav_h=0.3 * seed), lines, seed)
+    probs, _, _, _, _ = _systems(N, MpcWeights(q_hdv_dv=0.3 * seed + 0.1), lines, seed)
     for p in probs:
-        Gq = p._cost_gamma()
+        Gq = p.pred.gamma[p.cost_rows]
         Puu = 2.0 * (Gq.T @ (p.cost_w[:, None] * Gq)) + 2.0 * p.w.r_u * np.eye(p.nu)
         Pss = sp.identity(p.ns, format="csc") * (2.0 * p.w.slack)
         P_ref = sp.triu(sp.block_diag([sp.csc_matrix(np.triu(Puu)), Pss], format="csc"), format="csc")

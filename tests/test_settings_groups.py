@@ -117,7 +117,7 @@ def _leaf_defaults(model: type[ControllerSettings], prefix: str = "") -> dict[st
 def test_mpc_weights_and_bounds_carry_the_papers_values_of_the_settings() -> None:
     paper = parse_params({"preset": "paper"})
     w, pw = MpcWeights(), paper.weights
-    assert (w.q_cav_v, w.q_hdv_dv, w.r_u, w.slack, w.q_cav_h) == (pw.q_cav_v, pw.q_hdv_dv, pw.r_u, pw.slack, pw.q_cav_h)
+    assert (w.q_cav_v, w.q_hdv_dv, w.r_u, w.slack) == (pw.q_cav_v, pw.q_hdv_dv, pw.r_u, pw.slack)
     bw = BasicMpcSettings().weights
     assert (w.q_cav_v, w.r_u, w.slack) == (bw.q_cav_v, bw.r_u, bw.slack)
     b, ab, bb = MpcBounds(), AdapKoopPCSettings().bounds, BasicMpcSettings().bounds
@@ -218,9 +218,9 @@ def test_flat_values_still_change_the_controller() -> None:
     [
         (
             {"weights": {"rho": 1}},
-            "controller.params.weights.rho: unknown key for 'adapkooppc'; allowed: q_cav_h, q_cav_v, q_hdv_dv, r_u",
+            "controller.params.weights.rho: unknown key for 'adapkooppc'; allowed: q_cav_v, q_hdv_dv, r_u, slack",
         ),
-        ({"weights": 3}, "controller.params.weights: 3 is not allowed for 'adapkooppc'; allowed: a mapping of q_cav_h"),
+        ({"weights": 3}, "controller.params.weights: 3 is not allowed for 'adapkooppc'; allowed: a mapping of q_cav_v"),
         (
             {"reference": {"tau": -1}},
             "controller.params.reference.tau: -1.0 is not allowed for 'adapkooppc'; allowed: >= 0",
@@ -237,7 +237,7 @@ def test_nested_errors_name_the_dotted_key(params: dict, message: str) -> None:
 
 def test_a_preset_fills_each_group_key_by_key() -> None:
     cfg = parse_params({"preset": "paper", "weights": {"r_u": 3}, "reference": {"ahead": 50}})
-    assert (cfg.weights.r_u, cfg.weights.q_hdv_dv, cfg.weights.q_cav_h) == (3.0, 20.0, 0.0)
+    assert (cfg.weights.r_u, cfg.weights.q_hdv_dv, cfg.weights.q_cav_v) == (3.0, 20.0, 10.0)
     assert (cfg.reference.ahead, cfg.reference.tau, cfg.reference.brake_share) == (50.0, 0.0, 0.0)
     assert (cfg.envelope.gap_bounds, cfg.envelope.leader, cfg.envelope.safety_row) == ("paper", "hold", False)
     assert cfg.solver.max_iter == 4000 and cfg.solver.eps_abs == 1e-4

@@ -68,7 +68,7 @@ class MpcBatch:
     Args:
         problems: each system's QP (its predictor's N is shared by all).
         rows: per system, its rows in the caller's flat free response (``N ny_j``).
-        cav_sel: per system, its CAVs' indices in the caller's CAV vectors (v_ref, gap).
+        cav_sel: per system, its CAVs' indices in the caller's CAV vectors (v_ref).
     Attributes:
         xs, ys: per system, its slices of x and y. nx, m: sizes. P, A: the block-diagonal
         QP matrices (CSC). G: CAVs of the batch. nu: jerks of the batch.
@@ -102,22 +102,16 @@ class MpcBatch:
 
     # ---- fixed index arrays --------------------------------------------------------
     def _index_vectors(self, rows: list[np.ndarray], cav_sel: list[np.ndarray]) -> None:
-        """Gathers of :meth:`vectors`: cost errors, references, gap terms, constraint rows."""
-        e1, ref_pos, ref_cav, ref_k, gap_pos, gap_v, gap_T, gap_s0, gap_cav = ([] for _ in range(9))
+        """Gathers of :meth:`vectors`: cost errors, references, constraint rows."""
+        e1, ref_pos, ref_cav, ref_k = ([] for _ in range(4))
         c1, c2, coef, x_u, y_s, y_u = ([] for _ in range(6))
         blocks, brows = [], []
         e0 = u0 = 0
         for p, r, cs, xs, ys in zip(self.problems, rows, cav_sel, self.xs, self.ys, strict=True):
-            n_cost, n_gap = len(p.cost_rows), len(p._gap_h)
-            e1 += [r[p.cost_rows], r[p._gap_h]]
+            e1.append(r[p.cost_rows])
             ref_pos.append(e0 + p._ref_rows)
             ref_cav.append(cs[p._ref_cav])
             ref_k.append(p._ref_k)
-            gap_pos.append(e0 + n_cost + np.arange(n_gap))
-            gap_v.append(r[p._gap_v])
-            gap_T.append(p._gap_T)
-            gap_s0.append(p._gap_s0)
-            gap_cav.append(cs[np.tile(np.arange(p.pred.G), p.pred.N)][:n_gap])
             c1.append(r[p.con_rows])
             c2.append(r[p._con_vrows] if p._has_coef else r[p.con_rows])
             coef.append(p._con_coef if p._has_coef else np.zeros(p.ns))
@@ -126,12 +120,10 @@ class MpcBatch:
             y_u.append(ys.start + p.ns + np.arange(p.nu))
             blocks.append(p._M)
             brows.append(u0 + np.arange(p.nu))
-            e0 += n_cost + n_gap
+            e0 += len(p.cost_rows)
             u0 += p.nu
         self._e1 = _cat(e1, int)
         self._ref_pos, self._ref_cav, self._ref_k = _cat(ref_pos, int), _cat(ref_cav, int), _cat(ref_k, int)
-        self._gap_pos, self._gap_v, self._gap_cav = _cat(gap_pos, int), _cat(gap_v, int), _cat(gap_cav, int)
-        self._gap_T, self._gap_s0 = _cat(gap_T), _cat(gap_s0)
         self._c1, self._c2, self._coef = _cat(c1, int), _cat(c2, int), _cat(coef)
         self._has_coef = bool(np.any(self._coef != 0))
         self._x_u, self._y_s, self._y_u = _cat(x_u, int), _cat(y_s, int), _cat(y_u, int)
@@ -185,21 +177,17 @@ class MpcBatch:
         v_ref: np.ndarray,
         lo: np.ndarray,
         hi: np.ndarray,
-        gap_target: np.ndarray | None = None,
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """q, l, u of the block-diagonal QP (:meth:`MpcProblem.vectors` of every system).
 
         Args:
             free: the caller's flat free response. v_ref: (G_all,) or (N, G_all) CAV
                 references [m/s] indexed by ``cav_sel``. lo, hi: the batch's state-row
-                bounds (:meth:`concat`). gap_target: (G_all,) desired CAV gaps [m] or None.
+                bounds (:meth:`concat`).
         """
         err = free[self._e1]
         ref = np.asarray(v_ref, float)
         err[self._ref_pos] -= ref[self._ref_cav] if ref.ndim == 1 else ref[self._ref_k, self._ref_cav]
-        if len(self._gap_pos):
-            s0 = self._gap_s0 if gap_target is None else np.asarray(gap_target, float)[self._gap_cav]
-            err[self._gap_pos] = err[self._gap_pos] - self._gap_T * free[self._gap_v] - s0
         f_con = free[self._c1]
         if self._has_coef:
             f_con = f_con - self._coef * free[self._c2]

@@ -76,7 +76,6 @@ class MpcWeights:
     q_hdv_dv: float = 20.0  #: HDV speed difference [1/(m/s)^2]
     r_u: float = 2.0  #: jerk [1/(m/s^3)^2]
     slack: float = 1e4  #: quadratic penalty on each slack
-    q_cav_h: float = 0.0  #: CAV gap error to its desired gap [1/m^2] (0: the paper)
 
 
 @dataclass(frozen=True)
@@ -120,8 +119,6 @@ class MpcProblem:
             ``lo0 <= h - loT v`` and ``h - hiT v <= hi0`` (speed-dependent spacing,
             :class:`koopsumo.control.envelope.SpacingPolicy`); None: the paper's one
             row ``h_min <= h <= h_max`` per vehicle and step.
-        desired: (n, 2) ``[s0, T]`` of the desired CAV gap ``s0 + T v``, weighted by
-            ``weights.q_cav_h`` in the cost (rows of HDVs ignored).
     Attributes:
         P: (nx, nx) sparse upper-triangular. A: (m, nx) sparse. nu = N G, ns slacks.
         con_rows: flat ES rows of the soft state constraints (one slack each).
@@ -134,13 +131,12 @@ class MpcProblem:
         weights: MpcWeights,
         bounds: MpcBounds,
         gap_lines: np.ndarray | None = None,
-        desired: np.ndarray | None = None,
     ) -> None:
         self.pred, self.w, self.b = pred, weights, bounds
         N, n, G = pred.N, pred.n, pred.G
         self.nu = N * G
         self.gap_lines = None if gap_lines is None else np.asarray(gap_lines, float).reshape(n, 4)
-        self._cost_rows(desired)
+        self._cost_rows()
         # constraint groups (vehicle, quantity, v coefficient, kind): h (or h_lo, h_hi), v, a
         if self.gap_lines is None:
             groups = [(i, 0, 0.0, "h") for i in range(n)]
@@ -169,9 +165,8 @@ class MpcProblem:
         ).reshape(N, G)
         self._build_matrices()
 
-    def _cost_rows(self, desired: np.ndarray | None) -> None:
-        """Cost rows: v of CAVs, dv of HDVs (quantity 1 resp. 2) every step; then, with
-        q_cav_h > 0, the CAVs' gap error ``h - T v - s0`` every step."""
+    def _cost_rows(self) -> None:
+        """Cost rows: v of CAVs, dv of HDVs (quantity 1 resp. 2) every step."""
         pred, w = self.pred, self.w
         N, n = pred.N, pred.n
         cost_rows, cost_w = [], []
@@ -190,28 +185,11 @@ class MpcProblem:
         self._ref_rows = np.flatnonzero(cost_cav)
         self._ref_cav = np.tile(cav_of, N)[self._ref_rows]
         self._ref_k = np.repeat(np.arange(N), n)[self._ref_rows]
-        self._gap_h = self._gap_v = np.zeros(0, dtype=int)
-        self._gap_T = self._gap_s0 = np.zeros(0)
-        if getattr(w, "q_cav_h", 0.0) > 0 and desired is not None and pred.G:
-            des = np.asarray(desired, float).reshape(n, 2)
-            ks = np.repeat(np.arange(1, N + 1), pred.G)
-            cs = np.tile(pred.cav_idx, N)
-            self._gap_h = np.array([pred.row(int(k), int(i), 0) for k, i in zip(ks, cs, strict=False)], dtype=int)
-            self._gap_v = np.array([pred.row(int(k), int(i), 1) for k, i in zip(ks, cs, strict=False)], dtype=int)
-            self._gap_T, self._gap_s0 = des[cs, 1], des[cs, 0]
-            cost_w += [w.q_cav_h] * len(cs)
         self.cost_w = np.array(cost_w)
-
-    def _cost_gamma(self) -> np.ndarray:
-        g = self.pred.gamma
-        Gq: np.ndarray = g[self.cost_rows]
-        if len(self._gap_h):
-            Gq = np.vstack([Gq, g[self._gap_h] - self._gap_T[:, None] * g[self._gap_v]])
-        return Gq
 
     def _build_matrices(self) -> None:
         nu, ns = self.nu, self.ns
-        Gq = self._cost_gamma()
+        Gq = self.pred.gamma[self.cost_rows]
         WG = self.cost_w[:, None] * Gq
         Puu = 2.0 * (Gq.T @ WG) + 2.0 * self.w.r_u * np.eye(nu)
         #: q_U = M (f_cost - ref_cost)
@@ -275,7 +253,7 @@ class MpcProblem:
         return f
 
     def vectors(
-        self, free: np.ndarray, v_ref: np.ndarray, lo: np.ndarray, hi: np.ndarray, gap_target: np.ndarray | None = None
+        self, free: np.ndarray, v_ref: np.ndarray, lo: np.ndarray, hi: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """q, l, u for this step (:class:`koopsumo.predictor.mpc_batch.MpcBatch` computes the
         same for many systems at once: change both together; tests/test_mpc_batch.py
@@ -286,15 +264,10 @@ class MpcProblem:
             v_ref: (G,) reference speed per CAV held over the horizon, or (N, G) one
                 per step [m/s].
             lo, hi: from :meth:`state_bounds` (possibly tightened per step).
-            gap_target: (G,) desired gap per CAV for this step [m], replacing the
-                ``s0`` of ``desired`` (with q_cav_h > 0).
         """
         err = free[self.cost_rows]
         ref = np.asarray(v_ref, float)
         err[self._ref_rows] -= ref[self._ref_cav] if ref.ndim == 1 else ref[self._ref_k, self._ref_cav]
-        if len(self._gap_h):
-            s0 = self._gap_s0 if gap_target is None else np.tile(np.asarray(gap_target, float), self.pred.N)
-            err = np.concatenate([err, free[self._gap_h] - self._gap_T * free[self._gap_v] - s0])
         f_con = self.constrained(free)
         return (
             np.concatenate([self._M @ err, self._zeros_s]),
@@ -336,8 +309,6 @@ class MpcProblem:
         err = es[self.cost_rows]
         ref = np.asarray(v_ref, float)
         err[self._ref_rows] -= ref[self._ref_cav] if ref.ndim == 1 else ref[self._ref_k, self._ref_cav]
-        if len(self._gap_h):
-            err = np.concatenate([err, es[self._gap_h] - self._gap_T * es[self._gap_v] - self._gap_s0])
         s = self.slacks(x)
         return float(
             np.sum(self.cost_w * err**2) + self.w.r_u * np.sum(x[: self.nu] ** 2) + self.w.slack * np.sum(s**2)

@@ -21,7 +21,7 @@ predicted with a decaying acceleration (paper: its current speed held); the safe
 filter's gap condition as a soft row on each CAV's gap (paper: none); each CAV's
 reference speed the traffic's equilibrium estimate with a weak gap anchor and a closing
 cap (:mod:`koopsumo.control.adapkooppc.reference`; paper: the leader's mean speed over
-N_P); an optional gap term ``weights.q_cav_h`` toward its driver's IDM desired gap. Every
+N_P). Every
 driver-dependent quantity (spacing bounds, anchor, cap, stall bound) comes from each
 vehicle's own IDM as SUMO simulates it (``obs.idm``), not from the scenario's ``vtypes``.
 Commands are never negative; stalls are counted. ``bounds.v_max: auto``: min(road speed limit,
@@ -65,7 +65,6 @@ from koopsumo.control.adapkooppc.groups import (
     Group,
     System,
     empty_stats,
-    gap_targets,
     load_group,
     make_group,
     safety_bounds,
@@ -126,7 +125,7 @@ class AdapKoopPC(SolveMixin):
             )
         self.N = c.horizon
         w, b = c.weights, c.bounds
-        self.weights = MpcWeights(w.q_cav_v, w.q_hdv_dv, w.r_u, w.slack, q_cav_h=w.q_cav_h)
+        self.weights = MpcWeights(w.q_cav_v, w.q_hdv_dv, w.r_u, w.slack)
         self.bounds = MpcBounds(b.h_min, b.h_max, b.v_min, b.a_min, b.a_max, b.u_min, b.u_max)
         self.policy = c.envelope.spacing_policy(b.h_min, b.h_max)
         self._drivers = Drivers(type_idm(scenario), self.policy)
@@ -193,13 +192,12 @@ class AdapKoopPC(SolveMixin):
     def _problem(
         self, kinds: tuple[str, ...], drivers: tuple[IdmParams, ...], hdv_ids: list[str]
     ) -> tuple[CondensedPredictor, MpcProblem]:
-        key = (kinds, drivers if not self.policy.fixed or self.weights.q_cav_h > 0 else ())
+        key = (kinds, drivers if not self.policy.fixed else ())
         if key not in self._predictors:
             pred = CondensedPredictor(kinds, *self._blocks(hdv_ids), self.C, self.dt, self.N)
             idm = list(drivers)
             lines = None if self.policy.fixed else self.policy.lines(idm)
-            des = np.array([[float(p.s0), float(p.T) if self.cfg.reference.gap == "speed" else 0.0] for p in idm])
-            self._predictors[key] = (pred, MpcProblem(pred, self.weights, self.bounds, lines, des))
+            self._predictors[key] = (pred, MpcProblem(pred, self.weights, self.bounds, lines))
         return self._predictors[key]
 
     def _rebuild(self, obs: Observation) -> None:
@@ -314,12 +312,9 @@ class AdapKoopPC(SolveMixin):
             v_ref = self._ref(obs, self._cav_pos, cav_drivers, lambda k: self._driver(obs, k))
             filt = (self._b_safe, self._tau, self._margin)
             lo_of = safety_bounds(self._groups, obs, free, env, self.dt, filt) if env.safety_row else None
-            gap = None
-            if self.weights.q_cav_h > 0 and self.cfg.reference.gap == "equilibrium":
-                gap = gap_targets(v_ref, cav_drivers)
             v_path = self._ref.horizon(v_ref)
             for grp in self._groups:
-                load_group(grp, free, v_path, self.cfg.solver.warm_start, lo_of, gap)
+                load_group(grp, free, v_path, self.cfg.solver.warm_start, lo_of)
         t3 = time.perf_counter()
         commands, st = self._solve_all(obs)
         self._count_step(obs, st)

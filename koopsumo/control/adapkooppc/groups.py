@@ -15,7 +15,6 @@ import numpy as np
 
 from koopsumo.control.envelope import predict_leader, safe_gap
 from koopsumo.control.setting_groups import EnvelopeSettings, SolverSettings
-from koopsumo.idm import equilibrium_gap, equilibrium_speed_cap
 from koopsumo.observation import Observation
 from koopsumo.predictor.mpc_batch import MpcBatch
 from koopsumo.predictor.mpc_problem import MpcProblem
@@ -189,28 +188,18 @@ def load_group(
     v_ref_all: np.ndarray,
     warm_start: bool,
     lo_of: dict[int, np.ndarray] | None = None,
-    gap_all: np.ndarray | None = None,
 ) -> None:
     """q, l, u of a group's systems from the chain's free response; warm start.
 
     Args:
         free: the chain's free response. v_ref_all: (G_chain,) or (N, G_chain) CAV
             references [m/s]. lo_of: per group (id) a tightened lower bound vector of
-            the group's state rows. gap_all: (G_chain,) desired CAV gaps [m], or None.
+            the group's state rows.
     """
     lo = grp.lo if lo_of is None else lo_of.get(id(grp), grp.lo)
-    grp.q, grp.l, grp.u = grp.batch.vectors(free, v_ref_all, lo, grp.hi, gap_all)
+    grp.q, grp.l, grp.u = grp.batch.vectors(free, v_ref_all, lo, grp.hi)
     grp.qp.update(q=grp.q, l=grp.l, u=grp.u)
     plan = shifted_plan(grp) if warm_start else None
     if plan is not None:
         x_ws, y_ws = plan
         grp.qp.warm_start(x=x_ws, y=y_ws if getattr(grp.qp, "last_y", None) is not None else None)
-
-
-def gap_targets(v_ref: np.ndarray, drivers: list[Any]) -> np.ndarray:
-    """Desired gap of each chain CAV [m]: its driver's IDM equilibrium gap at its
-    reference speed (what lti_mpc and deep_lcc steer the spacing error to)."""
-    out = np.empty(len(drivers))
-    for j, p in enumerate(drivers):
-        out[j] = equilibrium_gap(p, equilibrium_speed_cap(float(v_ref[j]), p.v0))
-    return out

@@ -65,7 +65,7 @@ PAPER: dict[str, Any] = {
     "envelope": PAPER_ENVELOPE,
     "reference": {"window": 0, "tau": 0.0, "gap_gain": 0.0, "brake_share": 0.0},
     "solver": {"max_iter": 4000},
-    "weights": {"q_cav_h": 0.0, "q_hdv_dv": 20.0, "r_u": 2.0},
+    "weights": {"q_hdv_dv": 20.0, "r_u": 2.0},
 }
 
 
@@ -75,7 +75,6 @@ class AdapKoopPCWeights(ControllerSettings):
     q_cav_v: float = Field(10.0, ge=0, description="CAV speed tracking weight")
     q_hdv_dv: float = Field(0.5, ge=0, description="HDV speed-difference weight (paper: 20)")
     r_u: float = Field(0.5, gt=0, description="jerk weight (paper: 2)")
-    q_cav_h: float = Field(0.0, ge=0, description="CAV gap error weight (0: no gap term, the paper)")
     slack: float = Field(1e4, gt=0, description="quadratic penalty per soft-constraint slack")
 
 
@@ -102,9 +101,6 @@ class AdapKoopPCBounds(ControllerSettings):
 class ReferenceSettings(ControllerSettings):
     """``reference``: each CAV's reference speed (:mod:`koopsumo.control.adapkooppc.reference`)."""
 
-    gap: Literal["equilibrium", "speed"] = Field(
-        "equilibrium", description="desired gap: the type's IDM equilibrium gap at the reference speed, or s0 + T v"
-    )
     window: int = Field(0, ge=0, description="CAV reference: mean leader speed over this many steps; 0: N_P")
     tau: float = Field(30.0, ge=0, description="> 0: reference from the leader speed smoothed over this [s]")
     ahead: float = Field(
@@ -157,11 +153,10 @@ class AdapKoopPCSolver(SolverSettings):
 #: flat keys of 0.5 -> their place now
 LEGACY: dict[str, str] = {
     **ENVELOPE_LEGACY,
-    **{k: f"weights.{k}" for k in ("q_cav_v", "q_hdv_dv", "r_u", "q_cav_h")},
+    **{k: f"weights.{k}" for k in ("q_cav_v", "q_hdv_dv", "r_u")},
     "slack_weight": "weights.slack",
     **{k: f"bounds.{k}" for k in AdapKoopPCBounds.model_fields},
-    "gap_ref": "reference.gap",
-    **{f"v_ref_{k}": f"reference.{k}" for k in ReferenceSettings.model_fields if k != "gap"},
+    **{f"v_ref_{k}": f"reference.{k}" for k in ReferenceSettings.model_fields},
     "encoder_backend": "encoder.backend",
     "reencode_every": "encoder.reencode_every",
     "communication": "systems.communication",
@@ -211,13 +206,28 @@ REMOVED = {
     "v_ref_windup_below": "the equilibrium estimate is not held back behind a stopped leader (no default used it)",
     "v_ref_ramp_decel": "the reference is held over the horizon (no default used the ramp)",
     "v_ref_ramp_accel": "the reference is held over the horizon (no default used the ramp)",
+    "weights.q_cav_h": "no preset used the CAV gap term: it pulls the gap to a fixed target where the gap is the "
+    "buffer that absorbs the wave (q_cav_h 0.5 on small.yaml: v_std +18.7 %; docs/RESULTS.md)",
+    "reference.gap": "it chose the target of the removed weights.q_cav_h",
 }
+REMOVED["q_cav_h"] = REMOVED["weights.q_cav_h"]
+REMOVED["gap_ref"] = REMOVED["reference.gap"]
+
+
+def _given(params: Any, dotted: str) -> bool:
+    """Whether a ``params`` mapping sets the dotted key (``weights.q_cav_h``)."""
+    node = params
+    for part in dotted.split("."):
+        if not isinstance(node, dict) or part not in node:
+            return False
+        node = node[part]
+    return True
 
 
 def parse_params(params: dict[str, Any] | AdapKoopPCSettings | None) -> AdapKoopPCSettings:
     """Validated settings; ConfigError names key, value and what is allowed."""
     for key in REMOVED:
-        if isinstance(params, dict) and key in params:
+        if _given(params, key):
             raise ConfigError(f"controller.params.{key}: removed in 0.6: {REMOVED[key]}; remove the key")
     for old in REMOVED_KEYS:
         if isinstance(params, dict) and old in params:
