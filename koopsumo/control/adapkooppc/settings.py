@@ -207,7 +207,8 @@ REMOVED = {
     "v_ref_ramp_decel": "the reference is held over the horizon (no default used the ramp)",
     "v_ref_ramp_accel": "the reference is held over the horizon (no default used the ramp)",
     "weights.q_cav_h": "no preset used the CAV gap term: it pulls the gap to a fixed target where the gap is the "
-    "buffer that absorbs the wave (q_cav_h 0.5 on small.yaml: v_std +18.7 %; docs/RESULTS.md)",
+    "buffer that absorbs the wave (q_cav_h 0.5: small.yaml v_std +18.7 %; the 260 m ring 0.03 -> 0.008 m/s, both "
+    "99 % below no control; docs/SETTINGS.md)",
     "reference.gap": "it chose the target of the removed weights.q_cav_h",
 }
 REMOVED["q_cav_h"] = REMOVED["weights.q_cav_h"]
