@@ -98,3 +98,45 @@ def test_card_states_the_trained_and_checked_horizon_and_loss_options(tmp_path: 
         load_run_config(_config(tmp_path, training={"epochs": 1, "loss_es_weights": [1, -1, 0]}))
     with pytest.raises(ConfigError, match="drop_losses"):
         load_run_config(_config(tmp_path, training={"epochs": 1, "drop_losses": ["L_P"]}))
+
+
+def test_spectral_penalty_pulls_a_s_eigenvalues_within_the_bound() -> None:
+    from dataclasses import replace
+
+    from koopsumo.models.koopnet import build_model
+    from koopsumo.models.spec import VARIANTS
+
+    torch.manual_seed(0)
+    model = build_model(replace(VARIANTS["AdapKoopnet-KD"], d_model=16, d_koop=8))
+    with torch.no_grad():  # one learned row with a self-gain of 1.05: an eigenvalue beyond 1
+        model.A.free.zero_()
+        model.A.free[-1, -1] = 1.05
+    assert float(model.spectral_excess(1.0).detach()) == pytest.approx(0.05**2, rel=1e-3)
+    assert float(model.spectral_excess(1.1).detach()) == 0.0
+    opt = torch.optim.Adam([model.A.free], lr=1e-3)
+    for _ in range(200):
+        opt.zero_grad()
+        (100 * model.spectral_excess(0.998)).backward()
+        opt.step()
+    assert float(torch.linalg.eigvals(model.A.weight.detach().double()).abs().max()) < 1.0
+
+
+def test_spectral_penalty_in_training_and_a_longer_loss_horizon(tmp_path: Path) -> None:
+    from koopsumo.models.training import prepare_data
+
+    over = {
+        "variant": "AdapKoopnet-K",
+        "model": {"d_model": 16, "d_att": 4, "n_heads": 2, "F": 20},
+        "training": {"epochs": 1, "batch_size": 32, "drop_losses": ["L_E"], "spectral_penalty": 10},
+    }
+    cfg = load_run_config(_config(tmp_path, **over))
+    parts, _, _ = prepare_data(cfg)
+    assert parts["train"].F == 20  # windows as long as the trained spec's F (model overrides included)
+    card = json.loads((train(cfg) / "card.json").read_text())
+    assert card["F"] == card["horizon"]["trained_for"]["steps"] == 20
+    assert card["training"]["spectral_penalty"] == 10 and card["training"]["spectral_max"] == 1.0
+    assert 0 < card["training"]["log"][0]["rho_A"] < 2
+    with pytest.raises(ConfigError, match="spectral_penalty: only for Koopman models"):
+        train(load_run_config(_config(tmp_path, variant="MLP", training={"epochs": 1, "spectral_penalty": 1})))
+    with pytest.raises(ConfigError, match="spectral_penalty"):
+        load_run_config(_config(tmp_path, training={"epochs": 1, "spectral_penalty": -1}))

@@ -78,6 +78,12 @@ class TrainConfig(_Strict):
     drop_losses: list[Literal["L_C", "L_E"]] = Field(default_factory=list)
     """loss terms left out (L_P always stays); e.g. [L_E]: prediction loss only, as the
     baselines."""
+    spectral_penalty: float | None = Field(None, gt=0)
+    """Koopman models only: add ``w * sum(relu(|eig(A)| - spectral_max)^2)`` to every batch's
+    loss (w this value), so that A has no eigenvalue beyond ``spectral_max`` and rollouts past
+    F stay bounded without L_E (issue #28); None: no such term."""
+    spectral_max: float = Field(1.0, gt=0)
+    """the eigenvalue magnitude above which ``spectral_penalty`` acts."""
 
     @field_validator("loss_es_weights")
     @classmethod

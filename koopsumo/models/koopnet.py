@@ -258,6 +258,10 @@ class KoopmanNet(nn.Module):
         s0, _ = self.encode(xn, scenario_probs)
         return self.decode(self.rollout(s0, vl))
 
+    def spectral_excess(self, rho: float) -> torch.Tensor:
+        """sum of relu(|eig(A)| - rho)^2: 0 when every eigenvalue of A lies within rho."""
+        return (torch.relu(torch.linalg.eigvals(self.A.weight).abs() - rho) ** 2).sum()
+
     def loss_terms(
         self,
         xw: torch.Tensor,

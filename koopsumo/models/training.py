@@ -42,7 +42,7 @@ def prepare_data(cfg: RunConfig, norm: Normalizer | None = None) -> tuple[dict[s
     and pairs sharing a vehicle stay together; each source of a mix split on its own,
     as in evaluation) -> caps -> normaliser (train only)."""
     ev = load_events(cfg.data.type, cfg.data.path)
-    spec = VARIANTS[cfg.variant]
+    spec = _spec(cfg)  # the windows are P + F steps of the trained spec (model: {F: ...} included)
     _, parts, report = windows_by_split(ev, cfg.data.split_seed, cfg.data.stride, spec.P, spec.F)
     seed = cfg.training.seed
     cap = _cap_per_source if cfg.data.type == "mix" else cap_windows
@@ -148,9 +148,13 @@ def _val_mse(model: TorchPredictor, norm: Normalizer, w: Windows, device: str) -
     return float(np.mean((pred[:, :, :2] - true[:, :, :2]) ** 2))
 
 
+def _spec(cfg: RunConfig) -> Any:
+    """The variant's spec with the config's ``model`` overrides."""
+    return replace(VARIANTS[cfg.variant], **cfg.model) if cfg.model else VARIANTS[cfg.variant]
+
+
 def _make_model(cfg: RunConfig, norm: Normalizer, init_model: Any, device: Any) -> Any:
-    spec = replace(VARIANTS[cfg.variant], **cfg.model) if cfg.model else VARIANTS[cfg.variant]
-    model = build_model(spec)
+    model = build_model(_spec(cfg))
     if isinstance(model, KoopmanNet):  # the Koopman family (state-inclusive: es -> es / es_scale)
         model.set_normalization(norm.x_mean, norm.x_std, norm.es_scale, norm.vl_scale)
     model = model.to(device)
@@ -207,6 +211,8 @@ def _epoch(
         terms = model.loss_terms(xw[idx].to(device), es_t[idx].to(device), vl[idx].to(device), tc.lc_windows, es_w)
         terms = {k: v for k, v in terms.items() if k in names}
         loss = sum(weights[k] * v for k, v in terms.items())
+        if tc.spectral_penalty:  # a KoopmanNet (checked in train)
+            loss = loss + tc.spectral_penalty * model.spectral_excess(tc.spectral_max)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         if tc.grad_clip:
@@ -222,6 +228,13 @@ def _loss_names(model: Any, tensors: tuple[Any, Any, Any], tc: Any, device: Any)
     """The model's loss terms less ``drop_losses``."""
     terms = model.loss_terms(*(x[:2].to(device) for x in tensors), tc.lc_windows)
     return [k for k in terms if k not in tc.drop_losses]
+
+
+def _rho_a(model: Any) -> dict[str, float]:
+    """The largest eigenvalue magnitude of a Koopman model's A (the epoch log's ``rho_A``)."""
+    if not isinstance(model, KoopmanNet):
+        return {}
+    return {"rho_A": float(torch.linalg.eigvals(model.A.weight.detach().double()).abs().max())}
 
 
 def _es_weights(tc: Any) -> torch.Tensor | None:
@@ -324,6 +337,8 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
     torch.manual_seed(tc.seed)
     np.random.seed(tc.seed)
     device = _device(tc.device)
+    if tc.spectral_penalty and VARIANTS[cfg.variant].kind != "koopman":
+        raise ConfigError(f"training.spectral_penalty: only for Koopman models (a linear A), not {cfg.variant}")
     init_model, init_card = load_torch_model(tc.init_from) if tc.init_from else (None, None)
     init_norm = Normalizer.from_dict(init_card["normalization"]) if init_card else None
     parts, norm, data_desc = prepare_data(cfg, init_norm)
@@ -351,6 +366,7 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
             "epoch": epoch + 1,
             **means,
             "val_mse": val,
+            **_rho_a(model),
             "weights": weights,
             "seconds": dt_ep,
             "windows_per_s": n / dt_ep,
