@@ -136,7 +136,7 @@ def test_spectral_penalty_in_training_and_a_longer_loss_horizon(tmp_path: Path) 
     assert card["F"] == card["horizon"]["trained_for"]["steps"] == 20
     assert card["training"]["spectral_penalty"] == 10 and card["training"]["spectral_max"] == 1.0
     assert 0 < card["training"]["log"][0]["rho_A"] < 2
-    with pytest.raises(ConfigError, match="spectral_penalty: only for Koopman models"):
-        train(load_run_config(_config(tmp_path, variant="MLP", training={"epochs": 1, "spectral_penalty": 1})))
+    with pytest.raises(ConfigError, match="spectral_penalty is only for Koopman models"):
+        load_run_config(_config(tmp_path, variant="MLP", training={"epochs": 1, "spectral_penalty": 1}))
     with pytest.raises(ConfigError, match="spectral_penalty"):
         load_run_config(_config(tmp_path, training={"epochs": 1, "spectral_penalty": -1}))

@@ -147,6 +147,11 @@ def load_run_config(path: str | Path, overrides: dict[str, Any] | None = None) -
         cfg = RunConfig(**raw)
     except ValidationError as exc:
         raise ConfigError(f"training config {path}: {validation_message(exc, RunConfig)}") from None
+    if cfg.training.spectral_penalty and VARIANTS[cfg.variant].kind != "koopman":
+        raise ConfigError(
+            f"training config {path}: training.spectral_penalty is only for Koopman models (a linear A), "
+            f"not {cfg.variant}"
+        )
     base = path.parent.resolve()
     d = cfg.data
     res = _resolve_item if d.type == "mix" else _resolve

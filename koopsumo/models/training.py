@@ -192,7 +192,8 @@ def _epoch(
     label: str,
     device: Any,
 ) -> dict[str, float]:
-    """One pass over the training windows; mean of each loss term."""
+    """One pass over the training windows; mean of each loss term (and ``rho_A``, A's largest
+    eigenvalue magnitude after the pass, for a Koopman model)."""
     xw, es_t, vl = tensors
     n = xw.shape[0]
     model.train()
@@ -221,7 +222,7 @@ def _epoch(
         for k, v in terms.items():
             sums[k] += float(v.detach()) * len(idx)
         bar.set_postfix({k: f"{v.item():.4f}" for k, v in terms.items()})
-    return {k: v / n for k, v in sums.items()}
+    return {k: v / n for k, v in sums.items()} | _rho_a(model)
 
 
 def _loss_names(model: Any, tensors: tuple[Any, Any, Any], tc: Any, device: Any) -> list[str]:
@@ -337,8 +338,6 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
     torch.manual_seed(tc.seed)
     np.random.seed(tc.seed)
     device = _device(tc.device)
-    if tc.spectral_penalty and VARIANTS[cfg.variant].kind != "koopman":
-        raise ConfigError(f"training.spectral_penalty: only for Koopman models (a linear A), not {cfg.variant}")
     init_model, init_card = load_torch_model(tc.init_from) if tc.init_from else (None, None)
     init_norm = Normalizer.from_dict(init_card["normalization"]) if init_card else None
     parts, norm, data_desc = prepare_data(cfg, init_norm)
@@ -366,7 +365,6 @@ def train(cfg: RunConfig, resume: bool = False, command: str | None = None) -> P
             "epoch": epoch + 1,
             **means,
             "val_mse": val,
-            **_rho_a(model),
             "weights": weights,
             "seconds": dt_ep,
             "windows_per_s": n / dt_ep,
