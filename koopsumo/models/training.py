@@ -42,7 +42,7 @@ def prepare_data(cfg: RunConfig, norm: Normalizer | None = None) -> tuple[dict[s
     and pairs sharing a vehicle stay together; each source of a mix split on its own,
     as in evaluation) -> caps -> normaliser (train only)."""
     ev = load_events(cfg.data.type, cfg.data.path)
-    spec = VARIANTS[cfg.variant]
+    spec = _spec(cfg)  # the windows are P + F steps of the trained spec (model: {F: ...} included)
     _, parts, report = windows_by_split(ev, cfg.data.split_seed, cfg.data.stride, spec.P, spec.F)
     seed = cfg.training.seed
     cap = _cap_per_source if cfg.data.type == "mix" else cap_windows
@@ -148,9 +148,13 @@ def _val_mse(model: TorchPredictor, norm: Normalizer, w: Windows, device: str) -
     return float(np.mean((pred[:, :, :2] - true[:, :, :2]) ** 2))
 
 
+def _spec(cfg: RunConfig) -> Any:
+    """The variant's spec with the config's ``model`` overrides."""
+    return replace(VARIANTS[cfg.variant], **cfg.model) if cfg.model else VARIANTS[cfg.variant]
+
+
 def _make_model(cfg: RunConfig, norm: Normalizer, init_model: Any, device: Any) -> Any:
-    spec = replace(VARIANTS[cfg.variant], **cfg.model) if cfg.model else VARIANTS[cfg.variant]
-    model = build_model(spec)
+    model = build_model(_spec(cfg))
     if isinstance(model, KoopmanNet):  # the Koopman family (state-inclusive: es -> es / es_scale)
         model.set_normalization(norm.x_mean, norm.x_std, norm.es_scale, norm.vl_scale)
     model = model.to(device)
@@ -188,7 +192,8 @@ def _epoch(
     label: str,
     device: Any,
 ) -> dict[str, float]:
-    """One pass over the training windows; mean of each loss term."""
+    """One pass over the training windows; mean of each loss term (and ``rho_A``, A's largest
+    eigenvalue magnitude after the pass, for a Koopman model)."""
     xw, es_t, vl = tensors
     n = xw.shape[0]
     model.train()
@@ -207,6 +212,8 @@ def _epoch(
         terms = model.loss_terms(xw[idx].to(device), es_t[idx].to(device), vl[idx].to(device), tc.lc_windows, es_w)
         terms = {k: v for k, v in terms.items() if k in names}
         loss = sum(weights[k] * v for k, v in terms.items())
+        if tc.spectral_penalty:  # a KoopmanNet (checked in train)
+            loss = loss + tc.spectral_penalty * model.spectral_excess(tc.spectral_max)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         if tc.grad_clip:
@@ -215,13 +222,20 @@ def _epoch(
         for k, v in terms.items():
             sums[k] += float(v.detach()) * len(idx)
         bar.set_postfix({k: f"{v.item():.4f}" for k, v in terms.items()})
-    return {k: v / n for k, v in sums.items()}
+    return {k: v / n for k, v in sums.items()} | _rho_a(model)
 
 
 def _loss_names(model: Any, tensors: tuple[Any, Any, Any], tc: Any, device: Any) -> list[str]:
     """The model's loss terms less ``drop_losses``."""
     terms = model.loss_terms(*(x[:2].to(device) for x in tensors), tc.lc_windows)
     return [k for k in terms if k not in tc.drop_losses]
+
+
+def _rho_a(model: Any) -> dict[str, float]:
+    """The largest eigenvalue magnitude of a Koopman model's A (the epoch log's ``rho_A``)."""
+    if not isinstance(model, KoopmanNet):
+        return {}
+    return {"rho_A": float(torch.linalg.eigvals(model.A.weight.detach().double()).abs().max())}
 
 
 def _es_weights(tc: Any) -> torch.Tensor | None:
