@@ -13,7 +13,7 @@ Properties (thresholds are properties, not golden numbers; each is argued below)
   1/alpha2 = 2.7 s at 25 m/s), and its jerk stays within the MPC's own hard bound.
   ``LeaderSpeed`` tracks but jumps (a 3 m/s^2 brake onset in one 0.12 s step is a
   jerk of 25 m/s^3); ``HoldSpeed`` does not track; ``none`` is the IDM baseline.
-* damping (lti_mpc, adapkooppc; deep_lcc opt-in, KOOPSUMO_SLOW_TESTS=1): the HDVs
+* damping (lti_mpc, adapkooppc, deep_lcc): the HDVs
   behind the CAV move less than behind an
   IDM car, without any safety-filter intervention. A CAV that copies its leader passes
   the head's disturbance on unchanged (no better than IDM, which attenuates slightly);
@@ -22,7 +22,6 @@ Properties (thresholds are properties, not golden numbers; each is argued below)
 
 from __future__ import annotations
 
-import os
 import tempfile
 from functools import cache
 from pathlib import Path
@@ -150,12 +149,7 @@ def test_adapkooppc_damps_an_unstable_band_wave_behind_it() -> None:
             assert not damps("sinusoid", trivial, measure), (trivial, measure.__name__)
 
 
-@pytest.mark.slow
-@pytest.mark.skipif(
-    os.environ.get("KOOPSUMO_SLOW_TESTS") != "1",
-    reason="DeeP-LCC collects 1200 SUMO samples and solves a 1172-variable QP per step "
-    "(about 3 min here); run with KOOPSUMO_SLOW_TESTS=1",
-)
+@pytest.mark.slow  # about 4 s since DeeP-LCC solves its QP in the dual (was 3 min, opt-in)
 def test_deep_lcc_damps_the_brake_wave_for_the_hdvs_behind() -> None:
     """As lti_mpc, from data instead of the model (measured: 0.92 of none's follower
     speed std, no intervention)."""
