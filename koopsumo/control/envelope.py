@@ -38,6 +38,7 @@ __all__ = [
     "SpacingPolicy",
     "StallMonitor",
     "braking_speed",
+    "braking_speeds",
     "filter_params",
     "predict_leader",
     "safe_gap",
@@ -102,6 +103,17 @@ def braking_speed(gap: float, v_leader: float, b: float, tau: float, margin: flo
     filter (:mod:`koopsumo.control.safety`) and adapkooppc's closing cap."""
     disc = b * b * tau * tau + v_leader * v_leader + 2.0 * b * (gap - margin)
     return max(0.0, -b * tau + math.sqrt(disc)) if disc > 0 else 0.0
+
+
+def braking_speeds(gap: Any, v_leader: Any, b: Any, tau: Any, margin: Any) -> np.ndarray:
+    """:func:`braking_speed` elementwise over arrays (broadcast together), with the same
+    arithmetic in the same order: equal to it value for value."""
+    gap, vl, b, tau, margin = (np.asarray(x, float) for x in (gap, v_leader, b, tau, margin))
+    disc = b * b * tau * tau + vl * vl + 2.0 * b * (gap - margin)
+    ok = disc > 0
+    v = -b * tau + np.sqrt(np.where(ok, disc, 0.0))
+    out: np.ndarray = np.where(ok & (v > 0.0), v, 0.0)
+    return out
 
 
 def predict_leader(v: np.ndarray, a: np.ndarray, steps: int, dt: float, tau_a: float) -> np.ndarray:

@@ -51,11 +51,11 @@ from typing import Any
 import numpy as np
 
 from koopsumo.control.adapkooppc.settings import ReferenceSettings
-from koopsumo.control.envelope import braking_speed
+from koopsumo.control.envelope import braking_speed, braking_speeds
 from koopsumo.idm import equilibrium_gap, equilibrium_speed_cap
 from koopsumo.observation import Observation
 
-__all__ = ["ReferenceSpeed", "ahead_mean_speed", "traffic_gap"]
+__all__ = ["ReferenceSpeed", "ahead_mean_speed", "ahead_mean_speeds", "first_within", "traffic_gap", "traffic_gaps"]
 
 
 def ahead_mean_speed(obs: Observation, i: int, reach: float) -> float:
@@ -88,6 +88,58 @@ def traffic_gap(obs: Observation, i: int, reach: float) -> float:
     return float(np.mean(gaps)) if len(gaps) else math.nan
 
 
+def first_within(pos: np.ndarray, c: np.ndarray, reach: float) -> np.ndarray:
+    """Per chain position in ``c``: the first vehicle ``k`` (head first) with
+    ``pos[k] - pos[c] <= reach``, the very comparison of :func:`ahead_mean_speed` (positions
+    finite and non-increasing: it holds from ``k`` on)."""
+    n, x = len(pos), pos[c]
+    t = np.searchsorted(-pos, -(x + reach), side="left")
+    while (m := (t > 0) & (pos[np.maximum(t - 1, 0)] - x <= reach)).any():  # rounding: one back
+        t[m] -= 1
+    while (m := (t < n) & ~(pos[np.minimum(t, n - 1)] - x <= reach)).any():  # or one on
+        t[m] += 1
+    return t
+
+
+def ahead_mean_speeds(obs: Observation, c: np.ndarray, t: np.ndarray, reach: float) -> np.ndarray:
+    """:func:`ahead_mean_speed` of every chain position in ``c`` (``t``: :func:`first_within`)."""
+    lo = np.minimum(t, c - 1)
+    total = np.add.reduceat(np.asarray(obs.speed, float), np.stack([lo, c], axis=1).ravel())[::2]
+    count = (c - lo).astype(float)
+    at_head = np.flatnonzero(lo == 0) if len(obs.ahead_speed) else np.zeros(0, int)
+    if len(at_head):
+        seen = float(obs.pos[0]) + np.asarray(obs.ahead_dist, float)[None, :] - obs.pos[c[at_head], None] <= reach
+        total[at_head] += np.where(seen, np.asarray(obs.ahead_speed, float)[None, :], 0.0).sum(axis=1)
+        count[at_head] += seen.sum(axis=1)
+    mean: np.ndarray = total / count
+    return mean
+
+
+def traffic_gaps(obs: Observation, c: np.ndarray, t: np.ndarray, reach: float) -> np.ndarray:
+    """:func:`traffic_gap` of every chain position in ``c`` (``t``: :func:`first_within`,
+    ``reach >= 0``): the finite gaps from ``max(t, 1)`` to the tail but its own, and the V2V
+    vehicles within ``reach``."""
+    gaps = np.asarray(obs.gap, float)
+    ok = np.isfinite(gaps)
+    ok[0] = False
+    n = len(gaps)
+    a = np.maximum(t, 1)
+    padded = np.append(np.where(ok, gaps, 0.0), 0.0)
+    sums = np.add.reduceat(padded, np.stack([a, c, c + 1, np.full_like(c, n)], axis=1).ravel()).reshape(-1, 4)
+    total = np.where(a < c, sums[:, 0], 0.0) + sums[:, 2]
+    seen_before = np.concatenate([[0], np.cumsum(ok)])
+    count = (seen_before[c] - seen_before[a] + seen_before[n] - seen_before[c + 1]).astype(float)
+    if len(obs.ahead_speed):
+        d = np.asarray(obs.ahead_dist, float)
+        far = d - np.asarray(obs.ahead_length, float) - np.concatenate([[0.0], d[:-1]])
+        seen = float(obs.pos[0]) + d[None, :] - obs.pos[c, None] <= reach
+        total += np.where(seen, far[None, :], 0.0).sum(axis=1)
+        count += seen.sum(axis=1)
+    mean: np.ndarray = np.full(len(c), math.nan)
+    np.divide(total, count, out=mean, where=count > 0)
+    return mean
+
+
 class ReferenceSpeed:
     """Per-CAV reference speeds [m/s]; keeps each CAV's equilibrium estimate between steps."""
 
@@ -110,13 +162,122 @@ class ReferenceSpeed:
     ) -> np.ndarray:
         """The reference (G,) of the CAVs at ``cav_pos`` (positions in ``obs``), each CAV's
         driver parameters (IDM, the vType SUMO simulates) in ``drivers``; ``driver_of(k)``:
-        those of chain vehicle ``k`` (the CAV's own where not given)."""
-        c = cav_pos
-        tau = self.cfg.tau
-        if tau <= 0:
+        those of chain vehicle ``k`` (the CAV's own where not given).
+
+        All CAVs at once (numpy over the chain); equal, up to float rounding, to
+        :meth:`scalar_call`, which a chain whose positions are not finite and non-increasing
+        (head first) takes instead."""
+        c = np.asarray(cav_pos, dtype=int)
+        if self.cfg.tau <= 0:
             win = self.cfg.window or self.N
             v_win: np.ndarray = obs.speed_history[c - 1, -win:].mean(axis=1)
             return v_win
+        pos = np.asarray(obs.pos, float)
+        if not len(c) or not np.isfinite(pos).all() or np.any(pos[1:] > pos[:-1]):
+            return self.scalar_call(obs, c, drivers, driver_of)
+        g = min(1.0, self.dt / self.cfg.tau)
+        k, clip, reach = self.cfg.gap_gain, self.cfg.gap_clip, self.cfg.ahead
+        t = first_within(pos, c, reach)
+        vids = [obs.ids[i] for i in c.tolist()]
+        v_ahead = ahead_mean_speeds(obs, c, t, reach)
+        prev = np.array([self._ema.get(v, a) for v, a in zip(vids, v_ahead.tolist(), strict=True)])
+        ref = prev + g * (v_ahead - prev)
+        self._ema.update(zip(vids, ref.tolist(), strict=True))
+        gap = np.asarray(obs.gap, float)[c]
+        fin = np.flatnonzero(np.isfinite(gap))
+        if k > 0 and len(fin):
+            h_eq = self._anchor_gaps(obs, c[fin], t[fin], [vids[j] for j in fin], g)
+            for n, j in enumerate(fin.tolist()):
+                if not math.isfinite(h_eq[n]):  # no other gap seen: the driver's IDM gap
+                    p = drivers[j]
+                    h_eq[n] = equilibrium_gap(p, equilibrium_speed_cap(float(ref[j]), p.v0))
+            ref[fin] += np.clip(k * (gap[fin] - h_eq), -clip, clip)
+        if self.cfg.brake_share > 0 and len(fin):
+            cap = self.caps_ahead(obs, c[fin], t[fin], [drivers[j] for j in fin], driver_of)
+            ref[fin] = np.where(cap < ref[fin], cap, ref[fin])
+        out: np.ndarray = np.where(0.0 > ref, 0.0, ref)
+        return out
+
+    def _anchor_gaps(self, obs: Observation, c: np.ndarray, t: np.ndarray, vids: list[str], g: float) -> np.ndarray:
+        """The traffic's own gap ``h_eq`` of the CAVs at ``c`` (their EMAs moved on); nan where
+        a CAV sees no other gap (its EMA left as it was)."""
+        h_seen = traffic_gaps(obs, c, t, self.cfg.ahead)
+        h_eq = np.full(len(c), math.nan)
+        for n, (vid, h) in enumerate(zip(vids, h_seen.tolist(), strict=True)):
+            if math.isfinite(h):
+                h_prev = self._gap_ema.get(vid, h)
+                h_eq[n] = self._gap_ema[vid] = h_prev + g * (h - h_prev)
+        return h_eq
+
+    def caps_ahead(
+        self,
+        obs: Observation,
+        c: np.ndarray,
+        t: np.ndarray,
+        drivers: list[Any],
+        driver_of: Callable[[int], Any] | None = None,
+    ) -> np.ndarray:
+        """:meth:`cap_ahead` of every CAV at ``c`` (gaps finite, positions finite and
+        non-increasing; ``t``: :func:`first_within`) at once: the free spaces ``F_j`` as
+        running sums along each CAV's window, one row per CAV, the V2V vehicles beyond the
+        head after them [m/s]."""
+        kappa, reach = self.cfg.cap_frac, self.cfg.ahead
+        floors: dict[int, tuple[float, float]] = {}  # this call's floors by driver identity
+
+        def floor_of(p: Any) -> tuple[float, float]:
+            hit = floors.get(id(p))
+            if hit is None:
+                hit = floors[id(p)] = self.floor(p, kappa)
+            return hit
+
+        own = np.array([floor_of(p) for p in drivers], float).reshape(-1, 2)
+        f0, f_t = own[:, :1], own[:, 1:]
+        b = self.cfg.brake_share * np.array([float(p.b) for p in drivers], float)[:, None]
+        gaps = np.asarray(obs.gap, float)
+        bad = np.where(np.isfinite(gaps), 0, np.arange(len(gaps)))
+        bad[0] = 0
+        last_bad = np.maximum.accumulate(bad)  # the last vehicle up to k with no finite gap
+        length = c - np.maximum(np.minimum(t, c - 1), last_bad[c - 1])  # j from c - 1 down
+        r = np.arange(int(length.max(initial=1)))[None, :]
+        inside = r < length[:, None]
+        k = np.maximum(c[:, None] - r, 0)  # the increment at r: vehicle c - r's gap less its floor
+        if driver_of is None:
+            f0_k = np.broadcast_to(f0, k.shape)
+        else:
+            f0_v = np.zeros(len(gaps))
+            for q in np.unique(k[:, 1:][inside[:, 1:]]).tolist():
+                f0_v[q] = floor_of(driver_of(q))[0]
+            f0_k = f0_v[k]
+        inc = np.where(inside, gaps[k] - f0_k, 0.0)
+        inc[:, 0] = gaps[c]
+        free = np.cumsum(inc, axis=1)
+        v_l = np.maximum(np.asarray(obs.speed, float)[np.maximum(k - 1, 0)], 0.0)
+        cap: np.ndarray = np.where(inside, braking_speeds(free, v_l, b, f_t, f0), np.inf).min(axis=1)
+        head = np.flatnonzero(length == c) if len(obs.ahead_speed) else np.zeros(0, int)
+        if len(head):
+            d = np.asarray(obs.ahead_dist, float)
+            x = np.asarray(obs.pos, float)[c[head], None]
+            seen = np.logical_and.accumulate(~(float(obs.pos[0]) + d[None, :] - x > reach), axis=1)
+            prev_f0 = np.repeat(f0[head], len(d), axis=1)
+            if driver_of is not None:
+                prev_f0[:, 0] = floor_of(driver_of(0))[0]
+            step = d - np.asarray(obs.ahead_length, float) - np.concatenate([[0.0], d[:-1]])
+            free_v = np.cumsum(np.concatenate([free[head, c[head] - 1, None], step[None, :] - prev_f0], axis=1), axis=1)
+            v_m = np.maximum(np.asarray(obs.ahead_speed, float), 0.0)[None, :]
+            far = braking_speeds(free_v[:, 1:], v_m, b[head], f_t[head], f0[head])
+            cap[head] = np.minimum(cap[head], np.where(seen, far, np.inf).min(axis=1))
+        return cap
+
+    def scalar_call(
+        self,
+        obs: Observation,
+        c: np.ndarray,
+        drivers: list[Any],
+        driver_of: Callable[[int], Any] | None = None,
+    ) -> np.ndarray:
+        """:meth:`__call__` one CAV at a time through :func:`ahead_mean_speed`,
+        :func:`traffic_gap` and :meth:`cap_ahead` (``cfg.tau > 0``)."""
+        tau = self.cfg.tau
         g = min(1.0, self.dt / tau)
         k, clip, reach = self.cfg.gap_gain, self.cfg.gap_clip, self.cfg.ahead
         share, kappa = self.cfg.brake_share, self.cfg.cap_frac
