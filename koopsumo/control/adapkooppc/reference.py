@@ -93,7 +93,7 @@ def first_within(pos: np.ndarray, c: np.ndarray, reach: float) -> np.ndarray:
     ``pos[k] - pos[c] <= reach``, the very comparison of :func:`ahead_mean_speed` (positions
     finite and non-increasing: it holds from ``k`` on)."""
     n, x = len(pos), pos[c]
-    t = np.searchsorted(-pos, -(x + reach), side="left")
+    t: np.ndarray = np.searchsorted(-pos, -(x + reach), side="left")
     while (m := (t > 0) & (pos[np.maximum(t - 1, 0)] - x <= reach)).any():  # rounding: one back
         t[m] -= 1
     while (m := (t < n) & ~(pos[np.minimum(t, n - 1)] - x <= reach)).any():  # or one on
@@ -148,6 +148,7 @@ class ReferenceSpeed:
         self.lines_of = lines_of  #: driver -> (4,) spacing lines [lo0, loT, hi0, hiT]
         self._ema: dict[str, float] = {}  #: per CAV: its equilibrium estimate v_eq
         self._gap_ema: dict[str, float] = {}  #: per CAV: the traffic's own gap h_eq
+        self._floors: dict[int, tuple[Any, float, float]] = {}  #: id(driver) -> (driver, floor line at cap_frac)
 
     def reset(self) -> None:
         self._ema.clear()
@@ -202,11 +203,12 @@ class ReferenceSpeed:
         """The traffic's own gap ``h_eq`` of the CAVs at ``c`` (their EMAs moved on); nan where
         a CAV sees no other gap (its EMA left as it was)."""
         h_seen = traffic_gaps(obs, c, t, self.cfg.ahead)
+        seen = np.flatnonzero(np.isfinite(h_seen))
+        ids, h = [vids[j] for j in seen], h_seen[seen]
+        h_prev = np.array([self._gap_ema.get(v, x) for v, x in zip(ids, h.tolist(), strict=True)], float)
         h_eq = np.full(len(c), math.nan)
-        for n, (vid, h) in enumerate(zip(vids, h_seen.tolist(), strict=True)):
-            if math.isfinite(h):
-                h_prev = self._gap_ema.get(vid, h)
-                h_eq[n] = self._gap_ema[vid] = h_prev + g * (h - h_prev)
+        h_eq[seen] = h_prev + g * (h - h_prev)
+        self._gap_ema.update(zip(ids, h_eq[seen].tolist(), strict=True))
         return h_eq
 
     def caps_ahead(
@@ -222,13 +224,15 @@ class ReferenceSpeed:
         running sums along each CAV's window, one row per CAV, the V2V vehicles beyond the
         head after them [m/s]."""
         kappa, reach = self.cfg.cap_frac, self.cfg.ahead
-        floors: dict[int, tuple[float, float]] = {}  # this call's floors by driver identity
+        floors = self._floors
 
         def floor_of(p: Any) -> tuple[float, float]:
             hit = floors.get(id(p))
-            if hit is None:
-                hit = floors[id(p)] = self.floor(p, kappa)
-            return hit
+            if hit is None or hit[0] is not p:
+                if len(floors) > 4096:
+                    floors.clear()
+                hit = floors[id(p)] = (p, *self.floor(p, kappa))
+            return hit[1:]
 
         own = np.array([floor_of(p) for p in drivers], float).reshape(-1, 2)
         f0, f_t = own[:, :1], own[:, 1:]
