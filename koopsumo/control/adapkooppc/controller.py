@@ -301,6 +301,7 @@ class AdapKoopPC(SolveMixin):
         t1 = time.perf_counter()
         s_all = self._encode(obs)
         t2 = time.perf_counter()
+        cav_drivers: list[IdmParams] | None = None
         if self._chain is not None:
             c = self._cav_pos
             cav_x = np.stack([obs.gap[c], obs.speed[c], obs.accel[c]], axis=1)
@@ -322,7 +323,7 @@ class AdapKoopPC(SolveMixin):
                 load_group(grp, free, v_path, self.cfg.solver.warm_start, lo_of, gap)
         t3 = time.perf_counter()
         commands, st = self._solve_all(obs)
-        self._count_step(obs, st)
+        self._count_step(obs, st, cav_drivers)
         st.update(
             {
                 "encode_ms": (t2 - t1) * 1e3,
@@ -334,14 +335,16 @@ class AdapKoopPC(SolveMixin):
         self._last = st
         return commands
 
-    def _count_step(self, obs: Observation, st: dict[str, Any]) -> None:
+    def _count_step(self, obs: Observation, st: dict[str, Any], cav_drivers: list[IdmParams] | None = None) -> None:
         self._counts["steps"] += 1
         self._counts["iterations_total"] += int(st["iterations"])
         self._counts["solver_failed_steps"] += int(bool(st["solver_failed"]))
         self._counts["slack_active_steps"] += int(bool(st["slack_active"]))
         c = self._cav_pos
         if len(c):
-            h_stop = np.array([self._lines_of(self._driver(obs, int(i)))[0] for i in c])
+            if cav_drivers is None:
+                cav_drivers = [self._driver(obs, int(i)) for i in c]
+            h_stop = np.array([self._lines_of(p)[0] for p in cav_drivers])
             self.stall.update([obs.ids[i] for i in c], obs.speed[c], obs.speed[c - 1], obs.gap[c], h_stop)
 
     def _encode(self, obs: Observation) -> np.ndarray:

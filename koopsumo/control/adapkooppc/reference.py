@@ -188,10 +188,9 @@ class ReferenceSpeed:
         fin = np.flatnonzero(np.isfinite(gap))
         if k > 0 and len(fin):
             h_eq = self._anchor_gaps(obs, c[fin], t[fin], [vids[j] for j in fin], g)
-            for n, j in enumerate(fin.tolist()):
-                if not math.isfinite(h_eq[n]):  # no other gap seen: the driver's IDM gap
-                    p = drivers[j]
-                    h_eq[n] = equilibrium_gap(p, equilibrium_speed_cap(float(ref[j]), p.v0))
+            for n in np.flatnonzero(np.isnan(h_eq)).tolist():  # no other gap seen: the driver's IDM gap
+                p = drivers[int(fin[n])]
+                h_eq[n] = equilibrium_gap(p, equilibrium_speed_cap(float(ref[fin[n]]), p.v0))
             ref[fin] += np.clip(k * (gap[fin] - h_eq), -clip, clip)
         if self.cfg.brake_share > 0 and len(fin):
             cap = self.caps_ahead(obs, c[fin], t[fin], [drivers[j] for j in fin], driver_of)
