@@ -33,13 +33,14 @@ TOL = {"rel": 1e-11, "abs": 1e-9}
 
 def _chain(rng: np.random.Generator, ordered: bool = True) -> Observation:
     """A random chain, head first: spacings (some zero: equal positions), gaps with some
-    nan, speeds from 0, up to five V2V vehicles ahead of the head."""
+    nan (the head's at times not: it is never read), speeds from 0, up to five V2V vehicles
+    ahead of the head."""
     n = int(rng.integers(2, 30))
     spacing = rng.choice([0.0, 3.0, 8.0, 25.0, 60.0], size=n - 1) * rng.uniform(0.5, 1.5, size=n - 1)
     pos = 500.0 - np.concatenate([[0.0], np.cumsum(spacing)])
     if not ordered:
         pos = pos + rng.uniform(-80.0, 80.0, size=n)
-    gap = np.concatenate([[np.nan], rng.uniform(-1.0, 70.0, size=n - 1)])
+    gap = np.concatenate([[np.nan if rng.random() < 0.7 else 20.0], rng.uniform(-1.0, 70.0, size=n - 1)])
     gap[1:][rng.random(n - 1) < 0.1] = np.nan
     speed = rng.uniform(0.0, 30.0, size=n) * (rng.random(n) > 0.1)
     m = int(rng.integers(0, 6))
@@ -109,6 +110,7 @@ def test_all_cavs_at_once_equal_one_at_a_time(seed: int) -> None:
             want = sca.scalar_call(obs, c, drivers, driver_of)
             assert got == pytest.approx(want, **TOL)
             obs.speed = obs.speed + rng.uniform(-1.0, 1.0, size=len(obs.speed))
+            obs.gap = obs.gap + rng.uniform(-2.0, 2.0, size=len(obs.gap))
         assert vec._ema == pytest.approx(sca._ema, **TOL)
         assert vec._gap_ema.keys() == sca._gap_ema.keys()
         assert vec._gap_ema == pytest.approx(sca._gap_ema, **TOL)
@@ -131,6 +133,8 @@ def test_each_vectorised_term_equals_its_scalar_function(seed: int) -> None:
         assert np.array_equal(np.isnan(h), np.isnan(h_ref))
         assert h[~np.isnan(h)] == pytest.approx(h_ref[~np.isnan(h_ref)], **TOL)
         fin = np.isfinite(obs.gap[c])
+        if not fin.any():
+            continue
         cfg = vec.cfg
         got = vec.caps_ahead(obs, c[fin], t[fin], [d for d, f in zip(drivers, fin, strict=True) if f], driver_of)
         want = [
@@ -156,6 +160,18 @@ def test_unordered_or_unknown_positions_take_the_scalar_path() -> None:
     obs.pos[2] = math.nan
     vec, sca = _pair(rng, 120.0)
     assert vec(obs, c, [KINDS[0]]) == pytest.approx(sca.scalar_call(obs, c, [KINDS[0]]), **TOL)
+
+
+def test_ordered_chains_take_the_vectorised_path(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Equal positions and gaps without a value included: not one CAV at a time."""
+    rng = np.random.default_rng(5)
+    monkeypatch.setattr(ReferenceSpeed, "scalar_call", lambda *a, **k: pytest.fail("scalar path taken"))
+    for _ in range(30):
+        obs = _chain(rng)
+        obs.pos[1:3] = obs.pos[0]
+        vec, _ = _pair(rng, _reach(rng, obs))
+        c, drivers, driver_of = _cavs(rng, obs)
+        assert vec(obs, c, drivers, driver_of).shape == c.shape
 
 
 def test_no_cav_gives_an_empty_reference() -> None:

@@ -92,25 +92,23 @@ def first_within(pos: np.ndarray, c: np.ndarray, reach: float) -> np.ndarray:
     """Per chain position in ``c``: the first vehicle ``k`` (head first) with
     ``pos[k] - pos[c] <= reach``, the very comparison of :func:`ahead_mean_speed` (positions
     finite and non-increasing: it holds from ``k`` on)."""
-    n, x = len(pos), pos[c]
-    t: np.ndarray = np.searchsorted(-pos, -(x + reach), side="left")
-    while (m := (t > 0) & (pos[np.maximum(t - 1, 0)] - x <= reach)).any():  # rounding: one back
-        t[m] -= 1
-    while (m := (t < n) & ~(pos[np.minimum(t, n - 1)] - x <= reach)).any():  # or one on
-        t[m] += 1
-    return t
+    x, lo, hi = pos[c], np.zeros(len(c), int), np.array(c)  # bisection; it holds at c (reach >= 0)
+    while (lo < hi).any():
+        mid = (lo + hi) // 2
+        ok = pos[mid] - x <= reach
+        lo, hi = np.where(ok, lo, mid + 1), np.where(ok, mid, hi)
+    return lo
 
 
 def ahead_mean_speeds(obs: Observation, c: np.ndarray, t: np.ndarray, reach: float) -> np.ndarray:
     """:func:`ahead_mean_speed` of every chain position in ``c`` (``t``: :func:`first_within`)."""
     lo = np.minimum(t, c - 1)
-    total = np.add.reduceat(np.asarray(obs.speed, float), np.stack([lo, c], axis=1).ravel())[::2]
-    count = (c - lo).astype(float)
-    at_head = np.flatnonzero(lo == 0) if len(obs.ahead_speed) else np.zeros(0, int)
-    if len(at_head):
-        seen = float(obs.pos[0]) + np.asarray(obs.ahead_dist, float)[None, :] - obs.pos[c[at_head], None] <= reach
-        total[at_head] += np.where(seen, np.asarray(obs.ahead_speed, float)[None, :], 0.0).sum(axis=1)
-        count[at_head] += seen.sum(axis=1)
+    total = np.add.reduceat(obs.speed, np.stack([lo, c], axis=1).ravel())[::2]
+    count = c - lo
+    at_head = lo == 0  # and the V2V vehicles within reach
+    seen = float(obs.pos[0]) + obs.ahead_dist[None, :] - obs.pos[c[at_head], None] <= reach
+    total[at_head] += np.where(seen, obs.ahead_speed[None, :], 0.0).sum(axis=1)
+    count[at_head] += seen.sum(axis=1)
     mean: np.ndarray = total / count
     return mean
 
@@ -119,22 +117,20 @@ def traffic_gaps(obs: Observation, c: np.ndarray, t: np.ndarray, reach: float) -
     """:func:`traffic_gap` of every chain position in ``c`` (``t``: :func:`first_within`,
     ``reach >= 0``): the finite gaps from ``max(t, 1)`` to the tail but its own, and the V2V
     vehicles within ``reach``."""
-    gaps = np.asarray(obs.gap, float)
-    ok = np.isfinite(gaps)
+    ok = np.isfinite(obs.gap)
     ok[0] = False
-    n = len(gaps)
+    n = len(ok)
     a = np.maximum(t, 1)
-    padded = np.append(np.where(ok, gaps, 0.0), 0.0)
-    sums = np.add.reduceat(padded, np.stack([a, c, c + 1, np.full_like(c, n)], axis=1).ravel()).reshape(-1, 4)
-    total = np.where(a < c, sums[:, 0], 0.0) + sums[:, 2]
-    seen_before = np.concatenate([[0], np.cumsum(ok)])
-    count = (seen_before[c] - seen_before[a] + seen_before[n] - seen_before[c + 1]).astype(float)
-    if len(obs.ahead_speed):
-        d = np.asarray(obs.ahead_dist, float)
-        far = d - np.asarray(obs.ahead_length, float) - np.concatenate([[0.0], d[:-1]])
-        seen = float(obs.pos[0]) + d[None, :] - obs.pos[c, None] <= reach
-        total += np.where(seen, far[None, :], 0.0).sum(axis=1)
-        count += seen.sum(axis=1)
+    padded = np.append(np.where(ok, obs.gap, 0.0), 0.0)
+    sums = np.add.reduceat(padded, np.stack([a, c, c + 1, np.full_like(c, n)], axis=1).ravel())
+    total = np.where(a < c, sums[0::4], 0.0) + sums[2::4]
+    up_to = np.cumsum(ok)  # finite gaps in 0..k
+    count = up_to[c - 1] - up_to[a - 1] + up_to[n - 1] - up_to[c]
+    d = obs.ahead_dist
+    far = d - obs.ahead_length - np.concatenate([[0.0], d])[:-1]
+    seen = float(obs.pos[0]) + d[None, :] - obs.pos[c, None] <= reach
+    total += np.where(seen, far[None, :], 0.0).sum(axis=1)
+    count += seen.sum(axis=1)
     mean: np.ndarray = np.full(len(c), math.nan)
     np.divide(total, count, out=mean, where=count > 0)
     return mean
@@ -168,23 +164,25 @@ class ReferenceSpeed:
         All CAVs at once (numpy over the chain); equal, up to float rounding, to
         :meth:`scalar_call`, which a chain whose positions are not finite and non-increasing
         (head first) takes instead."""
-        c = np.asarray(cav_pos, dtype=int)
+        c = np.asarray(cav_pos)
         if self.cfg.tau <= 0:
             win = self.cfg.window or self.N
             v_win: np.ndarray = obs.speed_history[c - 1, -win:].mean(axis=1)
             return v_win
-        pos = np.asarray(obs.pos, float)
-        if not len(c) or not np.isfinite(pos).all() or np.any(pos[1:] > pos[:-1]):
+        pos = obs.pos
+        if not len(c):
+            return np.zeros(0)
+        if not np.isfinite(pos).all() or np.any(pos[1:] > pos[:-1]):
             return self.scalar_call(obs, c, drivers, driver_of)
         g = min(1.0, self.dt / self.cfg.tau)
         k, clip, reach = self.cfg.gap_gain, self.cfg.gap_clip, self.cfg.ahead
         t = first_within(pos, c, reach)
         vids = [obs.ids[i] for i in c.tolist()]
         v_ahead = ahead_mean_speeds(obs, c, t, reach)
-        prev = np.array([self._ema.get(v, a) for v, a in zip(vids, v_ahead.tolist(), strict=True)])
+        prev = np.array(list(map(self._ema.get, vids, v_ahead.tolist())))
         ref = prev + g * (v_ahead - prev)
         self._ema.update(zip(vids, ref.tolist(), strict=True))
-        gap = np.asarray(obs.gap, float)[c]
+        gap = obs.gap[c]
         fin = np.flatnonzero(np.isfinite(gap))
         if k > 0 and len(fin):
             h_eq = self._anchor_gaps(obs, c[fin], t[fin], [vids[j] for j in fin], g)
@@ -194,8 +192,8 @@ class ReferenceSpeed:
             ref[fin] += np.clip(k * (gap[fin] - h_eq), -clip, clip)
         if self.cfg.brake_share > 0 and len(fin):
             cap = self.caps_ahead(obs, c[fin], t[fin], [drivers[j] for j in fin], driver_of)
-            ref[fin] = np.where(cap < ref[fin], cap, ref[fin])
-        out: np.ndarray = np.where(0.0 > ref, 0.0, ref)
+            ref[fin] = np.minimum(ref[fin], cap)  # the cap is never nan
+        out: np.ndarray = np.maximum(ref, 0.0)
         return out
 
     def _anchor_gaps(self, obs: Observation, c: np.ndarray, t: np.ndarray, vids: list[str], g: float) -> np.ndarray:
@@ -204,7 +202,7 @@ class ReferenceSpeed:
         h_seen = traffic_gaps(obs, c, t, self.cfg.ahead)
         seen = np.flatnonzero(np.isfinite(h_seen))
         ids, h = [vids[j] for j in seen], h_seen[seen]
-        h_prev = np.array([self._gap_ema.get(v, x) for v, x in zip(ids, h.tolist(), strict=True)], float)
+        h_prev = np.array(list(map(self._gap_ema.get, ids, h.tolist())))
         h_eq = np.full(len(c), math.nan)
         h_eq[seen] = h_prev + g * (h - h_prev)
         self._gap_ema.update(zip(ids, h_eq[seen].tolist(), strict=True))
@@ -218,7 +216,7 @@ class ReferenceSpeed:
         drivers: list[Any],
         driver_of: Callable[[int], Any] | None = None,
     ) -> np.ndarray:
-        """:meth:`cap_ahead` of every CAV at ``c`` (gaps finite, positions finite and
+        """:meth:`cap_ahead` of every CAV at ``c`` (one or more; gaps finite, positions finite and
         non-increasing; ``t``: :func:`first_within`) at once: the free spaces ``F_j`` as
         running sums along each CAV's window, one row per CAV, the V2V vehicles beyond the
         head after them [m/s]."""
@@ -233,10 +231,10 @@ class ReferenceSpeed:
                 hit = floors[id(p)] = (p, *self.floor(p, kappa))
             return hit[1:]
 
-        own = np.array([floor_of(p) for p in drivers], float).reshape(-1, 2)
+        own = np.array([floor_of(p) for p in drivers])
         f0, f_t = own[:, :1], own[:, 1:]
-        b = self.cfg.brake_share * np.array([float(p.b) for p in drivers], float)[:, None]
-        gaps = np.asarray(obs.gap, float)
+        b = self.cfg.brake_share * np.array([float(p.b) for p in drivers])[:, None]
+        gaps = obs.gap
         bad = np.where(np.isfinite(gaps), 0, np.arange(len(gaps)))
         bad[0] = 0
         last_bad = np.maximum.accumulate(bad)  # the last vehicle up to k with no finite gap
@@ -254,19 +252,19 @@ class ReferenceSpeed:
         inc = np.where(inside, gaps[k] - f0_k, 0.0)
         inc[:, 0] = gaps[c]
         free = np.cumsum(inc, axis=1)
-        v_l = np.maximum(np.asarray(obs.speed, float)[np.maximum(k - 1, 0)], 0.0)
+        v_l = np.maximum(obs.speed[np.maximum(k - 1, 0)], 0.0)
         cap: np.ndarray = np.where(inside, braking_speeds(free, v_l, b, f_t, f0), np.inf).min(axis=1)
-        head = np.flatnonzero(length == c) if len(obs.ahead_speed) else np.zeros(0, int)
-        if len(head):
-            d = np.asarray(obs.ahead_dist, float)
-            x = np.asarray(obs.pos, float)[c[head], None]
+        head = np.flatnonzero(length == c)  # at the head: on to the V2V vehicles
+        d = obs.ahead_dist
+        if len(head) and len(d):
+            x = obs.pos[c[head], None]
             seen = np.logical_and.accumulate(~(float(obs.pos[0]) + d[None, :] - x > reach), axis=1)
             prev_f0 = np.repeat(f0[head], len(d), axis=1)
             if driver_of is not None:
                 prev_f0[:, 0] = floor_of(driver_of(0))[0]
-            step = d - np.asarray(obs.ahead_length, float) - np.concatenate([[0.0], d[:-1]])
+            step = d - obs.ahead_length - np.concatenate([[0.0], d[:-1]])
             free_v = np.cumsum(np.concatenate([free[head, c[head] - 1, None], step[None, :] - prev_f0], axis=1), axis=1)
-            v_m = np.maximum(np.asarray(obs.ahead_speed, float), 0.0)[None, :]
+            v_m = np.maximum(obs.ahead_speed, 0.0)[None, :]
             far = braking_speeds(free_v[:, 1:], v_m, b[head], f_t[head], f0[head])
             cap[head] = np.minimum(cap[head], np.where(seen, far, np.inf).min(axis=1))
         return cap
