@@ -45,6 +45,8 @@ def _chain(rng: np.random.Generator, ordered: bool = True) -> Observation:
     speed = rng.uniform(0.0, 30.0, size=n) * (rng.random(n) > 0.1)
     m = int(rng.integers(0, 6))
     dist = np.cumsum(rng.uniform(5.0, 60.0, size=m))
+    if rng.random() < 0.2:  # not nearest first: the cap's walk still stops at the first beyond reach
+        dist = rng.permutation(dist)
     return Observation(
         t=1.0,
         dt=DT,
@@ -172,6 +174,25 @@ def test_ordered_chains_take_the_vectorised_path(monkeypatch: pytest.MonkeyPatch
         vec, _ = _pair(rng, _reach(rng, obs))
         c, drivers, driver_of = _cavs(rng, obs)
         assert vec(obs, c, drivers, driver_of).shape == c.shape
+
+
+def test_each_drivers_floor_is_computed_once_across_steps() -> None:
+    """The floor lines are kept per driver object: one spacing-lines look-up each, however
+    many CAVs and steps; a new object (even an equal one) is looked up again."""
+    rng = np.random.default_rng(9)
+    obs = _chain(rng)
+    while len(obs.ids) < 6:
+        obs = _chain(rng)
+    obs.gap[1:] = 30.0
+    pol, seen = SpacingPolicy(), []
+    cfg = parse_params({}).reference
+    ref = ReferenceSpeed(cfg, DT, 10, lambda p: seen.append(p) or pol.lines([p])[0])
+    c = np.arange(1, len(obs.ids))
+    for _ in range(3):
+        ref(obs, c, [KINDS[0]] * len(c), lambda k: KINDS[k % 2])
+    assert len(seen) == 2 and seen[0] is not seen[1]
+    ref(obs, c, [IdmParams(**vars(KINDS[0]))] * len(c), lambda k: KINDS[k % 2])
+    assert len(seen) == 3
 
 
 def test_no_cav_gives_an_empty_reference() -> None:

@@ -117,8 +117,7 @@ def traffic_gaps(obs: Observation, c: np.ndarray, t: np.ndarray, reach: float) -
     """:func:`traffic_gap` of every chain position in ``c`` (``t``: :func:`first_within`,
     ``reach >= 0``): the finite gaps from ``max(t, 1)`` to the tail but its own, and the V2V
     vehicles within ``reach``."""
-    ok = np.isfinite(obs.gap)
-    ok[0] = False
+    ok = np.isfinite(obs.gap)  # the head's (index 0) is in no window
     n = len(ok)
     a = np.maximum(t, 1)
     padded = np.append(np.where(ok, obs.gap, 0.0), 0.0)
@@ -239,9 +238,9 @@ class ReferenceSpeed:
         bad[0] = 0
         last_bad = np.maximum.accumulate(bad)  # the last vehicle up to k with no finite gap
         length = c - np.maximum(np.minimum(t, c - 1), last_bad[c - 1])  # j from c - 1 down
-        r = np.arange(int(length.max(initial=1)))[None, :]
+        r = np.arange(int(length.max()))[None, :]
         inside = r < length[:, None]
-        k = np.maximum(c[:, None] - r, 0)  # the increment at r: vehicle c - r's gap less its floor
+        k = c[:, None] - r  # the increment at r: vehicle c - r's gap less its floor (outside: any index)
         if driver_of is None:
             f0_k = np.broadcast_to(f0, k.shape)
         else:
@@ -249,10 +248,10 @@ class ReferenceSpeed:
             for q in np.unique(k[:, 1:][inside[:, 1:]]).tolist():
                 f0_v[q] = floor_of(driver_of(q))[0]
             f0_k = f0_v[k]
-        inc = np.where(inside, gaps[k] - f0_k, 0.0)
+        inc = gaps[k] - f0_k
         inc[:, 0] = gaps[c]
         free = np.cumsum(inc, axis=1)
-        v_l = np.maximum(obs.speed[np.maximum(k - 1, 0)], 0.0)
+        v_l = np.maximum(obs.speed[k - 1], 0.0)
         cap: np.ndarray = np.where(inside, braking_speeds(free, v_l, b, f_t, f0), np.inf).min(axis=1)
         head = np.flatnonzero(length == c)  # at the head: on to the V2V vehicles
         d = obs.ahead_dist
