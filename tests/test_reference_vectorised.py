@@ -1,8 +1,10 @@
-"""adapkooppc's reference speed over all CAVs at once (ReferenceSpeed.__call__, numpy over
-the chain) against the one-CAV-at-a-time reference implementation (ReferenceSpeed.scalar_call:
-ahead_mean_speed, traffic_gap, cap_ahead), on many random chains: V2V vehicles beyond the
-head, gaps without a value, reaches exactly at a vehicle, a driver per vehicle, repeated
-positions, and chains whose positions are not ordered (which take the scalar path)."""
+"""adapkooppc's reference speed over all CAVs at once (ReferenceSpeed.vector_call, numpy over
+the chain, which __call__ takes from VECTOR_FROM CAVs on) against the one-CAV-at-a-time
+reference implementation (ReferenceSpeed.scalar_call: ahead_mean_speed, traffic_gap,
+cap_ahead), on many random chains: V2V vehicles beyond the head (not always nearest
+first), gaps without a value, reaches exactly at a vehicle, a driver per vehicle, repeated
+positions; and which path __call__ takes (few CAVs, or positions not head first in order:
+the scalar one)."""
 
 from __future__ import annotations
 
@@ -14,6 +16,7 @@ import pytest
 
 from koopsumo.config import CAR, TRUCK
 from koopsumo.control.adapkooppc.reference import (
+    VECTOR_FROM,
     ReferenceSpeed,
     ahead_mean_speed,
     ahead_mean_speeds,
@@ -31,15 +34,13 @@ KINDS = [as_idm(CAR), as_idm(TRUCK), IdmParams(a=1.2, b=2.5, s0=1.5, T=0.9, v0=3
 TOL = {"rel": 1e-11, "abs": 1e-9}
 
 
-def _chain(rng: np.random.Generator, ordered: bool = True) -> Observation:
+def _chain(rng: np.random.Generator) -> Observation:
     """A random chain, head first: spacings (some zero: equal positions), gaps with some
     nan (the head's at times not: it is never read), speeds from 0, up to five V2V vehicles
     ahead of the head."""
     n = int(rng.integers(2, 30))
     spacing = rng.choice([0.0, 3.0, 8.0, 25.0, 60.0], size=n - 1) * rng.uniform(0.5, 1.5, size=n - 1)
     pos = 500.0 - np.concatenate([[0.0], np.cumsum(spacing)])
-    if not ordered:
-        pos = pos + rng.uniform(-80.0, 80.0, size=n)
     gap = np.concatenate([[np.nan if rng.random() < 0.7 else 20.0], rng.uniform(-1.0, 70.0, size=n - 1)])
     gap[1:][rng.random(n - 1) < 0.1] = np.nan
     speed = rng.uniform(0.0, 30.0, size=n) * (rng.random(n) > 0.1)
@@ -104,11 +105,11 @@ def test_all_cavs_at_once_equal_one_at_a_time(seed: int) -> None:
     scalar side by side; the same estimates kept."""
     rng = np.random.default_rng(seed)
     for _ in range(25):
-        obs = _chain(rng, ordered=rng.random() > 0.15)
+        obs = _chain(rng)
         vec, sca = _pair(rng, _reach(rng, obs))
         c, drivers, driver_of = _cavs(rng, obs)
         for _step in range(3):
-            got = vec(obs, c, drivers, driver_of)
+            got = vec.vector_call(obs, c, drivers, driver_of)
             want = sca.scalar_call(obs, c, drivers, driver_of)
             assert got == pytest.approx(want, **TOL)
             obs.speed = obs.speed + rng.uniform(-1.0, 1.0, size=len(obs.speed))
@@ -147,42 +148,54 @@ def test_each_vectorised_term_equals_its_scalar_function(seed: int) -> None:
         assert got == pytest.approx(want, **TOL)
 
 
-def test_unordered_or_unknown_positions_take_the_scalar_path() -> None:
+def _long_chain(rng: np.random.Generator, n: int = VECTOR_FROM + 3) -> Observation:
+    obs = _chain(rng)
+    while len(obs.ids) < n:
+        obs = _chain(rng)
+    return obs
+
+
+def _fail(*args: Any, **kwargs: Any) -> None:
+    pytest.fail("the other path was taken")
+
+
+def test_unordered_or_unknown_positions_take_the_scalar_path(monkeypatch: pytest.MonkeyPatch) -> None:
     """Vehicle 1 beyond the reach stops the search of vehicle 3 even though the head is
     within it: positions that are not head first in order are not searched by bisection."""
     rng = np.random.default_rng(7)
-    obs = _chain(rng)
-    while len(obs.ids) < 4:
-        obs = _chain(rng)
+    obs = _long_chain(rng)
     obs.pos[:4] = [100.0, 200.0, 50.0, 0.0]
-    obs.gap[1:4] = [10.0, 20.0, 30.0]
-    c = np.array([3])
+    c = np.arange(3, 3 + VECTOR_FROM)
     vec, sca = _pair(rng, 120.0)
-    assert vec(obs, c, [KINDS[0]]) == pytest.approx(sca.scalar_call(obs, c, [KINDS[0]]), **TOL)
-    obs.pos[2] = math.nan
-    vec, sca = _pair(rng, 120.0)
-    assert vec(obs, c, [KINDS[0]]) == pytest.approx(sca.scalar_call(obs, c, [KINDS[0]]), **TOL)
+    want = sca.scalar_call(obs, c, [KINDS[0]] * len(c))
+    monkeypatch.setattr(ReferenceSpeed, "vector_call", _fail)
+    assert vec(obs, c, [KINDS[0]] * len(c)) == pytest.approx(want, **TOL)
+    obs.pos[:4] = [300.0, 200.0, math.nan, 0.0]
+    vec(obs, c, [KINDS[0]] * len(c))
 
 
-def test_ordered_chains_take_the_vectorised_path(monkeypatch: pytest.MonkeyPatch) -> None:
-    """Equal positions and gaps without a value included: not one CAV at a time."""
+def test_ordered_chains_from_vector_from_cavs_on_take_the_vectorised_path(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Equal positions and gaps without a value included: from VECTOR_FROM CAVs on not one
+    CAV at a time, below it one at a time."""
     rng = np.random.default_rng(5)
-    monkeypatch.setattr(ReferenceSpeed, "scalar_call", lambda *a, **k: pytest.fail("scalar path taken"))
-    for _ in range(30):
-        obs = _chain(rng)
+    for _ in range(10):
+        obs = _long_chain(rng)
         obs.pos[1:3] = obs.pos[0]
         vec, _ = _pair(rng, _reach(rng, obs))
-        c, drivers, driver_of = _cavs(rng, obs)
-        assert vec(obs, c, drivers, driver_of).shape == c.shape
+        drivers = [KINDS[1]] * VECTOR_FROM
+        with monkeypatch.context() as m:
+            m.setattr(ReferenceSpeed, "scalar_call", _fail)
+            assert vec(obs, np.arange(1, 1 + VECTOR_FROM), drivers).shape == (VECTOR_FROM,)
+        with monkeypatch.context() as m:
+            m.setattr(ReferenceSpeed, "vector_call", _fail)
+            assert vec(obs, np.arange(2, 1 + VECTOR_FROM), drivers[1:]).shape == (VECTOR_FROM - 1,)
 
 
 def test_each_drivers_floor_is_computed_once_across_steps() -> None:
     """The floor lines are kept per driver object: one spacing-lines look-up each, however
     many CAVs and steps; a new object (even an equal one) is looked up again."""
     rng = np.random.default_rng(9)
-    obs = _chain(rng)
-    while len(obs.ids) < 6:
-        obs = _chain(rng)
+    obs = _long_chain(rng)
     obs.gap[1:] = 30.0
     pol, seen = SpacingPolicy(), []
     cfg = parse_params({}).reference

@@ -55,7 +55,19 @@ from koopsumo.control.envelope import braking_speed, braking_speeds
 from koopsumo.idm import equilibrium_gap, equilibrium_speed_cap
 from koopsumo.observation import Observation
 
-__all__ = ["ReferenceSpeed", "ahead_mean_speed", "ahead_mean_speeds", "first_within", "traffic_gap", "traffic_gaps"]
+#: CAVs of a chain from which :meth:`ReferenceSpeed.__call__` takes them all at once: its numpy
+#: form costs about 0.4 ms a step, one CAV at a time about 0.09 ms per CAV (this 2-core box, loaded)
+VECTOR_FROM = 5
+
+__all__ = [
+    "VECTOR_FROM",
+    "ReferenceSpeed",
+    "ahead_mean_speed",
+    "ahead_mean_speeds",
+    "first_within",
+    "traffic_gap",
+    "traffic_gaps",
+]
 
 
 def ahead_mean_speed(obs: Observation, i: int, reach: float) -> float:
@@ -160,19 +172,29 @@ class ReferenceSpeed:
         driver parameters (IDM, the vType SUMO simulates) in ``drivers``; ``driver_of(k)``:
         those of chain vehicle ``k`` (the CAV's own where not given).
 
-        All CAVs at once (numpy over the chain); equal, up to float rounding, to
-        :meth:`scalar_call`, which a chain whose positions are not finite and non-increasing
-        (head first) takes instead."""
+        From :data:`VECTOR_FROM` CAVs on, all at once (:meth:`vector_call`, equal to
+        :meth:`scalar_call` up to float rounding); fewer CAVs, or a chain whose positions are
+        not finite and non-increasing (head first), one at a time (:meth:`scalar_call`)."""
         c = np.asarray(cav_pos)
         if self.cfg.tau <= 0:
             win = self.cfg.window or self.N
             v_win: np.ndarray = obs.speed_history[c - 1, -win:].mean(axis=1)
             return v_win
         pos = obs.pos
-        if not len(c):
-            return np.zeros(0)
-        if not np.isfinite(pos).all() or np.any(pos[1:] > pos[:-1]):
+        if len(c) < VECTOR_FROM or not np.isfinite(pos).all() or np.any(pos[1:] > pos[:-1]):
             return self.scalar_call(obs, c, drivers, driver_of)
+        return self.vector_call(obs, c, drivers, driver_of)
+
+    def vector_call(
+        self,
+        obs: Observation,
+        c: np.ndarray,
+        drivers: list[Any],
+        driver_of: Callable[[int], Any] | None = None,
+    ) -> np.ndarray:
+        """:meth:`__call__` for all CAVs at ``c`` (one or more) at once, numpy over the chain
+        (``cfg.tau > 0``; positions finite and non-increasing)."""
+        pos = obs.pos
         g = min(1.0, self.dt / self.cfg.tau)
         k, clip, reach = self.cfg.gap_gain, self.cfg.gap_clip, self.cfg.ahead
         t = first_within(pos, c, reach)
