@@ -160,11 +160,11 @@ def _fail(*args: Any, **kwargs: Any) -> None:
 
 
 def test_unordered_or_unknown_positions_take_the_scalar_path(monkeypatch: pytest.MonkeyPatch) -> None:
-    """Vehicle 1 beyond the reach stops the search of vehicle 3 even though the head is
-    within it: positions that are not head first in order are not searched by bisection."""
+    """Positions not head first in order (vehicle 2 ahead of vehicle 1, all behind the head)
+    or unknown are not searched by bisection: one CAV at a time."""
     rng = np.random.default_rng(7)
     obs = _long_chain(rng)
-    obs.pos[:4] = [100.0, 200.0, 50.0, 0.0]
+    obs.pos[:4] = [300.0, 100.0, 200.0, 0.0]
     c = np.arange(3, 3 + VECTOR_FROM)
     vec, sca = _pair(rng, 120.0)
     want = sca.scalar_call(obs, c, [KINDS[0]] * len(c))
