@@ -15,6 +15,7 @@ from koopsumo.control.envelope import (
     SpacingPolicy,
     StallMonitor,
     braking_speed,
+    braking_speeds,
     filter_params,
     predict_leader,
     safe_gap,
@@ -243,3 +244,15 @@ def test_filter_params_of_a_scenario_or_the_defaults() -> None:
     assert got == (5.0, 0.3, 1.0) and all(type(x) is float for x in got)
     assert filter_params(None) == (4.0, 0.12, 2.0)
     assert filter_params(SimpleNamespace(safety=None)) == (4.0, 0.12, 2.0)
+
+
+def test_braking_speeds_equal_the_braking_law_value_for_value() -> None:
+    rng = np.random.default_rng(11)
+    gap = rng.uniform(-20.0, 80.0, size=400)
+    v_l = rng.uniform(0.0, 30.0, size=400) * (rng.random(400) > 0.2)
+    b, tau, margin = rng.uniform(0.5, 3.0, 400), rng.choice([0.0, 0.6, 1.5], 400), rng.uniform(0.0, 5.0, 400)
+    gap[:4], v_l[:4], tau[:4], margin[:4] = [2.0, 1.0, math.nan, -3.0], 0.0, 0.0, 2.0  # at, inside the margin
+    got = braking_speeds(gap, v_l, b, tau, margin)
+    want = [braking_speed(*args) for args in zip(gap, v_l, b, tau, margin, strict=True)]
+    assert np.array_equal(got, want)
+    assert got[:3].tolist() == [0.0, 0.0, 0.0] and (got >= 0).all() and (got > 0).any()

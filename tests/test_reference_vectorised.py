@@ -25,7 +25,7 @@ from koopsumo.control.adapkooppc.reference import (
     traffic_gaps,
 )
 from koopsumo.control.adapkooppc.settings import parse_params
-from koopsumo.control.envelope import SpacingPolicy, braking_speed, braking_speeds
+from koopsumo.control.envelope import SpacingPolicy
 from koopsumo.idm import IdmParams, as_idm
 from koopsumo.observation import Observation
 
@@ -212,15 +212,3 @@ def test_no_cav_gives_an_empty_reference() -> None:
     obs = _chain(np.random.default_rng(3))
     vec, _ = _pair(np.random.default_rng(3), 150.0)
     assert vec(obs, np.zeros(0, int), []).shape == (0,)
-
-
-def test_braking_speeds_equal_the_braking_law_value_for_value() -> None:
-    rng = np.random.default_rng(11)
-    gap = rng.uniform(-20.0, 80.0, size=400)
-    v_l = rng.uniform(0.0, 30.0, size=400) * (rng.random(400) > 0.2)
-    b, tau, margin = rng.uniform(0.5, 3.0, 400), rng.choice([0.0, 0.6, 1.5], 400), rng.uniform(0.0, 5.0, 400)
-    gap[:4], v_l[:4], tau[:4], margin[:4] = [2.0, 1.0, math.nan, -3.0], 0.0, 0.0, 2.0  # at, inside the margin
-    got = braking_speeds(gap, v_l, b, tau, margin)
-    want = [braking_speed(*args) for args in zip(gap, v_l, b, tau, margin, strict=True)]
-    assert np.array_equal(got, want)
-    assert got[:3].tolist() == [0.0, 0.0, 0.0] and (got >= 0).all() and (got > 0).any()

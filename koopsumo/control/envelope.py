@@ -110,9 +110,8 @@ def braking_speeds(gap: Any, v_leader: Any, b: Any, tau: Any, margin: Any) -> np
     arithmetic in the same order: equal to it value for value."""
     gap, vl, b, tau, margin = (np.asarray(x, float) for x in (gap, v_leader, b, tau, margin))
     disc = b * b * tau * tau + vl * vl + 2.0 * b * (gap - margin)
-    ok = disc > 0
-    v = -b * tau + np.sqrt(np.where(ok, disc, 0.0))
-    out: np.ndarray = np.where(ok & (v > 0.0), v, 0.0)
+    v = np.maximum(-b * tau + np.sqrt(np.abs(disc)), 0.0)  # |disc|: rows with disc <= 0 are 0 below
+    out: np.ndarray = np.where(disc > 0, v, 0.0)
     return out
 
 
