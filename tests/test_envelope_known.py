@@ -252,7 +252,9 @@ def test_braking_speeds_equal_the_braking_law_value_for_value() -> None:
     v_l = rng.uniform(0.0, 30.0, size=400) * (rng.random(400) > 0.2)
     b, tau, margin = rng.uniform(0.5, 3.0, 400), rng.choice([0.0, 0.6, 1.5], 400), rng.uniform(0.0, 5.0, 400)
     gap[:4], v_l[:4], tau[:4], margin[:4] = [2.0, 1.0, math.nan, -3.0], 0.0, 0.0, 2.0  # at, inside the margin
+    gap[4], v_l[4], b[4], tau[4], margin[4] = 2.1, 0.0, 1.0, 0.0, 2.0  # disc = 0.2: v = sqrt(0.2)
     got = braking_speeds(gap, v_l, b, tau, margin)
     want = [braking_speed(*args) for args in zip(gap, v_l, b, tau, margin, strict=True)]
     assert np.array_equal(got, want)
-    assert got[:3].tolist() == [0.0, 0.0, 0.0] and (got >= 0).all() and (got > 0).any()
+    assert got[:4].tolist() == [0.0, 0.0, 0.0, 0.0] and (got >= 0).all() and (got > 0).any()
+    assert got[4] == pytest.approx(math.sqrt(0.2))

@@ -105,11 +105,12 @@ def braking_speed(gap: float, v_leader: float, b: float, tau: float, margin: flo
     return max(0.0, -b * tau + math.sqrt(disc)) if disc > 0 else 0.0
 
 
-def braking_speeds(gap: Any, v_leader: Any, b: Any, tau: Any, margin: Any) -> np.ndarray:
-    """:func:`braking_speed` elementwise over arrays (broadcast together), with the same
-    arithmetic in the same order: equal to it value for value."""
-    gap, vl, b, tau, margin = (np.asarray(x, float) for x in (gap, v_leader, b, tau, margin))
-    disc = b * b * tau * tau + vl * vl + 2.0 * b * (gap - margin)
+def braking_speeds(
+    gap: np.ndarray, v_leader: np.ndarray, b: np.ndarray, tau: np.ndarray, margin: np.ndarray
+) -> np.ndarray:
+    """:func:`braking_speed` elementwise over float arrays (broadcast together), with the
+    same arithmetic in the same order: equal to it value for value."""
+    disc = b * b * tau * tau + v_leader * v_leader + 2.0 * b * (gap - margin)
     v = np.maximum(-b * tau + np.sqrt(np.abs(disc)), 0.0)  # |disc|: rows with disc <= 0 are 0 below
     out: np.ndarray = np.where(disc > 0, v, 0.0)
     return out
