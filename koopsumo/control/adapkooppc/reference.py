@@ -51,11 +51,23 @@ from typing import Any
 import numpy as np
 
 from koopsumo.control.adapkooppc.settings import ReferenceSettings
-from koopsumo.control.envelope import braking_speed
+from koopsumo.control.envelope import braking_speed, braking_speeds
 from koopsumo.idm import equilibrium_gap, equilibrium_speed_cap
 from koopsumo.observation import Observation
 
-__all__ = ["ReferenceSpeed", "ahead_mean_speed", "traffic_gap"]
+#: CAVs of a chain from which :meth:`ReferenceSpeed.__call__` takes them all at once: its numpy
+#: form costs about 0.4 ms a step, one CAV at a time about 0.09 ms per CAV (this 2-core box, loaded)
+VECTOR_FROM = 5
+
+__all__ = [
+    "VECTOR_FROM",
+    "ReferenceSpeed",
+    "ahead_mean_speed",
+    "ahead_mean_speeds",
+    "first_within",
+    "traffic_gap",
+    "traffic_gaps",
+]
 
 
 def ahead_mean_speed(obs: Observation, i: int, reach: float) -> float:
@@ -88,6 +100,53 @@ def traffic_gap(obs: Observation, i: int, reach: float) -> float:
     return float(np.mean(gaps)) if len(gaps) else math.nan
 
 
+def first_within(pos: np.ndarray, c: np.ndarray, reach: float) -> np.ndarray:
+    """Per chain position in ``c``: the first vehicle ``k`` (head first) with
+    ``pos[k] - pos[c] <= reach``, the very comparison of :func:`ahead_mean_speed` (positions
+    finite and non-increasing: it holds from ``k`` on)."""
+    x, lo, hi = pos[c], np.zeros(len(c), int), np.array(c)  # bisection; it holds at c (reach >= 0)
+    while (lo < hi).any():
+        mid = (lo + hi) // 2
+        ok = pos[mid] - x <= reach
+        lo, hi = np.where(ok, lo, mid + 1), np.where(ok, mid, hi)
+    return lo
+
+
+def ahead_mean_speeds(obs: Observation, c: np.ndarray, t: np.ndarray, reach: float) -> np.ndarray:
+    """:func:`ahead_mean_speed` of every chain position in ``c`` (``t``: :func:`first_within`)."""
+    lo = np.minimum(t, c - 1)
+    total = np.add.reduceat(obs.speed, np.stack([lo, c], axis=1).ravel())[::2]
+    count = c - lo
+    at_head = lo == 0  # and the V2V vehicles within reach
+    seen = float(obs.pos[0]) + obs.ahead_dist[None, :] - obs.pos[c[at_head], None] <= reach
+    total[at_head] += np.where(seen, obs.ahead_speed[None, :], 0.0).sum(axis=1)
+    count[at_head] += seen.sum(axis=1)
+    mean: np.ndarray = total / count
+    return mean
+
+
+def traffic_gaps(obs: Observation, c: np.ndarray, t: np.ndarray, reach: float) -> np.ndarray:
+    """:func:`traffic_gap` of every chain position in ``c`` (``t``: :func:`first_within`,
+    ``reach >= 0``): the finite gaps from ``max(t, 1)`` to the tail but its own, and the V2V
+    vehicles within ``reach``."""
+    ok = np.isfinite(obs.gap)  # the head's (index 0) is in no window
+    n = len(ok)
+    a = np.maximum(t, 1)
+    padded = np.append(np.where(ok, obs.gap, 0.0), 0.0)
+    sums = np.add.reduceat(padded, np.stack([a, c, c + 1, np.full_like(c, n)], axis=1).ravel())
+    total = np.where(a < c, sums[0::4], 0.0) + sums[2::4]
+    up_to = np.cumsum(ok)  # finite gaps in 0..k
+    count = up_to[c - 1] - up_to[a - 1] + up_to[n - 1] - up_to[c]
+    d = obs.ahead_dist
+    far = d - obs.ahead_length - np.concatenate([[0.0], d])[:-1]
+    seen = float(obs.pos[0]) + d[None, :] - obs.pos[c, None] <= reach
+    total += np.where(seen, far[None, :], 0.0).sum(axis=1)
+    count += seen.sum(axis=1)
+    mean: np.ndarray = np.full(len(c), math.nan)
+    np.divide(total, count, out=mean, where=count > 0)
+    return mean
+
+
 class ReferenceSpeed:
     """Per-CAV reference speeds [m/s]; keeps each CAV's equilibrium estimate between steps."""
 
@@ -96,6 +155,7 @@ class ReferenceSpeed:
         self.lines_of = lines_of  #: driver -> (4,) spacing lines [lo0, loT, hi0, hiT]
         self._ema: dict[str, float] = {}  #: per CAV: its equilibrium estimate v_eq
         self._gap_ema: dict[str, float] = {}  #: per CAV: the traffic's own gap h_eq
+        self._floors: dict[int, tuple[Any, float, float]] = {}  #: id(driver) -> (driver, floor line at cap_frac)
 
     def reset(self) -> None:
         self._ema.clear()
@@ -110,13 +170,136 @@ class ReferenceSpeed:
     ) -> np.ndarray:
         """The reference (G,) of the CAVs at ``cav_pos`` (positions in ``obs``), each CAV's
         driver parameters (IDM, the vType SUMO simulates) in ``drivers``; ``driver_of(k)``:
-        those of chain vehicle ``k`` (the CAV's own where not given)."""
-        c = cav_pos
-        tau = self.cfg.tau
-        if tau <= 0:
+        those of chain vehicle ``k`` (the CAV's own where not given).
+
+        From :data:`VECTOR_FROM` CAVs on, all at once (:meth:`vector_call`, equal to
+        :meth:`scalar_call` up to float rounding); fewer CAVs, or a chain whose positions are
+        not finite and non-increasing (head first), one at a time (:meth:`scalar_call`)."""
+        c = np.asarray(cav_pos)
+        if self.cfg.tau <= 0:
             win = self.cfg.window or self.N
             v_win: np.ndarray = obs.speed_history[c - 1, -win:].mean(axis=1)
             return v_win
+        pos = obs.pos
+        if len(c) < VECTOR_FROM or not np.isfinite(pos).all() or np.any(pos[1:] > pos[:-1]):
+            return self.scalar_call(obs, c, drivers, driver_of)
+        return self.vector_call(obs, c, drivers, driver_of)
+
+    def vector_call(
+        self,
+        obs: Observation,
+        c: np.ndarray,
+        drivers: list[Any],
+        driver_of: Callable[[int], Any] | None = None,
+    ) -> np.ndarray:
+        """:meth:`__call__` for all CAVs at ``c`` (one or more) at once, numpy over the chain
+        (``cfg.tau > 0``; positions finite and non-increasing)."""
+        pos = obs.pos
+        g = min(1.0, self.dt / self.cfg.tau)
+        k, clip, reach = self.cfg.gap_gain, self.cfg.gap_clip, self.cfg.ahead
+        t = first_within(pos, c, reach)
+        vids = [obs.ids[i] for i in c.tolist()]
+        v_ahead = ahead_mean_speeds(obs, c, t, reach)
+        prev = np.array(list(map(self._ema.get, vids, v_ahead.tolist())))
+        ref = prev + g * (v_ahead - prev)
+        self._ema.update(zip(vids, ref.tolist(), strict=True))
+        gap = obs.gap[c]
+        fin = np.flatnonzero(np.isfinite(gap))
+        if k > 0 and len(fin):
+            h_eq = self._anchor_gaps(obs, c[fin], t[fin], [vids[j] for j in fin], g)
+            for n in np.flatnonzero(np.isnan(h_eq)).tolist():  # no other gap seen: the driver's IDM gap
+                p = drivers[int(fin[n])]
+                h_eq[n] = equilibrium_gap(p, equilibrium_speed_cap(float(ref[fin[n]]), p.v0))
+            ref[fin] += np.clip(k * (gap[fin] - h_eq), -clip, clip)
+        if self.cfg.brake_share > 0 and len(fin):
+            cap = self.caps_ahead(obs, c[fin], t[fin], [drivers[j] for j in fin], driver_of)
+            ref[fin] = np.minimum(ref[fin], cap)  # the cap is never nan
+        out: np.ndarray = np.maximum(ref, 0.0)
+        return out
+
+    def _anchor_gaps(self, obs: Observation, c: np.ndarray, t: np.ndarray, vids: list[str], g: float) -> np.ndarray:
+        """The traffic's own gap ``h_eq`` of the CAVs at ``c`` (their EMAs moved on); nan where
+        a CAV sees no other gap (its EMA left as it was)."""
+        h_seen = traffic_gaps(obs, c, t, self.cfg.ahead)
+        seen = np.flatnonzero(np.isfinite(h_seen))
+        ids, h = [vids[j] for j in seen], h_seen[seen]
+        h_prev = np.array(list(map(self._gap_ema.get, ids, h.tolist())))
+        h_eq = np.full(len(c), math.nan)
+        h_eq[seen] = h_prev + g * (h - h_prev)
+        self._gap_ema.update(zip(ids, h_eq[seen].tolist(), strict=True))
+        return h_eq
+
+    def caps_ahead(
+        self,
+        obs: Observation,
+        c: np.ndarray,
+        t: np.ndarray,
+        drivers: list[Any],
+        driver_of: Callable[[int], Any] | None = None,
+    ) -> np.ndarray:
+        """:meth:`cap_ahead` of every CAV at ``c`` (one or more; gaps finite, positions finite and
+        non-increasing; ``t``: :func:`first_within`) at once: the free spaces ``F_j`` as
+        running sums along each CAV's window, one row per CAV, the V2V vehicles beyond the
+        head after them [m/s]."""
+        kappa, reach = self.cfg.cap_frac, self.cfg.ahead
+        floors = self._floors
+
+        def floor_of(p: Any) -> tuple[float, float]:
+            hit = floors.get(id(p))
+            if hit is None or hit[0] is not p:
+                if len(floors) > 4096:
+                    floors.clear()
+                hit = floors[id(p)] = (p, *self.floor(p, kappa))
+            return hit[1:]
+
+        own = np.array([floor_of(p) for p in drivers])
+        f0, f_t = own[:, :1], own[:, 1:]
+        b = self.cfg.brake_share * np.array([float(p.b) for p in drivers])[:, None]
+        gaps = obs.gap
+        bad = np.where(np.isfinite(gaps), 0, np.arange(len(gaps)))
+        bad[0] = 0
+        last_bad = np.maximum.accumulate(bad)  # the last vehicle up to k with no finite gap
+        length = c - np.maximum(np.minimum(t, c - 1), last_bad[c - 1])  # j from c - 1 down
+        r = np.arange(int(length.max()))[None, :]
+        inside = r < length[:, None]
+        k = c[:, None] - r  # the increment at r: vehicle c - r's gap less its floor (outside: any index)
+        if driver_of is None:
+            f0_k = np.broadcast_to(f0, k.shape)
+        else:
+            f0_v = np.zeros(len(gaps))
+            for q in np.unique(k[:, 1:][inside[:, 1:]]).tolist():
+                f0_v[q] = floor_of(driver_of(q))[0]
+            f0_k = f0_v[k]
+        inc = gaps[k] - f0_k
+        inc[:, 0] = gaps[c]
+        free = np.cumsum(inc, axis=1)
+        v_l = np.maximum(obs.speed[k - 1], 0.0)
+        cap: np.ndarray = np.where(inside, braking_speeds(free, v_l, b, f_t, f0), np.inf).min(axis=1)
+        head = np.flatnonzero(length == c)  # at the head: on to the V2V vehicles
+        d = obs.ahead_dist
+        if len(head) and len(d):
+            x = obs.pos[c[head], None]
+            seen = np.logical_and.accumulate(~(float(obs.pos[0]) + d[None, :] - x > reach), axis=1)
+            prev_f0 = np.repeat(f0[head], len(d), axis=1)
+            if driver_of is not None:
+                prev_f0[:, 0] = floor_of(driver_of(0))[0]
+            step = d - obs.ahead_length - np.concatenate([[0.0], d[:-1]])
+            free_v = np.cumsum(np.concatenate([free[head, c[head] - 1, None], step[None, :] - prev_f0], axis=1), axis=1)
+            v_m = np.maximum(obs.ahead_speed, 0.0)[None, :]
+            far = braking_speeds(free_v[:, 1:], v_m, b[head], f_t[head], f0[head])
+            cap[head] = np.minimum(cap[head], np.where(seen, far, np.inf).min(axis=1))
+        return cap
+
+    def scalar_call(
+        self,
+        obs: Observation,
+        c: np.ndarray,
+        drivers: list[Any],
+        driver_of: Callable[[int], Any] | None = None,
+    ) -> np.ndarray:
+        """:meth:`__call__` one CAV at a time through :func:`ahead_mean_speed`,
+        :func:`traffic_gap` and :meth:`cap_ahead` (``cfg.tau > 0``)."""
+        tau = self.cfg.tau
         g = min(1.0, self.dt / tau)
         k, clip, reach = self.cfg.gap_gain, self.cfg.gap_clip, self.cfg.ahead
         share, kappa = self.cfg.brake_share, self.cfg.cap_frac
