@@ -137,3 +137,33 @@ def test_adapkooppc_removed_gap_term_is_refused_by_name() -> None:
     ):
         with pytest.raises(ConfigError, match=rf"^controller\.params\.{key}: removed in 0\.6: .*; remove the key$"):
             parse_params(params)
+
+
+@pytest.mark.parametrize("name", ["adapkooppc", "basic_mpc"])
+def test_cav_acceleration_bound_is_its_own_accel(small_yaml, name) -> None:
+    """bounds.a_max auto (default): a CAV far behind a fast leader plans no more than its
+    own vType's accel (small.yaml's car: 1.13 m/s^2), where the paper's 6 m/s^2 plans more."""
+    from test_controller_contract import equilibrium_observation
+
+    from koopsumo.config import load_scenario
+    from koopsumo.control.registry import make_controller
+
+    sc = load_scenario(small_yaml)
+    accel = {}
+    for label, params in (("auto", {}), ("paper6", {"bounds": {"a_max": 6.0}})):
+        obs = equilibrium_observation(sc, v=15.0)
+        obs.speed[0] = 25.0  # the head drives away (its last seconds too: basic_mpc's reference)
+        obs.history[0, :, 0] = 25.0
+        obs.speed_history[0, :] = 25.0
+        obs.gap[1] += 60.0
+        obs.history[1, :, 1] += 60.0
+        ctl = make_controller(name, params, sc)
+        ctl.reset(obs)
+        accel[label] = (ctl.act(obs)["cav_1"] - obs.speed[1]) / obs.dt
+        for _ in range(8):  # a few steps on, so the jerk bound is no longer what limits
+            obs.accel[1] = accel[label]
+            obs.speed[1] += obs.dt * accel[label]
+            accel[label] = (ctl.act(obs)["cav_1"] - obs.speed[1]) / obs.dt
+    a_car = float(sc.vtypes.car.a)
+    assert accel["auto"] <= a_car + 0.05, accel
+    assert accel["paper6"] > a_car + 0.3, accel

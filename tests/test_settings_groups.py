@@ -121,10 +121,13 @@ def test_mpc_weights_and_bounds_carry_the_papers_values_of_the_settings() -> Non
     bw = BasicMpcSettings().weights
     assert (w.q_cav_v, w.r_u, w.slack) == (bw.q_cav_v, bw.r_u, bw.slack)
     b, ab, bb = MpcBounds(), AdapKoopPCSettings().bounds, BasicMpcSettings().bounds
-    for key in ("h_min", "h_max", "v_min", "a_min", "a_max", "u_min", "u_max"):
+    for key in ("h_min", "h_max", "v_min", "a_min", "u_min", "u_max"):
         assert getattr(b, key) == getattr(ab, key), key
         if key in type(bb).model_fields:
             assert getattr(b, key) == getattr(bb, key), key
+    # a_max: each CAV's own accel by default; the paper's 6 with preset: paper
+    assert ab.a_max == bb.a_max == "auto"
+    assert b.a_max == paper.bounds.a_max == BasicMpcSettings(preset="paper").bounds.a_max == 6.0
 
 
 def test_envelope_defaults_are_the_spacing_policy_and_stall_monitor_defaults() -> None:

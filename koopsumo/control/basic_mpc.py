@@ -23,7 +23,7 @@ set up once per run; each step updates q, l, u.
 from __future__ import annotations
 
 import time
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Literal
 
 import numpy as np
 from pydantic import Field
@@ -56,7 +56,9 @@ class BasicMpcBounds(ControllerSettings):
     h_max: float = 150.0
     v_max: float = Field(150.0, description="speed bound [m/s]")
     a_min: float = Field(-6.0, description="acceleration bounds [m/s^2]")
-    a_max: float = 6.0
+    a_max: float | Literal["auto"] = Field(
+        "auto", description="auto: the CAV's own largest acceleration, its vType's accel (the paper: 6)"
+    )
     u_min: float = Field(-6.0, description="jerk bounds [m/s^3]")
     u_max: float = 6.0
 
@@ -64,7 +66,10 @@ class BasicMpcBounds(ControllerSettings):
 class BasicMpcSettings(MpcSettings):
     """Parameters of ``basic_mpc`` (paper Table 3 values)."""
 
-    PRESETS: ClassVar[dict[str, dict[str, Any]]] = {"default": {}, "paper": {"envelope": PAPER_ENVELOPE}}
+    PRESETS: ClassVar[dict[str, dict[str, Any]]] = {
+        "default": {},
+        "paper": {"envelope": PAPER_ENVELOPE, "bounds": {"a_max": 6.0}},
+    }
     LEGACY: ClassVar[dict[str, str]] = {
         **ENVELOPE_LEGACY,
         **{k: f"weights.{k}" for k in BasicMpcWeights.model_fields},
@@ -119,7 +124,14 @@ class BasicMpc:
             prob = MpcProblem(
                 self.pred,
                 MpcWeights(q_cav_v=w.q_cav_v, r_u=w.r_u, slack=w.slack),
-                MpcBounds(h_min=b.h_min, h_max=b.h_max, a_min=b.a_min, a_max=b.a_max, u_min=b.u_min, u_max=b.u_max),
+                MpcBounds(
+                    h_min=b.h_min,
+                    h_max=b.h_max,
+                    a_min=b.a_min,
+                    a_max=float(idm.a) if b.a_max == "auto" else float(b.a_max),
+                    u_min=b.u_min,
+                    u_max=b.u_max,
+                ),
                 lines,
             )
             lo, hi = prob.state_bounds(np.array([b.v_max]))

@@ -207,8 +207,10 @@ class MpcProblem:
         self._zeros_s = np.zeros(ns)
         self._shift_cache: dict[int, tuple[np.ndarray, np.ndarray]] = {}
 
-    def state_bounds(self, v_max: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Bounds (lo, hi) of the soft state rows, given the speed limit per vehicle (n,) [m/s]."""
+    def state_bounds(self, v_max: np.ndarray, a_max: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Bounds (lo, hi) of the soft state rows, given the speed limit per vehicle (n,)
+        [m/s] and, where given, the largest acceleration per vehicle (n,) [m/s^2] (else
+        ``bounds.a_max``; only the CAVs' entries are read)."""
         b, kind, veh = self.b, self._con_kind, self._con_veh
         lo, hi = np.empty(self.ns), np.empty(self.ns)
         for k, (l_, h_) in {"h": (b.h_min, b.h_max), "v": (b.v_min, 0.0), "a": (b.a_min, b.a_max)}.items():
@@ -220,6 +222,9 @@ class MpcProblem:
             lo[m], hi[m] = -np.inf, self.gap_lines[veh[m], 2]
         is_v = kind == "v"
         hi[is_v] = np.asarray(v_max, float)[veh[is_v]]
+        if a_max is not None:
+            is_a = kind == "a"
+            hi[is_a] = np.asarray(a_max, float)[veh[is_a]]
         return lo, hi
 
     def planned_speeds(self, free: np.ndarray, U: np.ndarray, v_held: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

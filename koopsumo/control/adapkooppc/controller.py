@@ -126,7 +126,8 @@ class AdapKoopPC(SolveMixin):
         self.N = c.horizon
         w, b = c.weights, c.bounds
         self.weights = MpcWeights(w.q_cav_v, w.q_hdv_dv, w.r_u, w.slack)
-        self.bounds = MpcBounds(b.h_min, b.h_max, b.v_min, b.a_min, b.a_max, b.u_min, b.u_max)
+        a_max = 6.0 if b.a_max == "auto" else float(b.a_max)  # auto: per CAV at run time (_amax)
+        self.bounds = MpcBounds(b.h_min, b.h_max, b.v_min, b.a_min, a_max, b.u_min, b.u_max)
         self.policy = c.envelope.spacing_policy(b.h_min, b.h_max)
         self._drivers = Drivers(type_idm(scenario), self.policy)
         self._b_safe, self._tau, self._margin = filter_params(scenario)
@@ -225,7 +226,8 @@ class AdapKoopPC(SolveMixin):
             vmax = np.array([self._vmax(obs, i) for i in members])
             self._vmax_of.update(zip([obs.ids[i] for i in members], vmax.tolist(), strict=True))
             local = (3 * start + np.arange(3 * len(members)))[None, :] + ny * np.arange(self.N)[:, None]
-            lo, hi = prob.state_bounds(vmax)
+            amax = np.array([self._amax(obs, int(i)) for i in members])
+            lo, hi = prob.state_bounds(vmax, amax)
             cav_here = members[obs.is_cav[members]]
             n_before = n_cav
             n_cav += len(cav_here)
@@ -266,6 +268,14 @@ class AdapKoopPC(SolveMixin):
         if self.cfg.bounds.v_max == "auto" and i < len(obs.idm) and "v0" in obs.idm[i]:
             v = min(v, float(obs.idm[i]["v0"]))
         return v
+
+    def _amax(self, obs: Observation, i: int) -> float:
+        """Largest planned acceleration of vehicle ``i`` [m/s^2]: ``bounds.a_max``, or with
+        ``auto`` its own vType's accel as SUMO simulates it (the IDM's a: the most its
+        driver ever accelerates; under speed mode 0 SUMO would let a CAV exceed it)."""
+        if self.cfg.bounds.a_max != "auto":
+            return float(self.cfg.bounds.a_max)
+        return float(self._driver(obs, i).a)
 
     # ---- protocol --------------------------------------------------------------------
     def reset(self, obs: Observation) -> None:

@@ -4,7 +4,8 @@ Every parameter (``controller.params``) with its default, in groups: ``weights``
 ``bounds``, ``envelope``, ``reference``, ``solver``, ``encoder``, ``systems`` (and
 ``model``, ``horizon``, ``slack_tol``, ``preset`` at the top); all are validated with
 one-line :class:`~koopsumo.errors.ConfigError` messages naming key, value and allowed.
-Defaults are the paper's (Table 3), except ``bounds.v_max: auto`` (see
+Defaults are the paper's (Table 3), except ``bounds.v_max: auto`` and ``bounds.a_max:
+auto`` (each CAV's own speed limit and accel; see
 :mod:`koopsumo.control.adapkooppc.controller`), the solver settings and the operating
 envelope (issue #13): speed-aware soft gap bounds, decaying leader prediction, the
 safety row, the reference speed of :mod:`koopsumo.control.adapkooppc.reference`
@@ -66,6 +67,7 @@ PAPER: dict[str, Any] = {
     "reference": {"window": 0, "tau": 0.0, "gap_gain": 0.0, "brake_share": 0.0},
     "solver": {"max_iter": 4000},
     "weights": {"q_hdv_dv": 20.0, "r_u": 2.0},
+    "bounds": {"a_max": 6.0},
 }
 
 
@@ -86,11 +88,13 @@ class AdapKoopPCBounds(ControllerSettings):
     v_min: float = Field(0.0, description="speed bounds [m/s]; auto: min(road limit, vType maxSpeed)")
     v_max: float | Literal["auto"] = "auto"
     a_min: float = Field(-6.0, description="CAV acceleration bounds [m/s^2]")
-    a_max: float = 6.0
+    a_max: float | Literal["auto"] = Field(
+        "auto", description="auto: each CAV's own largest acceleration, its vType's accel (the paper: 6)"
+    )
     u_min: float = Field(-6.0, description="CAV jerk bounds [m/s^3] (hard)")
     u_max: float = 6.0
 
-    @field_validator("v_max")
+    @field_validator("v_max", "a_max")
     @classmethod
     def _positive(cls, v: Any) -> Any:
         if v != "auto" and v <= 0:
@@ -247,7 +251,8 @@ def _check_bounds(b: AdapKoopPCBounds) -> None:
     for x, lo, hi in pairs:
         if hi != "auto" and not lo < hi:
             raise ConfigError(f"controller.params.bounds.{x}_min: {lo} >= {x}_max {hi}; allowed: {x}_min < {x}_max")
-    if not (b.a_min <= 0 <= b.a_max and b.u_min <= 0 <= b.u_max):
+    a_max = 1.0 if b.a_max == "auto" else b.a_max
+    if not (b.a_min <= 0 <= a_max and b.u_min <= 0 <= b.u_max):
         raise ConfigError(
             "controller.params.bounds.a_min/a_max/u_min/u_max: the range must contain 0; "
             f"got a [{b.a_min}, {b.a_max}], u [{b.u_min}, {b.u_max}]"
