@@ -37,8 +37,9 @@ from koopsumo.runtime import run_scenario
 LEADER, HOLD = "trivial_controllers:LeaderSpeed", "trivial_controllers:HoldSpeed"
 TRIVIAL = ("none", LEADER, HOLD)
 HEADS = {
-    # moderate brake 25 -> 15 m/s at 3 m/s^2, 4 s low, back at 1.5 m/s^2
-    "brake": ({"type": "brake", "v0": 25, "depth": 10, "t_start": 3, "decel": 3, "duration": 4, "accel": 1.5}, 30),
+    # moderate brake 25 -> 15 m/s at 3 m/s^2, 4 s low, back at 1 m/s^2 (within the car's
+    # accel of 1.13 m/s^2, the bound of a CAV with bounds.a_max: auto)
+    "brake": ({"type": "brake", "v0": 25, "depth": 10, "t_start": 3, "decel": 3, "duration": 4, "accel": 1.0}, 30),
     # inside the unstable band of the car IDM (omega < 0.142 rad/s, docs/DESIGN.md); one full
     # period (62.8 s) and the start: over less than a period, "damps" compares transients
     "sinusoid": ({"type": "sinusoid", "v0": 25, "amplitude": 3, "omega": 0.1, "t_start": 2}, 65),
