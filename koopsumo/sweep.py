@@ -46,7 +46,15 @@ import pandas as pd
 from tqdm import tqdm
 
 from koopsumo.errors import ConfigError, KoopsumoError
-from koopsumo.sweeps.results import TableWriteError, find_complete, make_row, read_metrics, results_frame, write_table
+from koopsumo.sweeps.results import (
+    TableWriteError,
+    find_complete,
+    load_parquet_engine,
+    make_row,
+    read_metrics,
+    results_frame,
+    write_table,
+)
 from koopsumo.sweeps.spec import RunTask, Sweep, expand_sweep, load_sweep, load_sweep_file
 from koopsumo.writes import check_folder, clashes, owned, read_manifest, record
 
@@ -125,6 +133,7 @@ def run_sweep(sweep: Sweep, progress: bool | None = None, rerun: bool = False, o
         bar.set_postfix(failed=n_failed)
         write_table(_table(sweep, rows), sweep.out)
 
+    load_parquet_engine()  # not imported for the first time inside a stop signal
     _STOPPED_BY.clear()
     old = signal.signal(signal.SIGTERM, _raise_interrupt) if _main_thread() else None
     old_hup = signal.signal(signal.SIGHUP, _raise_interrupt) if _main_thread() else None

@@ -233,3 +233,16 @@ def test_run_hash_follows_the_files_a_scenario_names(tmp_path):
     trace.write_text("t,speed\n0,25\n100,20\n")  # the same name, other data
     second = expand_sweep(spec, tmp_path, out=str(tmp_path / "o"), check_controllers=False).tasks[0]
     assert first.run_hash != second.run_hash
+
+
+def test_parquet_engine_is_loaded_before_a_stop_signal_can_land_in_its_import():
+    """A SIGTERM inside pandas' first import of the pyarrow engine (the sweep turns it into
+    an exception) left its types half registered, and the table written on the way out
+    failed with a traceback (exit 1, not 143); run_sweep loads the engine first."""
+    code = (
+        "import sys; from koopsumo.sweeps.results import load_parquet_engine; "
+        "m = 'pandas.core.arrays.arrow.extension_types'; a = m in sys.modules; "
+        "load_parquet_engine(); print(a, m in sys.modules)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False", "True"]

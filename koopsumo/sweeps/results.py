@@ -160,6 +160,21 @@ class TableWriteError(KoopsumoError):
     """The results table could not be written (disk full, folder gone or read-only)."""
 
 
+def load_parquet_engine() -> None:
+    """Import pandas' parquet engine (pyarrow) now, if it is installed.
+
+    The first ``to_parquet`` imports it; a stop signal raised inside that import (a sweep
+    turns SIGTERM into an exception) leaves pyarrow's pandas types half registered, and
+    the table written on the way out then fails with a traceback instead of the
+    interrupted sweep's own message. Called before the signal handlers go in."""
+    try:
+        from pandas.io.parquet import get_engine
+
+        get_engine("auto")
+    except ImportError:
+        pass  # no pyarrow: CSV only
+
+
 def write_table(df: pd.DataFrame, out: Path, stem: str = "results") -> list[Path]:
     """Write ``<out>/<stem>.csv`` and ``.parquet`` atomically (temp name, then rename),
     and list them in the folder's manifest (:mod:`koopsumo.writes`).
