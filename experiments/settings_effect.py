@@ -28,6 +28,9 @@ from pathlib import Path
 import pandas as pd
 from tqdm import tqdm
 
+from koopsumo.errors import ConfigError
+from koopsumo.writes import check_file, check_folder, record
+
 ROOT = Path(__file__).resolve().parents[1]
 RING = ROOT / "sumo_scenarios" / "ring" / "ring.yaml"
 SMALL = ROOT / "sumo_scenarios" / "small.yaml"
@@ -71,10 +74,13 @@ def run_one(root: Path, case: str, variant: str, timeout: float) -> str:
     args = [sys.executable, "-m", "koopsumo.run", str(scenario), "--out", str(out), "--overwrite", "--quiet"]
     for s in sets + ctl:
         args += ["--set", s]
-    log = root / "logs" / f"{name}.log"
+    log = root / "logs" / f"{name}.log"  # in the folder main checked; recorded there when done
     log.parent.mkdir(parents=True, exist_ok=True)
     with log.open("w") as fh:
-        subprocess.run(args, stdout=fh, stderr=subprocess.STDOUT, timeout=timeout, check=False, cwd=ROOT)
+        try:
+            subprocess.run(args, stdout=fh, stderr=subprocess.STDOUT, timeout=timeout, check=False, cwd=ROOT)
+        except subprocess.TimeoutExpired:
+            print(f"timed out after {timeout:.0f} s", file=fh)  # no metrics.json: left out of the table
     return name
 
 
@@ -153,16 +159,25 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--timeout", type=float, default=1800.0, help="per run [s]")
     ap.add_argument("--table-only", action="store_true")
     a = ap.parse_args(argv)
-    a.root.mkdir(parents=True, exist_ok=True)
-    if not a.table_only:
-        jobs = [(c, "none") for c in a.cases] + [(c, v) for c in a.cases for v in a.variants]
+    jobs = [] if a.table_only else [(c, "none") for c in a.cases] + [(c, v) for c in a.cases for v in a.variants]
+    try:  # the project's write rule: only a new folder, or one this script wrote before
+        check_folder(a.root, overwrite=False, what="--root", resume=True)
+        a.root.mkdir(parents=True, exist_ok=True)
+        record(a.root, [])
+        for name in ("table.csv", "table.md"):
+            check_file(a.root / name, overwrite=True, what="--root file")
+    except ConfigError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if jobs:
         with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
             futs = [pool.submit(run_one, a.root, c, v, a.timeout) for c, v in jobs]
             for f in tqdm(futs, desc="runs", unit="run"):
-                f.result()
+                record(a.root, [Path("logs") / f"{f.result()}.log"])
     t = table(collect(a.root))
     t.to_csv(a.root / "table.csv", index=False)
     (a.root / "table.md").write_text(markdown(t))
+    record(a.root, ["table.csv", "table.md"])
     print(markdown(t))
     return 0
 
