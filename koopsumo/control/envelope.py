@@ -95,13 +95,19 @@ def safe_gap(v: np.ndarray, v_leader: np.ndarray, b: float, tau: float, margin: 
     return gap
 
 
+def _braking_disc(gap: Any, v_leader: Any, b: Any, tau: Any, margin: Any) -> Any:
+    """The discriminant of the braking law in v (floats or arrays alike): the one formula
+    behind :func:`braking_speed` and :func:`braking_speeds`."""
+    return b * b * tau * tau + v_leader * v_leader + 2.0 * b * (gap - margin)
+
+
 def braking_speed(gap: float, v_leader: float, b: float, tau: float, margin: float) -> float:
     """The braking law, inverted: the highest speed ``v`` [m/s] with
     ``gap - margin >= tau v + (v^2 - v_l^2) / (2 b)`` (:func:`safe_gap` <= gap), i.e. from
     which braking at ``b`` [m/s^2] after a reaction time ``tau`` [s] down to the leader's
     speed keeps ``margin`` [m]; 0 when even standing still does not. Used by the safety
     filter (:mod:`koopsumo.control.safety`) and adapkooppc's closing cap."""
-    disc = b * b * tau * tau + v_leader * v_leader + 2.0 * b * (gap - margin)
+    disc = _braking_disc(gap, v_leader, b, tau, margin)
     return max(0.0, -b * tau + math.sqrt(disc)) if disc > 0 else 0.0
 
 
@@ -110,7 +116,7 @@ def braking_speeds(
 ) -> np.ndarray:
     """:func:`braking_speed` elementwise over float arrays (broadcast together), with the
     same arithmetic in the same order: equal to it value for value."""
-    disc = b * b * tau * tau + v_leader * v_leader + 2.0 * b * (gap - margin)
+    disc = _braking_disc(gap, v_leader, b, tau, margin)
     v = np.maximum(-b * tau + np.sqrt(np.abs(disc)), 0.0)  # |disc|: rows with disc <= 0 are 0 below
     out: np.ndarray = np.where(disc > 0, v, 0.0)
     return out
