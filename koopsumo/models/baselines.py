@@ -14,6 +14,16 @@ from torch import nn
 from koopsumo.models.spec import ModelSpec
 
 
+def es_weights(es_w: torch.Tensor | None, device: torch.device) -> torch.Tensor:
+    """(3,) weights of the scaled [h, v, dv] errors: ``es_w``, or all 1 (the paper's loss)."""
+    return torch.ones(3, device=device) if es_w is None else es_w.to(device)
+
+
+def weighted_mse(pred: torch.Tensor, target: torch.Tensor, w: torch.Tensor) -> torch.Tensor:
+    """Mean of the squared [h, v, dv] errors (last axis), each weighted by ``w``."""
+    return (((pred - target) ** 2) * w).mean()
+
+
 class _DirectPredictor(nn.Module):
     spec: ModelSpec
 
@@ -31,8 +41,7 @@ class _DirectPredictor(nn.Module):
         es_w: torch.Tensor | None = None,
     ) -> dict[str, torch.Tensor]:
         pred = self.predict(xw[:, : self.spec.P], es_t[:, 0], vl)
-        w = torch.ones(3, device=xw.device) if es_w is None else es_w.to(xw.device)
-        return {"L_P": (((pred - es_t[:, 1:]) ** 2) * w).mean()}
+        return {"L_P": weighted_mse(pred, es_t[:, 1:], es_weights(es_w, xw.device))}
 
 
 class MlpPredictor(_DirectPredictor):

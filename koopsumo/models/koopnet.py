@@ -55,7 +55,7 @@ import torch
 from torch import nn
 
 from koopsumo import DT
-from koopsumo.models.baselines import LstmEncDec, MlpPredictor
+from koopsumo.models.baselines import LstmEncDec, MlpPredictor, es_weights, weighted_mse
 from koopsumo.models.blocks import (
     AttentionLayer,
     CharacteristicExtraction,
@@ -294,8 +294,8 @@ class KoopmanNet(nn.Module):
         s_all, _ = self.encode(wins[:, fs].reshape(n * len(fs), P, 5))
         s_all = s_all.view(n, len(fs), -1)
         s_pred = self.rollout(s_all[:, 0], vl)
-        w = torch.ones(3, device=xw.device) if es_w is None else es_w.to(xw.device)
-        l_p = (((self.decode(s_pred) - es_t[:, 1:]) ** 2) * w).mean()
+        w = es_weights(es_w, xw.device)
+        l_p = weighted_mse(self.decode(s_pred), es_t[:, 1:], w)
         e = s_pred[:, -1] - s_all[:, -1]
         if self.kinematic:  # physical h, v, dv, a -> scaled, so that no unit dominates
             e = e * self.le_w
@@ -305,7 +305,7 @@ class KoopmanNet(nn.Module):
         l_e = e2.mean()
         if self.state_in:  # C = [I, 0] and s[:3] = es(T): L_C is identically 0
             return {"L_P": l_p, "L_E": l_e}
-        l_c = (((self.decode(s_all) - es_t[:, fs]) ** 2) * w).mean()
+        l_c = weighted_mse(self.decode(s_all), es_t[:, fs], w)
         return {"L_C": l_c, "L_P": l_p, "L_E": l_e}
 
 
